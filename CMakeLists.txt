@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(transforms VERSION 0.1.0 DESCRIPTION "Rigid transforms, proven against MuJoCo" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRANSFORMS_BUILD_HARNESS "Build the properties, differential, mutant, demo and bench suites" ON)
+option(TRANSFORMS_NATIVE "Generate code for this machine (-march=native); for benchmarking only" OFF)
+set(TRANSFORMS_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TransformsWarnings)
+
+if(TRANSFORMS_SANITIZE)
+  add_compile_options(-fsanitize=${TRANSFORMS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TRANSFORMS_SANITIZE})
+endif()
+if(TRANSFORMS_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+if(TRANSFORMS_BUILD_HARNESS)
+  enable_testing()
+  include(TransformsTesting)
+endif()
+
+add_subdirectory(lib)
+
+if(TRANSFORMS_BUILD_HARNESS)
+  add_subdirectory(properties)
+  add_subdirectory(differential)
+  add_subdirectory(mutants)
+  add_subdirectory(bench)
+  add_subdirectory(ci)
+endif()

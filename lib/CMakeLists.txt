@@ -1,0 +1,45 @@
+# The toolkit: depends on nothing but the C++ standard library.
+set(TRANSFORMS_LIB_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/assert.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/format.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/frame.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/kinematics.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lie.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/quaternion.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/result.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/rotation.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/vector.cc
+  CACHE INTERNAL "The library's sources, also compiled into each mutant variant")
+
+add_library(transforms ${TRANSFORMS_LIB_SOURCES})
+add_library(transforms::transforms ALIAS transforms)
+target_include_directories(transforms PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(transforms PUBLIC cxx_std_20)
+set_target_properties(transforms PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME transforms)
+transforms_set_warnings(transforms)
+
+# --- install, with an exported package: find_package(transforms) ----------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS transforms EXPORT transformsTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/transforms DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(TRANSFORMS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/transforms)
+install(EXPORT transformsTargets NAMESPACE transforms:: DESTINATION ${TRANSFORMS_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/transformsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake INSTALL_DESTINATION ${TRANSFORMS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/transformsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/transformsConfigVersion.cmake DESTINATION ${TRANSFORMS_CMAKE_DIR})
+
+# --- first tests of every function (label unit) ----------------------------------
+if(TRANSFORMS_BUILD_HARNESS)
+  foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random)
+    transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
+  endforeach()
+endif()

@@ -1,0 +1,80 @@
+// Frame: a rigid transform, rotation (unit quaternion) plus translation.
+//
+// Read a Frame by its variable's name, a_from_b: it takes a point written in
+// b's coordinates and returns the same point in a's coordinates,
+//   p_a = a_from_b.transform_point(p_b) = R(q) p_b + t,
+// where t is b's origin written in a. Composition cancels the inner names:
+//   a_from_c = a_from_b.compose(b_from_c)
+// and a_from_b.inverse() is b_from_a. The class cannot check the names for you
+// (a_from_b.compose(c_from_d) compiles); TaggedFrame in tagged_frame.h can.
+//
+// MuJoCo's pose functions are Frame operations: mju_mulPose is compose,
+// mju_negPose is inverse, mju_trnVecPose is transform_point.
+#pragma once
+
+#include "transforms/quaternion.h"
+#include "transforms/result.h"
+#include "transforms/vector.h"
+
+namespace transforms {
+
+/// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in
+/// debug builds when a Frame is constructed or used). compose() does not
+/// renormalize, so a long chain drifts by ~1 ulp per step; call normalized()
+/// where that matters.
+class Frame {
+ public:
+  /// The identity transform.
+  Frame() = default;
+
+  /// a_from_b with rotation a_from_b (unit) and translation = b's origin in a.
+  /// Precondition: rotation is unit (checked in debug builds only); use
+  /// make_checked for input that may be bad.
+  Frame(const Quaternion& rotation, const Vec3& translation);
+
+  /// The identity transform.
+  static Frame identity() { return Frame(); }
+
+  /// A Frame from possibly bad input: an Error if any component is non-finite
+  /// (kNonFinite) or the rotation is too small to normalize (kZeroNorm);
+  /// otherwise the rotation is normalized.
+  static Result<Frame> make_checked(const Quaternion& rotation, const Vec3& translation);
+
+  const Quaternion& rotation() const { return rotation_; }
+  const Vec3& translation() const { return translation_; }
+
+  /// The rotation as a row-major matrix.
+  Mat3 rotation_matrix() const;
+
+  /// p_a = R p_b + t: a point in b's coordinates, returned in a's.
+  /// Rotates first, then translates (translating first would rotate the offset).
+  Vec3 transform_point(const Vec3& p_b) const;
+
+  /// v_a = R v_b: a direction (free vector) in b's coordinates, returned in
+  /// a's. Directions do not translate.
+  Vec3 transform_vector(const Vec3& v_b) const;
+
+  /// p_b = R^T (p_a - t): a point in a's coordinates expressed in b's. The same
+  /// as inverse().transform_point(p_a), without building the inverse.
+  Vec3 inverse_transform_point(const Vec3& p_a) const;
+
+  /// this = a_from_b, b_from_c -> a_from_c. Rotations multiply (this first in
+  /// the product, so b_from_c acts first on a point); c's origin rides through
+  /// this transform.
+  Frame compose(const Frame& b_from_c) const;
+
+  /// this = a_from_b -> b_from_a: rotation conjugated, translation -R^T t
+  /// (rotated into b, not merely negated).
+  Frame inverse() const;
+
+  /// The same transform with its rotation renormalized (normalize's rules).
+  Frame normalized() const;
+
+  friend bool operator==(const Frame&, const Frame&) = default;
+
+ private:
+  Quaternion rotation_;
+  Vec3 translation_;
+};
+
+}  // namespace transforms

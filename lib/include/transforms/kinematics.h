@@ -1,0 +1,38 @@
+// Rates of rotation: quaternion differences as angular velocities, time
+// derivatives and integration (MuJoCo's mju_quat2Vel, mju_subQuat,
+// mju_derivQuat, mju_quatIntegrate, mju_mulQuatAxis).
+//
+// Angular velocities here are in the rotating (body, local) frame, as in
+// MuJoCo: integrating q by w for time dt gives q * exp(w dt).
+#pragma once
+
+#include "transforms/quaternion.h"
+#include "transforms/vector.h"
+
+namespace transforms {
+
+/// q * (0, axis): the Hamilton product with a pure quaternion (mju_mulQuatAxis).
+/// Any input.
+Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis);
+
+/// The angular velocity that turns the identity into q in time dt
+/// (mju_quat2Vel): axis * angle / dt, with the angle taken in (-pi, pi] so the
+/// short way round is chosen. Precondition: q unit, dt != 0. For q = identity
+/// the result is exactly zero.
+Vec3 quat_to_vel(const Quaternion& q, double dt);
+
+/// The rotation vector r with qb * exp(r) = qa (mju_subQuat): qa "minus" qb,
+/// expressed in qb's local frame. Precondition: qa, qb unit.
+Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb);
+
+/// dq/dt = 1/2 q (0, vel) for a body angular velocity vel (mju_derivQuat).
+/// Any input.
+Quaternion deriv_quat(const Quaternion& q, const Vec3& vel);
+
+/// Integrates q for `scale` seconds at body angular velocity vel
+/// (mju_quatIntegrate): normalize(q) * axis_angle(vel / |vel|, scale |vel|).
+/// q need not be unit (it is normalized first, with normalize's rules); the
+/// result is unit to rounding. vel == 0 returns normalize(q).
+Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale);
+
+}  // namespace transforms

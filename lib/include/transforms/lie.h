@@ -1,0 +1,37 @@
+// The exponential map and what is built on it: rotation vectors, slerp,
+// the angle between two rotations. What users of Eigen, Sophus and scipy reach
+// for beyond MuJoCo's set.
+//
+// A rotation vector r = angle * axis (scipy's "rotvec", Sophus' tangent).
+#pragma once
+
+#include "transforms/quaternion.h"
+#include "transforms/vector.h"
+
+namespace transforms {
+
+/// The unit quaternion of rotation vector r: [cos(|r|/2), sin(|r|/2) r/|r|].
+/// Exact and smooth at r = 0 (a Taylor series is used below a small angle).
+/// Any finite r; the result is unit to rounding.
+Quaternion quat_exp(const Vec3& rotation_vector);
+
+/// The rotation vector of a unit quaternion, with angle in [0, pi]: q and -q
+/// give the same answer. Inverse of quat_exp for angles below pi. At exactly
+/// pi the axis sign is that of q's vector part. Precondition: q unit (checked
+/// in debug builds).
+Vec3 quat_log(const Quaternion& q);
+
+/// Spherical linear interpolation from a (t = 0) to b (t = 1) along the shorter
+/// arc, at constant angular speed: a * exp(t log(a* b)). t outside [0, 1]
+/// extrapolates. Precondition: a, b unit (checked in debug builds). If a and b
+/// are exactly opposite rotations (half a turn apart) the shorter arc is not
+/// unique and the one of quat_log(a* b) is taken.
+Quaternion slerp(const Quaternion& a, const Quaternion& b, double t);
+
+/// The angle, in [0, pi], of the rotation taking a to b: the shortest-angle
+/// distance between two rotations (q and -q are at distance 0). Computed with
+/// atan2, accurate near 0 where acos would lose half the digits.
+/// Precondition: a, b unit (checked in debug builds).
+double angular_distance(const Quaternion& a, const Quaternion& b);
+
+}  // namespace transforms

@@ -1,0 +1,72 @@
+// Result<T>: a value or an Error that names the problem.
+//
+// The checked entry points of the toolkit (normalize_checked, Frame::make_checked,
+// ...) return Result<T> instead of producing NaN or a silently wrong value from
+// bad input. Accessing value() of a failed Result throws BadResultAccess, whose
+// message carries the original error, so a forgotten check still fails loudly.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+
+namespace transforms {
+
+/// What was wrong with an input handed to a checked function.
+enum class ErrorCode {
+  kZeroNorm,   ///< a quaternion or vector too close to zero to normalize
+  kNonFinite,  ///< a NaN or infinite component
+  kNotUnit,    ///< a quaternion whose norm is not 1 where a unit one is required
+};
+
+/// Short stable name of an error code, e.g. "zero_norm".
+std::string_view to_string(ErrorCode code);
+
+/// An error: its code and a one-line message naming the input and the problem.
+struct Error {
+  ErrorCode code;
+  std::string message;
+};
+
+/// Thrown by Result<T>::value() when the Result holds an Error.
+class BadResultAccess : public std::logic_error {
+ public:
+  explicit BadResultAccess(const Error& error)
+      : std::logic_error("transforms: value() of a failed Result: " + error.message),
+        code_(error.code) {}
+  ErrorCode code() const { return code_; }
+
+ private:
+  ErrorCode code_;
+};
+
+/// A T or an Error. Small, copyable, no dynamic allocation unless it holds an Error.
+template <class T>
+class Result {
+ public:
+  Result(T value) : state_(std::move(value)) {}        // NOLINT: implicit by design
+  Result(Error error) : state_(std::move(error)) {}    // NOLINT: implicit by design
+
+  bool ok() const { return std::holds_alternative<T>(state_); }
+  explicit operator bool() const { return ok(); }
+
+  /// The value; throws BadResultAccess if this holds an Error.
+  const T& value() const& {
+    if (!ok()) throw BadResultAccess(std::get<Error>(state_));
+    return std::get<T>(state_);
+  }
+  T&& value() && {
+    if (!ok()) throw BadResultAccess(std::get<Error>(state_));
+    return std::get<T>(std::move(state_));
+  }
+
+  /// The error; must only be called when !ok().
+  const Error& error() const { return std::get<Error>(state_); }
+
+ private:
+  std::variant<T, Error> state_;
+};
+
+}  // namespace transforms

@@ -1,0 +1,57 @@
+// Spending a quaternion: rotation matrices, rotating vectors, building
+// rotations from angles and axes.
+//
+// All matrices are row-major (see vector.h). A rotation R = quat_to_matrix(q)
+// of a quaternion a_from_b maps vectors in b's coordinates to a's: v_a = R v_b.
+#pragma once
+
+#include "transforms/quaternion.h"
+#include "transforms/vector.h"
+
+namespace transforms {
+
+/// The rotation matrix of a unit quaternion: the sandwich q (0, v) q*
+/// collected into a matrix, entries 1 - 2(y^2 + z^2), 2(xy - wz), ...
+/// Precondition: q is unit (checked in debug builds). For |q| != 1 the result
+/// is not orthonormal.
+Mat3 quat_to_matrix(const Quaternion& q);
+
+/// The unit quaternion of a rotation matrix (Shepperd's method: the largest of
+/// w, x, y, z is found from the diagonal and the others divided by it). The
+/// result is normalized, as mju_mat2Quat does; its sign is not canonical
+/// (q and -q are the same rotation). Precondition: R is a rotation matrix
+/// (orthonormal, det +1); a nearly orthonormal R gives the nearest-ish unit
+/// quaternion, an arbitrary matrix a meaningless one.
+Quaternion matrix_to_quat(const Mat3& rotation);
+
+/// Rotates v by a unit quaternion, as the chapter writes it: the sandwich
+/// q (0, v) q*, two Hamilton products, vector part kept.
+/// Precondition: q is unit (checked in debug builds); for a non-unit q the
+/// result is scaled by |q|^2.
+Vec3 rotate_vector(const Quaternion& q, const Vec3& v);
+
+/// The same rotation as rotate_vector with fewer operations (15 multiplies
+/// against 32): v + 2 u x (u x v + w v), u = (x, y, z). Agrees with
+/// rotate_vector to rounding. Precondition: q is unit (checked in debug builds).
+Vec3 rotate_vector_fast(const Quaternion& q, const Vec3& v);
+
+/// R v (mju_rotVecMat).
+Vec3 rotate_by_matrix(const Mat3& rotation, const Vec3& v);
+
+/// R^T v (mju_rotVecMatT); for a rotation matrix, the inverse rotation.
+Vec3 rotate_by_matrix_transpose(const Mat3& rotation, const Vec3& v);
+
+/// [cos(angle/2), sin(angle/2) axis]: rotation by `angle` radians about `axis`,
+/// right-handed. Precondition: axis is unit (the result is unit only then).
+/// angle == 0 gives exactly the identity, as mju_axisAngle2Quat does.
+Quaternion axis_angle_to_quat(const Vec3& axis, double angle);
+
+/// A rotation by `yaw` radians about +z: the only rotation a PushT block makes.
+Quaternion yaw_quaternion(double yaw);
+
+/// The shortest rotation taking +z to the direction of v (mju_quatZ2Vec).
+/// |v| < kMinNorm gives the identity; v anti-parallel to +z gives the half turn
+/// about +x, [0, 1, 0, 0]. Any finite v.
+Quaternion quat_z_to_vec(const Vec3& v);
+
+}  // namespace transforms

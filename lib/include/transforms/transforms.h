@@ -1,0 +1,14 @@
+// The whole toolkit. Convention: quaternions are [w, x, y, z], scalar first
+// (see quaternion.h); matrices are row-major (see vector.h).
+#pragma once
+
+#include "transforms/frame.h"
+#include "transforms/kinematics.h"
+#include "transforms/lie.h"
+#include "transforms/quaternion.h"
+#include "transforms/random.h"
+#include "transforms/result.h"
+#include "transforms/rotation.h"
+#include "transforms/tagged_frame.h"
+#include "transforms/tolerances.h"
+#include "transforms/vector.h"

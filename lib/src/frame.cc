@@ -1,0 +1,60 @@
+#include "transforms/frame.h"
+
+#include <cmath>
+
+#include "format.h"
+#include "transforms/detail/assert.h"
+#include "transforms/rotation.h"
+
+namespace transforms {
+
+// The rotation applied to points and translations is rotate_vector_fast: the
+// same rotation as the chapter's sandwich (to rounding), with half the
+// arithmetic, and the formula MuJoCo's pose functions use.
+
+Frame::Frame(const Quaternion& rotation, const Vec3& translation)
+    : rotation_(rotation), translation_(translation) {
+  TRANSFORMS_ASSERT_UNIT(rotation_);
+}
+
+Result<Frame> Frame::make_checked(const Quaternion& rotation, const Vec3& translation) {
+  if (!std::isfinite(translation.x) || !std::isfinite(translation.y) ||
+      !std::isfinite(translation.z)) {
+    return Error{ErrorCode::kNonFinite, "Frame::make_checked: translation " +
+                                            detail::format_xyz(translation) +
+                                            " has a non-finite component"};
+  }
+  Result<Quaternion> unit = normalize_checked(rotation);
+  if (!unit) {
+    return Error{unit.error().code, "Frame::make_checked: rotation: " + unit.error().message};
+  }
+  return Frame(unit.value(), translation);
+}
+
+Mat3 Frame::rotation_matrix() const { return quat_to_matrix(rotation_); }
+
+Vec3 Frame::transform_point(const Vec3& p_b) const {
+  return rotate_vector_fast(rotation_, p_b) + translation_;
+}
+
+Vec3 Frame::transform_vector(const Vec3& v_b) const { return rotate_vector_fast(rotation_, v_b); }
+
+Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
+  return rotate_vector_fast(quat_conjugate(rotation_), p_a - translation_);
+}
+
+Frame Frame::compose(const Frame& b_from_c) const {
+  // a_from_c: R_ac = R_ab R_bc, and c's origin (t_bc, in b) sent through a_from_b.
+  return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_));
+}
+
+Frame Frame::inverse() const {
+  // b_from_a: R_ba = R_ab^T (the conjugate), and a's origin seen from b is
+  // -R_ab^T t_ab: the translation rotated into b, then negated.
+  const Quaternion inverse_rotation = quat_conjugate(rotation_);
+  return Frame(inverse_rotation, -rotate_vector_fast(inverse_rotation, translation_));
+}
+
+Frame Frame::normalized() const { return Frame(normalize(rotation_), translation_); }
+
+}  // namespace transforms

@@ -1,0 +1,45 @@
+#include "transforms/kinematics.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "transforms/detail/assert.h"
+#include "transforms/rotation.h"
+
+namespace transforms {
+
+Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis) {
+  return quat_multiply(q, Quaternion{0.0, axis.x, axis.y, axis.z});
+}
+
+Vec3 quat_to_vel(const Quaternion& q, double dt) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  const Vec3 u = q.vec();
+  const double sin_half = norm(u);
+  // For u = 0 (the identity, or -identity) the axis is arbitrary; normalize3
+  // picks +x and the angle is 0 (or 2 pi, wrapped to 0), so the result is 0.
+  const Vec3 axis = normalize3(u);
+  double angle = 2.0 * std::atan2(sin_half, q.w);  // in [0, 2 pi]
+  // q and -q are the same rotation; an angle past pi is the short way round
+  // the other direction.
+  if (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;
+  return (angle / dt) * axis;
+}
+
+Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb) {
+  // qb * d = qa  =>  d = qb* qa, the difference in qb's local frame.
+  return quat_to_vel(quat_multiply(quat_conjugate(qb), qa), 1.0);
+}
+
+Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
+  const Quaternion product = mul_quat_axis(q, vel);
+  return Quaternion{0.5 * product.w, 0.5 * product.x, 0.5 * product.y, 0.5 * product.z};
+}
+
+Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale) {
+  const double speed = norm(vel);
+  const Vec3 axis = normalize3(vel);  // +x when vel ~ 0; the angle is then ~0
+  return quat_multiply(normalize(q), axis_angle_to_quat(axis, scale * speed));
+}
+
+}  // namespace transforms

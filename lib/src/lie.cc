@@ -1,0 +1,62 @@
+#include "transforms/lie.h"
+
+#include <cmath>
+
+#include "transforms/detail/assert.h"
+
+namespace transforms {
+
+Quaternion quat_exp(const Vec3& r) {
+  const double angle = norm(r);
+  // sin(angle/2) / angle -> 1/2 as angle -> 0. Computing it directly is
+  // accurate for any angle that is not tiny, but |r|^2 underflows to 0 for
+  // |r| below ~1e-154 while r itself is not zero, and 0/0 is NaN. Below
+  // kSeriesAngle use the Taylor series 1/2 - angle^2/48; its first omitted
+  // term, angle^4/3840, is below 1e-27 there, far under one ulp of 1/2.
+  constexpr double kSeriesAngle = 1e-6;
+  double sin_half_over_angle;
+  if (angle < kSeriesAngle) {
+    sin_half_over_angle = 0.5 - angle * angle / 48.0;
+  } else {
+    sin_half_over_angle = std::sin(0.5 * angle) / angle;
+  }
+  return Quaternion{std::cos(0.5 * angle), sin_half_over_angle * r.x, sin_half_over_angle * r.y,
+                    sin_half_over_angle * r.z};
+}
+
+Vec3 quat_log(const Quaternion& q) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  // q and -q are one rotation; take the one with w >= 0 so the angle
+  // 2 atan2(|u|, w) lands in [0, pi].
+  const Quaternion p = q.w < 0.0 ? quat_negate(q) : q;
+  const Vec3 u = p.vec();
+  const double sin_half = norm(u);
+  // The identity has no axis; its rotation vector is zero. Any other u, even
+  // a subnormal one, gives an accurate ratio: atan2(s, w) is relatively
+  // accurate for tiny s, so angle / s -> 2 / w with no cancellation.
+  if (sin_half == 0.0) return Vec3{0.0, 0.0, 0.0};
+  const double angle = 2.0 * std::atan2(sin_half, p.w);
+  return (angle / sin_half) * u;
+}
+
+Quaternion slerp(const Quaternion& a, const Quaternion& b, double t) {
+  TRANSFORMS_ASSERT_UNIT(a);
+  TRANSFORMS_ASSERT_UNIT(b);
+  // The rotation from a to b, in a's local frame; quat_log takes its shorter
+  // arc (angle <= pi), and scaling the rotation vector by t walks that arc at
+  // constant angular speed. Unlike the sin-ratio formula, this has no 0/0 when
+  // a and b are nearly equal.
+  const Quaternion a_to_b = quat_multiply(quat_conjugate(a), b);
+  return quat_multiply(a, quat_exp(t * quat_log(a_to_b)));
+}
+
+double angular_distance(const Quaternion& a, const Quaternion& b) {
+  TRANSFORMS_ASSERT_UNIT(a);
+  TRANSFORMS_ASSERT_UNIT(b);
+  const Quaternion d = quat_multiply(quat_conjugate(a), b);
+  // 2 acos(|w|) loses half its digits near 0 (acos is flat at 1); atan2 of the
+  // vector part's length against |w| keeps them all.
+  return 2.0 * std::atan2(norm(d.vec()), std::fabs(d.w));
+}
+
+}  // namespace transforms

@@ -1,0 +1,121 @@
+#include "transforms/rotation.h"
+
+#include <cmath>
+
+#include "transforms/detail/assert.h"
+#include "transforms/tolerances.h"
+
+namespace transforms {
+
+Mat3 quat_to_matrix(const Quaternion& q) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  // Every entry is quadratic in the components: the exact expansion of
+  // q (0, v) q* collected into a matrix. The diagonal uses 1 - 2(..), which
+  // relies on |q| = 1.
+  return Mat3{{
+      1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
+      2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y),
+  }};
+}
+
+Quaternion matrix_to_quat(const Mat3& r) {
+  // Shepperd's method. Each of w, x, y, z can be read off the diagonal as
+  // 0.5 sqrt(1 +- r00 +- r11 +- r22), and the other three follow by dividing
+  // off-diagonal sums by it. Dividing by a small component loses everything,
+  // so we pick a large one: w when the trace is positive (then 4w^2 > 1), and
+  // otherwise the axis of the largest diagonal entry (then that component is
+  // at least 1/2 in magnitude). The trace <= 0 branches are the ones taken for
+  // rotations near pi, where w -> 0.
+  const double trace = r(0, 0) + r(1, 1) + r(2, 2);
+  Quaternion q;
+  if (trace > 0.0) {
+    q.w = 0.5 * std::sqrt(1.0 + trace);
+    const double k = 0.25 / q.w;
+    q.x = k * (r(2, 1) - r(1, 2));
+    q.y = k * (r(0, 2) - r(2, 0));
+    q.z = k * (r(1, 0) - r(0, 1));
+  } else if (r(0, 0) > r(1, 1) && r(0, 0) > r(2, 2)) {
+    q.x = 0.5 * std::sqrt(1.0 + r(0, 0) - r(1, 1) - r(2, 2));
+    const double k = 0.25 / q.x;
+    q.w = k * (r(2, 1) - r(1, 2));
+    q.y = k * (r(0, 1) + r(1, 0));
+    q.z = k * (r(0, 2) + r(2, 0));
+  } else if (r(1, 1) > r(2, 2)) {
+    q.y = 0.5 * std::sqrt(1.0 - r(0, 0) + r(1, 1) - r(2, 2));
+    const double k = 0.25 / q.y;
+    q.w = k * (r(0, 2) - r(2, 0));
+    q.x = k * (r(0, 1) + r(1, 0));
+    q.z = k * (r(1, 2) + r(2, 1));
+  } else {
+    q.z = 0.5 * std::sqrt(1.0 - r(0, 0) - r(1, 1) + r(2, 2));
+    const double k = 0.25 / q.z;
+    q.w = k * (r(1, 0) - r(0, 1));
+    q.x = k * (r(0, 2) + r(2, 0));
+    q.y = k * (r(1, 2) + r(2, 1));
+  }
+  // A matrix that is orthonormal only to rounding gives |q| = 1 only to
+  // rounding; normalize as mju_mat2Quat does.
+  return normalize(q);
+}
+
+Vec3 rotate_vector(const Quaternion& q, const Vec3& v) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  const Quaternion pure{0.0, v.x, v.y, v.z};  // v as a quaternion with zero scalar part
+  const Quaternion rotated = quat_multiply(quat_multiply(q, pure), quat_conjugate(q));
+  return rotated.vec();  // the scalar part is ~0; the vector part is the answer
+}
+
+Vec3 rotate_vector_fast(const Quaternion& q, const Vec3& v) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  // Expanding the sandwich with u = (x, y, z) and |q| = 1 gives
+  // v + 2 u x (u x v + w v). This is also the form (and the evaluation order)
+  // of MuJoCo 2.2's mju_rotVecQuat, so the two agree bit for bit.
+  const Vec3 u = q.vec();
+  const Vec3 t{q.w * v.x + u.y * v.z - u.z * v.y,   //
+               q.w * v.y + u.z * v.x - u.x * v.z,   //
+               q.w * v.z + u.x * v.y - u.y * v.x};  // w v + u x v
+  return Vec3{v.x + 2.0 * (u.y * t.z - u.z * t.y),  //
+              v.y + 2.0 * (u.z * t.x - u.x * t.z),  //
+              v.z + 2.0 * (u.x * t.y - u.y * t.x)};
+}
+
+Vec3 rotate_by_matrix(const Mat3& r, const Vec3& v) {
+  return Vec3{dot(r.row(0), v), dot(r.row(1), v), dot(r.row(2), v)};
+}
+
+Vec3 rotate_by_matrix_transpose(const Mat3& r, const Vec3& v) {
+  return Vec3{dot(r.column(0), v), dot(r.column(1), v), dot(r.column(2), v)};
+}
+
+Quaternion axis_angle_to_quat(const Vec3& axis, double angle) {
+  // angle == 0 returns the identity exactly, whatever the axis (even a zero
+  // one); sin(0) would give the same, but this keeps -0.0 out of the result.
+  if (angle == 0.0) return Quaternion::identity();
+  const double half = 0.5 * angle;
+  const double s = std::sin(half);
+  return Quaternion{std::cos(half), s * axis.x, s * axis.y, s * axis.z};
+}
+
+Quaternion yaw_quaternion(double yaw) {
+  return Quaternion{std::cos(0.5 * yaw), 0.0, 0.0, std::sin(0.5 * yaw)};
+}
+
+Quaternion quat_z_to_vec(const Vec3& v) {
+  const double length = norm(v);
+  if (length < kMinNorm) return Quaternion::identity();  // no direction to turn to
+  const Vec3 direction = (1.0 / length) * v;
+  // axis = z x direction; its length is sin(angle), the dot with z is cos(angle).
+  const Vec3 axis{-direction.y, direction.x, 0.0};
+  const double sin_angle = norm(axis);
+  if (sin_angle < kMinNorm) {
+    // Parallel to z: no turn, or anti-parallel: any axis in the xy plane
+    // works; the half turn about +x is the fixed choice (MuJoCo's).
+    return direction.z < 0.0 ? Quaternion{0.0, 1.0, 0.0, 0.0} : Quaternion::identity();
+  }
+  const double angle = std::atan2(sin_angle, direction.z);
+  return axis_angle_to_quat((1.0 / sin_angle) * axis, angle);
+}
+
+}  // namespace transforms

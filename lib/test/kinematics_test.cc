@@ -1,0 +1,61 @@
+#include "transforms/kinematics.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using std::numbers::pi;
+using testing::expect_near;
+using testing::kUnitTol;
+
+TEST(MulQuatAxisTest, IsProductWithPureQuaternion) {
+  const Quaternion q = normalize(Quaternion{0.3, -0.1, 0.8, 0.2});
+  const Vec3 axis{0.5, -2, 1};
+  EXPECT_EQ(mul_quat_axis(q, axis), quat_multiply(q, Quaternion{0, axis.x, axis.y, axis.z}));
+}
+
+TEST(QuatToVelTest, QuarterTurnAboutYOverHalfSecond) {
+  const Quaternion q = axis_angle_to_quat(Vec3{0, 1, 0}, pi / 2);
+  expect_near(quat_to_vel(q, 0.5), Vec3{0, pi, 0}, 4 * kUnitTol);
+}
+
+TEST(QuatToVelTest, IdentityIsZero) {
+  EXPECT_EQ(quat_to_vel(Quaternion::identity(), 0.01), (Vec3{0, 0, 0}));
+}
+
+TEST(QuatToVelTest, PastPiGoesTheShortWay) {
+  // 270 degrees about +z is -90 degrees about +z.
+  const Quaternion q = axis_angle_to_quat(Vec3{0, 0, 1}, 1.5 * pi);
+  expect_near(quat_to_vel(q, 1.0), Vec3{0, 0, -pi / 2}, 4 * kUnitTol);
+}
+
+TEST(SubQuatTest, InvertsIntegration) {
+  const Quaternion qb = normalize(Quaternion{0.9, 0.1, -0.3, 0.2});
+  const Vec3 r{0.2, -0.4, 0.1};
+  const Quaternion qa = quat_integrate(qb, r, 1.0);  // qb * exp(r)
+  expect_near(sub_quat(qa, qb), r, 4 * kUnitTol);
+}
+
+TEST(DerivQuatTest, IsHalfProduct) {
+  const Quaternion q{0, 0, 0, 1};
+  // 1/2 k (0, 2, 0, 0) = 1/2 (2 k i) = j.
+  EXPECT_EQ(deriv_quat(q, Vec3{2, 0, 0}), (Quaternion{0, 0, 1, 0}));
+}
+
+TEST(QuatIntegrateTest, ZeroVelocityNormalizesOnly) {
+  EXPECT_EQ(quat_integrate(Quaternion{2, 0, 0, 0}, Vec3{0, 0, 0}, 1.0), Quaternion::identity());
+}
+
+TEST(QuatIntegrateTest, BodyFrameVelocity) {
+  // Yaw 90 degrees, then spin about the body's x axis (world y) by 90 degrees.
+  const Quaternion q = yaw_quaternion(pi / 2);
+  const Quaternion out = quat_integrate(q, Vec3{pi, 0, 0}, 0.5);
+  expect_near(out, quat_multiply(q, axis_angle_to_quat(Vec3{1, 0, 0}, pi / 2)), kUnitTol);
+}
+
+}  // namespace
+}  // namespace transforms

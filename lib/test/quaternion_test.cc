@@ -1,0 +1,96 @@
+#include "transforms/quaternion.h"
+
+#include <cmath>
+#include <limits>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using testing::expect_near;
+using testing::kUnitTol;
+
+constexpr Quaternion kI{0, 1, 0, 0};
+constexpr Quaternion kJ{0, 0, 1, 0};
+constexpr Quaternion kK{0, 0, 0, 1};
+
+TEST(QuatMultiplyTest, HamiltonUnits) {
+  // i j = k, j k = i, k i = j, and i^2 = j^2 = k^2 = ijk = -1.
+  EXPECT_EQ(quat_multiply(kI, kJ), kK);
+  EXPECT_EQ(quat_multiply(kJ, kK), kI);
+  EXPECT_EQ(quat_multiply(kK, kI), kJ);
+  EXPECT_EQ(quat_multiply(kJ, kI), quat_negate(kK));
+  EXPECT_EQ(quat_multiply(kI, kI), (Quaternion{-1, 0, 0, 0}));
+  EXPECT_EQ(quat_multiply(quat_multiply(kI, kJ), kK), (Quaternion{-1, 0, 0, 0}));
+}
+
+TEST(QuatMultiplyTest, IdentityIsNeutral) {
+  const Quaternion q{0.5, -0.5, 0.5, 0.5};
+  EXPECT_EQ(quat_multiply(Quaternion::identity(), q), q);
+  EXPECT_EQ(quat_multiply(q, Quaternion::identity()), q);
+}
+
+TEST(QuatConjugateTest, InvertsUnitQuaternion) {
+  const Quaternion q{0.5, -0.5, 0.5, 0.5};
+  EXPECT_EQ(quat_conjugate(q), (Quaternion{0.5, 0.5, -0.5, -0.5}));
+  expect_near(quat_multiply(q, quat_conjugate(q)), Quaternion::identity(), kUnitTol);
+}
+
+TEST(QuatNegateTest, NegatesAllFour) {
+  EXPECT_EQ(quat_negate(Quaternion{1, -2, 3, -4}), (Quaternion{-1, 2, -3, 4}));
+}
+
+TEST(QuaternionOrderTest, WxyzAndXyzwCrossings) {
+  const double wxyz[4] = {0.1, 0.2, 0.3, 0.4};
+  const double xyzw[4] = {0.2, 0.3, 0.4, 0.1};
+  EXPECT_EQ(from_wxyz(wxyz), from_xyzw(xyzw));
+  EXPECT_EQ(from_wxyz(wxyz).w, 0.1);
+  EXPECT_EQ(to_xyzw(from_wxyz(wxyz)), (std::array<double, 4>{0.2, 0.3, 0.4, 0.1}));
+  EXPECT_EQ(to_wxyz(from_xyzw(xyzw)), (std::array<double, 4>{0.1, 0.2, 0.3, 0.4}));
+}
+
+TEST(NormalizeTest, ScalesToUnit) {
+  expect_near(normalize(Quaternion{2, 0, 0, 0}), Quaternion::identity(), kUnitTol);
+  expect_near(normalize(Quaternion{1, 1, 1, 1}), Quaternion{0.5, 0.5, 0.5, 0.5}, kUnitTol);
+  EXPECT_EQ(quat_norm(Quaternion{1, 1, 1, 1}), 2.0);
+}
+
+TEST(NormalizeTest, TinyBecomesIdentity) {
+  EXPECT_EQ(normalize(Quaternion{0, 1e-16, 0, 0}), Quaternion::identity());
+}
+
+TEST(NormalizeCheckedTest, RejectsZero) {
+  const auto result = normalize_checked(Quaternion{0, 0, 0, 0});
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error().code, ErrorCode::kZeroNorm);
+  EXPECT_NE(result.error().message.find("too small"), std::string::npos) << result.error().message;
+}
+
+TEST(NormalizeCheckedTest, RejectsNonFinite) {
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()}) {
+    const auto result = normalize_checked(Quaternion{1, 0, bad, 0});
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.error().code, ErrorCode::kNonFinite);
+  }
+}
+
+TEST(NormalizeCheckedTest, AcceptsOrdinary) {
+  expect_near(normalize_checked(Quaternion{0, 0, 0, -3}).value(), Quaternion{0, 0, 0, -1}, kUnitTol);
+}
+
+TEST(IsUnitTest, Boundaries) {
+  EXPECT_TRUE(is_unit(Quaternion::identity()));
+  EXPECT_FALSE(is_unit(Quaternion{1.0 + 1e-6, 0, 0, 0}));
+  EXPECT_FALSE(is_unit(Quaternion{std::numeric_limits<double>::quiet_NaN(), 0, 0, 0}));
+}
+
+TEST(CanonicalTest, MakesLeadingComponentPositive) {
+  EXPECT_EQ(canonical(Quaternion{-0.5, 0.5, -0.5, 0.5}), (Quaternion{0.5, -0.5, 0.5, -0.5}));
+  EXPECT_EQ(canonical(Quaternion{0, -1, 0, 0}), (Quaternion{0, 1, 0, 0}));
+  EXPECT_EQ(canonical(Quaternion{0.5, 0.5, -0.5, 0.5}), (Quaternion{0.5, 0.5, -0.5, 0.5}));
+}
+
+}  // namespace
+}  // namespace transforms

@@ -1,0 +1,62 @@
+#include "transforms/vector.h"
+
+#include <cmath>
+#include <limits>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using testing::expect_near;
+using testing::kUnitTol;
+
+TEST(Vec3Test, CrossIsRightHanded) {
+  EXPECT_EQ(cross(Vec3{1, 0, 0}, Vec3{0, 1, 0}), (Vec3{0, 0, 1}));
+  EXPECT_EQ(cross(Vec3{0, 1, 0}, Vec3{0, 0, 1}), (Vec3{1, 0, 0}));
+  EXPECT_EQ(cross(Vec3{0, 0, 1}, Vec3{1, 0, 0}), (Vec3{0, 1, 0}));
+}
+
+TEST(Vec3Test, DotAndNorm) {
+  EXPECT_EQ(dot(Vec3{1, 2, 3}, Vec3{4, -5, 6}), 12.0);
+  EXPECT_EQ(norm(Vec3{3, 4, 12}), 13.0);
+}
+
+TEST(Normalize3Test, TinyVectorBecomesPlusX) {
+  EXPECT_EQ(normalize3(Vec3{1e-16, 0, 0}), (Vec3{1, 0, 0}));
+  expect_near(normalize3(Vec3{0, 0, -2}), Vec3{0, 0, -1}, kUnitTol);
+}
+
+TEST(Normalize3CheckedTest, RejectsZeroAndNonFinite) {
+  auto zero = normalize3_checked(Vec3{0, 0, 0});
+  ASSERT_FALSE(zero.ok());
+  EXPECT_EQ(zero.error().code, ErrorCode::kZeroNorm);
+  auto nan = normalize3_checked(Vec3{std::numeric_limits<double>::quiet_NaN(), 0, 0});
+  ASSERT_FALSE(nan.ok());
+  EXPECT_EQ(nan.error().code, ErrorCode::kNonFinite);
+  EXPECT_NE(nan.error().message.find("non-finite"), std::string::npos);
+  EXPECT_THROW(static_cast<void>(nan.value()), BadResultAccess);
+  expect_near(normalize3_checked(Vec3{0, 3, 4}).value(), Vec3{0, 0.6, 0.8}, kUnitTol);
+}
+
+TEST(Mat3Test, RowMajorLayout) {
+  const double rows[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  const Mat3 m = Mat3::from_row_major(rows);
+  EXPECT_EQ(m(0, 2), 3.0);
+  EXPECT_EQ(m(2, 0), 7.0);
+  EXPECT_EQ(m.column(1), (Vec3{2, 5, 8}));
+  EXPECT_EQ(transpose(m)(0, 2), 7.0);
+  EXPECT_EQ(determinant(m), 0.0);
+  EXPECT_EQ(determinant(Mat3::identity()), 1.0);
+}
+
+TEST(Mat3Test, ProductOrder) {
+  const double a_rows[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};  // yaw +90 degrees
+  const double b_rows[9] = {1, 0, 0, 0, 0, -1, 0, 1, 0};  // roll +90 degrees
+  const Mat3 ab = Mat3::from_row_major(a_rows) * Mat3::from_row_major(b_rows);
+  // Columns of a*b are a applied to b's columns: b sends z to -y, a sends -y to +x.
+  EXPECT_EQ(ab.column(2), (Vec3{1, 0, 0}));
+}
+
+}  // namespace
+}  // namespace transforms
