@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Configures and builds the project: ci/build.sh <build-dir> <build-type> [cmake args...]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="$1"
+build_type="$2"
+shift 2
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "$@" >/dev/null
+cmake --build "$build_dir" --parallel "${TRANSFORMS_JOBS:-$(nproc)}"
