@@ -10,3 +10,5 @@ target_include_directories(transforms_mujoco_adapter INTERFACE
 target_link_libraries(transforms_mujoco_adapter INTERFACE mujoco::mujoco)
 
 # Suites: filled in by the differential issue.
+
+add_subdirectory(demo)
