@@ -47,7 +47,10 @@ Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
 Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale) {
   const double speed = norm(vel);
   const Vec3 axis = normalize3(vel);  // +x when vel ~ 0; the angle is then ~0
-  return quat_multiply(normalize(q), axis_angle_to_quat(axis, scale * speed));
+  // Normalize the product, not q, as mju_quatIntegrate 2.2.2 does (bit for
+  // bit): a q below kMinNorm then gives the identity, as in MuJoCo, rather
+  // than the bare rotation.
+  return normalize(quat_multiply(q, axis_angle_to_quat(axis, scale * speed)));
 }
 
 }  // namespace transforms
