@@ -1,1 +1,50 @@
-# The chapter's demo as a command, transforms_demo (issue 7). Filled in next.
+# transforms_demo: the chapter's transforms.py demo as a command (issue 7).
+# See README.md in this folder.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+include(GNUInstallDirs)
+
+# Everything but the command line, so that tests can call it directly.
+add_library(transforms_demo_core STATIC
+  src/metrics.cc src/output_files.cc src/picture.cc src/scene.cc)
+target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(transforms_demo_core PUBLIC
+  transforms::transforms transforms::mujoco_adapter nlohmann_json::nlohmann_json)
+transforms_set_warnings(transforms_demo_core)
+
+add_executable(transforms_demo src/main.cc src/options.cc)
+target_link_libraries(transforms_demo PRIVATE transforms_demo_core CLI11::CLI11)
+target_compile_definitions(transforms_demo PRIVATE
+  TRANSFORMS_DEMO_BUILD_TYPE="$<IF:$<CONFIG:>,none,$<CONFIG>>")
+transforms_set_warnings(transforms_demo)
+install(TARGETS transforms_demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# --- tests (label demo) --------------------------------------------------------
+# demo_cli_test runs the installed-to-be binary as a user would; demo_core_test
+# checks the pieces that cannot be seen from outside. Each CTest entry runs one
+# group of gtest cases, so a failure names what broke.
+add_library(transforms_demo_test_support STATIC test/run_command.cc)
+target_include_directories(transforms_demo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+transforms_set_warnings(transforms_demo_test_support)
+
+add_executable(demo_cli_test test/demo_cli_test.cc)
+target_link_libraries(demo_cli_test PRIVATE
+  transforms_demo_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(demo_cli_test PRIVATE
+  TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>" TRANSFORMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(demo_cli_test transforms_demo)
+transforms_set_warnings(demo_cli_test)
+
+add_executable(demo_core_test test/demo_core_test.cc)
+target_link_libraries(demo_core_test PRIVATE
+  transforms_demo_core transforms_demo_test_support GTest::gtest GTest::gtest_main)
+transforms_set_warnings(demo_core_test)
+
+foreach(group IN ITEMS SmokeRun Metrics Stdout Breaks Chapter/BreakMode Chapter/MutationSignature
+                       Picture Flags/BadInputTest BadInputDefaults)
+  string(REPLACE "/" "_" name "${group}")
+  transforms_add_demo_test(demo_${name} COMMAND demo_cli_test --gtest_filter=${group}.*)
+  # A skipped case (the signatures file not written yet) shows as skipped.
+  set_tests_properties(demo_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()
+transforms_add_demo_test(demo_core COMMAND demo_core_test)

@@ -1,0 +1,144 @@
+#include "options.h"
+
+#include <charconv>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <CLI/CLI.hpp>
+
+namespace transforms::demo {
+namespace {
+
+constexpr std::string_view kProgram = "transforms_demo";
+constexpr std::string_view kFlags =
+    "flags: --seed N, --samples N, --smoke, --out DIR, --break MODE, --no-svg, --help";
+
+std::string break_mode_list() {
+  std::string list;
+  for (const BreakMode mode : kBreakModes) {
+    if (!list.empty()) list += ", ";
+    list += to_string(mode);
+  }
+  return list;
+}
+
+// A whole decimal number: digits only, and it must fit in 64 bits.
+std::optional<std::uint64_t> parse_decimal(std::string_view text) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+ParseExit fail(std::ostream& err, const std::string& what) {
+  err << kProgram << ": error: " << what << '\n';
+  return ParseExit{kExitBadInput};
+}
+
+}  // namespace
+
+std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv, std::ostream& out,
+                                               std::ostream& err) {
+  CLI::App app(
+      "transforms_demo: the chapter ch0.3 demo. Checks the from-scratch toolkit against MuJoCo's "
+      "mju_* functions on random quaternions and points, reads the pusher in the tee's frame, "
+      "optionally injects one of the three classic bugs and measures it, and writes metrics.json "
+      "and a picture, transforms.svg.",
+      std::string(kProgram));
+  std::string seed_text = "0";
+  std::string samples_text = std::to_string(kSmokeSamples);
+  std::string break_text = "none";
+  std::string out_text = "outputs/ch0.3-transforms";
+  bool smoke = false;
+  bool no_svg = false;
+
+  app.add_option("--seed", seed_text,
+                 "Seed of the std::mt19937_64 that draws the random quaternions and points "
+                 "(a whole number, 0 to 2^64-1). Printed by every run, so any run can be replayed.")
+      ->type_name("N")
+      ->default_str("0");
+  CLI::Option* samples_option =
+      app.add_option("--samples", samples_text,
+                     "How many random (quaternion, point) samples to check against mju_*: a whole "
+                     "number >= 1 (0 is refused: it would check nothing and report a perfect score).")
+          ->type_name("N")
+          ->default_str(std::to_string(kSmokeSamples));
+  app.add_flag("--smoke", smoke,
+               "CI run: exactly 512 samples (so it cannot be combined with --samples); two runs "
+               "with the same flags write byte-identical metrics.json and transforms.svg.");
+  app.add_option("--out", out_text,
+                 "Directory for metrics.json and transforms.svg; created, with missing parents, "
+                 "if it does not exist.")
+      ->type_name("DIR")
+      ->default_str("outputs/ch0.3-transforms");
+  app.add_option("--break", break_text,
+                 "Inject one classic bug and measure the error it introduces: none (correct "
+                 "code), quat-convention ([w,x,y,z] handed over as [x,y,z,w]), compose-order "
+                 "(frames composed in reverse), point-vs-frame (a world point read with the frame "
+                 "instead of its inverse).")
+      ->type_name("MODE")
+      ->default_str("none");
+  app.add_flag("--no-svg,--no-rerun", no_svg,
+               "Skip the picture (transforms.svg). --no-rerun, the chapter's spelling, is the "
+               "same flag.");
+  app.footer(
+      "Outputs: DIR/metrics.json (the chapter's keys, sorted, doubles rounded to 6 decimals; the "
+      "unrounded errors print to stdout) and DIR/transforms.svg, each written to a temporary file "
+      "and renamed into place, so a failed run never leaves a half-written file.\n"
+      "Exit status: 0 success; 1 the toolkit disagreed with mju_* beyond 1e-12 (outputs still "
+      "written) or an internal error; 2 bad flags or an unusable --out, with a one-line message "
+      "on stderr and nothing written.");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return ParseExit{kExitOk};
+  } catch (const CLI::ExtrasError&) {
+    std::string extras;
+    for (const std::string& extra : app.remaining()) extras += (extras.empty() ? "'" : ", '") + extra + "'";
+    return fail(err, "unknown argument " + extras + "; " + std::string(kFlags));
+  } catch (const CLI::ParseError& e) {
+    return fail(err, std::string(e.what()) + "; " + std::string(kFlags));
+  }
+
+  Options options;
+  const std::optional<std::uint64_t> seed = parse_decimal(seed_text);
+  if (!seed) {
+    return fail(err, "--seed: expected a whole number from 0 to 18446744073709551615, got '" +
+                         seed_text + "'");
+  }
+  options.seed = *seed;
+
+  if (smoke && samples_option->count() > 0) {
+    return fail(err, "--smoke fixes the run at 512 samples; give --smoke or --samples N, not both");
+  }
+  const std::optional<std::uint64_t> samples = parse_decimal(samples_text);
+  if (!samples || *samples == 0) {
+    return fail(err, "--samples: expected a whole number >= 1 (at most 18446744073709551615), got '" +
+                         samples_text + "'");
+  }
+  options.samples = smoke ? kSmokeSamples : *samples;
+  options.smoke = smoke;
+
+  const std::optional<BreakMode> mode = parse_break_mode(break_text);
+  if (!mode) {
+    return fail(err, "--break: unknown mode '" + break_text + "'; allowed: " + break_mode_list());
+  }
+  options.break_mode = *mode;
+
+  if (out_text.empty()) {
+    return fail(err, "--out: empty path; give a directory, e.g. --out outputs/ch0.3-transforms");
+  }
+  options.out = out_text;
+  options.write_svg = !no_svg;
+  return options;
+}
+
+}  // namespace transforms::demo

@@ -1,0 +1,47 @@
+// The command line of transforms_demo (CLI11), and what each bad input gets.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <variant>
+
+#include "scene.h"
+
+namespace transforms::demo {
+
+/// The fixed sample count of --smoke, and the default of --samples.
+inline constexpr std::uint64_t kSmokeSamples = 512;
+
+/// A parsed, validated command line.
+struct Options {
+  std::uint64_t seed = 0;
+  std::uint64_t samples = kSmokeSamples;  ///< >= 1; kSmokeSamples under --smoke
+  bool smoke = false;
+  std::filesystem::path out = "outputs/ch0.3-transforms";
+  BreakMode break_mode = BreakMode::kNone;
+  bool write_svg = true;
+};
+
+/// Exit status of the command, documented in --help.
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitDisagreement = 1,  ///< the toolkit disagreed with MuJoCo, or an internal error
+  kExitBadInput = 2,      ///< bad flags or an unusable --out; nothing was written
+};
+
+/// Parsing stopped without options: --help was printed (kExitOk), or a bad
+/// input was reported in one line on `err` (kExitBadInput).
+struct ParseExit {
+  int status;
+};
+
+/// Parses and validates argv. --help goes to `out`; a bad input is reported
+/// as one line on `err`, "transforms_demo: error: <what>; <allowed values>".
+/// Numbers are read strictly (decimal digits only: no sign, no hex, no
+/// exponent, no empty string), because CLI11 2.1 would read "-1" as a huge
+/// unsigned number and "0x10" as 16.
+std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv, std::ostream& out,
+                                               std::ostream& err);
+
+}  // namespace transforms::demo

@@ -1,0 +1,98 @@
+// The chapter's demo, computed: the answer key against MuJoCo, the pusher read
+// in the tee's frame, and the three classic bugs measured on the same scene.
+//
+// Everything here is the behaviour of the chapter's transforms.py (its Demo
+// section), ported; main.cc only prints and writes it. All lengths in metres.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string_view>
+
+#include "transforms/transforms.h"
+
+namespace transforms::demo {
+
+/// The bug --break injects; kNone is the correct code.
+enum class BreakMode { kNone, kQuatConvention, kComposeOrder, kPointVsFrame };
+
+/// Every mode, in the order --help lists them.
+inline constexpr std::array<BreakMode, 4> kBreakModes{
+    BreakMode::kNone, BreakMode::kQuatConvention, BreakMode::kComposeOrder,
+    BreakMode::kPointVsFrame};
+
+/// The flag spelling: "none", "quat-convention", "compose-order", "point-vs-frame".
+std::string_view to_string(BreakMode mode);
+
+/// The mode a flag value names, or nothing for an unknown value.
+std::optional<BreakMode> parse_break_mode(std::string_view name);
+
+/// The chapter's PushT scene.
+struct Scene {
+  double tee_yaw;              ///< radians the block is turned about +z
+  Frame world_from_tee;        ///< the block's pose: yaw tee_yaw at (0.12, -0.05, 0)
+  Vec3 pusher_world;           ///< the pusher, in world coordinates
+  Vec3 tee_long_axis_tee;      ///< the block's long bar, in its own frame
+  double tee_from_pusher_yaw;  ///< the pusher frame's yaw in the tee (compose-order)
+  double arc_step_yaw;         ///< the extra yaw of each "watch compositions" step
+};
+
+/// The scene exactly as the chapter sets it up.
+Scene chapter_scene();
+
+/// The worst disagreement (max |component|) of each from-scratch operation
+/// with its mju_* counterpart over a run of random samples.
+struct AgreementErrors {
+  double quat_multiply = 0.0;    ///< quat_multiply vs mju_mulQuat
+  double quat_to_matrix = 0.0;   ///< quat_to_matrix vs mju_quat2Mat
+  double rotate_vector = 0.0;    ///< rotate_vector (the sandwich) vs mju_rotVecQuat
+  double frame_roundtrip = 0.0;  ///< |inverse(transform(v)) - v| (no MuJoCo involved)
+};
+
+/// The chapter's answer key: `count` samples, each two random unit quaternions
+/// q1, q2 (random_unit_quaternion), a standard normal point v and a standard
+/// normal translation, drawn in that order from `generator`. Any count >= 0.
+AgreementErrors max_error_against_mujoco(std::mt19937_64& generator, std::uint64_t count);
+
+/// The pusher as the block sees it, and the way back.
+struct PusherReadout {
+  Vec3 pusher_tee;              ///< world_from_tee.inverse().transform_point(pusher_world)
+  Vec3 pusher_recovered_world;  ///< world_from_tee.transform_point(pusher_tee)
+};
+PusherReadout read_pusher(const Scene& scene);
+
+/// What a --break mode does to the scene.
+struct BreakOutcome {
+  /// The chapter's break_max_err: max |component| of buggy minus correct. For
+  /// kNone, the residual of rotate_vector against mju_rotVecQuat on the tee's
+  /// long axis (~machine epsilon).
+  double max_error = 0.0;
+  /// The quantity the bug corrupts, correct and buggy, placed in world
+  /// coordinates for the picture: the long-axis tip (quat-convention), the
+  /// composed translation (compose-order), the pusher (point-vs-frame: the
+  /// buggy tee-frame coordinates mapped back through world_from_tee).
+  /// For kNone both are the correct long-axis tip.
+  Vec3 correct_world;
+  Vec3 buggy_world;
+};
+
+/// Measures `mode` exactly as the chapter's Break-it code does; the ground
+/// truth for the long axis is mju_rotVecQuat.
+BreakOutcome measure_break(const Scene& scene, const PusherReadout& pusher, BreakMode mode);
+
+/// The rotation the picture draws the tee's arrows with: the tee's, or under
+/// quat-convention the same four numbers reindexed [w,x,y,z] -> [x,y,z,w] and
+/// read back as [w,x,y,z] (still unit, just the wrong rotation).
+Quaternion shown_tee_rotation(const Scene& scene, BreakMode mode);
+
+/// Number of "watch compositions" steps (the chapter's 24).
+inline constexpr int kArcSteps = 24;
+
+/// The long-axis tip in world coordinates after k = 0 .. kArcSteps-1 extra
+/// compositions of Frame(yaw arc_step_yaw, 0) onto world_from_tee (the
+/// rotation is never renormalized, as in the chapter).
+std::array<Vec3, kArcSteps> composed_tip_arc(const Scene& scene);
+
+}  // namespace transforms::demo
