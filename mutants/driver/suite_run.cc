@@ -1,0 +1,171 @@
+#include "suite_run.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "process.h"
+
+namespace mutation {
+
+const char* to_string(TestState state) {
+  switch (state) {
+    case TestState::kPassed: return "passed";
+    case TestState::kFailed: return "failed";
+    case TestState::kSkipped: return "skipped";
+    case TestState::kCrashed: return "crashed";
+    case TestState::kHung: return "hung";
+  }
+  return "?";
+}
+
+const char* to_string(SuiteStatus status) {
+  switch (status) {
+    case SuiteStatus::kPassed: return "passed";
+    case SuiteStatus::kFailed: return "failed";
+    case SuiteStatus::kCrashed: return "crashed";
+    case SuiteStatus::kHung: return "hung";
+    case SuiteStatus::kError: return "error";
+  }
+  return "?";
+}
+
+namespace {
+
+// Reads gtest's --gtest_output=json report. False (and `error`) if the file is
+// missing or not a gtest report.
+bool read_report(const std::filesystem::path& path, std::vector<TestResult>& tests, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = "no gtest report at " + path.string();
+    return false;
+  }
+  nlohmann::json report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (report.is_discarded() || !report.contains("testsuites")) {
+    error = "unreadable gtest report " + path.string();
+    return false;
+  }
+  for (const auto& group : report["testsuites"]) {
+    for (const auto& test : group.value("testsuite", nlohmann::json::array())) {
+      if (test.value("status", "") == "NOTRUN") continue;  // DISABLED_ tests
+      TestResult result;
+      result.name = group.value("name", "") + "." + test.value("name", "");
+      if (test.contains("failures") && !test["failures"].empty()) {
+        result.state = TestState::kFailed;
+        result.message = test["failures"][0].value("failure", "");
+        if (result.message.size() > 400) result.message = result.message.substr(0, 400) + "...";
+      } else if (test.value("result", "") == "SKIPPED") {
+        result.state = TestState::kSkipped;
+      }
+      tests.push_back(std::move(result));
+    }
+  }
+  return true;
+}
+
+// Parses --gtest_list_tests: "Suite." lines, then indented test names, either
+// possibly followed by "  # TypeParam = ..." comments.
+std::vector<std::string> parse_listing(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> names;
+  std::string line, group;
+  while (std::getline(in, line)) {
+    const std::string text = line.substr(0, line.find("  #"));
+    if (text.empty()) continue;
+    if (text[0] != ' ') {
+      group = text;  // ends with '.'
+    } else {
+      names.push_back(group + text.substr(text.find_first_not_of(' ')));
+    }
+  }
+  return names;
+}
+
+struct Attempt {
+  ProcessResult process;
+  std::vector<TestResult> tests;
+  bool report_ok = false;
+  std::string report_error;
+};
+
+Attempt run_once(const SuiteJob& job, const std::string& stem, const std::vector<std::string>& extra_args) {
+  const std::filesystem::path report = job.work_dir / (stem + ".json");
+  std::filesystem::remove(report);
+  std::vector<std::string> argv = {job.executable.string(), "--gtest_output=json:" + report.string()};
+  argv.insert(argv.end(), extra_args.begin(), extra_args.end());
+  Attempt attempt;
+  attempt.process = run_process(argv, job.environment, job.work_dir / (stem + ".out"), job.work_dir / (stem + ".err"),
+                                job.time_limit);
+  attempt.report_ok = read_report(report, attempt.tests, attempt.report_error);
+  return attempt;
+}
+
+bool ended_normally(const Attempt& attempt) {
+  // gtest exits 0 when all passed, 1 when any failed; anything else is not gtest.
+  return attempt.process.outcome == ProcessResult::Outcome::kExited &&
+         (attempt.process.exit_code == 0 || attempt.process.exit_code == 1) && attempt.report_ok;
+}
+
+}  // namespace
+
+SuiteRun run_suite(const SuiteJob& job) {
+  std::filesystem::create_directories(job.work_dir);
+  SuiteRun run;
+  run.suite = job.suite;
+  run.time_limit = job.time_limit;
+  const Attempt whole = run_once(job, job.suite, {});
+  run.seconds = whole.process.seconds;
+  run.detail = whole.process.describe();
+  if (whole.process.outcome == ProcessResult::Outcome::kCouldNotStart) {
+    run.status = SuiteStatus::kError;
+    return run;
+  }
+  if (ended_normally(whole)) {
+    run.tests = whole.tests;
+    bool any_failed = false;
+    for (const TestResult& test : run.tests) any_failed = any_failed || test.state == TestState::kFailed;
+    if (whole.process.exit_code == 1 && !any_failed) {
+      run.status = SuiteStatus::kError;
+      run.detail = "exit code 1 but the report shows no failure";
+    } else {
+      run.status = any_failed ? SuiteStatus::kFailed : SuiteStatus::kPassed;
+    }
+    return run;
+  }
+  if (whole.process.outcome == ProcessResult::Outcome::kExited && !whole.report_ok &&
+      (whole.process.exit_code == 0 || whole.process.exit_code == 1)) {
+    run.status = SuiteStatus::kError;
+    run.detail = whole.report_error;
+    return run;
+  }
+
+  // It died or hung: find out which test did it.
+  run.status = whole.process.outcome == ProcessResult::Outcome::kTimedOut ? SuiteStatus::kHung : SuiteStatus::kCrashed;
+  const std::filesystem::path listing = job.work_dir / (job.suite + ".list");
+  const ProcessResult list = run_process({job.executable.string(), "--gtest_list_tests"}, job.environment, listing,
+                                         job.work_dir / (job.suite + ".list.err"), job.time_limit);
+  if (list.outcome != ProcessResult::Outcome::kExited || list.exit_code != 0) {
+    run.detail += "; listing its tests also failed (" + list.describe() + ")";
+    return run;
+  }
+  int index = 0;
+  for (const std::string& name : parse_listing(listing)) {
+    const Attempt alone = run_once(job, job.suite + ".single" + std::to_string(index++), {"--gtest_filter=" + name});
+    TestResult result;
+    result.name = name;
+    if (ended_normally(alone) && alone.tests.size() == 1) {
+      result = alone.tests.front();
+    } else if (alone.process.outcome == ProcessResult::Outcome::kTimedOut) {
+      result.state = TestState::kHung;
+      result.message = alone.process.describe();
+    } else {
+      result.state = TestState::kCrashed;
+      result.message = alone.process.describe();
+    }
+    run.tests.push_back(std::move(result));
+  }
+  return run;
+}
+
+}  // namespace mutation
