@@ -1,1 +1,37 @@
-# Filled in by its own issue.
+# Benchmarks: rotate_vector against the matrix path, against MuJoCo and Eigen,
+# and our batch API. Measured by ci/bench.sh (JSON, ratio table, SVG plot);
+# CTest runs the benchmark once, briefly, only to prove it runs (label bench).
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+transforms_add_bench(bench_rotation
+  bench_main.cc pairs_bench.cc one_rotation_bench.cc
+  LINK mujoco::mujoco Eigen3::Eigen)
+# What the JSON context reports about this build, so a reader knows which
+# numbers came from -march=native.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_config)
+set(_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_config}}")
+if(TRANSFORMS_NATIVE)
+  set(_bench_build "native")
+  string(APPEND _bench_flags " -march=native")
+else()
+  set(_bench_build "default")
+endif()
+string(STRIP "${_bench_flags}" _bench_flags)
+target_compile_definitions(bench_rotation PRIVATE
+  TRANSFORMS_BENCH_BUILD="${_bench_build}" TRANSFORMS_BENCH_FLAGS="${_bench_flags}")
+
+# The report: benchmark JSON in, ratio table and SVG plot out (no python).
+add_library(transforms_bench_report STATIC report/report.cc report/svg_plot.cc)
+target_include_directories(transforms_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_link_libraries(transforms_bench_report PUBLIC transforms::transforms nlohmann_json::nlohmann_json)
+transforms_set_warnings(transforms_bench_report)
+
+add_executable(bench_report report/bench_report.cc)
+target_link_libraries(bench_report PRIVATE transforms_bench_report)
+transforms_set_warnings(bench_report)
+
+# The report's arithmetic (crossover, medians, goals) is tested like any unit;
+# it is not the toolkit, so the mutation suite leaves it out.
+transforms_add_unit_test(bench_report_test report/report_test.cc LINK transforms_bench_report NO_MUTANTS)

@@ -1,6 +1,7 @@
 # The toolkit: depends on nothing but the C++ standard library.
 set(TRANSFORMS_LIB_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/assert.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/batch.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/format.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/frame.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinematics.cc
@@ -39,7 +40,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 
 # --- first tests of every function (label unit) ----------------------------------
 if(TRANSFORMS_BUILD_HARNESS)
-  foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random)
+  foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
 endif()

@@ -2,6 +2,7 @@
 // (see quaternion.h); matrices are row-major (see vector.h).
 #pragma once
 
+#include "transforms/batch.h"
 #include "transforms/frame.h"
 #include "transforms/kinematics.h"
 #include "transforms/lie.h"

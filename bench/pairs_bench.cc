@@ -1,0 +1,226 @@
+// One quaternion per vector: a stream of different rotations, each applied to
+// its own vector. Items are (rotation, vector) pairs. Two stream lengths:
+// 256 pairs (every layout's inputs and outputs, <= 25 KiB, sit in the 48 KiB
+// L1 data cache: arithmetic and call overhead) and 4096 pairs (<= 400 KiB, in
+// the 1 MiB L2: the cache bandwidth starts to show).
+//
+// Our functions are called out of line (lib/src), as a user calls them; MuJoCo's
+// come from the installed libmujoco (Debian's build, never -march=native);
+// Eigen's are header templates, inlined into this file with its flags.
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "bench_data.h"
+#include "plain_loops.h"
+
+namespace transforms::bench {
+namespace {
+
+void finish(benchmark::State& state) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
+}
+
+std::size_t pairs_of(const benchmark::State& state) { return static_cast<std::size_t>(state.range(0)); }
+
+void stream_lengths(benchmark::internal::Benchmark* b) { b->Arg(256)->Arg(static_cast<int>(kMaxPairs)); }
+
+// Each loop writes n results, then DoNotOptimize/ClobberMemory make them
+// observable, so nothing is hoisted out of the timed loop or thrown away.
+
+// The chapter's sandwich: q (0, v) q*, two Hamilton products.
+void BM_RotateVector(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = inputs();
+  std::vector<Vec3> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotate_vector(in.rotations[i], in.vectors[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_RotateVector)->Apply(stream_lengths);
+
+// Two cross products: v + 2 u x (u x v + w v).
+void BM_RotateVectorFast(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = inputs();
+  std::vector<Vec3> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotate_vector_fast(in.rotations[i], in.vectors[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_RotateVectorFast)->Apply(stream_lengths);
+
+// A matrix built for each vector, used once.
+void BM_QuatToMatrixThenRotate(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = inputs();
+  std::vector<Vec3> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = rotate_by_matrix(quat_to_matrix(in.rotations[i]), in.vectors[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_QuatToMatrixThenRotate)->Apply(stream_lengths);
+
+// MuJoCo's own arrays, called directly rather than through the differential
+// adapter, so that the adapter's std::array copies are not charged to MuJoCo.
+struct MujocoInputs {
+  std::vector<std::array<mjtNum, 4>> quats;  // [w, x, y, z], as to_wxyz
+  std::vector<std::array<mjtNum, 3>> vecs;
+};
+
+const MujocoInputs& mujoco_inputs() {
+  static const MujocoInputs data = [] {
+    MujocoInputs d;
+    for (std::size_t i = 0; i < kMaxPairs; ++i) {
+      d.quats.push_back(to_wxyz(inputs().rotations[i]));
+      d.vecs.push_back(inputs().vectors[i].to_array());
+    }
+    return d;
+  }();
+  return data;
+}
+
+void BM_MjuRotVecQuat(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = mujoco_inputs();
+  std::vector<std::array<mjtNum, 3>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) mju_rotVecQuat(out[i].data(), in.vecs[i].data(), in.quats[i].data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_MjuRotVecQuat)->Apply(stream_lengths);
+
+void BM_MjuQuat2MatRotVecMat(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = mujoco_inputs();
+  std::vector<std::array<mjtNum, 3>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      mjtNum mat[9];
+      mju_quat2Mat(mat, in.quats[i].data());
+      mju_rotVecMat(out[i].data(), in.vecs[i].data(), mat);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_MjuQuat2MatRotVecMat)->Apply(stream_lengths);
+
+// Eigen: Quaterniond's (w, x, y, z) constructor is scalar first; it stores
+// [x, y, z, w], which is why nothing here copies coeffs() by position.
+struct EigenInputs {
+  std::vector<Eigen::Quaterniond> quats;
+  std::vector<Eigen::Vector3d> vecs;
+};
+
+const EigenInputs& eigen_inputs() {
+  static const EigenInputs data = [] {
+    EigenInputs d;
+    for (std::size_t i = 0; i < kMaxPairs; ++i) {
+      const Quaternion& q = inputs().rotations[i];
+      const Vec3& v = inputs().vectors[i];
+      d.quats.emplace_back(q.w, q.x, q.y, q.z);
+      d.vecs.emplace_back(v.x, v.y, v.z);
+    }
+    return d;
+  }();
+  return data;
+}
+
+void BM_EigenQuatTimesVec(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = eigen_inputs();
+  std::vector<Eigen::Vector3d> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i] * in.vecs[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_EigenQuatTimesVec)->Apply(stream_lengths);
+
+void BM_EigenToRotationMatrixTimesVec(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const auto& in = eigen_inputs();
+  std::vector<Eigen::Vector3d> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i].toRotationMatrix() * in.vecs[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_EigenToRotationMatrixTimesVec)->Apply(stream_lengths);
+
+// Our batch API, struct of arrays (the fast layout) and arrays of structs.
+void BM_RotatePairsSoa(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const QuaternionArrays q = QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
+  const Vec3Arrays v = vectors_soa(n);
+  Vec3Arrays out(n);
+  const QuaternionArraysConstView q_view = q.view();
+  const Vec3ArraysConstView v_view = v.view();
+  const Vec3ArraysView out_view = out.view();
+  for (auto _ : state) {
+    rotate_pairs(q_view, v_view, out_view);
+    benchmark::DoNotOptimize(out_view.x.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_RotatePairsSoa)->Apply(stream_lengths);
+
+void BM_RotatePairsAos(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const std::span<const Quaternion> q(inputs().rotations.data(), n);
+  const std::span<const Vec3> v(inputs().vectors.data(), n);
+  std::vector<Vec3> out(n);
+  for (auto _ : state) {
+    rotate_pairs(q, v, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_RotatePairsAos)->Apply(stream_lengths);
+
+// The reference: the same arithmetic inline, no call, no checks.
+void BM_PlainPairsLoopSoa(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const QuaternionArrays q = QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
+  const Vec3Arrays v = vectors_soa(n);
+  Vec3Arrays out(n);
+  const auto qv = q.view();
+  const auto vv = v.view();
+  const auto ov = out.view();
+  for (auto _ : state) {
+    plain_pairs_loop(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(), vv.y.data(),
+                     vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
+    benchmark::DoNotOptimize(ov.x.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_PlainPairsLoopSoa)->Apply(stream_lengths);
+
+}  // namespace
+}  // namespace transforms::bench

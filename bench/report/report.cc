@@ -1,0 +1,341 @@
+#include "report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <initializer_list>
+#include <stdexcept>
+#include <string_view>
+
+#include "transforms/batch.h"
+
+namespace transforms::bench {
+namespace {
+
+double items_of(const nlohmann::json& b, const std::string& name) {
+  if (!b.contains("items_per_second") || !b["items_per_second"].is_number()) {
+    throw std::runtime_error("benchmark JSON: " + name + " has no items_per_second (SetItemsProcessed missing?)");
+  }
+  return b["items_per_second"].get<double>();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Appends the parts (std::string + chains trip a GCC 12 -Wrestrict false positive).
+void add(std::string& out, std::initializer_list<std::string_view> parts) {
+  for (std::string_view p : parts) out.append(p);
+}
+
+// A number with `decimals` decimals and a suffix ("%", "×").
+std::string fixed(double value, int decimals, const char* suffix = "") {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f%s", decimals, value, suffix);
+  return buffer;
+}
+
+std::string mega(std::optional<double> v) { return v ? fixed(*v / 1e6, 0) : "n/a"; }
+std::string giga(std::optional<double> v) { return v ? fixed(*v / 1e9, 2) : "n/a"; }
+std::string times(std::optional<double> v) { return v ? fixed(*v, 2, "×") : "n/a"; }
+
+std::optional<double> lookup(const BenchmarkRun& run, const std::string& name) {
+  const auto it = run.items_per_second.find(name);
+  if (it == run.items_per_second.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<double> ratio(const BenchmarkRun& run, const std::string& a, const std::string& b) {
+  const auto x = lookup(run, a), y = lookup(run, b);
+  if (!x || !y || *y <= 0.0) return std::nullopt;
+  return *x / *y;
+}
+
+std::string cv_of(const BenchmarkRun& run, const std::string& name) {
+  const auto it = run.cv.find(name);
+  return it == run.cv.end() ? "" : fixed(100.0 * it->second, 1, "%");
+}
+
+// The fastest of `candidates` (by name) in `run`, with `suffix` appended.
+std::optional<std::string> fastest(const BenchmarkRun& run, const std::vector<std::string>& candidates,
+                                   const std::string& suffix) {
+  std::optional<std::string> best;
+  for (const std::string& c : candidates) {
+    const auto v = lookup(run, c + suffix);
+    if (v && (!best || *v > *lookup(run, *best))) best = c + suffix;
+  }
+  return best;
+}
+
+struct Described {
+  const char* name;
+  const char* what;
+};
+
+// --- the rows of the tables --------------------------------------------------------
+
+constexpr Described kPairRows[] = {
+    {"BM_RotateVector", "`rotate_vector` (chapter sandwich, 2 Hamilton products)"},
+    {"BM_RotateVectorFast", "`rotate_vector_fast` (two cross products)"},
+    {"BM_QuatToMatrixThenRotate", "`quat_to_matrix` + `rotate_by_matrix`"},
+    {"BM_MjuRotVecQuat", "`mju_rotVecQuat`"},
+    {"BM_MjuQuat2MatRotVecMat", "`mju_quat2Mat` + `mju_rotVecMat`"},
+    {"BM_EigenQuatTimesVec", "Eigen `q * v`"},
+    {"BM_EigenToRotationMatrixTimesVec", "Eigen `q.toRotationMatrix() * v`"},
+    {"BM_RotatePairsSoa", "`rotate_pairs`, struct of arrays (ours, batch)"},
+    {"BM_RotatePairsAos", "`rotate_pairs`, arrays of Quaternion/Vec3 (ours, batch)"},
+    {"BM_PlainPairsLoopSoa", "plain SoA loop, inline (reference)"},
+};
+
+constexpr Described kSweepRows[] = {
+    {"BM_RotateVectorPerVector", "`rotate_vector` per vector"},
+    {"BM_RotateVectorFastPerVector", "`rotate_vector_fast` per vector"},
+    {"BM_QuatToMatrixOnceThenRotate", "`quat_to_matrix` once + `rotate_by_matrix`"},
+    {"BM_MjuRotVecQuatPerVector", "`mju_rotVecQuat` per vector"},
+    {"BM_MjuQuat2MatOnceThenRotVecMat", "`mju_quat2Mat` once + `mju_rotVecMat`"},
+    {"BM_EigenMatrixProduct", "Eigen `R * V` (3×N product)"},
+    {"BM_EigenLazyProduct", "Eigen `R.lazyProduct(V)`"},
+    {"BM_PlainSoaLoop", "plain SoA loop, inline (reference)"},
+    {"BM_RotateVectorsSoa", "`rotate_vectors` SoA, kAuto (ours)"},
+    {"BM_RotateVectorsSoaSandwich", "`rotate_vectors` SoA, kSandwich"},
+    {"BM_RotateVectorsSoaMatrix", "`rotate_vectors` SoA, kMatrix"},
+    {"BM_RotateVectorsAos", "`rotate_vectors` Vec3 array, kAuto (ours)"},
+    {"BM_RotateVectorsAosSandwich", "`rotate_vectors` Vec3 array, kSandwich"},
+    {"BM_RotateVectorsAosMatrix", "`rotate_vectors` Vec3 array, kMatrix"},
+};
+
+struct CrossoverRow {
+  const char* sandwich;
+  const char* matrix;
+  const char* what;
+};
+
+constexpr CrossoverRow kCrossovers[] = {
+    {"BM_RotateVectorPerVector", "BM_QuatToMatrixOnceThenRotate",
+     "chapter sandwich per vector vs `quat_to_matrix` once (the issue's question)"},
+    {"BM_RotateVectorFastPerVector", "BM_QuatToMatrixOnceThenRotate", "`rotate_vector_fast` per vector vs matrix once"},
+    {"BM_MjuRotVecQuatPerVector", "BM_MjuQuat2MatOnceThenRotVecMat", "MuJoCo: `mju_rotVecQuat` vs `mju_quat2Mat` once"},
+    {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix", "our batch, SoA: kSandwich vs kMatrix (sets kAuto)"},
+    {"BM_RotateVectorsAosSandwich", "BM_RotateVectorsAosMatrix", "our batch, Vec3 array: kSandwich vs kMatrix"},
+};
+
+const char* kPerPairCandidates[] = {"BM_RotateVector", "BM_RotateVectorFast", "BM_QuatToMatrixThenRotate",
+                                    "BM_RotatePairsSoa", "BM_RotatePairsAos"};
+const char* kOneRotationCandidates[] = {"BM_RotateVectorsSoa", "BM_RotateVectorsAos",
+                                        "BM_QuatToMatrixOnceThenRotate"};
+
+std::string context_line(const BenchmarkRun& run, const char* key) {
+  const auto it = run.context.find(key);
+  return it == run.context.end() ? "?" : it->second;
+}
+
+}  // namespace
+
+// --- parsing -----------------------------------------------------------------------
+
+BenchmarkRun parse_run(const nlohmann::json& document) {
+  if (!document.is_object() || !document.contains("benchmarks") || !document["benchmarks"].is_array()) {
+    throw std::runtime_error("benchmark JSON: no \"benchmarks\" array (is this Google Benchmark output?)");
+  }
+  BenchmarkRun run;
+  if (document.contains("context") && document["context"].is_object()) {
+    for (const auto& [key, value] : document["context"].items()) {
+      if (value.is_string()) {
+        run.context[key] = value.get<std::string>();
+      } else if (value.is_array()) {  // e.g. load_avg: "2.53, 1.65, 0.79"
+        std::string joined;
+        for (const auto& element : value) {
+          if (!joined.empty()) joined += ", ";
+          joined += element.is_number() ? fixed(element.get<double>(), 2) : element.dump();
+        }
+        run.context[key] = joined;
+      } else {
+        run.context[key] = value.dump();
+      }
+    }
+  }
+  std::map<std::string, std::vector<double>> samples;
+  for (const auto& b : document["benchmarks"]) {
+    const std::string name = b.value("name", std::string());
+    const std::string run_name = b.value("run_name", name);
+    if (b.value("error_occurred", false)) {
+      throw std::runtime_error("benchmark JSON: " + run_name + " reported an error: " +
+                               b.value("error_message", std::string("(no message)")));
+    }
+    run.repetitions = std::max(run.repetitions, b.value("repetitions", 1));
+    const std::string type = b.value("run_type", std::string("iteration"));
+    if (type == "aggregate") {
+      const std::string aggregate = b.value("aggregate_name", std::string());
+      if (aggregate == "median") run.items_per_second[run_name] = items_of(b, name);
+      if (aggregate == "cv") run.cv[run_name] = items_of(b, name);
+    } else {
+      samples[run_name].push_back(items_of(b, name));
+    }
+  }
+  // Where there was no median aggregate, take the median of the repetitions.
+  for (const auto& [name, values] : samples) run.items_per_second.try_emplace(name, median(values));
+  return run;
+}
+
+std::optional<double> Series::at(std::int64_t n) const {
+  for (const auto& [x, y] : points) {
+    if (x == n) return y;
+  }
+  return std::nullopt;
+}
+
+Series series(const BenchmarkRun& run, const std::string& base) {
+  Series s;
+  const std::string prefix = base + "/";
+  for (const auto& [name, value] : run.items_per_second) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string arg = name.substr(prefix.size());
+    if (arg.empty() || arg.find_first_not_of("0123456789") != std::string::npos) continue;
+    s.points.emplace_back(std::stoll(arg), value);
+  }
+  std::sort(s.points.begin(), s.points.end());
+  return s;
+}
+
+std::optional<std::int64_t> crossover(const Series& sandwich, const Series& matrix) {
+  std::vector<std::int64_t> common;
+  for (const auto& [n, unused] : sandwich.points) {
+    static_cast<void>(unused);
+    if (matrix.at(n)) common.push_back(n);
+  }
+  if (common.empty()) return std::nullopt;
+  // Walk down from the largest N while the matrix keeps up; the last N walked
+  // is where it wins for good.
+  std::optional<std::int64_t> from;
+  for (auto it = common.rbegin(); it != common.rend(); ++it) {
+    if (*matrix.at(*it) < *sandwich.at(*it)) break;
+    from = *it;
+  }
+  return from;
+}
+
+std::vector<Goal> goals(const BenchmarkRun& run) {
+  std::vector<Goal> result;
+  const std::vector<std::string> per_pair(std::begin(kPerPairCandidates), std::end(kPerPairCandidates));
+  const std::vector<std::string> one_rotation(std::begin(kOneRotationCandidates), std::end(kOneRotationCandidates));
+
+  for (const char* stream : {"/256", "/4096"}) {
+    Goal g{std::string("fastest per-pair path ≥ 2× `mju_rotVecQuat`, ") + (stream + 1) + " pairs",
+           fastest(run, per_pair, stream).value_or("(none)"), std::string("BM_MjuRotVecQuat") + stream, 2.0,
+           std::nullopt};
+    g.ratio = ratio(run, g.ours, g.reference);
+    result.push_back(g);
+  }
+
+  const std::string ours256 = fastest(run, one_rotation, "/256").value_or("(none)");
+  Goal g2{"one-rotation path ≥ 2× Eigen's `R * V` at N = 256", ours256, "BM_EigenMatrixProduct/256", 2.0,
+          std::nullopt};
+  g2.ratio = ratio(run, g2.ours, g2.reference);
+  result.push_back(g2);
+
+  Goal g3{"one-rotation path ≥ 80% of the plain SoA loop at N = 256", ours256, "BM_PlainSoaLoop/256", 0.8,
+          std::nullopt};
+  g3.ratio = ratio(run, g3.ours, g3.reference);
+  result.push_back(g3);
+  return result;
+}
+
+// --- the Markdown table --------------------------------------------------------------
+
+std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
+  std::string md;
+  md += "### Build: " + label + "\n\n";
+  md += "- flags: `" + context_line(run, "transforms_cxx_flags") + "`; FMA available to the compiler: " +
+        context_line(run, "fma_available") + "\n";
+  md += "- compiler: " + context_line(run, "compiler") + "; host " + context_line(run, "host_name") + ", " +
+        context_line(run, "num_cpus") + " CPUs at " + context_line(run, "mhz_per_cpu") + " MHz\n";
+  md += "- run: " + context_line(run, "date") + ", load average at start " + context_line(run, "load_avg") +
+        ", " + std::to_string(run.repetitions) + (run.repetitions == 1 ? " repetition" : " repetitions") +
+        " (medians; cv = spread across them), seed " +
+        context_line(run, "seed") + "\n\n";
+
+  md += "#### One quaternion per vector: a stream of different (rotation, vector) pairs\n\n";
+  md += "256 pairs stay in L1, 4096 in L2.\n\n";
+  md += "| path | benchmark | M pairs/s (256) | cv | × `mju_rotVecQuat` | M pairs/s (4096) | × `mju_rotVecQuat` |\n"
+        "|---|---|--:|--:|--:|--:|--:|\n";
+  for (const Described& row : kPairRows) {
+    const std::string name = row.name;
+    const std::string short_stream = name + "/256", long_stream = name + "/4096";
+    if (!lookup(run, short_stream)) continue;
+    add(md, {"| ", row.what, " | ", name, " | ", mega(lookup(run, short_stream)), " | ", cv_of(run, short_stream),
+             " | ", times(ratio(run, short_stream, "BM_MjuRotVecQuat/256")), " | ", mega(lookup(run, long_stream)),
+             " | ", times(ratio(run, long_stream, "BM_MjuRotVecQuat/4096")), " |\n"});
+  }
+
+  md += "\n#### One rotation, N = 256 vectors\n\n";
+  md += "| path | G vectors/s | cv | × Eigen `R * V` | × plain SoA loop |\n|---|--:|--:|--:|--:|\n";
+  for (const Described& row : kSweepRows) {
+    const std::string name = std::string(row.name) + "/256";
+    if (!lookup(run, name)) continue;
+    md += std::string("| ") + row.what + " | " + giga(lookup(run, name)) + " | " + cv_of(run, name) + " | " +
+          times(ratio(run, name, "BM_EigenMatrixProduct/256")) + " | " +
+          times(ratio(run, name, "BM_PlainSoaLoop/256")) + " |\n";
+  }
+
+  md += "\n#### Crossover: the matrix, built once, is at least as fast as the sandwich per vector from N on\n\n";
+  md += "| comparison | crossover N | matrix ÷ sandwich at N = 1 | at N = 256 |\n|---|--:|--:|--:|\n";
+  for (const CrossoverRow& row : kCrossovers) {
+    const Series s = series(run, row.sandwich), m = series(run, row.matrix);
+    if (s.points.empty() || m.points.empty()) continue;
+    const auto n = crossover(s, m);
+    const auto r1 = ratio(run, std::string(row.matrix) + "/1", std::string(row.sandwich) + "/1");
+    const auto r256 = ratio(run, std::string(row.matrix) + "/256", std::string(row.sandwich) + "/256");
+    md += std::string("| ") + row.what + " | " + (n ? std::to_string(*n) : "never") + " | " + times(r1) + " | " +
+          times(r256) + " |\n";
+  }
+  md += "\nThe library's `kMatrixCrossover` (kAuto's switch) is " + std::to_string(kMatrixCrossover) + ".\n";
+
+  md += "\n#### Layout: struct of arrays ÷ array of Vec3 (same function, same run)\n\n";
+  md += "| N | `rotate_vectors` kAuto | kSandwich | kMatrix |\n|--:|--:|--:|--:|\n";
+  for (const char* n : {"1", "16", "256", "4096", "65536"}) {
+    const std::string s = std::string("/") + n;
+    md += std::string("| ") + n + " | " + times(ratio(run, "BM_RotateVectorsSoa" + s, "BM_RotateVectorsAos" + s)) +
+          " | " + times(ratio(run, "BM_RotateVectorsSoaSandwich" + s, "BM_RotateVectorsAosSandwich" + s)) + " | " +
+          times(ratio(run, "BM_RotateVectorsSoaMatrix" + s, "BM_RotateVectorsAosMatrix" + s)) + " |\n";
+  }
+  add(md, {"| 256 pairs | `rotate_pairs`: ", times(ratio(run, "BM_RotatePairsSoa/256", "BM_RotatePairsAos/256")),
+           " | | |\n| 4096 pairs | `rotate_pairs`: ",
+           times(ratio(run, "BM_RotatePairsSoa/4096", "BM_RotatePairsAos/4096")), " | | |\n"});
+
+  md += "\n#### Goals (issue 6), ratios from this run\n\n";
+  md += "| goal | ours (fastest) | reference | ratio | verdict |\n|---|---|---|--:|---|\n";
+  for (const Goal& g : goals(run)) {
+    std::string verdict = "n/a";
+    if (g.ratio) {
+      verdict = g.met() ? "met" : "missed by " + fixed(100.0 * (1.0 - *g.ratio / g.target), 0, "%");
+    }
+    md += "| " + g.description + " | " + g.ours + " | " + g.reference + " | " + times(g.ratio) + " | " + verdict +
+          " |\n";
+  }
+
+  md += "\n#### The whole sweep, G vectors/s\n\n| benchmark |";
+  std::vector<std::int64_t> axis;  // every N measured by any row
+  for (const Described& row : kSweepRows) {
+    for (const auto& [n, unused] : series(run, row.name).points) {
+      static_cast<void>(unused);
+      axis.push_back(n);
+    }
+  }
+  std::sort(axis.begin(), axis.end());
+  axis.erase(std::unique(axis.begin(), axis.end()), axis.end());
+  for (std::int64_t n : axis) add(md, {" ", std::to_string(n), " |"});
+  md += "\n|---|";
+  for (std::size_t i = 0; i < axis.size(); ++i) md += "--:|";
+  md += "\n";
+  for (const Described& row : kSweepRows) {
+    const Series s = series(run, row.name);
+    if (s.points.empty()) continue;
+    md += std::string("| ") + row.name + " |";
+    for (std::int64_t n : axis) add(md, {" ", giga(s.at(n)), " |"});
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace transforms::bench

@@ -1,0 +1,77 @@
+// The benchmark report: Google Benchmark JSON in; throughputs, ratios, the
+// crossover N, the issue's goals, a Markdown table and an SVG plot out.
+//
+// Every number in the table is computed here from one JSON file, that is from
+// one run: ratios are never taken across runs.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace transforms::bench {
+
+/// One benchmark run (one JSON file).
+struct BenchmarkRun {
+  /// Items per second of each benchmark ("BM_X" or "BM_X/256"): the median of
+  /// its repetitions (Google Benchmark's "median" aggregate, or the median of
+  /// the iteration entries when there are no aggregates).
+  std::map<std::string, double> items_per_second;
+  /// Coefficient of variation across repetitions (the "cv" aggregate), where
+  /// the run had repetitions.
+  std::map<std::string, double> cv;
+  /// The JSON "context" (host, date, load average, seed, build flags), as text.
+  std::map<std::string, std::string> context;
+  int repetitions = 1;
+};
+
+/// Reads a Google Benchmark JSON document. Throws std::runtime_error naming
+/// the problem if it has no "benchmarks" array or a benchmark lacks
+/// items_per_second.
+BenchmarkRun parse_run(const nlohmann::json& document);
+
+/// One benchmark swept over N: (N, items per second), sorted by N.
+struct Series {
+  std::vector<std::pair<std::int64_t, double>> points;
+  /// Items per second at n, if measured.
+  std::optional<double> at(std::int64_t n) const;
+};
+
+/// The sweep of base name `base` ("BM_X" for the entries "BM_X/<N>").
+Series series(const BenchmarkRun& run, const std::string& base);
+
+/// The smallest measured N from which `matrix` is at least as fast as
+/// `sandwich` at every larger measured N (both measured at the same N values).
+/// nullopt if the matrix is slower at the largest N (it never wins for good),
+/// or if the two share no N.
+std::optional<std::int64_t> crossover(const Series& sandwich, const Series& matrix);
+
+/// A goal of the issue: ours / reference >= target.
+struct Goal {
+  std::string description;
+  std::string ours;       // benchmark name
+  std::string reference;  // benchmark name
+  double target = 0.0;
+  std::optional<double> ratio;  // nullopt if either benchmark is missing
+  bool met() const { return ratio && *ratio >= target; }
+};
+
+/// The issue's goals, evaluated on one run: the per-pair goal for each stream
+/// length (256, 4096 pairs), then the two one-rotation goals at N = 256. "Ours"
+/// is the fastest of our candidates for each goal; its name is recorded.
+std::vector<Goal> goals(const BenchmarkRun& run);
+
+/// The Markdown ratio table for one run: per-pair throughputs and ratios,
+/// one-rotation throughputs at N = 256, the crossovers, layouts, goals, and the
+/// whole sweep. `label` names the build ("default", "native").
+std::string ratio_table(const BenchmarkRun& run, const std::string& label);
+
+/// The SVG plot of throughput against N (log-log) for the main paths, with the
+/// crossovers marked.
+std::string svg_plot(const BenchmarkRun& run, const std::string& label);
+
+}  // namespace transforms::bench

@@ -1,0 +1,158 @@
+// The report's arithmetic: which N is the crossover, which number stands for a
+// benchmark, which goal is met. Timings here are made up on purpose; the
+// benchmark itself asserts none.
+#include "report.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace transforms::bench {
+namespace {
+
+Series make_series(std::initializer_list<std::pair<std::int64_t, double>> points) {
+  Series s;
+  s.points.assign(points.begin(), points.end());
+  return s;
+}
+
+TEST(CrossoverTest, MatrixWinsFromTheFirstN) {
+  const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}});
+  const Series matrix = make_series({{1, 11}, {2, 20}, {4, 40}});
+  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{1});
+}
+
+TEST(CrossoverTest, EqualCountsAsAtLeastAsFast) {
+  const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}});
+  const Series matrix = make_series({{1, 5}, {2, 10}, {4, 40}});
+  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{2});
+}
+
+TEST(CrossoverTest, AWinBeforeALaterLossDoesNotCount) {
+  // A noisy win at N = 1 followed by a loss at N = 2: the matrix wins for good
+  // only from N = 4.
+  const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}});
+  const Series matrix = make_series({{1, 12}, {2, 9}, {4, 11}, {8, 30}});
+  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{4});
+}
+
+TEST(CrossoverTest, NoneWhenTheMatrixLosesAtTheLargestN) {
+  const Series sandwich = make_series({{1, 10}, {2, 10}});
+  const Series matrix = make_series({{1, 20}, {2, 9}});
+  EXPECT_EQ(crossover(sandwich, matrix), std::nullopt);
+}
+
+TEST(CrossoverTest, OnlySharedNCount) {
+  const Series sandwich = make_series({{1, 10}, {3, 10}, {4, 10}});
+  const Series matrix = make_series({{1, 5}, {2, 50}, {4, 20}});  // N = 2 unmatched, N = 3 missing
+  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{4});
+  EXPECT_EQ(crossover(sandwich, make_series({{7, 1}})), std::nullopt);
+}
+
+TEST(ParseRunTest, TakesTheMedianAggregate) {
+  const auto doc = nlohmann::json::parse(R"({
+    "context": {"host_name": "h", "num_cpus": 2, "load_avg": [2.5, 1.25, 0.75]},
+    "benchmarks": [
+      {"name": "BM_A/8", "run_name": "BM_A/8", "run_type": "iteration", "repetitions": 3, "items_per_second": 1.0},
+      {"name": "BM_A/8", "run_name": "BM_A/8", "run_type": "iteration", "repetitions": 3, "items_per_second": 9.0},
+      {"name": "BM_A/8", "run_name": "BM_A/8", "run_type": "iteration", "repetitions": 3, "items_per_second": 8.0},
+      {"name": "BM_A/8_mean", "run_name": "BM_A/8", "run_type": "aggregate", "aggregate_name": "mean",
+       "repetitions": 3, "items_per_second": 6.0},
+      {"name": "BM_A/8_median", "run_name": "BM_A/8", "run_type": "aggregate", "aggregate_name": "median",
+       "repetitions": 3, "items_per_second": 8.0},
+      {"name": "BM_A/8_cv", "run_name": "BM_A/8", "run_type": "aggregate", "aggregate_name": "cv",
+       "repetitions": 3, "items_per_second": 0.25}
+    ]})");
+  const BenchmarkRun run = parse_run(doc);
+  EXPECT_EQ(run.items_per_second.at("BM_A/8"), 8.0);
+  EXPECT_EQ(run.cv.at("BM_A/8"), 0.25);
+  EXPECT_EQ(run.repetitions, 3);
+  EXPECT_EQ(run.context.at("host_name"), "h");
+  EXPECT_EQ(run.context.at("num_cpus"), "2");
+  EXPECT_EQ(run.context.at("load_avg"), "2.50, 1.25, 0.75");
+  EXPECT_EQ(series(run, "BM_A").at(8), 8.0);
+  EXPECT_EQ(series(run, "BM_").points.size(), 0u);  // a prefix of a name is not a base name
+}
+
+TEST(ParseRunTest, MedianOfRepetitionsWithoutAggregates) {
+  const auto doc = nlohmann::json::parse(R"({"benchmarks": [
+      {"name": "BM_B", "run_type": "iteration", "items_per_second": 1.0},
+      {"name": "BM_B", "run_type": "iteration", "items_per_second": 7.0},
+      {"name": "BM_B", "run_type": "iteration", "items_per_second": 3.0},
+      {"name": "BM_C", "run_type": "iteration", "items_per_second": 2.0},
+      {"name": "BM_C", "run_type": "iteration", "items_per_second": 4.0}]})");
+  const BenchmarkRun run = parse_run(doc);
+  EXPECT_EQ(run.items_per_second.at("BM_B"), 3.0);
+  EXPECT_EQ(run.items_per_second.at("BM_C"), 3.0);
+}
+
+TEST(ParseRunTest, BadInputIsNamed) {
+  EXPECT_THROW(parse_run(nlohmann::json::parse(R"({"context": {}})")), std::runtime_error);
+  try {
+    parse_run(nlohmann::json::parse(R"({"benchmarks": [{"name": "BM_NoItems", "real_time": 3.0}]})"));
+    ADD_FAILURE() << "expected a runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("BM_NoItems has no items_per_second"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_run(nlohmann::json::parse(
+                   R"({"benchmarks": [{"name": "BM_E", "error_occurred": true, "error_message": "boom"}]})")),
+               std::runtime_error);
+}
+
+BenchmarkRun run_with(std::initializer_list<std::pair<const std::string, double>> items) {
+  BenchmarkRun run;
+  run.items_per_second = items;
+  return run;
+}
+
+TEST(GoalsTest, FastestCandidateAgainstEachReference) {
+  const BenchmarkRun run = run_with({{"BM_MjuRotVecQuat/256", 100},
+                                     {"BM_RotateVectorFast/256", 150},
+                                     {"BM_RotatePairsSoa/256", 250},  // the fastest of ours: 2.5x, met
+                                     {"BM_MjuRotVecQuat/4096", 100},
+                                     {"BM_RotatePairsSoa/4096", 199},  // 1.99x: missed, if only just
+                                     {"BM_EigenMatrixProduct/256", 100},
+                                     {"BM_PlainSoaLoop/256", 300},
+                                     {"BM_RotateVectorsAos/256", 120},
+                                     {"BM_RotateVectorsSoa/256", 180}});  // 1.8x Eigen, 60% of plain: missed
+  const auto g = goals(run);
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_EQ(g[0].ours, "BM_RotatePairsSoa/256");
+  EXPECT_DOUBLE_EQ(*g[0].ratio, 2.5);
+  EXPECT_TRUE(g[0].met());
+  EXPECT_DOUBLE_EQ(*g[1].ratio, 1.99);
+  EXPECT_FALSE(g[1].met());
+  EXPECT_EQ(g[2].ours, "BM_RotateVectorsSoa/256");
+  EXPECT_DOUBLE_EQ(*g[2].ratio, 1.8);
+  EXPECT_FALSE(g[2].met());
+  EXPECT_DOUBLE_EQ(*g[3].ratio, 0.6);
+  EXPECT_FALSE(g[3].met());
+  const std::string table = ratio_table(run, "test");
+  EXPECT_NE(table.find("| met |"), std::string::npos) << table;
+  EXPECT_NE(table.find("missed by 10%"), std::string::npos) << table;  // 1.8 of a 2.0 target
+  EXPECT_NE(table.find("missed by 25%"), std::string::npos) << table;  // 0.6 of a 0.8 target
+}
+
+TEST(GoalsTest, MissingBenchmarkIsNotEvaluated) {
+  const auto g = goals(run_with({{"BM_RotatePairsSoa/256", 250}}));
+  EXPECT_FALSE(g[0].ratio.has_value());
+  EXPECT_FALSE(g[0].met());
+}
+
+TEST(SvgPlotTest, MarksTheCrossoverAndLabelsTheAxes) {
+  const BenchmarkRun run = run_with({{"BM_RotateVectorPerVector/1", 2e8},
+                            {"BM_RotateVectorPerVector/2", 2e8},
+                            {"BM_RotateVectorPerVector/4", 2e8},
+                            {"BM_QuatToMatrixOnceThenRotate/1", 1e8},
+                            {"BM_QuatToMatrixOnceThenRotate/2", 1.9e8},
+                            {"BM_QuatToMatrixOnceThenRotate/4", 3e8}});
+  const std::string svg = svg_plot(run, "test");
+  EXPECT_NE(svg.find("matrix once ≥ rotate_vector from N = 4"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("(log scale)"), std::string::npos);
+  EXPECT_NE(svg.find("vectors per second"), std::string::npos);
+  EXPECT_EQ(svg.rfind("</svg>"), svg.size() - 7);
+}
+
+}  // namespace
+}  // namespace transforms::bench

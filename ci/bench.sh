@@ -1,0 +1,99 @@
+#!/bin/sh
+# ci/bench.sh: measure the rotation benchmarks and write the report.
+#
+#   ci/bench.sh [--quick] [--builds "default native"] [--out DIR] [--update-readme]
+#
+# For each build: configure it if it has no CMake cache yet, build
+# bench_rotation and bench_report, run the benchmark, then write to DIR
+# (default bench/results):
+#   bench-<build>.json       Google Benchmark's JSON (every repetition and the aggregates)
+#   ratios-<build>.md        the ratio table: per-pair, N = 256, crossovers, layouts, goals, sweep
+#   throughput-<build>.svg   throughput against N (log-log), the crossovers marked
+# Builds: "default" (build-bench, Release -O3) and "native" (build-bench-native,
+# Release -O3 -DTRANSFORMS_NATIVE=ON, i.e. -march=native).
+#
+# Options:
+#   --quick          one short repetition per benchmark: proves the pipeline
+#                    (about a minute); the numbers are not for quoting.
+#   --builds LIST    which builds, default "default native".
+#   --out DIR        where the results go, default bench/results.
+#   --update-readme  also copy each ratios-<build>.md into bench/README.md,
+#                    between <!-- bench:<build>:begin --> and <!-- bench:<build>:end -->.
+# Environment: TRANSFORMS_BENCH_BUILD_ROOT (default: the repository root) holds
+# the build folders; TRANSFORMS_BENCH_ARGS adds Google Benchmark flags.
+#
+# Every ratio is taken within one run (one JSON file). Repetitions are
+# interleaved at random (--benchmark_enable_random_interleaving), so a change
+# of machine load during the run spreads over all benchmarks instead of
+# biasing the ones that happened to run then. Files appear only complete: each
+# is written to a temporary name and renamed.
+set -eu
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+builds="default native"
+out="$root/bench/results"
+quick=0
+update_readme=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --builds) builds="$2"; shift ;;
+    --out) out="$2"; shift ;;
+    --update-readme) update_readme=1 ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
+    *) echo "ci/bench.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+build_root=${TRANSFORMS_BENCH_BUILD_ROOT:-$root}
+mkdir -p "$out"
+
+if [ "$quick" -eq 1 ]; then
+  run_args="--benchmark_min_time=0.005 --benchmark_repetitions=1"
+else
+  run_args="--benchmark_min_time=0.05 --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true"
+fi
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT INT TERM
+
+for build in $builds; do
+  case "$build" in
+    default) dir="$build_root/build-bench"; native=OFF ;;
+    native) dir="$build_root/build-bench-native"; native=ON ;;
+    *) echo "ci/bench.sh: unknown build '$build' (default or native)" >&2; exit 2 ;;
+  esac
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRANSFORMS_NATIVE=$native >/dev/null
+  fi
+  cmake --build "$dir" -j2 --target bench_rotation bench_report >/dev/null
+
+  echo "== $build: $(uptime)" >&2
+  # shellcheck disable=SC2086  # the argument lists are meant to split
+  "$dir/bench/bench_rotation" $run_args --benchmark_display_aggregates_only=true \
+    --benchmark_out="$tmp/bench-$build.json" --benchmark_out_format=json \
+    ${TRANSFORMS_BENCH_ARGS:-} >"$tmp/console-$build.txt"
+  "$dir/bench/bench_report" "$tmp/bench-$build.json" --label "$build" \
+    --table "$tmp/ratios-$build.md" --svg "$tmp/throughput-$build.svg" >/dev/null
+  for f in "bench-$build.json" "ratios-$build.md" "throughput-$build.svg"; do
+    cp "$tmp/$f" "$out/$f.partial" && mv "$out/$f.partial" "$out/$f"
+  done
+  echo "== $build: wrote $out/bench-$build.json, ratios-$build.md, throughput-$build.svg" >&2
+
+  if [ "$update_readme" -eq 1 ]; then
+    readme="$root/bench/README.md"
+    begin="<!-- bench:$build:begin -->"
+    end="<!-- bench:$build:end -->"
+    if ! grep -q "^$begin\$" "$readme" || ! grep -q "^$end\$" "$readme"; then
+      echo "ci/bench.sh: $readme has no $begin ... $end block" >&2
+      exit 1
+    fi
+    awk -v begin="$begin" -v end="$end" -v table="$out/ratios-$build.md" '
+      $0 == begin { print; while ((getline line < table) > 0) print line; skipping = 1; next }
+      $0 == end { skipping = 0 }
+      !skipping { print }
+    ' "$readme" >"$tmp/README.md"
+    cp "$tmp/README.md" "$readme.partial" && mv "$readme.partial" "$readme"
+    echo "== $build: updated $readme" >&2
+  fi
+done

@@ -1,0 +1,165 @@
+// Batches: one rotation applied to many vectors, or many (rotation, vector)
+// pairs, in one call.
+//
+// LAYOUT. The fast entry points take a struct of arrays: the x, y and z of n
+// vectors in three separate arrays (and w, x, y, z of n quaternions in four).
+// On our benchmark machine this layout was measured faster than an array of
+// Vec3 (bench/README.md has the ratios), because each array is read and written
+// with whole SIMD registers. Overloads for arrays of Vec3 / Quaternion are
+// provided for callers who hold their data that way; they give the same
+// results and are slower.
+//
+// METHOD. For one rotation and n vectors there are two ways: the sandwich
+// per vector (v + 2 u x (u x v + w v), the form of rotate_vector_fast: 18
+// multiplies and 12 adds each), or build the matrix once (quat_to_matrix's
+// entries) and spend 9 multiplies and 6 adds per vector. BatchMethod::kAuto takes the matrix from
+// kMatrixCrossover vectors on, the sandwich below it. For pairs every rotation
+// is used once and the sandwich is always cheaper, so kAuto is the sandwich.
+//
+// ROUNDING. Both methods are exact rotations up to rounding (a few ulps of |v|)
+// and are not bit-identical to each other, so the result for a given vector may
+// change in its last bits with n under kAuto. Pass kSandwich or kMatrix to fix
+// the method. Without hardware FMA in the target, kSandwich gives exactly
+// rotate_vector_fast (and so mju_rotVecQuat) and kMatrix exactly
+// rotate_by_matrix(quat_to_matrix(q), v). A build that may contract a * b + c
+// into one FMA (GCC does so by default under -march=native) agrees with them
+// to rounding only.
+//
+// BAD INPUT. Arrays of unequal length, or an output that overlaps an input
+// other than exactly (in place), throw std::invalid_argument naming the
+// problem, before anything is written. A non-unit quaternion is a violated
+// precondition: checked (abort) in debug builds, in release builds the
+// result is not a rotation. NaN in, NaN out.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "transforms/quaternion.h"
+#include "transforms/vector.h"
+
+namespace transforms {
+
+/// How a batch rotates its vectors.
+enum class BatchMethod {
+  kAuto,      ///< the faster of the two for this n (see kMatrixCrossover)
+  kSandwich,  ///< per vector: v + 2 u x (u x v + w v), as rotate_vector_fast
+  kMatrix,    ///< R = quat_to_matrix(q) once, then R v per vector
+};
+
+/// From this many vectors on, kAuto builds the matrix for one rotation.
+/// Measured (bench/README.md, BM_RotateVectorsSoaSandwich against
+/// BM_RotateVectorsSoaMatrix): building R costs about as much as rotating a few
+/// vectors by the sandwich, and each vector after that is cheaper by the
+/// matrix (9 multiplies and 6 adds against 18 and 12). The two cross at N ~ 8 in the -O3 build
+/// and N ~ 12 with -march=native; near the crossover they differ by < 10%.
+inline constexpr std::size_t kMatrixCrossover = 8;
+
+/// n read-only 3-vectors as three arrays: vector i is (x[i], y[i], z[i]).
+struct Vec3ArraysConstView {
+  std::span<const double> x;
+  std::span<const double> y;
+  std::span<const double> z;
+};
+
+/// n writable 3-vectors as three arrays: vector i is (x[i], y[i], z[i]).
+struct Vec3ArraysView {
+  std::span<double> x;
+  std::span<double> y;
+  std::span<double> z;
+
+  operator Vec3ArraysConstView() const { return {x, y, z}; }  // NOLINT: implicit by design
+};
+
+/// n read-only quaternions [w, x, y, z] as four arrays: quaternion i is
+/// (w[i], x[i], y[i], z[i]).
+struct QuaternionArraysConstView {
+  std::span<const double> w;
+  std::span<const double> x;
+  std::span<const double> y;
+  std::span<const double> z;
+};
+
+/// n 3-vectors stored as three arrays (struct of arrays), owning.
+class Vec3Arrays {
+ public:
+  Vec3Arrays() = default;
+  /// n zero vectors.
+  explicit Vec3Arrays(std::size_t n) : x_(n), y_(n), z_(n) {}
+  /// A copy of an array of Vec3 in this layout.
+  static Vec3Arrays from_vec3s(std::span<const Vec3> vectors);
+  /// A copy as an array of Vec3.
+  std::vector<Vec3> to_vec3s() const;
+
+  std::size_t size() const { return x_.size(); }
+  /// Vector i. Precondition: i < size().
+  Vec3 get(std::size_t i) const { return Vec3{x_[i], y_[i], z_[i]}; }
+  /// Sets vector i. Precondition: i < size().
+  void set(std::size_t i, const Vec3& v) {
+    x_[i] = v.x;
+    y_[i] = v.y;
+    z_[i] = v.z;
+  }
+
+  Vec3ArraysView view() { return {x_, y_, z_}; }
+  Vec3ArraysConstView view() const { return {x_, y_, z_}; }
+
+ private:
+  std::vector<double> x_, y_, z_;
+};
+
+/// n quaternions [w, x, y, z] stored as four arrays (struct of arrays), owning.
+class QuaternionArrays {
+ public:
+  QuaternionArrays() = default;
+  /// n identity quaternions.
+  explicit QuaternionArrays(std::size_t n) : w_(n, 1.0), x_(n), y_(n), z_(n) {}
+  /// A copy of an array of Quaternion in this layout.
+  static QuaternionArrays from_quaternions(std::span<const Quaternion> quaternions);
+
+  std::size_t size() const { return w_.size(); }
+  /// Quaternion i. Precondition: i < size().
+  Quaternion get(std::size_t i) const { return Quaternion{w_[i], x_[i], y_[i], z_[i]}; }
+  /// Sets quaternion i. Precondition: i < size().
+  void set(std::size_t i, const Quaternion& q) {
+    w_[i] = q.w;
+    x_[i] = q.x;
+    y_[i] = q.y;
+    z_[i] = q.z;
+  }
+
+  QuaternionArraysConstView view() const { return {w_, x_, y_, z_}; }
+
+ private:
+  std::vector<double> w_, x_, y_, z_;
+};
+
+/// v_a[i] = q v_b[i] for every i: one rotation q = a_from_b applied to n vectors
+/// (struct of arrays; the fast layout). Precondition: q is unit (checked in debug
+/// builds). Throws std::invalid_argument if the six arrays are not all of one
+/// length, or if an output array overlaps an input array other than exactly
+/// (out.x == in.x etc. for all three, in place, is allowed); nothing is written
+/// then. `method` as BatchMethod.
+void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView v_a,
+                    BatchMethod method = BatchMethod::kAuto);
+
+/// As above for arrays of Vec3 (slower layout). In place (same data) allowed;
+/// any other overlap, or unequal lengths, throw std::invalid_argument.
+void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Vec3> v_a,
+                    BatchMethod method = BatchMethod::kAuto);
+
+/// out[i] = q[i] v[i] for every i: n rotations, each applied to its own vector
+/// (struct of arrays; the fast layout). Precondition: every q[i] is unit
+/// (checked in debug builds). Throws std::invalid_argument for unequal lengths
+/// or an output overlapping an input other than exactly (in place, out == v).
+/// kAuto is kSandwich here: a matrix would be built to be used once.
+void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3ArraysView out,
+                  BatchMethod method = BatchMethod::kAuto);
+
+/// As above for arrays of Quaternion and Vec3 (slower layout). In place
+/// (out and v the same data) allowed.
+void rotate_pairs(std::span<const Quaternion> q, std::span<const Vec3> v, std::span<Vec3> out,
+                  BatchMethod method = BatchMethod::kAuto);
+
+}  // namespace transforms

@@ -1,0 +1,383 @@
+#include "transforms/batch.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using std::numbers::pi;
+using testing::expect_near;
+using testing::kUnitTol;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// How far two correct evaluations of one rotation may differ, relative to |v|.
+// Each is within about 8 eps |v| of the exact rotation: the sandwich rounds
+// w v + u x v (3 roundings per component, |t| <= |v|) and then v + 2 u x t
+// (3 more); the matrix rounds each entry (~3) and then a 3-term dot product
+// (3 more). Two of them: 16 eps |v|. A wrong sign, a swapped component or a
+// wrong factor is off by O(|v|) and trips it by ~10^15.
+constexpr double kAgreementTol = 16 * kEps;
+
+// Without hardware FMA in the target the compiler cannot contract a * b + c,
+// so the batch kernels, which keep the formulas and evaluation order of
+// rotate_vector_fast and rotate_by_matrix, must reproduce them bit for bit.
+// With FMA available (e.g. -DTRANSFORMS_NATIVE=ON, i.e. -march=native) GCC
+// contracts by default, possibly differently in a vectorized loop than in the
+// scalar function, and only agreement to rounding is required.
+#if defined(__FP_FAST_FMA)
+constexpr bool kMayContract = true;
+#else
+constexpr bool kMayContract = false;
+#endif
+
+// Same result as the scalar function: bit for bit where contraction is
+// impossible, to rounding otherwise.
+void expect_same_bits_unless_contracted(const Vec3& actual, const Vec3& expected, double scale) {
+  if (kMayContract) {
+    expect_near(actual, expected, kAgreementTol * scale);
+  } else {
+    EXPECT_EQ(actual, expected);
+  }
+}
+
+// Replayable random cases: the seed is printed, and is fixed.
+constexpr std::uint64_t kSeed = 0x6261746368;  // "batch"
+
+struct Cases {
+  std::vector<Quaternion> rotations;
+  std::vector<Vec3> vectors;
+};
+
+double uniform_symmetric(std::mt19937_64& rng) { return 2.0 * uniform_unit_interval(rng) - 1.0; }
+
+// Hard rotations and vectors first, then random ones; the two lists have the
+// same length so they also serve as pairs.
+Cases make_cases(std::size_t random_count) {
+  std::printf("batch_test: seed %llu\n", static_cast<unsigned long long>(kSeed));
+  std::mt19937_64 rng(kSeed);
+  Cases c;
+  const Vec3 diagonal = normalize3(Vec3{1, 1, 1});
+  c.rotations = {
+      Quaternion::identity(),
+      quat_negate(Quaternion::identity()),                   // the same rotation, antipodal
+      axis_angle_to_quat(Vec3{0, 0, 1}, 1e-9),               // tiny angle: cos(angle/2) == 1 to double accuracy
+      axis_angle_to_quat(diagonal, pi - 1e-9),               // near a half turn, w ~ 5e-10
+      Quaternion{0, 1, 0, 0},                                // exact half turn about x
+      axis_angle_to_quat(Vec3{0, 1, 0}, pi / 2),             // axis-aligned quarter turn
+      quat_negate(axis_angle_to_quat(diagonal, 2 * pi / 3)), // w < 0
+      yaw_quaternion(-0.7),
+  };
+  c.vectors = {
+      Vec3{0, 0, 0}, Vec3{1, 0, 0},     Vec3{0, -1, 0},      Vec3{0, 0, 1},
+      Vec3{1e150, -2e150, 3e150},       Vec3{1e-150, 2e-150, -3e-150},
+      Vec3{0.3, -0.2, 0.9},             Vec3{-5, 7, 11},
+  };
+  for (std::size_t i = 0; i < random_count; ++i) {
+    c.rotations.push_back(random_unit_quaternion(rng));
+    c.vectors.push_back(Vec3{uniform_symmetric(rng), uniform_symmetric(rng), uniform_symmetric(rng)});
+  }
+  return c;
+}
+
+constexpr BatchMethod kAllMethods[] = {BatchMethod::kAuto, BatchMethod::kSandwich, BatchMethod::kMatrix};
+
+std::string method_name(BatchMethod m) {
+  switch (m) {
+    case BatchMethod::kAuto:
+      return "kAuto";
+    case BatchMethod::kSandwich:
+      return "kSandwich";
+    case BatchMethod::kMatrix:
+      return "kMatrix";
+  }
+  return "?";
+}
+
+// --- one rotation, many vectors ---------------------------------------------------
+
+TEST(RotateVectorsTest, YawQuarterTurnEveryMethodAndLayout) {
+  // +90 degrees about z: x -> y, y -> -x, z fixed. Every method, both layouts.
+  const Quaternion q = yaw_quaternion(pi / 2);
+  const std::vector<Vec3> in = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 2}};
+  const std::vector<Vec3> expected = {Vec3{0, 1, 0}, Vec3{-1, 0, 0}, Vec3{0, 0, 2}};
+  for (BatchMethod m : kAllMethods) {
+    SCOPED_TRACE(method_name(m));
+    std::vector<Vec3> out(3);
+    rotate_vectors(q, in, out, m);
+    const Vec3Arrays in_soa = Vec3Arrays::from_vec3s(in);
+    Vec3Arrays out_soa(3);
+    rotate_vectors(q, in_soa.view(), out_soa.view(), m);
+    for (std::size_t i = 0; i < 3; ++i) {
+      expect_near(out[i], expected[i], 2 * kUnitTol);
+      expect_near(out_soa.get(i), expected[i], 2 * kUnitTol);
+    }
+  }
+}
+
+TEST(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
+  // The reference is rotate_vector, two Hamilton products: a formula the
+  // batch does not share, so a bug common to both batch methods still shows.
+  const Cases c = make_cases(200);
+  for (const Quaternion& q : c.rotations) {
+    for (BatchMethod m : kAllMethods) {
+      SCOPED_TRACE(method_name(m));
+      Vec3Arrays out(c.vectors.size());
+      rotate_vectors(q, Vec3Arrays::from_vec3s(c.vectors).view(), out.view(), m);
+      std::vector<Vec3> out_aos(c.vectors.size());
+      rotate_vectors(q, c.vectors, out_aos, m);
+      for (std::size_t i = 0; i < c.vectors.size(); ++i) {
+        const Vec3 expected = rotate_vector(q, c.vectors[i]);
+        const double tol = kAgreementTol * norm(c.vectors[i]);
+        expect_near(out.get(i), expected, tol);
+        expect_near(out_aos[i], expected, tol);
+      }
+    }
+  }
+}
+
+TEST(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
+  const Cases c = make_cases(200);
+  const Vec3Arrays in = Vec3Arrays::from_vec3s(c.vectors);
+  for (const Quaternion& q : c.rotations) {
+    Vec3Arrays sandwich(in.size()), matrix(in.size());
+    std::vector<Vec3> sandwich_aos(in.size()), matrix_aos(in.size());
+    rotate_vectors(q, in.view(), sandwich.view(), BatchMethod::kSandwich);
+    rotate_vectors(q, in.view(), matrix.view(), BatchMethod::kMatrix);
+    rotate_vectors(q, c.vectors, sandwich_aos, BatchMethod::kSandwich);
+    rotate_vectors(q, c.vectors, matrix_aos, BatchMethod::kMatrix);
+    const Mat3 r = quat_to_matrix(q);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const double scale = norm(c.vectors[i]);
+      expect_same_bits_unless_contracted(sandwich.get(i), rotate_vector_fast(q, c.vectors[i]), scale);
+      expect_same_bits_unless_contracted(sandwich_aos[i], rotate_vector_fast(q, c.vectors[i]), scale);
+      expect_same_bits_unless_contracted(matrix.get(i), rotate_by_matrix(r, c.vectors[i]), scale);
+      expect_same_bits_unless_contracted(matrix_aos[i], rotate_by_matrix(r, c.vectors[i]), scale);
+    }
+  }
+}
+
+TEST(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
+  // kAuto must give exactly the forced method's bits (same kernel) for each n.
+  // That can only fail if the two methods differ, so the batch is made of
+  // vectors on which they do (about half do, in the last bit).
+  const Cases c = make_cases(200);
+  const Vec3Arrays all = Vec3Arrays::from_vec3s(c.vectors);
+  const Quaternion q = c.rotations.back();
+  Vec3Arrays s_all(all.size()), m_all(all.size());
+  rotate_vectors(q, all.view(), s_all.view(), BatchMethod::kSandwich);
+  rotate_vectors(q, all.view(), m_all.view(), BatchMethod::kMatrix);
+  std::vector<Vec3> picked;
+  for (std::size_t i = 0; i < all.size() && picked.size() < kMatrixCrossover + 1; ++i) {
+    if (!(s_all.get(i) == m_all.get(i))) picked.push_back(all.get(i));
+  }
+  ASSERT_EQ(picked.size(), kMatrixCrossover + 1) << "need vectors on which the methods differ";
+
+  for (std::size_t n = 1; n <= kMatrixCrossover + 1; ++n) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    const Vec3Arrays in = Vec3Arrays::from_vec3s(std::span<const Vec3>(picked.data(), n));
+    Vec3Arrays automatic(n), forced(n);
+    rotate_vectors(q, in.view(), automatic.view(), BatchMethod::kAuto);
+    rotate_vectors(q, in.view(), forced.view(),
+                   n >= kMatrixCrossover ? BatchMethod::kMatrix : BatchMethod::kSandwich);
+    // The array-of-Vec3 kernels are separate code: compared with their own forced run.
+    const std::span<const Vec3> in_aos(picked.data(), n);
+    std::vector<Vec3> automatic_aos(n), forced_aos(n);
+    rotate_vectors(q, in_aos, automatic_aos, BatchMethod::kAuto);
+    rotate_vectors(q, in_aos, forced_aos, n >= kMatrixCrossover ? BatchMethod::kMatrix : BatchMethod::kSandwich);
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_EQ(automatic.get(i), forced.get(i));
+      EXPECT_EQ(automatic_aos[i], forced_aos[i]);
+    }
+  }
+}
+
+TEST(RotateVectorsTest, InPlaceEqualsOutOfPlace) {
+  const Cases c = make_cases(100);
+  const Quaternion q = c.rotations.back();
+  for (BatchMethod m : kAllMethods) {
+    SCOPED_TRACE(method_name(m));
+    const Vec3Arrays in = Vec3Arrays::from_vec3s(c.vectors);
+    Vec3Arrays out(in.size());
+    rotate_vectors(q, in.view(), out.view(), m);
+    Vec3Arrays data = in;
+    rotate_vectors(q, data.view(), data.view(), m);
+    std::vector<Vec3> data_aos = c.vectors;
+    rotate_vectors(q, data_aos, data_aos, m);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      expect_same_bits_unless_contracted(data.get(i), out.get(i), norm(c.vectors[i]));
+      expect_same_bits_unless_contracted(data_aos[i], out.get(i), norm(c.vectors[i]));
+    }
+  }
+}
+
+TEST(RotateVectorsTest, EmptyBatchIsANoOp) {
+  Vec3Arrays none;
+  rotate_vectors(Quaternion::identity(), none.view(), none.view());
+  std::vector<Vec3> none_aos;
+  rotate_vectors(Quaternion::identity(), none_aos, none_aos);
+  EXPECT_EQ(none.size(), 0u);
+}
+
+TEST(RotateVectorsTest, NanPropagates) {
+  const std::vector<Vec3> in = {Vec3{std::nan(""), 0, 0}, Vec3{1, 0, 0}};
+  std::vector<Vec3> out(2);
+  for (BatchMethod m : kAllMethods) {
+    rotate_vectors(yaw_quaternion(0.3), in, out, m);
+    EXPECT_TRUE(std::isnan(out[0].x) || std::isnan(out[0].y)) << method_name(m);
+    EXPECT_FALSE(std::isnan(out[1].x)) << method_name(m);
+  }
+}
+
+// The message must name the problem; the output must be untouched.
+template <class F>
+void expect_invalid_argument(F&& f, const std::string& fragment) {
+  try {
+    f();
+    ADD_FAILURE() << "expected std::invalid_argument mentioning \"" << fragment << "\"";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
+  const Vec3 sentinel{7, 7, 7};
+  Vec3Arrays in(4);
+  std::vector<double> short_y(3, 0.0);
+  Vec3Arrays out(4);
+  for (std::size_t i = 0; i < 4; ++i) out.set(i, sentinel);
+  const Vec3ArraysConstView bad_in{in.view().x, short_y, in.view().z};
+  expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), bad_in, out.view()); },
+                          "rotate_vectors: v_b.y has 3 elements but v_b.x has 4");
+  Vec3Arrays short_out(3);
+  expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), in.view(), short_out.view()); },
+                          "v_a.x has 3 elements");
+  std::vector<Vec3> in_aos(4), out_aos(5, sentinel);
+  expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), in_aos, out_aos); },
+                          "v_a has 5 elements but v_b has 4");
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(out.get(i), sentinel);
+  for (const Vec3& v : out_aos) EXPECT_EQ(v, sentinel);
+}
+
+TEST(RotateVectorsTest, PartialOverlapThrows) {
+  // One buffer of 8 doubles holding both input and output arrays, staggered.
+  std::vector<double> buffer(8, 1.0);
+  std::vector<double> y(4, 0.0), z(4, 0.0), oy(4, 0.0), oz(4, 0.0);
+  const std::span<double> whole(buffer);
+  // Output x starts one element after input x: writing out.x[0] would clobber in.x[1].
+  const Vec3ArraysConstView in{whole.subspan(0, 4), y, z};
+  const Vec3ArraysView shifted{whole.subspan(1, 4), oy, oz};
+  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), in, shifted); },
+                          "output v_a.x overlaps input v_b.x");
+  // In place for x only, y and z elsewhere: not "exactly in place".
+  const Vec3ArraysView x_only{whole.subspan(0, 4), oy, oz};
+  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), in, x_only); }, "only exactly in place");
+  // Two outputs on one array.
+  const Vec3ArraysView twice{oy, oy, oz};
+  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), in, twice); },
+                          "outputs v_a.x and v_a.y overlap");
+  // Array of Vec3 shifted by one vector.
+  std::vector<Vec3> aos(5);
+  const std::span<Vec3> all(aos);
+  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), all.subspan(0, 4), all.subspan(1, 4)); },
+                          "output v_a overlaps input v_b");
+  for (double b : buffer) EXPECT_EQ(b, 1.0);  // nothing written
+}
+
+// --- many pairs -----------------------------------------------------------------
+
+TEST(RotatePairsTest, EachPairIsRotateVectorFast) {
+  const Cases c = make_cases(300);
+  const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
+  const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
+  Vec3Arrays out(v.size());
+  std::vector<Vec3> out_aos(v.size());
+  rotate_pairs(q.view(), v.view(), out.view());
+  rotate_pairs(c.rotations, c.vectors, out_aos);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double scale = norm(c.vectors[i]);
+    expect_same_bits_unless_contracted(out.get(i), rotate_vector_fast(c.rotations[i], c.vectors[i]), scale);
+    expect_same_bits_unless_contracted(out_aos[i], rotate_vector_fast(c.rotations[i], c.vectors[i]), scale);
+    // And against the chapter's sandwich, a formula not shared.
+    expect_near(out.get(i), rotate_vector(c.rotations[i], c.vectors[i]), kAgreementTol * scale);
+  }
+}
+
+TEST(RotatePairsTest, MatrixMethodAgreesToRounding) {
+  const Cases c = make_cases(300);
+  const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
+  const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
+  Vec3Arrays out(v.size());
+  std::vector<Vec3> out_aos(v.size());
+  rotate_pairs(q.view(), v.view(), out.view(), BatchMethod::kMatrix);
+  rotate_pairs(c.rotations, c.vectors, out_aos, BatchMethod::kMatrix);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec3 expected = rotate_by_matrix(quat_to_matrix(c.rotations[i]), c.vectors[i]);
+    expect_same_bits_unless_contracted(out.get(i), expected, norm(c.vectors[i]));
+    expect_same_bits_unless_contracted(out_aos[i], expected, norm(c.vectors[i]));
+  }
+}
+
+TEST(RotatePairsTest, InPlaceEqualsOutOfPlace) {
+  const Cases c = make_cases(100);
+  const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
+  const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
+  Vec3Arrays out(v.size());
+  rotate_pairs(q.view(), v.view(), out.view());
+  Vec3Arrays data = v;
+  rotate_pairs(q.view(), data.view(), data.view());
+  std::vector<Vec3> data_aos = c.vectors;
+  rotate_pairs(c.rotations, data_aos, data_aos);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    expect_same_bits_unless_contracted(data.get(i), out.get(i), norm(c.vectors[i]));
+    expect_same_bits_unless_contracted(data_aos[i], out.get(i), norm(c.vectors[i]));
+  }
+}
+
+TEST(RotatePairsTest, BadArgumentsThrow) {
+  QuaternionArrays q(4);
+  Vec3Arrays v(4), out(4);
+  Vec3Arrays short_out(3);
+  expect_invalid_argument([&] { rotate_pairs(q.view(), v.view(), short_out.view()); },
+                          "rotate_pairs: out.x has 3 elements but q.w has 4");
+  // An output written over the quaternions it reads.
+  std::vector<double> qw(4, 1.0), qx(4, 0.0), qy(4, 0.0), qz(4, 0.0);
+  const QuaternionArraysConstView qv{qw, qx, qy, qz};
+  const Vec3ArraysView onto_q{qx, out.view().y, out.view().z};
+  expect_invalid_argument([&] { rotate_pairs(qv, v.view(), onto_q); }, "output out.x overlaps input q.x");
+  std::vector<Quaternion> qs(4);
+  std::vector<Vec3> vs(4), outs(2);
+  expect_invalid_argument([&] { rotate_pairs(qs, vs, outs); }, "out has 2 elements but q has 4");
+}
+
+// --- the containers ---------------------------------------------------------------
+
+TEST(Vec3ArraysTest, RoundTripsThroughVec3s) {
+  const std::vector<Vec3> vs = {Vec3{1, 2, 3}, Vec3{-4, 5, -6}};
+  const Vec3Arrays soa = Vec3Arrays::from_vec3s(vs);
+  ASSERT_EQ(soa.size(), 2u);
+  EXPECT_EQ(soa.view().y[1], 5.0);
+  EXPECT_EQ(soa.to_vec3s(), vs);
+}
+
+TEST(QuaternionArraysTest, DefaultsToIdentityAndRoundTrips) {
+  const QuaternionArrays ids(2);
+  EXPECT_EQ(ids.get(1), Quaternion::identity());
+  const std::vector<Quaternion> qs = {Quaternion{0.5, 0.5, 0.5, 0.5}, Quaternion{0, 0, 0, 1}};
+  const QuaternionArrays soa = QuaternionArrays::from_quaternions(qs);
+  EXPECT_EQ(soa.get(0), qs[0]);
+  EXPECT_EQ(soa.view().z[1], 1.0);
+}
+
+}  // namespace
+}  // namespace transforms
