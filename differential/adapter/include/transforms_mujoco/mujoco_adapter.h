@@ -17,11 +17,22 @@
 //   there (exactly, or to rounding where noted by the differential tests).
 // - Tiny input: mju_normalize4 turns |q| < mjMINVAL (1e-15) into the
 //   identity, mju_normalize3 turns |v| < mjMINVAL into (1, 0, 0), as ours.
+// - Angular velocity frames: mju_quat2Vel, mju_subQuat and mju_quatIntegrate
+//   use the local (body) frame, as ours. mju_derivQuat does NOT: MuJoCo 2.2.2
+//   computes res = 1/2 (0, vel) * q, the derivative for a velocity in the
+//   parent frame, while our deriv_quat is 1/2 q * (0, vel) for a local one
+//   (measured by differential/test/mujoco_kinematics_test.cc, which fails if
+//   either side changes). deriv_quat below is mju_derivQuat as it is;
+//   deriv_quat_local crosses the seam: vel_parent = q vel_local q*.
+//
+// Raw wrappers keep MuJoCo's behaviour exactly; nothing here calls the toolkit
+// (only its types and their inline members), so a test can link any toolkit.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <string>
 
 #include "transforms/transforms.h"
 
@@ -137,6 +148,13 @@ inline Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
   return quat(res);
 }
 
+/// mju_derivQuat for a velocity in q's local frame (our deriv_quat's
+/// convention): the velocity is first rotated into the parent frame with
+/// mju_rotVecQuat. Meaningful for a unit q only.
+inline Quaternion deriv_quat_local(const Quaternion& q, const Vec3& vel_local) {
+  return mujoco::deriv_quat(q, mujoco::rot_vec_quat(q, vel_local));  // qualified: ADL also finds ours
+}
+
 inline Quaternion quat_z_to_vec(const Vec3& v) {
   std::array<mjtNum, 4> res{};
   const auto in = xyz(v);
@@ -175,6 +193,76 @@ inline Vec3 trn_vec_pose(const Frame& f, const Vec3& v) {
   const auto in = xyz(v);
   mju_trnVecPose(res.data(), p.data(), qq.data(), in.data());
   return vec(res);
+}
+
+/// mju_negPose of a Pose (so MuJoCo results can be chained without a Frame).
+inline Pose neg_pose(const Pose& f) {
+  std::array<mjtNum, 3> pos{};
+  std::array<mjtNum, 4> q{};
+  const auto p = xyz(f.pos);
+  const auto qq = wxyz(f.quat);
+  mju_negPose(pos.data(), q.data(), p.data(), qq.data());
+  return {vec(pos), quat(q)};
+}
+
+/// mju_trnVecPose of a Pose.
+inline Vec3 trn_vec_pose(const Pose& f, const Vec3& v) {
+  std::array<mjtNum, 3> res{};
+  const auto p = xyz(f.pos);
+  const auto qq = wxyz(f.quat);
+  const auto in = xyz(v);
+  mju_trnVecPose(res.data(), p.data(), qq.data(), in.data());
+  return vec(res);
+}
+
+// --- small vector and matrix helpers (twins of vector.h) ---------------------
+
+/// The norm mju_normalize4 returns (its input left untouched here).
+inline double quat_norm(const Quaternion& q) {
+  auto tmp = wxyz(q);
+  return mju_normalize4(tmp.data());
+}
+
+/// mju_dot over the four components: our quat_dot.
+inline double quat_dot(const Quaternion& a, const Quaternion& b) {
+  const auto qa = wxyz(a), qb = wxyz(b);
+  return mju_dot(qa.data(), qb.data(), 4);
+}
+
+inline double norm3(const Vec3& v) {
+  const auto in = xyz(v);
+  return mju_norm3(in.data());
+}
+
+inline double dot3(const Vec3& a, const Vec3& b) {
+  const auto va = xyz(a), vb = xyz(b);
+  return mju_dot3(va.data(), vb.data());
+}
+
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  std::array<mjtNum, 3> res{};
+  const auto va = xyz(a), vb = xyz(b);
+  mju_cross(res.data(), va.data(), vb.data());
+  return vec(res);
+}
+
+/// mju_mulMatMat for 3x3 (row-major, as Mat3).
+inline Mat3 mul_mat_mat(const Mat3& a, const Mat3& b) {
+  std::array<mjtNum, 9> res{};
+  mju_mulMatMat(res.data(), a.row_major().data(), b.row_major().data(), 3, 3, 3);
+  return Mat3::from_row_major(res);
+}
+
+inline Mat3 transpose(const Mat3& a) {
+  std::array<mjtNum, 9> res{};
+  mju_transpose(res.data(), a.row_major().data(), 3, 3);
+  return Mat3::from_row_major(res);
+}
+
+/// "mujoco 2.2.2": the library actually loaded, for reports.
+inline const char* library_name() {
+  static const std::string kName = std::string("mujoco ") + mj_versionString();
+  return kName.c_str();
 }
 
 }  // namespace transforms::mujoco

@@ -1,0 +1,166 @@
+// Rates of rotation against MuJoCo: products with a pure quaternion, time
+// derivatives, angular velocity from a quaternion difference, integration.
+#include <cmath>
+#include <numbers>
+#include <tuple>
+
+#include "comparisons.h"
+#include "fixed.h"
+#include "transforms/transforms.h"
+#include "transforms_diff/own_math.h"
+#include "transforms_mujoco/mujoco_adapter.h"
+
+namespace transforms::diff {
+namespace {
+
+namespace mj = transforms::mujoco;
+
+double unit_scale(const Sample&) { return 1.0; }
+
+void fixed_rotations_with_time_steps(std::vector<Sample>& cases) {
+  for (const Quaternion& q : FixedCases::rotations()) {
+    for (const double dt : FixedCases::time_steps()) {
+      Sample s;
+      s.qa = q;
+      s.s = dt;
+      cases.push_back(s);
+    }
+  }
+}
+
+void fixed_integrations(std::vector<Sample>& cases) {
+  for (const Quaternion& q : FixedCases::rotations()) {
+    for (const Vec3& v : FixedCases::vectors()) {
+      for (const double dt : {1.0, 0.002}) {
+        Sample s;
+        s.qa = q;
+        s.va = v;
+        s.s = dt;
+        cases.push_back(s);
+      }
+    }
+  }
+}
+
+void draw_quaternion_and_vector(Sampler& s, Sample& x) {
+  x.qa = s.any_quaternion();
+  x.va = s.vector();
+}
+
+double product_scale(const Sample& x) { return own::length(x.qa) * own::length(x.va); }
+
+}  // namespace
+
+std::vector<Comparison> mujoco_kinematics_comparisons() {
+  const char* lib = mj::library_name();
+  return {
+      Spec<4>{
+          .name = "mul_quat_axis",
+          .ours = "mul_quat_axis(q, axis)",
+          .oracle = "mju_mulQuatAxis(res, q, axis)",
+          .library = lib,
+          .output = "[w, x, y, z]",
+          .fields = {.qa = "q", .va = "axis"},
+          .draw = draw_quaternion_and_vector,
+          .fixed = fixed::rotations_with_vectors,
+          .run_ours = [](const Sample& x) { return out(mul_quat_axis(x.qa, x.va)); },
+          .run_oracle = [](const Sample& x) { return out(mj::mul_quat_axis(x.qa, x.va)); },
+          .scale = product_scale,
+          .note = "ours is the full Hamilton product with (0, axis): its y sums the same three "
+                  "terms in another order, a few ulps apart",
+      },
+      Spec<4>{
+          .name = "deriv_quat",
+          .ours = "deriv_quat(q, vel_local)",
+          .oracle = "1/2 mju_mulQuatAxis(res, q, vel)",
+          .library = lib,
+          .output = "[w, x, y, z]",
+          .fields = {.qa = "q", .va = "vel"},
+          .draw = draw_quaternion_and_vector,
+          .fixed = fixed::rotations_with_vectors,
+          .run_ours = [](const Sample& x) { return out(deriv_quat(x.qa, x.va)); },
+          .run_oracle =
+              [](const Sample& x) {
+                const Quaternion p = mj::mul_quat_axis(x.qa, x.va);
+                return out(Quaternion{0.5 * p.w, 0.5 * p.x, 0.5 * p.y, 0.5 * p.z});
+              },
+          .scale = product_scale,
+          .note = "mju_derivQuat itself takes vel in the parent frame (1/2 (0, vel) q); see "
+                  "deriv_quat_vs_mju_derivQuat",
+      },
+      Spec<4>{
+          .name = "deriv_quat_vs_mju_derivQuat",
+          .ours = "deriv_quat(q, vel_local)",
+          .oracle = "mju_derivQuat(res, q, mju_rotVecQuat(vel_local, q))",
+          .library = lib,
+          .output = "[w, x, y, z]",
+          .fields = {.qa = "q", .va = "vel"},
+          .draw =
+              [](Sampler& s, Sample& x) {
+                x.qa = s.rotation();  // the frame change needs a unit q
+                x.va = s.vector();
+              },
+          .fixed = fixed::rotations_with_vectors,
+          .run_ours = [](const Sample& x) { return out(deriv_quat(x.qa, x.va)); },
+          .run_oracle = [](const Sample& x) { return out(mj::deriv_quat_local(x.qa, x.va)); },
+          .scale = [](const Sample& x) { return own::length(x.va); },
+          .note = "MuJoCo's velocity is in the parent frame: the local one is rotated out first",
+      },
+      Spec<3>{
+          .name = "quat_to_vel",
+          .ours = "quat_to_vel(q, dt)",
+          .oracle = "mju_quat2Vel(res, q, dt)",
+          .library = lib,
+          .output = "(x, y, z)",
+          .fields = {.qa = "q", .s = "dt"},
+          .draw =
+              [](Sampler& s, Sample& x) {
+                x.qa = s.rotation();
+                x.s = s.time_step();
+              },
+          .fixed = fixed_rotations_with_time_steps,
+          .run_ours = [](const Sample& x) { return out(quat_to_vel(x.qa, x.s)); },
+          .run_oracle = [](const Sample& x) { return out(mj::quat_to_vel(x.qa, x.s)); },
+          // The result is at most pi / |dt| long.
+          .scale = [](const Sample& x) { return std::numbers::pi / std::fabs(x.s); },
+          .bit_identical = true,
+          .note = "the same atan2 formula on both sides; near the identity the axis is "
+                  "ill-conditioned for both alike, so agreement there says nothing about accuracy",
+      },
+      Spec<3>{
+          .name = "sub_quat",
+          .ours = "sub_quat(qa, qb)",
+          .oracle = "mju_subQuat(res, qa, qb)",
+          .library = lib,
+          .output = "(x, y, z)",
+          .fields = {.qa = "qa", .qb = "qb"},
+          .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.rotation_pair(); },
+          .fixed = fixed::rotation_pairs,
+          .run_ours = [](const Sample& x) { return out(sub_quat(x.qa, x.qb)); },
+          .run_oracle = [](const Sample& x) { return out(mj::sub_quat(x.qa, x.qb)); },
+          .scale = unit_scale,  // at most pi long
+          .bit_identical = true,
+      },
+      Spec<4>{
+          .name = "quat_integrate",
+          .ours = "quat_integrate(q, vel, dt)",
+          .oracle = "mju_quatIntegrate(q, vel, dt)",
+          .library = lib,
+          .output = "[w, x, y, z]",
+          .fields = {.qa = "q", .va = "vel", .s = "dt"},
+          .draw =
+              [](Sampler& s, Sample& x) {
+                x.qa = s.any_quaternion();
+                x.va = s.vector();
+                x.s = s.time_step();
+              },
+          .fixed = fixed_integrations,
+          .run_ours = [](const Sample& x) { return out(quat_integrate(x.qa, x.va, x.s)); },
+          .run_oracle = [](const Sample& x) { return out(mj::quat_integrate(x.qa, x.va, x.s)); },
+          .scale = unit_scale,  // a unit result
+          .bit_identical = true,
+      },
+  };
+}
+
+}  // namespace transforms::diff
