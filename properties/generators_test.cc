@@ -1,0 +1,302 @@
+// Checks of the generators themselves: that they draw what their comments
+// promise (unit, uniform over rotations, the fixed share of hard cases),
+// that shrinking ends at plain values, and that every token reads back bit
+// for bit. A generator that silently stopped producing its hard cases would
+// leave every law above it passing for the wrong reason.
+//
+// These use no toolkit function, only its types, so a mutant toolkit does
+// not change their outcome.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "generators/numbers.h"
+#include "generators/rotations.h"
+#include "generators/text.h"
+#include "generators/vectors.h"
+
+namespace transforms::properties {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr std::uint64_t kSeed = 7;
+
+template <class T>
+std::vector<T> draw(const rc::Gen<T>& gen, int count, std::uint64_t seed = kSeed) {
+  rc::Random random(seed);
+  std::vector<T> out;
+  for (int i = 0; i < count; ++i) out.push_back(gen(random.split(), 0).value());
+  return out;
+}
+
+/// Shrinks like RapidCheck does: adopt the first shrink that still "fails"
+/// (satisfies `fails`), until none does.
+template <class T>
+T shrink(rc::Shrinkable<T> s, const std::function<bool(const T&)>& fails) {
+  while (true) {
+    bool adopted = false;
+    auto shrinks = s.shrinks();
+    while (auto next = shrinks.next()) {
+      if (fails(next->value())) {
+        s = *next;
+        adopted = true;
+        break;
+      }
+    }
+    if (!adopted) return s.value();
+  }
+}
+
+template <class T>
+rc::Shrinkable<T> first_draw_where(const rc::Gen<T>& gen, const std::function<bool(const T&)>& accept,
+                                   std::uint64_t seed = kSeed) {
+  rc::Random random(seed);
+  while (true) {
+    rc::Shrinkable<T> s = gen(random.split(), 0);
+    if (accept(s.value())) return s;
+  }
+}
+
+double degrees_of(const Quaternion& q) { return axis_angle_of(q).radians / kRadiansPerDegree; }
+
+// ---- hard-case constants ----------------------------------------------------------------
+
+TEST(HardAngles, CosIsOneAngleIsWhereTheCosineStopsRoundingToOne) {
+  EXPECT_EQ(std::cos(kCosIsOneAngle), 1.0);
+  EXPECT_LT(std::cos(1.06e-8), 1.0);
+  EXPECT_EQ(std::cos(1e-8), 1.0);
+}
+
+TEST(HardAngles, HalfCosIsOneAngleHasWExactlyOne) {
+  EXPECT_LT(std::cos(kHalfCosIsOneAngle), 1.0);
+  EXPECT_EQ(turn_radians(Vec3{1.0, 0.0, 0.0}, kHalfCosIsOneAngle).w, 1.0);
+}
+
+// ---- rotations: unit, uniform, and the hard cases ------------------------------------------
+
+TEST(UnitQuaternions, AreUnitToAFewUlps) {
+  for (const Quaternion& q : draw(unit_quaternions(), 50000)) {
+    ASSERT_LE(std::fabs(length4(q) - 1.0), 4 * kEps) << quaternion_token(q);
+  }
+}
+
+TEST(UniformRotation, IsHaarDistributed) {
+  // Under the Haar measure the rotation angle t has density (1 - cos t) / pi,
+  // so P(t <= a) = (a - sin a) / pi; an axis-angle draw with uniform angle
+  // would give a / pi instead. Each of w, x, y, z has E[c^2] = 1/4.
+  rc::Random random(kSeed);
+  constexpr int kCount = 200000;
+  int below_90 = 0;
+  int below_120 = 0;
+  double w2 = 0.0;
+  double z2 = 0.0;
+  for (int i = 0; i < kCount; ++i) {
+    Bits bits(random.split());
+    const Quaternion q = uniform_rotation(bits);
+    const double degrees = degrees_of(q);
+    below_90 += degrees <= 90.0;
+    below_120 += degrees <= 120.0;
+    w2 += q.w * q.w;
+    z2 += q.z * q.z;
+  }
+  // Four standard deviations of a proportion near 0.3 over 200000 draws ~ 0.004.
+  EXPECT_NEAR(below_90 / double{kCount}, (0.5 * kPi - 1.0) / kPi, 0.004);
+  EXPECT_NEAR(below_120 / double{kCount}, (2.0 * kPi / 3.0 - std::sin(2.0 * kPi / 3.0)) / kPi, 0.004);
+  EXPECT_NEAR(w2 / kCount, 0.25, 0.004);
+  EXPECT_NEAR(z2 / kCount, 0.25, 0.004);
+}
+
+TEST(UnitQuaternions, MixInEveryHardCaseAtItsShare) {
+  constexpr int kCount = 100000;
+  int identity = 0, minus_identity = 0, half_turn = 0, quarter_turn = 0, tiny = 0, cos_is_one = 0,
+      near_half_turn = 0, subnormal = 0, negative_form = 0;
+  for (const Quaternion& q : draw(unit_quaternions(), kCount)) {
+    const double angle = axis_angle_of(q).radians;
+    identity += q == Quaternion::identity();
+    minus_identity += q == Quaternion{-1.0, 0.0, 0.0, 0.0};
+    half_turn += q.w == 0.0;
+    quarter_turn += std::fabs(q.w) == std::sqrt(0.5) && axis_level(q.vec()) == 0;
+    tiny += angle > 0.0 && angle < 1e-7;
+    cos_is_one += angle > 0.0 && std::cos(angle) == 1.0;
+    near_half_turn += q.w != 0.0 && std::fabs(angle - kPi) <= 1.01e-8;
+    for (double c : {q.w, q.x, q.y, q.z}) subnormal += c != 0.0 && std::fabs(c) < std::numeric_limits<double>::min();
+    negative_form += is_negative_form(q);
+  }
+  const auto share = [&](int n) { return n / double{kCount}; };
+  // Expected shares from kRotationKindPercent (the kinds overlap a little;
+  // the bounds allow for that and for sampling noise).
+  EXPECT_NEAR(share(identity), 0.03, 0.004);
+  EXPECT_NEAR(share(minus_identity), 0.02, 0.004);
+  EXPECT_NEAR(share(half_turn), 0.08, 0.008);      // both half-turn kinds, plus a zero w now and then
+  EXPECT_NEAR(share(quarter_turn), 0.03, 0.004);
+  EXPECT_NEAR(share(tiny), 0.07 + 0.06 * 5.0 / 12.5, 0.008);  // tiny kind + log-uniform below 1e-7
+  EXPECT_GT(share(cos_is_one), 0.03);              // 1e-8, 1e-12, kCosIsOneAngle at least
+  EXPECT_NEAR(share(near_half_turn), 0.06 + 0.07 * 0.25 * 7.0 / 9.0, 0.006);  // + w set tiny
+  EXPECT_NEAR(share(subnormal), 0.07 * 3.0 / 9.0, 0.005);
+  // Half of all but the identity kinds, plus -identity: q and -q equally often.
+  EXPECT_NEAR(share(negative_form), 0.5 * 0.95 + 0.02, 0.01);
+}
+
+TEST(RotationPairs, IncludeEveryRelation) {
+  int antipodal = 0, equal = 0, half_turn_apart = 0;
+  for (const RotationPair& p : draw(rotation_pairs(), 20000)) {
+    antipodal += p.b == negated(p.a);
+    equal += p.b == p.a;
+    half_turn_apart += std::fabs(hamilton(Quaternion{p.a.w, -p.a.x, -p.a.y, -p.a.z}, p.b).w) < 1e-15;
+  }
+  EXPECT_NEAR(antipodal / 20000.0, 0.08, 0.012);
+  EXPECT_NEAR(equal / 20000.0, 0.08, 0.012);
+  EXPECT_GT(half_turn_apart / 20000.0, 0.06);
+}
+
+TEST(Vectors, SpanEveryScaleFromMicroToMega) {
+  int zero = 0;
+  int decades[13] = {};
+  for (const Vec3& v : draw(vectors(), 50000)) {
+    const double n = length(v);
+    if (n == 0.0) {
+      ++zero;
+      continue;
+    }
+    ASSERT_GE(n, 1e-6 * (1 - 1e-12)) << vector_token(v);
+    ASSERT_LE(n, 1e6 * std::sqrt(3.0) * (1 + 1e-12)) << vector_token(v);
+    ++decades[std::min(12, static_cast<int>(std::floor(std::log10(n) + 6.0)))];
+  }
+  EXPECT_GT(zero, 50000 * 0.05);
+  for (int d = 0; d < 12; ++d) EXPECT_GT(decades[d], 50000 * 0.03) << "decade 1e" << d - 6;
+}
+
+TEST(BadInputs, AreBadAndUsableInputsAreUsable) {
+  for (const BadQuaternion& b : draw(bad_quaternions(), 5000)) ASSERT_TRUE(BadDomain{}(b.q)) << quaternion_token(b.q);
+  for (const UsableQuaternion& u : draw(usable_quaternions(), 5000)) ASSERT_TRUE(UsableDomain{}(u.q));
+  for (const TinyQuaternion& t : draw(tiny_quaternions(), 5000)) ASSERT_TRUE(TinyDomain{}(t.q));
+  int non_finite = 0;
+  for (const BadVec3& b : draw(bad_vectors(), 5000)) non_finite += !all_finite(b.v);
+  EXPECT_NEAR(non_finite / 5000.0, 0.6, 0.05);
+}
+
+// ---- shrinking ends at plain values -------------------------------------------------------
+
+TEST(Shrinking, AnyTurnOfTenDegreesOrMoreShrinksToAQuarterTurnAboutAnAxis) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto start = first_draw_where<Quaternion>(
+        unit_quaternions(),
+        [](const Quaternion& q) { return degrees_of(q) > 10.0 && axis_level(axis_angle_of(q).axis) == 2; }, seed);
+    const Quaternion end = shrink<Quaternion>(start, [](const Quaternion& q) { return degrees_of(q) >= 10.0; });
+    const AxisAngle aa = axis_angle_of(end);
+    EXPECT_EQ(axis_level(aa.axis), 0) << describe_rotation(end);
+    EXPECT_FALSE(points_negative(aa.axis)) << describe_rotation(end);
+    EXPECT_FALSE(aa.negative) << describe_rotation(end);
+    EXPECT_EQ(describe_angle(aa.radians), "90 deg") << quaternion_token(end);
+  }
+}
+
+TEST(Shrinking, ANearHalfTurnThatMustStayNearShrinksToAHalfTurn) {
+  const auto start = first_draw_where<Quaternion>(unit_quaternions(), [](const Quaternion& q) {
+    return q.w != 0.0 && std::fabs(axis_angle_of(q).radians - kPi) < 1e-6;
+  });
+  const Quaternion end =
+      shrink<Quaternion>(start, [](const Quaternion& q) { return std::fabs(axis_angle_of(q).radians - kPi) < 1e-6; });
+  EXPECT_EQ(end.w, 0.0) << quaternion_token(end);
+  EXPECT_EQ(axis_level(end.vec()), 0) << quaternion_token(end);
+}
+
+TEST(Shrinking, AFailureThatNeedsNegativeWShrinksToMinusIdentity) {
+  const auto start = first_draw_where<Quaternion>(unit_quaternions(), [](const Quaternion& q) { return q.w < -0.1; });
+  const Quaternion end = shrink<Quaternion>(start, [](const Quaternion& q) { return q.w < 0.0; });
+  EXPECT_EQ(end, (Quaternion{-1.0, 0.0, 0.0, 0.0})) << quaternion_token(end);
+}
+
+TEST(Shrinking, AnyLongVectorShrinksToAUnitAxis) {
+  const auto start = first_draw_where<Vec3>(vectors(), [](const Vec3& v) { return length(v) > 10.0; });
+  const Vec3 end = shrink<Vec3>(start, [](const Vec3& v) { return length(v) >= 1.0; });
+  EXPECT_EQ(vector_plainness(end), 1) << vector_token(end);
+  EXPECT_EQ(length(end), 1.0) << vector_token(end);
+}
+
+TEST(Shrinking, AnAntipodalPairStaysAntipodalAndShrinksToTheIdentity) {
+  const auto start = first_draw_where<RotationPair>(rotation_pairs(), [](const RotationPair& p) {
+    return p.b == negated(p.a) && p.a.w != 1.0;
+  });
+  const RotationPair end = shrink<RotationPair>(start, [](const RotationPair& p) { return p.b == negated(p.a); });
+  EXPECT_EQ(end.a, Quaternion::identity()) << Text<RotationPair>::token(end);
+  EXPECT_EQ(end.b, (Quaternion{-1.0, 0.0, 0.0, 0.0})) << Text<RotationPair>::token(end);
+}
+
+TEST(Shrinking, AYawBeyondFiftyDegreesShrinksToNinety) {
+  const auto start = first_draw_where<Yaw>(yaws(), [](const Yaw& y) { return std::fabs(y.degrees) > 60.0; });
+  const Yaw end = shrink<Yaw>(start, [](const Yaw& y) { return std::fabs(y.degrees) > 50.0; });
+  EXPECT_EQ(end.degrees, 90.0);
+}
+
+TEST(Shrinking, NumbersShrinkToFewerDigits) {
+  EXPECT_EQ(round_significant(0.123456, 1), 0.1);
+  EXPECT_EQ(round_significant(-374512.7, 2), -370000.0);
+  EXPECT_EQ(plainness(0.0), 0);
+  EXPECT_EQ(plainness(1.0), 1);
+  EXPECT_LT(plainness(3e-6), plainness(0.25));
+  for (double v : {0.7071067811865476, -12345.678, 3.3e-300, 1e6}) {
+    for (double c : plainer_numbers(v, [](double) { return true; })) EXPECT_LT(plainness(c), plainness(v)) << c;
+  }
+}
+
+// ---- tokens read back bit for bit ------------------------------------------------------------
+
+template <class T>
+void expect_round_trip(const rc::Gen<T>& gen) {
+  for (const T& value : draw(gen, 3000)) {
+    const std::string token = Text<T>::token(value);
+    Reader in(token);
+    T back;
+    ASSERT_NO_THROW(back = Text<T>::read(in)) << token;
+    EXPECT_TRUE(in.at_end()) << token;
+    EXPECT_EQ(Text<T>::token(back), token);
+  }
+}
+
+TEST(Tokens, ReadBackBitForBit) {
+  expect_round_trip(unit_quaternions());
+  expect_round_trip(vectors());
+  expect_round_trip(rotation_vectors());
+  expect_round_trip(axes());
+  expect_round_trip(yaws());
+  expect_round_trip(rotation_pairs());
+  expect_round_trip(yaw_frames());
+  expect_round_trip(fractions());
+  expect_round_trip(time_steps());
+  expect_round_trip(any_quaternions());
+  expect_round_trip(usable_quaternions());
+  expect_round_trip(tiny_quaternions());
+  expect_round_trip(bad_quaternions());
+  expect_round_trip(usable_vectors());
+  expect_round_trip(bad_vectors());
+  expect_round_trip(non_finite_vectors());
+  expect_round_trip(bad_frame_inputs());
+  expect_round_trip(usable_frame_inputs());
+}
+
+template <class T>
+void expect_rejected(const std::string& token) {
+  Reader in(token);
+  EXPECT_THROW(Text<T>::read(in), ParseError) << token;
+}
+
+TEST(Tokens, RejectValuesOutsideTheirDomain) {
+  expect_rejected<Quaternion>("[2, 0, 0, 0]");  // not unit
+  expect_rejected<Quaternion>("[1, 0, 0");      // unfinished
+  expect_rejected<Vec3>("(nan, 0, 0)");
+  expect_rejected<RotationVector>("(4, 0, 0)");  // longer than pi
+  expect_rejected<Fraction>("1.5");
+  expect_rejected<Yaw>("90");  // no unit
+  expect_rejected<BadQuaternion>("[1, 0, 0, 0]");
+  expect_rejected<UsableQuaternion>("[1e-300, 0, 0, 0]");
+  expect_rejected<BadFrameInput>("{[1, 0, 0, 0], (0, 0, 0)}");
+}
+
+}  // namespace
+}  // namespace transforms::properties

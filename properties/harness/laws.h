@@ -1,0 +1,133 @@
+// What a law body uses: failing a case with a reason, comparing within a
+// named tolerance, distances in our own arithmetic, and the guard that keeps
+// a broken toolkit from aborting a Debug build.
+#pragma once
+
+#include <rapidcheck.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include "../generators/text.h"
+#include "transforms/tolerances.h"
+
+namespace transforms::properties {
+
+/// The spacing of doubles at 1 (2.2e-16). Tolerances below are multiples of
+/// it, times the size of the numbers involved where that is the honest bound.
+inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// For laws that hold bit for bit, with the reason given where each is used.
+inline constexpr double kExact = 0.0;
+
+/// Fails the current case with a reason (RapidCheck shows it with the counterexample).
+[[noreturn]] inline void fail(const std::string& why) {
+  throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, why);
+}
+
+/// Marks a failure of a witness search that is not a witness (see TRANSFORMS_WITNESS).
+inline constexpr std::string_view kNotAWitness = "not a witness: ";
+
+/// For TRANSFORMS_WITNESS bodies: the claim is refuted by this case.
+[[noreturn]] inline void witness(const std::string& what) { fail("witness: " + what); }
+
+/// For TRANSFORMS_WITNESS bodies: this case breaks the claim for the wrong reason.
+[[noreturn]] inline void not_a_witness(const std::string& why) { fail(std::string(kNotAWitness) + why); }
+
+/// The largest error / tolerance seen per tolerance during one property's run.
+inline std::map<std::string, double, std::less<>>& closest_approach() {
+  static std::map<std::string, double, std::less<>> worst;
+  return worst;
+}
+
+inline void record_approach(std::string_view tolerance_name, double error, double tolerance) {
+  const double ratio = tolerance > 0.0 ? error / tolerance : (error == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
+  auto& worst = closest_approach();
+  const auto it = worst.find(tolerance_name);
+  if (it == worst.end()) {
+    worst.emplace(std::string(tolerance_name), ratio);
+  } else {
+    it->second = std::max(it->second, ratio);
+  }
+}
+
+struct NoDetails {
+  std::string operator()() const { return ""; }
+};
+
+/// Fails the case unless error <= tolerance (a NaN error fails). `details`, a
+/// callable returning a string, is evaluated only on failure.
+template <class Details = NoDetails>
+void require_within(std::string_view what, double error, double tolerance, std::string_view tolerance_name,
+                    Details details = {}) {
+  if (error <= tolerance) {
+    record_approach(tolerance_name, error, tolerance);
+    return;
+  }
+  std::string why = std::string(what) + " = " + number_token(error) + ", beyond " + std::string(tolerance_name) +
+                    " = " + number_token(tolerance);
+  const std::string more = details();
+  if (!more.empty()) why += "\n" + more;
+  fail(why);
+}
+
+/// require_within with the tolerance's own name.
+#define REQUIRE_WITHIN(what, error, tolerance, ...) \
+  ::transforms::properties::require_within(what, error, tolerance, #tolerance __VA_OPT__(, ) __VA_ARGS__)
+
+/// Fails the case with `why()` unless `ok`.
+template <class Why>
+void require(bool ok, Why why) {
+  if (!ok) fail(why());
+}
+
+// ---- distances, in our own arithmetic ------------------------------------------------
+
+inline double max_abs_diff(const Quaternion& a, const Quaternion& b) {
+  return std::max({std::fabs(a.w - b.w), std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
+}
+inline double max_abs_diff(const Vec3& a, const Vec3& b) {
+  return std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
+}
+inline double max_abs_diff(const Mat3& a, const Mat3& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < 9; ++i) d = std::max(d, std::fabs(a.m[i] - b.m[i]));
+  return d;
+}
+/// Distance between two quaternions as rotations: q and -q are the same one.
+inline double rotation_diff(const Quaternion& a, const Quaternion& b) {
+  return std::min(max_abs_diff(a, b), max_abs_diff(a, negated(b)));
+}
+inline Quaternion conjugated(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
+inline Mat3 product(const Mat3& a, const Mat3& b) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
+  }
+  return r;
+}
+inline Mat3 transposed(const Mat3& a) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r(i, j) = a(j, i);
+  }
+  return r;
+}
+inline Vec3 times(const Mat3& a, const Vec3& v) { return {dot(a.row(0), v), dot(a.row(1), v), dot(a.row(2), v)}; }
+
+/// Before a law hands a quaternion the toolkit computed (a product, a
+/// conversion) to a function that requires a unit one: a broken toolkit must
+/// fail the law here, with a counterexample, rather than abort a Debug build.
+inline void require_unit(std::string_view what, const Quaternion& q) {
+  const double n = length4(q);
+  if (!(std::fabs(n - 1.0) <= kUnitNormTolerance)) {
+    fail(std::string(what) + " = " + quaternion_token(q) + " is not unit (norm " + number_token(n) +
+         "), though the toolkit computed it from unit input");
+  }
+}
+
+}  // namespace transforms::properties

@@ -1,0 +1,166 @@
+// Laws of the quaternion unit (quaternion.h): the Hamilton product, the
+// conjugate, normalization and its checked twin, the canonical sign.
+//
+// Generated rotations are unit to within ~2 eps (they are built with sqrt,
+// sin and cos, or are exact); every tolerance below starts from that.
+#include <cmath>
+#include <string>
+
+#include "generators/text.h"
+#include "harness/property.h"
+#include "transforms/quaternion.h"
+#include "transforms/rotation.h"
+
+namespace transforms::properties {
+namespace {
+
+/// | |a b| - 1 | for unit a, b: each input's norm is 1 to ~2 eps, each product
+/// component is a four-term sum whose terms total at most 1 in magnitude
+/// (Cauchy-Schwarz), adding ~2 eps to the norm, and our own norm adds ~1.5
+/// eps more: ~6 eps in all. A wrong sign in any one term moves it by O(1).
+constexpr double kProductNormTol = 6 * kEps;
+
+/// q q* against the identity: w = |q|^2 is 1 to 2 (|q| - 1) + 1 eps ~ 5 eps; the
+/// vector part cancels exactly (w x - x w, y z - z y).
+constexpr double kInverseTol = 5 * kEps;
+
+/// q* (q v q*) q against v, relative to |v|: two sandwiches, each ~6 eps of
+/// |v| (two Hamilton products of four-term sums), each scaled by |q|^2.
+constexpr double kConjugateRoundTripTol = 12 * kEps;
+
+/// (a b) c against a (b c), component-wise: each side is two products, each
+/// product a four-term sum with terms totalling at most 1, ~1.5 eps per
+/// product: ~6 eps between the two sides.
+constexpr double kAssociativeTol = 6 * kEps;
+
+/// Products of commuting rotations (same axis) agree to a few ulps; a
+/// difference above this is a genuine failure to commute, not rounding.
+constexpr double kCommuteTol = 64 * kEps;
+
+/// normalize(normalize(q)) against normalize(q): the second pass divides a
+/// quaternion of norm 1 +- 2.5 eps by its norm (itself ~1.5 eps off),
+/// moving each component by up to ~4 eps.
+constexpr double kIdempotentTol = 4 * kEps;
+
+/// normalize(q) against q / |q| computed by us (overflow-safe): both are a
+/// sum of squares, a sqrt, a division and a product, each ~2.5 eps from exact.
+constexpr double kNormalizeTol = 6 * kEps;
+
+// ---- the Hamilton product -------------------------------------------------------------
+
+TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion& b)) {
+  const Quaternion ab = quat_multiply(a, b);
+  REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length4(ab) - 1.0), kProductNormTol,
+                 [&] { return "a b = " + quaternion_token(ab); });
+}
+
+TRANSFORMS_PROPERTY(QuatMultiply, TimesConjugateIsIdentity, (const Quaternion& q)) {
+  const Quaternion product = quat_multiply(q, quat_conjugate(q));
+  REQUIRE_WITHIN("max |q q* - identity|", max_abs_diff(product, Quaternion::identity()), kInverseTol,
+                 [&] { return "q q* = " + quaternion_token(product); });
+}
+
+TRANSFORMS_PROPERTY(QuatMultiply, IsAssociative, (const Quaternion& a, const Quaternion& b, const Quaternion& c)) {
+  const Quaternion left = quat_multiply(quat_multiply(a, b), c);
+  const Quaternion right = quat_multiply(a, quat_multiply(b, c));
+  REQUIRE_WITHIN("max |(a b) c - a (b c)|", max_abs_diff(left, right), kAssociativeTol, [&] {
+    return "(a b) c = " + quaternion_token(left) + "\na (b c) = " + quaternion_token(right);
+  });
+}
+
+TRANSFORMS_PROPERTY(QuatMultiply, IdentityIsNeutral, (const Quaternion& q)) {
+  // Exact: every product with a 1 or a 0 is exact, and adding exact zeros
+  // changes nothing (including q's subnormal components).
+  const Quaternion left = quat_multiply(Quaternion::identity(), q);
+  const Quaternion right = quat_multiply(q, Quaternion::identity());
+  REQUIRE_WITHIN("max |1 q - q|", max_abs_diff(left, q), kExact, [&] { return "1 q = " + quaternion_token(left); });
+  REQUIRE_WITHIN("max |q 1 - q|", max_abs_diff(right, q), kExact, [&] { return "q 1 = " + quaternion_token(right); });
+}
+
+TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Quaternion& b)) {
+  // Claim (false): a b == b a for all rotations. The smallest refutation
+  // shrinking finds reads like "90 deg about +x, 90 deg about +y".
+  const Quaternion ab = quat_multiply(a, b);
+  const Quaternion ba = quat_multiply(b, a);
+  const double gap = max_abs_diff(ab, ba);
+  if (gap > kCommuteTol) {
+    witness("a b = " + quaternion_token(ab) + " but b a = " + quaternion_token(ba) + " (max gap " +
+            number_token(gap) + ")");
+  }
+}
+
+// ---- the conjugate ------------------------------------------------------------------------
+
+TRANSFORMS_PROPERTY(QuatConjugate, UndoesRotation, (const Quaternion& q, const Vec3& v)) {
+  const Vec3 there = rotate_vector(q, v);
+  const Vec3 back = rotate_vector(quat_conjugate(q), there);
+  REQUIRE_WITHIN("max |q* (q v q*) q - v| / |v|", max_abs_diff(back, v), kConjugateRoundTripTol * length(v),
+                 [&] { return "back = " + vector_token(back); });
+}
+
+// ---- normalization ----------------------------------------------------------------------
+
+TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
+  const Quaternion once = normalize(input.q);
+  const Quaternion twice = normalize(once);
+  REQUIRE_WITHIN("max |normalize(normalize(q)) - normalize(q)|", max_abs_diff(twice, once), kIdempotentTol, [&] {
+    return "normalize(q) = " + quaternion_token(once) + "\nnormalize(normalize(q)) = " + quaternion_token(twice);
+  });
+}
+
+TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& input)) {
+  const Quaternion got = normalize(input.q);
+  const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
+  REQUIRE_WITHIN("max |normalize(q) - q / |q||", max_abs_diff(got, expected), kNormalizeTol, [&] {
+    return "normalize(q) = " + quaternion_token(got) + "\nq / |q|      = " + quaternion_token(expected);
+  });
+}
+
+TRANSFORMS_PROPERTY(Normalize, TinyBecomesIdentity, (const TinyQuaternion& input)) {
+  // Documented (mju_normalize4's rule): below kMinNorm there is no direction
+  // to keep, and the answer is exactly the identity.
+  const Quaternion got = normalize(input.q);
+  require(got == Quaternion::identity(), [&] { return "normalize(q) = " + quaternion_token(got); });
+}
+
+TRANSFORMS_PROPERTY(NormalizeChecked, RejectsZeroAndNonFinite, (const BadQuaternion& input)) {
+  const Result<Quaternion> got = normalize_checked(input.q);
+  require(!got.ok(), [&] { return "accepted, returning " + quaternion_token(got.value()); });
+  const ErrorCode expected = all_finite(input.q) ? ErrorCode::kZeroNorm : ErrorCode::kNonFinite;
+  require(got.error().code == expected, [&] {
+    return "error code " + std::string(to_string(got.error().code)) + ", expected " +
+           std::string(to_string(expected)) + " (message: " + got.error().message + ")";
+  });
+  require(got.error().message.rfind("normalize_checked", 0) == 0,
+          [&] { return "the message does not name normalize_checked: " + got.error().message; });
+}
+
+TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuaternion& input)) {
+  const Result<Quaternion> got = normalize_checked(input.q);
+  require(got.ok(), [&] { return "rejected: " + got.error().message; });
+  const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
+  REQUIRE_WITHIN("max |normalize_checked(q) - q / |q||", max_abs_diff(got.value(), expected), kNormalizeTol,
+                 [&] { return "normalize_checked(q) = " + quaternion_token(got.value()); });
+}
+
+// ---- the canonical sign ------------------------------------------------------------------
+
+TRANSFORMS_PROPERTY(Canonical, SameForAntipodes, (const Quaternion& q)) {
+  // Exact: canonical only negates, and negation is exact.
+  const Quaternion from_q = canonical(q);
+  const Quaternion from_minus_q = canonical(quat_negate(q));
+  require(from_q == from_minus_q, [&] {
+    return "canonical(q) = " + quaternion_token(from_q) + " but canonical(-q) = " + quaternion_token(from_minus_q);
+  });
+}
+
+TRANSFORMS_PROPERTY(Canonical, PicksTheNonNegativeForm, (const Quaternion& q)) {
+  const Quaternion c = canonical(q);
+  require(c == q || c == negated(q), [&] { return "canonical(q) = " + quaternion_token(c) + " is neither q nor -q"; });
+  require(!is_negative_form(c), [&] {
+    return "canonical(q) = " + quaternion_token(c) + " has w < 0 (or w == 0 and a negative leading component)";
+  });
+}
+
+}  // namespace
+}  // namespace transforms::properties
