@@ -149,7 +149,7 @@ Eigen::Quaterniond eigen_rotation() {
 // The baseline: R * V, Eigen's general matrix product.
 void BM_EigenMatrixProduct(benchmark::State& state) {
   const Eigen::Matrix3Xd v = eigen_vectors(vectors_of(state));
-  Eigen::Matrix3Xd out(3, v.cols());
+  Eigen::Matrix3Xd out = Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
   Eigen::Quaterniond q = eigen_rotation();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
@@ -166,7 +166,7 @@ BENCHMARK(BM_EigenMatrixProduct)->Apply(sweep);
 // than its general product; reported so that Eigen's best is on the table.
 void BM_EigenLazyProduct(benchmark::State& state) {
   const Eigen::Matrix3Xd v = eigen_vectors(vectors_of(state));
-  Eigen::Matrix3Xd out(3, v.cols());
+  Eigen::Matrix3Xd out = Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
   Eigen::Quaterniond q = eigen_rotation();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);

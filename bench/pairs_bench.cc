@@ -148,7 +148,7 @@ const EigenInputs& eigen_inputs() {
 void BM_EigenQuatTimesVec(benchmark::State& state) {
   const std::size_t n = pairs_of(state);
   const auto& in = eigen_inputs();
-  std::vector<Eigen::Vector3d> out(n);
+  std::vector<Eigen::Vector3d> out(n, Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i] * in.vecs[i];
     benchmark::DoNotOptimize(out.data());
@@ -161,7 +161,7 @@ BENCHMARK(BM_EigenQuatTimesVec)->Apply(stream_lengths);
 void BM_EigenToRotationMatrixTimesVec(benchmark::State& state) {
   const std::size_t n = pairs_of(state);
   const auto& in = eigen_inputs();
-  std::vector<Eigen::Vector3d> out(n);
+  std::vector<Eigen::Vector3d> out(n, Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i].toRotationMatrix() * in.vecs[i];
     benchmark::DoNotOptimize(out.data());

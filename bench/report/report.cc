@@ -85,7 +85,7 @@ constexpr Described kPairRows[] = {
     {"BM_EigenToRotationMatrixTimesVec", "Eigen `q.toRotationMatrix() * v`"},
     {"BM_RotatePairsSoa", "`rotate_pairs`, struct of arrays (ours, batch)"},
     {"BM_RotatePairsAos", "`rotate_pairs`, arrays of Quaternion/Vec3 (ours, batch)"},
-    {"BM_PlainPairsLoopSoa", "plain SoA loop, inline (reference)"},
+    {"BM_PlainPairsLoopSoa", "plain SoA loop (reference)"},
 };
 
 constexpr Described kSweepRows[] = {
@@ -96,7 +96,7 @@ constexpr Described kSweepRows[] = {
     {"BM_MjuQuat2MatOnceThenRotVecMat", "`mju_quat2Mat` once + `mju_rotVecMat`"},
     {"BM_EigenMatrixProduct", "Eigen `R * V` (3×N product)"},
     {"BM_EigenLazyProduct", "Eigen `R.lazyProduct(V)`"},
-    {"BM_PlainSoaLoop", "plain SoA loop, inline (reference)"},
+    {"BM_PlainSoaLoop", "plain SoA loop (reference)"},
     {"BM_RotateVectorsSoa", "`rotate_vectors` SoA, kAuto (ours)"},
     {"BM_RotateVectorsSoaSandwich", "`rotate_vectors` SoA, kSandwich"},
     {"BM_RotateVectorsSoaMatrix", "`rotate_vectors` SoA, kMatrix"},
@@ -199,20 +199,26 @@ Series series(const BenchmarkRun& run, const std::string& base) {
 }
 
 std::optional<std::int64_t> crossover(const Series& sandwich, const Series& matrix) {
-  std::vector<std::int64_t> common;
-  for (const auto& [n, unused] : sandwich.points) {
-    static_cast<void>(unused);
-    if (matrix.at(n)) common.push_back(n);
+  constexpr std::size_t kInARow = 3;
+  std::vector<std::pair<std::int64_t, bool>> ahead;  // (N, matrix >= sandwich) at each shared N
+  for (const auto& [n, v] : sandwich.points) {
+    if (const auto m = matrix.at(n)) ahead.emplace_back(n, *m >= v);
   }
-  if (common.empty()) return std::nullopt;
-  // Walk down from the largest N while the matrix keeps up; the last N walked
-  // is where it wins for good.
-  std::optional<std::int64_t> from;
-  for (auto it = common.rbegin(); it != common.rend(); ++it) {
-    if (*matrix.at(*it) < *sandwich.at(*it)) break;
-    from = *it;
+  for (std::size_t i = 0; i < ahead.size(); ++i) {
+    const std::size_t end = std::min(ahead.size(), i + kInARow);
+    bool all = true;
+    for (std::size_t j = i; j < end; ++j) all = all && ahead[j].second;
+    if (all) return ahead[i].first;
   }
-  return from;
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> first_win(const Series& sandwich, const Series& matrix) {
+  for (const auto& [n, v] : sandwich.points) {
+    const auto m = matrix.at(n);
+    if (m && *m >= v) return n;
+  }
+  return std::nullopt;
 }
 
 std::vector<Goal> goals(const BenchmarkRun& run) {
@@ -278,16 +284,19 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
           times(ratio(run, name, "BM_PlainSoaLoop/256")) + " |\n";
   }
 
-  md += "\n#### Crossover: the matrix, built once, is at least as fast as the sandwich per vector from N on\n\n";
-  md += "| comparison | crossover N | matrix ÷ sandwich at N = 1 | at N = 256 |\n|---|--:|--:|--:|\n";
+  md += "\n#### Crossover: from which N the matrix, built once, beats the sandwich per vector\n\n";
+  md += "Crossover: the first N where the matrix is at least as fast and stays so at the next two measured N.\n\n";
+  md += "| comparison | crossover N | first N where the matrix is ahead | matrix ÷ sandwich at N = 1 | at N = 256 |\n"
+        "|---|--:|--:|--:|--:|\n";
   for (const CrossoverRow& row : kCrossovers) {
     const Series s = series(run, row.sandwich), m = series(run, row.matrix);
     if (s.points.empty() || m.points.empty()) continue;
     const auto n = crossover(s, m);
     const auto r1 = ratio(run, std::string(row.matrix) + "/1", std::string(row.sandwich) + "/1");
     const auto r256 = ratio(run, std::string(row.matrix) + "/256", std::string(row.sandwich) + "/256");
-    md += std::string("| ") + row.what + " | " + (n ? std::to_string(*n) : "never") + " | " + times(r1) + " | " +
-          times(r256) + " |\n";
+    const auto first = first_win(s, m);
+    add(md, {"| ", row.what, " | ", n ? std::to_string(*n) : "never", " | ",
+             first ? std::to_string(*first) : "never", " | ", times(r1), " | ", times(r256), " |\n"});
   }
   md += "\nThe library's `kMatrixCrossover` (kAuto's switch) is " + std::to_string(kMatrixCrossover) + ".\n";
 

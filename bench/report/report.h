@@ -44,11 +44,18 @@ struct Series {
 /// The sweep of base name `base` ("BM_X" for the entries "BM_X/<N>").
 Series series(const BenchmarkRun& run, const std::string& base);
 
-/// The smallest measured N from which `matrix` is at least as fast as
-/// `sandwich` at every larger measured N (both measured at the same N values).
-/// nullopt if the matrix is slower at the largest N (it never wins for good),
-/// or if the two share no N.
+/// The crossover: the smallest N (of those both series measured) at which
+/// `matrix` is at least as fast as `sandwich` and stays so at the next two
+/// measured N (or at all of them, near the end of the sweep). Three readings
+/// in a row is a crossing; one noisy reading a decade further on, on a shared
+/// and loaded machine, must not move the answer by a decade. nullopt if there
+/// is no such N.
 std::optional<std::int64_t> crossover(const Series& sandwich, const Series& matrix);
+
+/// The smallest measured N at which `matrix` is at least as fast as
+/// `sandwich`, whatever happens at larger N; nullopt if at none. Where it is
+/// smaller than crossover(), the two are within noise of each other in between.
+std::optional<std::int64_t> first_win(const Series& sandwich, const Series& matrix);
 
 /// A goal of the issue: ours / reference >= target.
 struct Goal {

@@ -35,12 +35,28 @@ TEST(CrossoverTest, AWinBeforeALaterLossDoesNotCount) {
   const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}});
   const Series matrix = make_series({{1, 12}, {2, 9}, {4, 11}, {8, 30}});
   EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{4});
+  EXPECT_EQ(first_win(sandwich, matrix), std::int64_t{1});  // the noisy win is still reported as the first
+}
+
+TEST(CrossoverTest, ALateNoisyDipDoesNotMoveIt) {
+  const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}, {16, 10}, {32, 10}, {64, 10}, {128, 10}});
+  const Series matrix = make_series({{1, 5}, {2, 11}, {4, 12}, {8, 13}, {16, 14}, {32, 15}, {64, 9}, {128, 16}});
+  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{2});
+}
+
+TEST(CrossoverTest, TwoInARowAreNotEnoughBeforeTheEnd) {
+  const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}, {16, 10}});
+  const Series matrix = make_series({{1, 11}, {2, 11}, {4, 9}, {8, 5}, {16, 20}});
+  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{16});  // ahead at the last N, and nothing follows it
+  EXPECT_EQ(first_win(sandwich, matrix), std::int64_t{1});
 }
 
 TEST(CrossoverTest, NoneWhenTheMatrixLosesAtTheLargestN) {
   const Series sandwich = make_series({{1, 10}, {2, 10}});
   const Series matrix = make_series({{1, 20}, {2, 9}});
   EXPECT_EQ(crossover(sandwich, matrix), std::nullopt);
+  EXPECT_EQ(first_win(sandwich, matrix), std::int64_t{1});
+  EXPECT_EQ(first_win(sandwich, make_series({{1, 9}, {2, 9}})), std::nullopt);
 }
 
 TEST(CrossoverTest, OnlySharedNCount) {

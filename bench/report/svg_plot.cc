@@ -35,7 +35,7 @@ constexpr Style kStyles[] = {
     {"BM_MjuRotVecQuatPerVector", "mju_rotVecQuat per vector", "#7f7f7f", "2 3", 1.8},
     {"BM_EigenMatrixProduct", "Eigen R * V (3×N product)", "#9467bd", "", 1.8},
     {"BM_EigenLazyProduct", "Eigen R.lazyProduct(V)", "#e377c2", "2 3", 1.8},
-    {"BM_PlainSoaLoop", "plain SoA loop, inline (reference)", "#111111", "1 3", 2.6},
+    {"BM_PlainSoaLoop", "plain SoA loop (reference)", "#111111", "1 3", 2.6},
     {"BM_RotateVectorsAos", "rotate_vectors, Vec3 array (ours)", "#2ca02c", "", 2.2},
     {"BM_RotateVectorsSoa", "rotate_vectors, SoA (ours, batch)", "#1f77b4", "", 3.0},
 };

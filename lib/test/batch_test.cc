@@ -370,6 +370,26 @@ TEST(Vec3ArraysTest, RoundTripsThroughVec3s) {
   EXPECT_EQ(soa.to_vec3s(), vs);
 }
 
+TEST(Vec3ArraysTest, ArraysNeverStartAMultipleOf4KiBApart) {
+  // 4096 doubles is 32 KiB: packed back to back, x[i], y[i] and z[i] (and a
+  // QuaternionArrays' four) would share a cache set; measured, the batch then
+  // ran at 0.6x. Includes the sizes where packing lands on 2 KiB and 4 KiB.
+  const auto bytes = [](const double* p, const double* q) {
+    return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(q) - reinterpret_cast<std::uintptr_t>(p));
+  };
+  for (std::size_t n : {1, 7, 248, 256, 511, 512, 4088, 4096, 4099, 65536}) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    const Vec3Arrays a(n);
+    const QuaternionArrays q(n);
+    const std::size_t gap = bytes(a.view().x.data(), a.view().y.data());
+    EXPECT_EQ(gap, bytes(a.view().y.data(), a.view().z.data()));
+    EXPECT_EQ(gap, bytes(q.view().w.data(), q.view().x.data()));
+    EXPECT_GE(gap, n * sizeof(double));  // no overlap
+    EXPECT_EQ(gap % 64, 0u);             // each array starts at the same offset in a line
+    for (std::size_t k = 1; k <= 3; ++k) EXPECT_NE(k * gap % 4096, 0u) << "arrays 0 and " << k;
+  }
+}
+
 TEST(QuaternionArraysTest, DefaultsToIdentityAndRoundTrips) {
   const QuaternionArrays ids(2);
   EXPECT_EQ(ids.get(1), Quaternion::identity());
