@@ -201,6 +201,22 @@ TEST(Metrics, SameSeedReplaysAndAnotherSeedRecordsIt) {
   EXPECT_EQ(c.metrics.at("seed").get<int>(), 100);
 }
 
+TEST(Metrics, SeedChangesTheDraws) {
+  // The only seed-dependent outputs are the unrounded residues on stdout.
+  // They are a few ulps, so two seeds can print the same figures; for these
+  // three fixed seeds they do not all coincide (if the seed were ignored,
+  // they would).
+  std::vector<std::string> blocks;
+  for (const char* seed : {"1", "2", "3"}) {
+    const DemoRun run({"--seed", seed, "--samples", "64", "--no-svg"});
+    ASSERT_EQ(run.done.status, 0) << run.done.err;
+    const std::size_t from = run.done.out.find("checked"), to = run.done.out.find("pusher");
+    ASSERT_LT(from, to);
+    blocks.push_back(run.done.out.substr(from, to - from));
+  }
+  EXPECT_FALSE(blocks[0] == blocks[1] && blocks[1] == blocks[2]) << blocks[0];
+}
+
 TEST(Stdout, PrintsBannerResiduesPusherAndPaths) {
   const DemoRun run({});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
@@ -430,6 +446,9 @@ struct BadInput {
   std::vector<std::string> args;
   std::vector<std::string> message_mentions;
 };
+
+// gtest prints a parameter by name, not as bytes.
+void PrintTo(const BadInput& input, std::ostream* os) { *os << input.name; }
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
