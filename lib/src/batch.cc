@@ -102,6 +102,8 @@ bool check_arrays(const char* function, const std::array<Extent, kInputs + kOutp
 struct Sandwich {
   double w, ux, uy, uz;
 
+  explicit Sandwich(const Quaternion& q) : w(q.w), ux(q.x), uy(q.y), uz(q.z) {}
+
   void apply(double vx, double vy, double vz, double& ox, double& oy, double& oz) const {
     const double tx = w * vx + uy * vz - uz * vy;
     const double ty = w * vy + uz * vx - ux * vz;
@@ -142,16 +144,24 @@ struct Matrix {
   }
 };
 
+// The one-rotation kernels take the quaternion as four doubles (passed in
+// registers) and build the operator inside: passed as a struct, by value, it
+// went through memory, and under -march=native its vectorized store followed
+// by scalar reloads cost more than the whole matrix (measured: N = 1 at 20 ns
+// against 8).
 template <class Op>
-[[gnu::noinline]] void soa_kernel(const Op op, std::size_t n, const double* __restrict vx, const double* __restrict vy,
-                const double* __restrict vz, double* __restrict ox, double* __restrict oy,
-                double* __restrict oz) {
+[[gnu::noinline]] void soa_kernel(double qw, double qx, double qy, double qz, std::size_t n,
+                                  const double* __restrict vx, const double* __restrict vy,
+                                  const double* __restrict vz, double* __restrict ox, double* __restrict oy,
+                                  double* __restrict oz) {
+  const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) op.apply(vx[i], vy[i], vz[i], ox[i], oy[i], oz[i]);
 }
 
 template <class Op>
-[[gnu::noinline]] void soa_kernel_in_place(const Op op, std::size_t n, double* __restrict x, double* __restrict y,
-                         double* __restrict z) {
+[[gnu::noinline]] void soa_kernel_in_place(double qw, double qx, double qy, double qz, std::size_t n,
+                                           double* __restrict x, double* __restrict y, double* __restrict z) {
+  const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) {
     const double vx = x[i], vy = y[i], vz = z[i];
     op.apply(vx, vy, vz, x[i], y[i], z[i]);
@@ -159,12 +169,16 @@ template <class Op>
 }
 
 template <class Op>
-[[gnu::noinline]] void aos_kernel(const Op op, std::size_t n, const Vec3* __restrict v, Vec3* __restrict out) {
+[[gnu::noinline]] void aos_kernel(double qw, double qx, double qy, double qz, std::size_t n,
+                                  const Vec3* __restrict v, Vec3* __restrict out) {
+  const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) op.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
 }
 
 template <class Op>
-[[gnu::noinline]] void aos_kernel_in_place(const Op op, std::size_t n, Vec3* __restrict v) {
+[[gnu::noinline]] void aos_kernel_in_place(double qw, double qx, double qy, double qz, std::size_t n,
+                                           Vec3* __restrict v) {
+  const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 in = v[i];
     op.apply(in.x, in.y, in.z, v[i].x, v[i].y, v[i].z);
@@ -177,7 +191,7 @@ template <class Op>
                       const double* __restrict vy, const double* __restrict vz, double* __restrict ox,
                       double* __restrict oy, double* __restrict oz) {
   for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s{qw[i], qx[i], qy[i], qz[i]};
+    const Sandwich s(Quaternion{qw[i], qx[i], qy[i], qz[i]});
     s.apply(vx[i], vy[i], vz[i], ox[i], oy[i], oz[i]);
   }
 }
@@ -186,7 +200,7 @@ template <class Op>
                                const double* __restrict qy, const double* __restrict qz, double* __restrict x,
                                double* __restrict y, double* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s{qw[i], qx[i], qy[i], qz[i]};
+    const Sandwich s(Quaternion{qw[i], qx[i], qy[i], qz[i]});
     const double vx = x[i], vy = y[i], vz = z[i];
     s.apply(vx, vy, vz, x[i], y[i], z[i]);
   }
@@ -195,14 +209,14 @@ template <class Op>
 [[gnu::noinline]] void pairs_aos_kernel(std::size_t n, const Quaternion* __restrict q, const Vec3* __restrict v,
                       Vec3* __restrict out) {
   for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s{q[i].w, q[i].x, q[i].y, q[i].z};
+    const Sandwich s(q[i]);
     s.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
   }
 }
 
 [[gnu::noinline]] void pairs_aos_kernel_in_place(std::size_t n, const Quaternion* __restrict q, Vec3* __restrict v) {
   for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s{q[i].w, q[i].x, q[i].y, q[i].z};
+    const Sandwich s(q[i]);
     const Vec3 in = v[i];
     s.apply(in.x, in.y, in.z, v[i].x, v[i].y, v[i].z);
   }
@@ -221,21 +235,22 @@ bool use_matrix(BatchMethod method, std::size_t n) {
 }
 
 template <class Op>
-void rotate_soa(const Op& op, bool in_place, Vec3ArraysConstView v_b, Vec3ArraysView v_a) {
+void rotate_soa(const Quaternion& q, bool in_place, Vec3ArraysConstView v_b, Vec3ArraysView v_a) {
   const std::size_t n = v_b.x.size();
   if (in_place) {
-    soa_kernel_in_place(op, n, v_a.x.data(), v_a.y.data(), v_a.z.data());
+    soa_kernel_in_place<Op>(q.w, q.x, q.y, q.z, n, v_a.x.data(), v_a.y.data(), v_a.z.data());
   } else {
-    soa_kernel(op, n, v_b.x.data(), v_b.y.data(), v_b.z.data(), v_a.x.data(), v_a.y.data(), v_a.z.data());
+    soa_kernel<Op>(q.w, q.x, q.y, q.z, n, v_b.x.data(), v_b.y.data(), v_b.z.data(), v_a.x.data(), v_a.y.data(),
+                   v_a.z.data());
   }
 }
 
 template <class Op>
-void rotate_aos(const Op& op, bool in_place, std::span<const Vec3> v_b, std::span<Vec3> v_a) {
+void rotate_aos(const Quaternion& q, bool in_place, std::span<const Vec3> v_b, std::span<Vec3> v_a) {
   if (in_place) {
-    aos_kernel_in_place(op, v_a.size(), v_a.data());
+    aos_kernel_in_place<Op>(q.w, q.x, q.y, q.z, v_a.size(), v_a.data());
   } else {
-    aos_kernel(op, v_b.size(), v_b.data(), v_a.data());
+    aos_kernel<Op>(q.w, q.x, q.y, q.z, v_b.size(), v_b.data(), v_a.data());
   }
 }
 
@@ -265,9 +280,9 @@ void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView
       "rotate_vectors", {extent(v_b.x), extent(v_b.y), extent(v_b.z), extent(v_a.x), extent(v_a.y), extent(v_a.z)},
       {0, 1, 2}, {"v_b.x", "v_b.y", "v_b.z", "v_a.x", "v_a.y", "v_a.z"});
   if (use_matrix(method, v_b.x.size())) {
-    rotate_soa(Matrix(q), in_place, v_b, v_a);
+    rotate_soa<Matrix>(q, in_place, v_b, v_a);
   } else {
-    rotate_soa(Sandwich{q.w, q.x, q.y, q.z}, in_place, v_b, v_a);
+    rotate_soa<Sandwich>(q, in_place, v_b, v_a);
   }
 }
 
@@ -275,9 +290,9 @@ void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Ve
   TRANSFORMS_ASSERT_UNIT(q);
   const bool in_place = check_arrays<1, 1>("rotate_vectors", {extent(v_b), extent(v_a)}, {0}, {"v_b", "v_a"});
   if (use_matrix(method, v_b.size())) {
-    rotate_aos(Matrix(q), in_place, v_b, v_a);
+    rotate_aos<Matrix>(q, in_place, v_b, v_a);
   } else {
-    rotate_aos(Sandwich{q.w, q.x, q.y, q.z}, in_place, v_b, v_a);
+    rotate_aos<Sandwich>(q, in_place, v_b, v_a);
   }
 }
 
