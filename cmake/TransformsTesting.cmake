@@ -147,6 +147,8 @@ endfunction()
 # The mutant toolkit is linked whole-archive, so every toolkit symbol resolves
 # to it even if another library on the link line drags in the real toolkit.
 # Fails at configure time if no library source mentions the definition.
+# The variable TRANSFORMS_MUTANT_LINK_OPTIONS, if set by the caller, is added
+# to every mutant executable's link (mutants/ uses it to pick a faster linker).
 # Sets, on target transforms_mutant_<id>: TRANSFORMS_MUTANT_DEFINE,
 # TRANSFORMS_MUTANT_SOURCES and TRANSFORMS_MUTANT_EXECUTABLES (suite=target
 # pairs), and appends <id> to the global property TRANSFORMS_MUTANTS.
@@ -205,6 +207,9 @@ function(transforms_add_mutant id)
       endif()
     endforeach()
     target_link_libraries(${exe} PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,${library}> ${libraries})
+    if(TRANSFORMS_MUTANT_LINK_OPTIONS)
+      target_link_options(${exe} PRIVATE ${TRANSFORMS_MUTANT_LINK_OPTIONS})
+    endif()
     set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${id}
       OUTPUT_NAME ${base})
     set_property(TARGET ${library} APPEND PROPERTY TRANSFORMS_MUTANT_EXECUTABLES "${base}=${exe}")

@@ -40,6 +40,14 @@ foreach(header IN LISTS headers)
 endforeach()
 
 # --- built once, relinked per mutant ----------------------------------------------
+# A run relinks every suite once per mutant (hundreds of small links); gold does
+# each in well under half the time of the default linker. Only the mutant
+# executables use it; the shipped library and the suites are untouched.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=gold" TRANSFORMS_LINKER_HAS_GOLD)
+if(TRANSFORMS_LINKER_HAS_GOLD)
+  set(TRANSFORMS_MUTANT_LINK_OPTIONS -fuse-ld=gold)
+endif()
 transforms_add_mutation_test(mutation_signature_test signature_test.cc LINK transforms::mujoco_adapter)
 transforms_add_mutation_program(mutation_scene scene.cc LINK transforms::mujoco_adapter nlohmann_json::nlohmann_json)
 
@@ -151,7 +159,7 @@ target_link_libraries(mutation_fake_suite PRIVATE GTest::gtest)
 transforms_set_warnings(mutation_fake_suite)
 set(fake_dir ${CMAKE_CURRENT_BINARY_DIR}/selftest)
 set(fake_copies)
-foreach(mode IN ITEMS pass fail crash hang scene)
+foreach(mode IN ITEMS pass fail crash hang flood scene)
   list(APPEND fake_copies ${fake_dir}/mutation_fake_suite_${mode})
 endforeach()
 add_custom_command(OUTPUT ${fake_copies}
@@ -160,6 +168,7 @@ add_custom_command(OUTPUT ${fake_copies}
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_fail
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_crash
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_hang
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_flood
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_scene
   DEPENDS mutation_fake_suite VERBATIM)
 add_custom_target(mutation_fake_suites DEPENDS ${fake_copies})
@@ -168,7 +177,7 @@ function(_mutation_fake_manifest path baseline)
   foreach(pair IN ITEMS as-documented:FAKE_AS_DOCUMENTED:fail documented-survivor:FAKE_DOCUMENTED_SURVIVOR:pass
                         crash:FAKE_CRASH:crash hang:FAKE_HANG:hang wrong-signature:FAKE_WRONG_SIGNATURE:fail
                         wrong-magnitude:FAKE_WRONG_MAGNITUDE:fail false-equivalent:FAKE_FALSE_EQUIVALENT:fail
-                        misspelt-pattern:FAKE_MISSPELT_PATTERN:fail)
+                        misspelt-pattern:FAKE_MISSPELT_PATTERN:fail flood:FAKE_FLOOD:flood)
     string(REPLACE ":" ";" pair "${pair}")
     list(GET pair 0 id)
     list(GET pair 1 define)

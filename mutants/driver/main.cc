@@ -19,6 +19,7 @@
 #include <functional>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -130,20 +131,34 @@ int run(int argc, char** argv) {
   std::string manifest_path, output_dir;
   int jobs = 2;
   double time_factor = 10.0;
-  double min_time_limit = 3.0;
+  // The floor is not start-up jitter alone: a failing suite can take far longer
+  // than it does passing (unit_batch_test writes 26 MB of failure messages for
+  // one failing test, ~2.5 s against 0.03 s green).
+  double min_time_limit = 10.0;
   double baseline_time_limit = 600.0;
-  std::uint64_t rc_seed = 20260503;
+  std::optional<std::uint64_t> rc_seed;
   std::vector<std::string> only;
+  double output_limit_mb = 32.0;
   app.add_option("--manifest", manifest_path, "manifest.json written by mutants/CMakeLists.txt")->required();
   app.add_option("--jobs", jobs, "suites run at once")->check(CLI::Range(1, 64));
   app.add_option("--time-factor", time_factor, "a mutant's suite may take this many times its baseline time")
       ->check(CLI::PositiveNumber);
-  app.add_option("--min-time-limit", min_time_limit, "seconds; floor of the time limit (process start-up jitter)")
+  app.add_option("--min-time-limit", min_time_limit, "seconds; floor of the time limit")
       ->check(CLI::PositiveNumber);
   app.add_option("--baseline-time-limit", baseline_time_limit, "seconds allowed to each baseline suite")
       ->check(CLI::PositiveNumber);
-  app.add_option("--rc-seed", rc_seed, "RapidCheck seed given to every suite whose RC_PARAMS has none");
+  app.add_option("--output-limit-mb", output_limit_mb,
+                 "a run writing more than this (MB) is stopped and its tests run one by one; a test stopped so "
+                 "counts as failed if it wrote GoogleTest failure messages")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rc-seed", rc_seed,
+                 "RapidCheck seed for every suite whose RC_PARAMS names none (default: leave RC_PARAMS alone, so "
+                 "each suite uses its own fixed default seed, exactly as ctest runs it)");
   app.add_option("--only", only, "run only these mutant ids (the baseline always runs)");
+  std::vector<std::string> suite_patterns;
+  app.add_option("--suites", suite_patterns,
+                 "run only the suites matching these globs (for iterating; the report says so, and a signature "
+                 "naming a check outside them reports it as matching no check)");
   app.add_option("--output-dir", output_dir, "where kill_matrix.{json,md} and the logs go (default: the manifest's)");
   CLI11_PARSE(app, argc, argv);
 
@@ -157,6 +172,12 @@ int run(int argc, char** argv) {
     return 3;
   }
   if (!output_dir.empty()) manifest.output_dir = output_dir;
+  if (!suite_patterns.empty()) {
+    std::erase_if(manifest.suites, [&](const ManifestSuite& suite) {
+      return std::none_of(suite_patterns.begin(), suite_patterns.end(),
+                          [&](const std::string& pattern) { return matches(pattern, suite.name); });
+    });
+  }
   std::filesystem::create_directories(manifest.output_dir);
 
   // Every built mutant has a signature and every signature a built mutant.
@@ -176,17 +197,24 @@ int run(int argc, char** argv) {
     }
   }
 
-  // Same RapidCheck cases for the baseline and every mutant.
-  std::string rc_params;
-  for (ManifestSuite& suite : manifest.suites) {
-    std::string params = suite.environment.count("RC_PARAMS") ? suite.environment["RC_PARAMS"]
-                         : std::getenv("RC_PARAMS")             ? std::getenv("RC_PARAMS")
-                                                                : "";
-    if (params.find("seed=") == std::string::npos) params += (params.empty() ? "" : " ") + ("seed=" + std::to_string(rc_seed));
-    suite.environment["RC_PARAMS"] = params;
-    rc_params = params;
+  // The baseline and every mutant see the same RapidCheck cases: the property
+  // harness's fixed default seed, or RC_PARAMS from the environment (the
+  // driver's or the suite's test ENVIRONMENT), or --rc-seed added to it.
+  std::string rc_params = std::getenv("RC_PARAMS") ? std::getenv("RC_PARAMS") : "";
+  if (rc_seed) {
+    for (ManifestSuite& suite : manifest.suites) {
+      std::string params = suite.environment.count("RC_PARAMS") ? suite.environment["RC_PARAMS"] : rc_params;
+      if (params.find("seed=") == std::string::npos) {
+        params += (params.empty() ? "" : " ") + ("seed=" + std::to_string(*rc_seed));
+      }
+      suite.environment["RC_PARAMS"] = params;
+    }
+    if (rc_params.find("seed=") == std::string::npos) {
+      rc_params += (rc_params.empty() ? "" : " ") + ("seed=" + std::to_string(*rc_seed));
+    }
   }
 
+  const auto output_limit = static_cast<std::uintmax_t>(output_limit_mb * 1024.0 * 1024.0);
   RunReport report;
   report.command = joined_command(argc, argv);
   report.rc_params = rc_params;
@@ -214,14 +242,16 @@ int run(int argc, char** argv) {
   };
 
   // 1. Baseline.
-  std::cout << "baseline: " << manifest.suites.size() << " suites and the scene, RC_PARAMS=\"" << rc_params
-            << "\"\n";
+  std::cout << "baseline: " << manifest.suites.size() << " suites and the scene; RC_PARAMS "
+            << (rc_params.empty() ? std::string("unset (each property suite's own fixed seed)")
+                                  : "\"" + rc_params + "\"")
+            << "\n";
   {
     std::vector<std::function<void()>> tasks;
     for (const ManifestSuite& suite : manifest.suites) {
       tasks.push_back([&, suite] {
         SuiteRun run = run_suite({suite.name, suite.executable, suite.environment, out / "baseline",
-                                  baseline_time_limit});
+                                  baseline_time_limit, output_limit});
         std::lock_guard<std::mutex> lock(mutex);
         report.baseline[suite.name] = std::move(run);
       });
@@ -286,7 +316,7 @@ int run(int argc, char** argv) {
       if (exe == m.suites.end()) continue;
       const double limit = std::max(time_factor * report.baseline[suite.name].seconds, min_time_limit);
       tasks.push_back([&, suite, limit, exe_path = exe->second] {
-        SuiteRun run = run_suite({suite.name, exe_path, suite.environment, out / m.id, limit});
+        SuiteRun run = run_suite({suite.name, exe_path, suite.environment, out / m.id, limit, output_limit});
         std::lock_guard<std::mutex> lock(mutex);
         r.suites[suite.name] = std::move(run);
       });

@@ -28,6 +28,9 @@ std::string ProcessResult::describe() const {
     case Outcome::kTimedOut:
       out << "timed out after " << seconds << " s";
       break;
+    case Outcome::kOutputLimit:
+      out << "stopped after " << seconds << " s: its output passed the limit";
+      break;
     case Outcome::kCouldNotStart:
       out << "could not start: " << error;
       break;
@@ -60,7 +63,7 @@ std::vector<char*> as_pointers(std::vector<std::string>& strings) {
 
 ProcessResult run_process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& environment,
                           const std::filesystem::path& stdout_path, const std::filesystem::path& stderr_path,
-                          double time_limit_seconds) {
+                          double time_limit_seconds, std::uintmax_t output_limit_bytes) {
   ProcessResult result;
   if (argv.empty()) {
     result.error = "empty command";
@@ -96,6 +99,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::map<s
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   int status = 0;
+  unsigned polls = 0;
   for (;;) {
     const pid_t done = waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
@@ -103,10 +107,17 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::map<s
       result.error = std::string("waitpid: ") + std::strerror(errno);
       return result;
     }
-    if (elapsed() > time_limit_seconds) {
+    const bool timed_out = elapsed() > time_limit_seconds;
+    bool flooded = false;
+    if (output_limit_bytes > 0 && ++polls % 16 == 0) {
+      std::error_code ignored;
+      flooded = std::filesystem::file_size(stdout_path, ignored) + std::filesystem::file_size(stderr_path, ignored) >
+                output_limit_bytes;
+    }
+    if (timed_out || flooded) {
       kill(-pid, SIGKILL);
       waitpid(pid, &status, 0);
-      result.outcome = ProcessResult::Outcome::kTimedOut;
+      result.outcome = timed_out ? ProcessResult::Outcome::kTimedOut : ProcessResult::Outcome::kOutputLimit;
       result.seconds = elapsed();
       return result;
     }

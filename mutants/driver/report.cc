@@ -198,7 +198,11 @@ std::string to_markdown(const RunReport& report) {
   const Score s = score_of(report);
   md << "## Kill matrix\n\n";
   md << "Made by `" << report.command << "`";
-  if (!report.rc_params.empty()) md << " with `RC_PARAMS=\"" << report.rc_params << "\"`";
+  if (!report.rc_params.empty()) {
+    md << " with `RC_PARAMS=\"" << report.rc_params << "\"`";
+  } else {
+    md << " (RC_PARAMS unset: each property suite uses its own fixed seed)";
+  }
   md << "; " << fixed(report.seconds, 1) << " s.\n\n";
   if (!report.baseline_passed) {
     md << "**Baseline not green: the mutation suite stopped before any mutant.**\n\n";

@@ -82,6 +82,16 @@ std::vector<std::string> parse_listing(const std::filesystem::path& path) {
   return names;
 }
 
+// True if the (possibly truncated) log holds GoogleTest failure messages.
+bool wrote_gtest_failures(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  std::string line;
+  for (int i = 0; i < 100000 && std::getline(in, line); ++i) {
+    if (line.size() >= 9 && line.compare(line.size() - 9, 9, ": Failure") == 0) return true;
+  }
+  return false;
+}
+
 struct Attempt {
   ProcessResult process;
   std::vector<TestResult> tests;
@@ -96,8 +106,15 @@ Attempt run_once(const SuiteJob& job, const std::string& stem, const std::vector
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   Attempt attempt;
   attempt.process = run_process(argv, job.environment, job.work_dir / (stem + ".out"), job.work_dir / (stem + ".err"),
-                                job.time_limit);
+                                job.time_limit, job.output_limit_bytes);
   attempt.report_ok = read_report(report, attempt.tests, attempt.report_error);
+  // Keep the logs readable and the disk small: a failing loop can print tens of MB.
+  constexpr std::uintmax_t kMaxLogBytes = 1 << 20;
+  for (const char* extension : {".out", ".err"}) {
+    const std::filesystem::path log = job.work_dir / (stem + extension);
+    std::error_code ignored;
+    if (std::filesystem::file_size(log, ignored) > kMaxLogBytes) std::filesystem::resize_file(log, kMaxLogBytes, ignored);
+  }
   return attempt;
 }
 
@@ -140,8 +157,9 @@ SuiteRun run_suite(const SuiteJob& job) {
     return run;
   }
 
-  // It died or hung: find out which test did it.
+  // It died, hung or flooded its output: find out which test did it.
   run.status = whole.process.outcome == ProcessResult::Outcome::kTimedOut ? SuiteStatus::kHung : SuiteStatus::kCrashed;
+  const bool flooded = whole.process.outcome == ProcessResult::Outcome::kOutputLimit;
   const std::filesystem::path listing = job.work_dir / (job.suite + ".list");
   const ProcessResult list = run_process({job.executable.string(), "--gtest_list_tests"}, job.environment, listing,
                                          job.work_dir / (job.suite + ".list.err"), job.time_limit);
@@ -159,11 +177,24 @@ SuiteRun run_suite(const SuiteJob& job) {
     } else if (alone.process.outcome == ProcessResult::Outcome::kTimedOut) {
       result.state = TestState::kHung;
       result.message = alone.process.describe();
+    } else if (alone.process.outcome == ProcessResult::Outcome::kOutputLimit) {
+      const bool failures = wrote_gtest_failures(job.work_dir / (job.suite + ".single" + std::to_string(index - 1) + ".out"));
+      result.state = failures ? TestState::kFailed : TestState::kCrashed;
+      result.message = alone.process.describe() +
+                       (failures ? " (GoogleTest failure messages: a failing check in a loop)" : " (not failures)");
     } else {
       result.state = TestState::kCrashed;
       result.message = alone.process.describe();
     }
     run.tests.push_back(std::move(result));
+  }
+  if (flooded) {
+    bool any_failed = false, any_died = false;
+    for (const TestResult& test : run.tests) {
+      any_failed = any_failed || test.state == TestState::kFailed;
+      any_died = any_died || test.state == TestState::kCrashed || test.state == TestState::kHung;
+    }
+    if (!any_died) run.status = any_failed ? SuiteStatus::kFailed : SuiteStatus::kPassed;
   }
   return run;
 }

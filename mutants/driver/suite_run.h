@@ -1,6 +1,7 @@
 // Running one GoogleTest executable and reading what each of its tests did.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -47,11 +48,15 @@ struct SuiteJob {
   std::map<std::string, std::string> environment;
   std::filesystem::path work_dir;  // <suite>.json, <suite>.out, <suite>.err go here
   double time_limit = 0.0;
+  std::uintmax_t output_limit_bytes = 0;  // 0: none
 };
 
 /// Runs the suite once with --gtest_output=json. If it crashes or hangs, lists
 /// its tests and runs each alone (same time limit each), so that the report
 /// names the test that crashed or hung instead of losing the whole suite.
+/// A run stopped at the output limit is localized the same way; a test whose
+/// own run is stopped there counts as failed if what it wrote is GoogleTest
+/// failure messages (a failing check in a long loop), as crashed otherwise.
 SuiteRun run_suite(const SuiteJob& job);
 
 }  // namespace mutation

@@ -4,6 +4,8 @@
 #   - counts a documented kill and a documented survivor as matching,
 #   - reports a crash as "crashed" and a hang as "hung" (each localized to its
 #     test), never as an ordinary kill, and fails the run for them,
+#   - stops a run that floods its output with failure messages and counts that
+#     test (only) as failed,
 #   - fails the run for a wrong failing set, a wrong magnitude, a false claim of
 #     equivalence and a pattern that names no check,
 #   - stops with exit code 2, before any mutant, when the baseline is red.
@@ -22,7 +24,7 @@ function(expect_equal what actual expected)
 endfunction()
 
 execute_process(COMMAND ${DRIVER} --manifest ${GREEN} --output-dir ${OUT}/green --time-factor 10
-                        --min-time-limit 1 --jobs 2
+                        --min-time-limit 1 --output-limit-mb 1 --jobs 2
                 RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
 expect_equal("exit code with wrong signatures, a crash and a hang" "${result}" "1")
 file(READ ${OUT}/green/kill_matrix.json report)
@@ -48,6 +50,8 @@ set(expected_outcome_false-equivalent killed)
 set(expected_ok_false-equivalent OFF)
 set(expected_outcome_misspelt-pattern killed)
 set(expected_ok_misspelt-pattern OFF)
+set(expected_outcome_flood killed)
+set(expected_ok_flood ON)
 set(seen 0)
 foreach(i RANGE ${last})
   string(JSON id GET "${report}" mutants ${i} id)
@@ -57,12 +61,14 @@ foreach(i RANGE ${last})
   expect_equal("${id}: signature_ok" "${ok}" "${expected_ok_${id}}")
   math(EXPR seen "${seen} + 1")
 endforeach()
-expect_equal("mutants reported" "${seen}" "8")
+expect_equal("mutants reported" "${seen}" "9")
 # The crash and the hang are pinned on the test that did it.
 string(JSON crashed GET "${report}" mutants 2 crashed_checks 0)
 expect_equal("crash localized" "${crashed}" "fake/Fake.Beta")
 string(JSON hung GET "${report}" mutants 3 hung_checks 0)
 expect_equal("hang localized" "${hung}" "fake/Fake.Gamma")
+string(JSON flooded GET "${report}" mutants 8 failed_checks 0)
+expect_equal("flood pinned on its test" "${flooded}" "fake/Fake.Epsilon")
 string(JSON measured GET "${report}" mutants 0 magnitude measured)
 expect_equal("magnitude read from the scene" "${measured}" "0.25")
 if(NOT EXISTS ${OUT}/green/kill_matrix.md)

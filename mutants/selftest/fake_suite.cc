@@ -6,6 +6,7 @@
 //
 //   ..._pass   every test passes          ..._crash  Fake.Beta aborts
 //   ..._fail   Fake.Alpha fails           ..._hang   Fake.Gamma never ends
+//   ..._flood  Fake.Epsilon fails without end, flooding its output
 //   ..._scene  prints a stand-in scene: {"figure": 0.25, "quat_convention": 0}
 #include <gtest/gtest.h>
 
@@ -32,6 +33,11 @@ TEST(Fake, Gamma) {
 }
 
 TEST(Fake, Delta) { SUCCEED(); }
+
+TEST(Fake, Epsilon) {
+  while (mode == "flood") ADD_FAILURE() << "a failing check in a loop that never stops";
+  SUCCEED();
+}
 
 }  // namespace
 
