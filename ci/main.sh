@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The README's main job: installs what is missing, builds (Release), runs the
+# whole harness label by label (unit, property, differential, mutation, demo,
+# bench), runs the chapter's demo, and ends with a summary a person can read
+# at a glance. Exits non-zero if any suite failed.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
+jobs="${TRANSFORMS_JOBS:-$(nproc)}"
+
+bash "$root/ci/install-deps.sh"
+bash "$root/ci/build.sh" "$build_dir" Release
+
+harness="$build_dir/harness"
+rm -rf "$harness"
+mkdir -p "$harness"
+suites="$harness/suites.tsv"
+: >"$suites"
+failed=0
+for label in unit property differential mutation demo bench; do
+  log="$harness/ctest-$label.log"
+  start=$(date +%s%N)
+  status=PASS
+  # -L takes a regular expression: anchor it, so "unit" is only "unit".
+  if ! ctest --test-dir "$build_dir" -L "^${label}\$" --output-on-failure --parallel "$jobs" >"$log" 2>&1; then
+    status=FAIL
+    failed=1
+  fi
+  ms=$(( ($(date +%s%N) - start) / 1000000 ))
+  seconds="$((ms / 1000)).$(( (ms % 1000) / 100 ))"
+  # ctest's closing line: "100% tests passed, 0 tests failed out of 9"
+  line=$(grep -E "tests passed, [0-9]+ tests? failed out of [0-9]+" "$log" | tail -n 1 || true)
+  total=$(sed -E 's/.* out of ([0-9]+).*/\1/' <<<"$line")
+  failures=$(sed -E 's/.*passed, ([0-9]+) tests? failed.*/\1/' <<<"$line")
+  if [ -z "$line" ]; then total=0; failures=0; status=FAIL; failed=1; fi
+  printf '%s\t%s\t%s\t%s\t%s\n' "$label" "$status" "$((total - failures))" "$total" "$seconds" >>"$suites"
+  echo "main: $label: $status ($((total - failures))/$total), log $log"
+  if [ "$status" = FAIL ]; then tail -n 30 "$log"; fi
+done
+
+# The chapter's demo, as a learner runs it: its picture and metrics land in
+# $harness/demo.
+"$build_dir/differential/demo/transforms_demo" --out "$harness/demo" | tee "$harness/demo.log" || failed=1
+
+"$build_dir/ci/transforms_harness_summary" \
+  --suites "$suites" \
+  --differential "$build_dir/differential/reports" \
+  --kill-matrix "$build_dir/mutants/results/kill_matrix.json" \
+  --demo "$harness/demo/metrics.json" | tee "$harness/summary.txt" || failed=1
+
+if [ "$failed" -ne 0 ]; then
+  echo "main: some suite FAILED; logs in $harness"
+  exit 1
+fi
+echo "main: every suite passed; summary in $harness/summary.txt"

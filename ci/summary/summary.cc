@@ -1,0 +1,258 @@
+// transforms_harness_summary: the main job's closing summary, for a person.
+//
+// Reads what the suites left behind and prints one screen:
+//   - each suite (ctest label): pass/fail, tests passed, seconds;
+//   - the worst disagreement with MuJoCo over every differential comparison,
+//     with the function, the bound and the input that produced it, and the
+//     worst against Eigen;
+//   - each mutant: caught or not, its signature checked or not, and the
+//     chapter mutants' magnitudes on the chapter's scene;
+//   - the demo's answers (pusher in the tee frame, the four residuals).
+// It judges nothing itself: pass/fail comes from the suites. Exit code 0,
+// unless an input it was told to read is missing or unreadable (then 2).
+//
+// Usage:
+//   transforms_harness_summary --suites FILE.tsv --differential DIR
+//                              --kill-matrix FILE.json --demo METRICS.json
+// suites.tsv: one line per label: label<TAB>status<TAB>passed<TAB>total<TAB>seconds
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::optional<json> read_json(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    std::cerr << "summary: " << path << " is not JSON: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+std::string sci(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2e", value);
+  return buffer;
+}
+
+std::string fixed(double value, int digits) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+std::string rule() { return std::string(78, '-'); }
+
+struct SuiteLine {
+  std::string label, status;
+  int passed = 0, total = 0;
+  double seconds = 0.0;
+};
+
+bool print_suites(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "summary: cannot read " << path << "\n";
+    return false;
+  }
+  std::cout << "Suites (ctest labels)\n";
+  std::printf("  %-14s %-6s %10s %10s\n", "label", "result", "tests", "seconds");
+  std::string line;
+  bool all_pass = true;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    SuiteLine s;
+    if (!(fields >> s.label >> s.status >> s.passed >> s.total >> s.seconds)) continue;
+    all_pass = all_pass && s.status == "PASS";
+    std::printf("  %-14s %-6s %5d/%-4d %10.1f\n", s.label.c_str(), s.status.c_str(), s.passed, s.total,
+                s.seconds);
+  }
+  std::cout << "  => " << (all_pass ? "every suite passed" : "SOME SUITE FAILED (see above)") << "\n";
+  return true;
+}
+
+// One function against one oracle, aggregated over every report that ran it
+// (the full differential suites and the smoke run).
+struct Comparison {
+  std::string name, library, oracle;
+  bool passed = true;
+  long samples = 0;
+  double worst_absolute = 0.0;
+  double fraction_of_bound = 0.0;  // the worst error as a share of the bound at its input
+  json closest_case;               // the input that came closest to its bound
+};
+
+bool print_differential(const fs::path& dir) {
+  if (!fs::is_directory(dir)) {
+    std::cerr << "summary: no differential reports in " << dir << "\n";
+    return false;
+  }
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<Comparison> rows;
+  for (const fs::path& file : files) {
+    const auto report = read_json(file);
+    if (!report || !report->contains("comparisons")) continue;
+    for (const json& c : (*report)["comparisons"]) {
+      const std::string name = c.value("name", "?"), library = c.value("library", "?");
+      auto row = std::find_if(rows.begin(), rows.end(),
+                              [&](const Comparison& r) { return r.name == name && r.library == library; });
+      if (row == rows.end()) {
+        rows.push_back(Comparison{name, library, c.value("oracle", "?"), true, 0, 0.0, 0.0, json()});
+        row = rows.end() - 1;
+      }
+      row->passed = row->passed && c.value("passed", false);
+      row->samples += c.value("samples", 0L);
+      row->worst_absolute = std::max(row->worst_absolute, c.value("worst_absolute", 0.0));
+      const double fraction = c.value("worst_fraction_of_bound", 0.0);
+      if (fraction >= row->fraction_of_bound) {
+        row->fraction_of_bound = fraction;
+        if (c.contains("worst_fraction_of_bound_case")) row->closest_case = c["worst_fraction_of_bound_case"];
+      }
+    }
+  }
+  if (rows.empty()) {
+    std::cerr << "summary: no comparisons found in " << dir << "\n";
+    return false;
+  }
+  std::cout << "Differential (every function against an independent implementation)\n";
+  for (const char* library : {"mujoco", "eigen"}) {
+    const Comparison* closest = nullptr;
+    long samples = 0;
+    int count = 0, failed = 0;
+    for (const Comparison& row : rows) {
+      if (row.library.rfind(library, 0) != 0) continue;
+      ++count;
+      samples += row.samples;
+      failed += row.passed ? 0 : 1;
+      if (!closest || row.fraction_of_bound > closest->fraction_of_bound) closest = &row;
+    }
+    if (!closest) continue;
+    std::cout << "  against " << (library == std::string("mujoco") ? "MuJoCo" : "Eigen") << ": " << count
+              << " comparisons, " << samples << " samples, " << (failed ? std::to_string(failed) + " FAILED" : "all within bound")
+              << "\n";
+    std::cout << "    closest to its bound: " << closest->name << " vs " << closest->oracle << ", "
+              << fixed(100.0 * closest->fraction_of_bound, 0) << "% of it";
+    if (!closest->closest_case.is_null()) {
+      const json& c = closest->closest_case;
+      std::cout << " (error " << sci(c.value("absolute", 0.0)) << ", allowed " << sci(c.value("allowed", 0.0))
+                << ", " << c.value("ulps", 0L) << " ulps)\n    at input " << c["input"].dump();
+    }
+    std::cout << "\n";
+  }
+  std::cout << "  MuJoCo twins (bound: 1e-14 absolute up to length 10, relative above; see differential/README.md)\n";
+  std::cout << "    (at each function's closest case: its error, what the bound allows at that input's scale)\n";
+  std::printf("    %-30s %9s %10s %10s %9s\n", "function", "samples", "error", "allowed", "of bound");
+  for (const Comparison& row : rows) {
+    if (row.library.rfind("mujoco", 0) != 0) continue;
+    const double error = row.closest_case.is_null() ? row.worst_absolute : row.closest_case.value("absolute", 0.0);
+    const double allowed = row.closest_case.is_null() ? 0.0 : row.closest_case.value("allowed", 0.0);
+    std::printf("    %-30s %9ld %10s %10s %8.0f%% %s\n", row.name.c_str(), row.samples, sci(error).c_str(),
+                sci(allowed).c_str(), 100.0 * row.fraction_of_bound, row.passed ? "" : "FAILED");
+  }
+  return true;
+}
+
+bool print_mutation(const fs::path& path) {
+  const auto matrix = read_json(path);
+  if (!matrix) {
+    std::cerr << "summary: cannot read the kill matrix " << path << "\n";
+    return false;
+  }
+  const json& score = (*matrix)["score"];
+  std::cout << "Mutation suite (bugs compiled in on purpose; each must be caught)\n";
+  std::printf("  %-30s %-8s %-10s %s\n", "mutant", "kind", "outcome", "signature");
+  for (const json& m : (*matrix)["mutants"]) {
+    std::string extra;
+    if (m.value("kind", "") == "chapter" && m.contains("scene")) {
+      const json& scene = m["scene"];
+      const std::string id = m.value("id", "");
+      const char* key = id == "quat-convention" ? "quat_convention"
+                        : id == "compose-order" ? "compose_order"
+                        : id == "point-vs-frame" ? "point_vs_frame"
+                                                 : nullptr;
+      if (key && scene.contains(key)) extra = "  error on the chapter's scene " + fixed(scene[key].get<double>(), 4) + " m";
+    }
+    std::printf("  %-30s %-8s %-10s %-9s%s\n", m.value("id", "?").c_str(), m.value("kind", "?").c_str(),
+                m.value("outcome", "?").c_str(), m.value("signature_ok", false) ? "matches" : "MISMATCH",
+                extra.c_str());
+  }
+  std::cout << "  mutation score " << score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0)
+            << "/" << score.value("mutants", 0) - score.value("equivalent", 0) << " ("
+            << fixed(100.0 * score.value("score", 0.0), 1) << "%), " << score.value("survived", 0)
+            << " survived, " << score.value("equivalent", 0) << " equivalent; suite "
+            << (matrix->value("passed", false) ? "passed" : "FAILED") << "\n";
+  return true;
+}
+
+bool print_demo(const fs::path& path) {
+  const auto metrics = read_json(path);
+  if (!metrics) {
+    std::cerr << "summary: cannot read the demo's " << path << "\n";
+    return false;
+  }
+  const auto vec = [](const json& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fixed(v[i].get<double>(), 4);
+    return out + "]";
+  };
+  std::cout << "Demo (transforms_demo, the chapter's scene, seed " << metrics->value("seed", 0) << ", "
+            << metrics->value("samples", 0) << " samples)\n";
+  std::cout << "  pusher in the tee's frame " << vec((*metrics)["pusher_in_tee"]) << ", recovered world "
+            << vec((*metrics)["pusher_recovered"]) << "\n";
+  std::cout << "  residuals against mju_* (rounded to 6 decimals): multiply "
+            << metrics->value("quat_multiply_max_err", -1.0) << ", to matrix "
+            << metrics->value("quat_to_matrix_max_err", -1.0) << ", rotate "
+            << metrics->value("rotate_vector_max_err", -1.0) << ", round trip "
+            << metrics->value("frame_roundtrip_max_err", -1.0) << "\n";
+  std::cout << "  picture: " << (path.parent_path() / "transforms.svg").string() << "\n";
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Prints the whole harness's results on one screen."};
+  std::string suites, differential, kill_matrix, demo;
+  app.add_option("--suites", suites, "suites.tsv written by ci/main.sh")->required();
+  app.add_option("--differential", differential, "folder of differential report JSON files");
+  app.add_option("--kill-matrix", kill_matrix, "the mutation suite's kill_matrix.json");
+  app.add_option("--demo", demo, "the demo's metrics.json");
+  CLI11_PARSE(app, argc, argv);
+
+  bool ok = true;
+  std::cout << rule() << "\ntransforms: harness summary\n" << rule() << "\n";
+  ok = print_suites(suites) && ok;
+  if (!differential.empty()) {
+    std::cout << rule() << "\n";
+    ok = print_differential(differential) && ok;
+  }
+  if (!kill_matrix.empty()) {
+    std::cout << rule() << "\n";
+    ok = print_mutation(kill_matrix) && ok;
+  }
+  if (!demo.empty()) {
+    std::cout << rule() << "\n";
+    ok = print_demo(demo) && ok;
+  }
+  std::cout << rule() << "\n";
+  return ok ? 0 : 2;
+}
