@@ -370,7 +370,7 @@ TEST(Vec3ArraysTest, RoundTripsThroughVec3s) {
   EXPECT_EQ(soa.to_vec3s(), vs);
 }
 
-TEST(Vec3ArraysTest, ArraysNeverStartAMultipleOf4KiBApart) {
+TEST(Vec3ArraysTest, ArraysStartOnCacheLinesNeverAMultipleOf4KiBApart) {
   // 4096 doubles is 32 KiB: packed back to back, x[i], y[i] and z[i] (and a
   // QuaternionArrays' four) would share a cache set; measured, the batch then
   // ran at 0.6x. Includes the sizes where packing lands on 2 KiB and 4 KiB.
@@ -385,7 +385,9 @@ TEST(Vec3ArraysTest, ArraysNeverStartAMultipleOf4KiBApart) {
     EXPECT_EQ(gap, bytes(a.view().y.data(), a.view().z.data()));
     EXPECT_EQ(gap, bytes(q.view().w.data(), q.view().x.data()));
     EXPECT_GE(gap, n * sizeof(double));  // no overlap
-    EXPECT_EQ(gap % 64, 0u);             // each array starts at the same offset in a line
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.view().x.data()) % 64, 0u);  // on a cache line
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(q.view().w.data()) % 64, 0u);
+    EXPECT_EQ(gap % 64, 0u);  // and so are the others
     for (std::size_t k = 1; k <= 3; ++k) EXPECT_NE(k * gap % 4096, 0u) << "arrays 0 and " << k;
   }
 }

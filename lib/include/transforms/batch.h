@@ -2,12 +2,17 @@
 // pairs, in one call.
 //
 // LAYOUT. The fast entry points take a struct of arrays: the x, y and z of n
-// vectors in three separate arrays (and w, x, y, z of n quaternions in four).
-// On our benchmark machine this layout was measured faster than an array of
-// Vec3 (bench/README.md has the ratios), because each array is read and written
-// with whole SIMD registers. Overloads for arrays of Vec3 / Quaternion are
-// provided for callers who hold their data that way; they give the same
-// results and are slower.
+// vectors in three separate arrays (and w, x, y, z of n quaternions in four),
+// so that each array is read and written in whole SIMD registers. Measured on
+// our benchmark machine (bench/README.md) this layout beats arrays of Vec3 /
+// Quaternion from N ~ 16 on, by 1.3-1.6x with -O3 and about 2x with
+// -march=native; the array-of-structs overloads give the same results and are
+// there for callers who hold their data that way (and are faster for a handful
+// of vectors). Two properties of the arrays matter as much as the layout:
+// start them on 64-byte boundaries (else, with -march=native, a SIMD load may
+// straddle two cache lines) and not a multiple of 4 KiB apart (else element i
+// of each array maps to the same cache set). Vec3Arrays and QuaternionArrays
+// do both; for views on arrays of your own, it is up to you.
 //
 // METHOD. For one rotation and n vectors there are two ways: the sandwich
 // per vector (v + 2 u x (u x v + w v), the form of rotate_vector_fast: 18
@@ -33,6 +38,7 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -83,6 +89,27 @@ struct QuaternionArraysConstView {
 
 namespace detail {
 
+/// Allocates on 64-byte boundaries: a cache line, and one 512-bit vector. With
+/// malloc's 16-byte alignment, where an array happened to start decided
+/// whether its SIMD loads straddled two lines (measured with -march=native:
+/// the same benchmark varied by up to 40% between repetitions).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+
+  CacheLineAllocator() = default;
+  template <class U>
+  constexpr CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}  // NOLINT: rebinding, as std::allocator
+
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, kAlignment); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
 /// Doubles between the starts of two arrays of `n` in one owning buffer: n
 /// rounded up to a cache line (8 doubles), plus one more line if that is a
 /// multiple of 256 doubles (2 KiB). Streamed together, arrays whose starts
@@ -98,8 +125,8 @@ constexpr std::size_t staggered_stride(std::size_t n) {
 }  // namespace detail
 
 /// n 3-vectors stored as three arrays (struct of arrays), owning. The three
-/// arrays share one allocation, spaced so that they never start a multiple
-/// of 4 KiB apart (see detail::staggered_stride).
+/// arrays share one allocation, each starts on a cache line, and they never
+/// start a multiple of 4 KiB apart (see detail::staggered_stride).
 class Vec3Arrays {
  public:
   Vec3Arrays() = default;
@@ -131,7 +158,7 @@ class Vec3Arrays {
 
   std::size_t n_ = 0;
   std::size_t stride_ = 0;
-  std::vector<double> data_;
+  std::vector<double, detail::CacheLineAllocator<double>> data_;
 };
 
 /// n quaternions [w, x, y, z] stored as four arrays (struct of arrays), owning;
@@ -168,7 +195,7 @@ class QuaternionArrays {
 
   std::size_t n_ = 0;
   std::size_t stride_ = 0;
-  std::vector<double> data_;
+  std::vector<double, detail::CacheLineAllocator<double>> data_;
 };
 
 /// v_a[i] = q v_b[i] for every i: one rotation q = a_from_b applied to n vectors
