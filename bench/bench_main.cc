@@ -2,6 +2,7 @@
 // reader of the JSON needs to interpret the numbers (seed, build flags).
 #include <benchmark/benchmark.h>
 
+#include <fstream>
 #include <string>
 
 #include "bench_data.h"
@@ -13,7 +14,25 @@
 #define TRANSFORMS_BENCH_FLAGS "unknown"
 #endif
 
+namespace {
+
+// The CPU's name as the kernel reports it (lscpu's "Model name"), or "unknown".
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  benchmark::AddCustomContext("cpu_model", cpu_model());
   benchmark::AddCustomContext("seed", std::to_string(transforms::bench::kSeed));
   benchmark::AddCustomContext("transforms_build", TRANSFORMS_BENCH_BUILD);
   benchmark::AddCustomContext("transforms_cxx_flags", TRANSFORMS_BENCH_FLAGS);

@@ -254,8 +254,8 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   md += "### Build: " + label + "\n\n";
   md += "- flags: `" + context_line(run, "transforms_cxx_flags") + "`; FMA available to the compiler: " +
         context_line(run, "fma_available") + "\n";
-  md += "- compiler: " + context_line(run, "compiler") + "; host " + context_line(run, "host_name") + ", " +
-        context_line(run, "num_cpus") + " CPUs at " + context_line(run, "mhz_per_cpu") + " MHz\n";
+  md += "- machine: " + context_line(run, "cpu_model") + ", " + context_line(run, "num_cpus") + " CPUs (host " +
+        context_line(run, "host_name") + "); compiler GCC " + context_line(run, "compiler") + "\n";
   md += "- run: " + context_line(run, "date") + ", load average at start " + context_line(run, "load_avg") +
         ", " + std::to_string(run.repetitions) + (run.repetitions == 1 ? " repetition" : " repetitions") +
         " (medians; cv = spread across them), seed " +

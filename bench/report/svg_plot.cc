@@ -132,7 +132,8 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
   svg += text(kLeft, 28, "One rotation applied to N vectors: throughput (" + label + " build)",
               "font-size=\"17\" font-weight=\"bold\"");
   svg += text(kLeft, 48,
-              context(run, "host_name") + ", " + context(run, "num_cpus") + " CPUs, " + context(run, "date") +
+              context(run, "cpu_model") + ", " + context(run, "num_cpus") + " CPUs (" + context(run, "host_name") +
+                  "), " + context(run, "date") +
                   "; median of " + std::to_string(run.repetitions) +
                   (run.repetitions == 1 ? " repetition" : " repetitions") + "; load average at start " +
                   context(run, "load_avg"),
@@ -179,6 +180,8 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
   };
   const Marker markers[] = {
       {"BM_RotateVectorPerVector", "BM_QuatToMatrixOnceThenRotate", "matrix once ≥ rotate_vector", "#d62728"},
+      {"BM_RotateVectorFastPerVector", "BM_QuatToMatrixOnceThenRotate", "matrix once ≥ rotate_vector_fast",
+       "#ff7f0e"},
       {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix", "batch: kMatrix ≥ kSandwich", "#1f77b4"},
   };
   int marker_row = 0;
@@ -186,7 +189,7 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
     const Series s = series(run, m.sandwich), mat = series(run, m.matrix);
     if (s.points.empty() || mat.points.empty()) continue;
     const auto n = crossover(s, mat);
-    const double label_y = kTop + 16 + 15 * marker_row++;
+    const double label_y = kTop + 17 + 16 * marker_row++;
     if (!n) {
       svg += text(kLeft + 8, label_y, std::string(m.what) + ": no crossover in 1..65536",
                   (std::string("font-size=\"11\" fill=\"") + m.color + "\"").c_str());
