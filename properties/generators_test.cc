@@ -278,6 +278,7 @@ TEST(Tokens, ReadBackBitForBit) {
   expect_round_trip(non_finite_vectors());
   expect_round_trip(bad_frame_inputs());
   expect_round_trip(usable_frame_inputs());
+  expect_round_trip(near_rotation_matrices());
 }
 
 template <class T>

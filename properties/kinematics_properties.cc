@@ -5,6 +5,7 @@
 // q exp(w dt).
 #include "harness/property.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -31,6 +32,15 @@ constexpr double kDifferenceTol = 12 * kEps;
 /// and the product ~6 eps.
 constexpr double kIntegrateTol = 6 * kEps;
 
+/// |dq/dt| against |w| / 2, relative to |w|: |q (0, w)| = |q| |w| exactly in
+/// arithmetic; four-term sums and our norms add ~3 eps of |w|.
+constexpr double kSpeedTol = 4 * kEps;
+
+/// How far |quat_to_vel(q, dt)| dt may pass pi, relative to pi: the angle
+/// itself is at most pi (atan2 rounds to within an ulp of it), and the unit
+/// axis' length, the division by dt and our multiplication by it add ~4 eps.
+constexpr double kHalfTurnTol = 8 * kEps;
+
 /// q . dq/dt against 0, relative to |w|: 1/2 q (0, w) is four-term sums
 /// (~1 eps of |w| each), and the dot product with q cancels to ~2 eps of |w|.
 constexpr double kTangentTol = 2 * kEps;
@@ -42,6 +52,15 @@ TRANSFORMS_PROPERTY(QuatToVel, InvertsExp, (const RotationVector& r, const TimeS
   REQUIRE_WITHIN("max |quat_to_vel(exp(r), dt) - r / dt|", max_abs_diff(vel, expected),
                  kVelocityTol * length(r.r) / step.dt,
                  [&] { return "quat_to_vel = " + vector_token(vel) + "\nr / dt      = " + vector_token(expected); });
+}
+
+TRANSFORMS_PROPERTY(QuatToVel, NeverTurnsMoreThanHalfATurn, (const Quaternion& q, const TimeStep& step)) {
+  // q and -q are one rotation: the velocity that reaches it in dt takes the
+  // short way round, an angle of at most pi.
+  const Vec3 vel = quat_to_vel(q, step.dt);
+  const double angle = length(vel) * step.dt;
+  REQUIRE_WITHIN("how far |quat_to_vel(q, dt)| dt exceeds pi", std::max(0.0, angle - kPi), kHalfTurnTol * kPi,
+                 [&] { return "quat_to_vel(q, dt) = " + vector_token(vel) + ", angle " + number_token(angle); });
 }
 
 TRANSFORMS_PROPERTY(SubQuat, InvertsExpOnTheRight, (const Quaternion& qb, const RotationVector& r)) {
@@ -68,6 +87,13 @@ TRANSFORMS_PROPERTY(DerivQuat, IsTangentToTheUnitSphere, (const Quaternion& q, c
   const Quaternion dq = deriv_quat(q, w);
   const double radial = q.w * dq.w + q.x * dq.x + q.y * dq.y + q.z * dq.z;
   REQUIRE_WITHIN("|q . dq/dt|", std::fabs(radial), kTangentTol * length(w),
+                 [&] { return "dq/dt = " + quaternion_token(dq); });
+}
+
+TRANSFORMS_PROPERTY(DerivQuat, NormIsHalfTheAngularSpeed, (const Quaternion& q, const Vec3& w)) {
+  // dq/dt = 1/2 q (0, w), and |q| = 1: its length is |w| / 2.
+  const Quaternion dq = deriv_quat(q, w);
+  REQUIRE_WITHIN("| |dq/dt| - |w| / 2 |", std::fabs(length4(dq) - 0.5 * length(w)), kSpeedTol * length(w),
                  [&] { return "dq/dt = " + quaternion_token(dq); });
 }
 

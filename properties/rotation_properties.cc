@@ -37,6 +37,10 @@ constexpr double kMultiplicativeTol = 12 * kEps;
 /// scales the result by ~4 eps.
 constexpr double kRotatedVectorTol = 16 * kEps;
 
+/// rotate_by_matrix(R, v) against R v in our arithmetic, relative to |v|:
+/// three-term dot products, ~2 eps of |v| if summed in another order.
+constexpr double kMatrixVectorTol = 4 * kEps;
+
 /// | |R v| - |v| |, relative to |v|: the sandwich's ~4 eps, |q|^2 - 1 ~ 2
 /// eps, and our length's ~2 eps.
 constexpr double kLengthTol = 8 * kEps;
@@ -49,6 +53,11 @@ constexpr double kBilinearTol = 12 * kEps;
 /// ~3 eps off per entry; Shepperd's method divides by a component of at least
 /// 1/2, doubling that; the final normalization adds ~2 eps.
 constexpr double kMatrixToQuatTol = 8 * kEps;
+
+/// |matrix_to_quat(M)| against 1 for a nearly orthonormal M: the documented
+/// final normalization leaves ~2 eps; without it the error would be the
+/// matrix's own non-orthonormality (up to 1e-6 here).
+constexpr double kMatrixToQuatNormTol = 4 * kEps;
 
 /// axis_angle(n, a) axis_angle(n, b) against axis_angle(n, a + b): sin and cos
 /// are ~1 ulp each, the product ~4 eps, and a + b in radians is rounded to
@@ -98,6 +107,14 @@ TRANSFORMS_PROPERTY(MatrixToQuat, InvertsQuatToMatrix, (const Quaternion& q)) {
   const Quaternion back = matrix_to_quat(quat_to_matrix(q));
   REQUIRE_WITHIN("max |matrix_to_quat(R(q)) -+ q|", rotation_diff(back, q), kMatrixToQuatTol,
                  [&] { return "matrix_to_quat(R(q)) = " + quaternion_token(back); });
+}
+
+TRANSFORMS_PROPERTY(MatrixToQuat, ReturnsAUnitQuaternion, (const NearRotationMatrix& m)) {
+  // Documented: a nearly orthonormal matrix still gives a unit quaternion
+  // (normalized at the end, as mju_mat2Quat does).
+  const Quaternion q = matrix_to_quat(m.matrix());
+  REQUIRE_WITHIN("| |matrix_to_quat(M)| - 1 |", std::fabs(length4(q) - 1.0), kMatrixToQuatNormTol,
+                 [&] { return "matrix_to_quat(M) = " + quaternion_token(q); });
 }
 
 // ---- rotating vectors -------------------------------------------------------------------
@@ -153,7 +170,7 @@ TRANSFORMS_PROPERTY(RotateByMatrix, MatchesOurMatrixProduct, (const Quaternion& 
   // R v from the toolkit against R v in our own arithmetic, for the same R.
   const Mat3 r = quat_to_matrix(q);
   const Vec3 got = rotate_by_matrix(r, v);
-  REQUIRE_WITHIN("max |rotate_by_matrix(R, v) - R v|", max_abs_diff(got, times(r, v)), kRotatedVectorTol * length(v),
+  REQUIRE_WITHIN("max |rotate_by_matrix(R, v) - R v|", max_abs_diff(got, times(r, v)), kMatrixVectorTol * length(v),
                  [&] { return "rotate_by_matrix(R, v) = " + vector_token(got); });
 }
 

@@ -185,18 +185,16 @@ inline int rotation_plainness(const Quaternion& q) {
   return 20 * axis_level(aa.axis) + 2 * angle_level(aa.radians) + (points_negative(aa.axis) ? 1 : 0) + sign;
 }
 
-/// The nearest coordinate axis to `axis` (its positive direction first), then
-/// the nearest face or cube diagonal.
+/// Plainer axes to try for `axis`: +x, +y, +z, the nearest coordinate axis
+/// (with its sign), then the nearest face or cube diagonal.
 inline std::vector<Vec3> plainer_axes(const Vec3& axis) {
-  std::vector<Vec3> out;
+  std::vector<Vec3> out{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
   const double m[3] = {std::fabs(axis.x), std::fabs(axis.y), std::fabs(axis.z)};
   const int k = m[0] >= m[1] && m[0] >= m[2] ? 0 : (m[1] >= m[2] ? 1 : 2);
   const double c[3] = {axis.x, axis.y, axis.z};
   Vec3 coordinate{0.0, 0.0, 0.0};
-  (k == 0 ? coordinate.x : k == 1 ? coordinate.y : coordinate.z) = 1.0;
-  out.push_back(coordinate);
-  if (c[k] < 0.0) out.push_back(-coordinate);
-  coordinate = out.back();
+  (k == 0 ? coordinate.x : k == 1 ? coordinate.y : coordinate.z) = c[k] < 0.0 ? -1.0 : 1.0;
+  if (c[k] < 0.0) out.push_back(coordinate);
   Vec3 best = coordinate;
   double best_dot = -2.0;
   for (int i = -1; i <= 1; ++i) {
@@ -220,16 +218,17 @@ struct AngleChoice {
 };
 
 /// Round angles for `radians` (for each of kAngleGridsDegrees its smallest
-/// turn and the multiple nearest the angle, at most max_degrees), then one
+/// turn and the multiples nearest the angle, at most max_degrees), then one
 /// significant digit in radians for a tiny angle.
 inline std::vector<AngleChoice> plainer_angles(double radians, double max_degrees) {
   std::vector<AngleChoice> out;
   const double degrees = radians / kRadiansPerDegree;
   for (double g : kAngleGridsDegrees) {
     // The grid's smallest turn first (90, not 270: "small round angles"), then
-    // the grid point nearest the angle.
-    for (double k : {1.0, std::max(1.0, std::round(degrees / g))}) {
-      if (k * g <= max_degrees) out.push_back({k * g, true});
+    // the grid point nearest the angle and its neighbours (135 for 179.99).
+    const double nearest = std::max(1.0, std::round(degrees / g));
+    for (double k : {1.0, nearest, nearest - 1.0, nearest + 1.0}) {
+      if (k >= 1.0 && k * g <= max_degrees) out.push_back({k * g, true});
     }
   }
   if (degrees < 1.0) out.push_back({round_significant(radians, 1), false});

@@ -79,11 +79,12 @@ inline std::string describe_axis(const Vec3& n) {
          g_string(n.z, 4) + ")";
 }
 
-/// "90 deg", "179.9999994 deg", or for a tiny turn "1e-08 rad".
+/// "90 deg", "0.002 rad (0.1146 deg)", "1e-08 rad", or "179.9999994 deg".
 inline std::string describe_angle(double radians) {
   const double degrees = radians / kRadiansPerDegree;
   if (angle_level(radians) <= 6) return g_string(std::round(degrees), 6) + " deg";
   if (degrees < 1e-3) return g_string(radians, 3) + " rad";
+  if (significant_digits(radians) <= 3) return g_string(radians, 3) + " rad (" + g_string(degrees, 4) + " deg)";
   return g_string(degrees, 10) + " deg";
 }
 
@@ -321,6 +322,28 @@ struct Text<TimeStep> {
     return {dt};
   }
   static std::string describe(const TimeStep&) { return ""; }
+};
+
+template <>
+struct Text<NearRotationMatrix> {
+  static std::string token(const NearRotationMatrix& m) {
+    return "{" + quaternion_token(m.q) + ", " + vector_token(m.stretch) + "}";
+  }
+  static NearRotationMatrix read(Reader& in) {
+    in.expect('{');
+    const Quaternion q = read_unit_quaternion(in);
+    in.expect(',');
+    const Vec3 e = read_vector(in);
+    in.expect('}');
+    if (!(std::fabs(e.x) <= kMaxStretch && std::fabs(e.y) <= kMaxStretch && std::fabs(e.z) <= kMaxStretch)) {
+      in.fail("stretch beyond 1e-6");
+    }
+    return {q, e};
+  }
+  static std::string describe(const NearRotationMatrix& m) {
+    return "R(" + describe_rotation(m.q) + ") with columns stretched by 1 + (" + g_string(m.stretch.x, 3) + ", " +
+           g_string(m.stretch.y, 3) + ", " + g_string(m.stretch.z, 3) + ")";
+  }
 };
 
 /// The quaternion-valued input wrappers: token [w, x, y, z], checked against

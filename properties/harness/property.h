@@ -61,7 +61,7 @@ inline constexpr std::uint64_t kDefaultSeed = 20240603;
 
 /// Cases per property by default; `ctest -L property` stays well under 30 s
 /// on two cores with it (README: measured).
-inline constexpr int kDefaultCases = 1000;
+inline constexpr int kDefaultCases = 10000;
 
 /// RapidCheck's sizes above 100 hit an undefined shift in the packaged
 /// version; our generators ignore size, so larger values buy nothing.
@@ -392,10 +392,10 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
     const std::size_t shrinks = failure->reproduce.shrinkPath.size();
     if (kind == Kind::kWitness && failure->description.find(kNotAWitness) == std::string::npos) {
       std::cout << "[ property ] " << info.name << ": witness found after " << failure->numSuccess
-                << " cases, shrunk in " << shrinks << " steps:\n"
+                << " cases, shrunk in " << shrinks << " step(s):\n"
                 << counterexample << "  " << failure->description << "\n  regression line: " << entry << "\n";
     } else {
-      ADD_FAILURE() << info.name << " is false. Counterexample, shrunk in " << shrinks << " steps after "
+      ADD_FAILURE() << info.name << " is false. Counterexample, shrunk in " << shrinks << " step(s) after "
                     << failure->numSuccess << " passing cases:\n"
                     << counterexample << "  " << failure->description << "\n"
                     << "Keep it as a regression case: add this line to " << file.string() << ":\n  " << entry
