@@ -17,9 +17,10 @@
 // METHOD. For one rotation and n vectors there are two ways: the sandwich
 // per vector (v + 2 u x (u x v + w v), the form of rotate_vector_fast: 18
 // multiplies and 12 adds each), or build the matrix once (quat_to_matrix's
-// entries) and spend 9 multiplies and 6 adds per vector. BatchMethod::kAuto takes the matrix from
-// kMatrixCrossover vectors on, the sandwich below it. For pairs every rotation
-// is used once and the sandwich is always cheaper, so kAuto is the sandwich.
+// entries) and spend 9 multiplies and 6 adds per vector. BatchMethod::kAuto
+// takes the matrix from kMatrixCrossover vectors on, the sandwich below it.
+// For pairs every rotation is used once and the sandwich is always cheaper,
+// so kAuto is the sandwich.
 //
 // ROUNDING. Both methods are exact rotations up to rounding (a few ulps of |v|)
 // and are not bit-identical to each other, so the result for a given vector may
@@ -56,11 +57,13 @@ enum class BatchMethod {
 
 /// From this many vectors on, kAuto builds the matrix for one rotation.
 /// Measured (bench/README.md, BM_RotateVectorsSoaSandwich against
-/// BM_RotateVectorsSoaMatrix): building R costs about as much as rotating a few
-/// vectors by the sandwich, and each vector after that is cheaper by the
-/// matrix (9 multiplies and 6 adds against 18 and 12). The two cross at N ~ 8 in the -O3 build
-/// and N ~ 12 with -march=native; near the crossover they differ by < 10%.
-inline constexpr std::size_t kMatrixCrossover = 8;
+/// BM_RotateVectorsSoaMatrix, two runs per build): building R costs about as
+/// much as rotating a few vectors by the sandwich, and each vector after that
+/// is cheaper by the matrix (9 multiplies and 6 adds against 18 and 12). The
+/// crossover was N = 12 in both -O3 runs; with -march=native the matrix was
+/// first ahead at N = 6 and 12 and stayed ahead from 16 and 24. Between N = 8
+/// and 24 the two differ by less than ~15% either way.
+inline constexpr std::size_t kMatrixCrossover = 12;
 
 /// n read-only 3-vectors as three arrays: vector i is (x[i], y[i], z[i]).
 struct Vec3ArraysConstView {
