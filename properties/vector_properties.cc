@@ -1,6 +1,5 @@
-// Laws of the vector unit (vector.h): normalize3 and its checked twin.
-// (Mat3's product, transpose and determinant are exercised by the rotation
-// laws, which use the toolkit's determinant and our own matrix products.)
+// Laws of the vector unit (vector.h): normalize3 and its checked twin, and
+// Mat3's product and transpose (its determinant is QuatToMatrix.HasDeterminantOne's).
 #include "harness/property.h"
 
 #include <string>
@@ -14,6 +13,23 @@ namespace {
 /// normalize3(v) against v / |v| computed by us (overflow-safe): a sum of
 /// squares, a sqrt, a division and a scaling each, ~2.5 eps from exact.
 constexpr double kNormalizeTol = 6 * kEps;
+
+/// Mat3 products against ours, entry-wise, for entries of magnitude <= 1 + 1e-6:
+/// three-term sums, ~3 eps if summed in another order.
+constexpr double kMatrixProductTol = 4 * kEps;
+
+TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns, (const NearRotationMatrix& a, const NearRotationMatrix& b)) {
+  // The inputs are nearly orthonormal matrices built in our own arithmetic, so
+  // only the toolkit's product is under test.
+  const Mat3 got = a.matrix() * b.matrix();
+  const Mat3 expected = product(a.matrix(), b.matrix());
+  REQUIRE_WITHIN("max |A * B - (A B)|", max_abs_diff(got, expected), kMatrixProductTol);
+}
+
+TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatrix& m)) {
+  // Exact: a transpose only moves entries.
+  REQUIRE_WITHIN("max |transpose(M) - M^T|", max_abs_diff(transpose(m.matrix()), transposed(m.matrix())), kExact);
+}
 
 TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)) {
   const Vec3 got = normalize3(input.v);

@@ -341,8 +341,10 @@ struct Text<NearRotationMatrix> {
     return {q, e};
   }
   static std::string describe(const NearRotationMatrix& m) {
-    return "R(" + describe_rotation(m.q) + ") with columns stretched by 1 + (" + g_string(m.stretch.x, 3) + ", " +
-           g_string(m.stretch.y, 3) + ", " + g_string(m.stretch.z, 3) + ")";
+    const std::string r = "R(" + describe_rotation(m.q) + ")";
+    if (m.stretch == Vec3{}) return r;
+    return r + " with columns stretched by 1 + (" + g_string(m.stretch.x, 3) + ", " + g_string(m.stretch.y, 3) + ", " +
+           g_string(m.stretch.z, 3) + ")";
   }
 };
 

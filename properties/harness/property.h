@@ -369,6 +369,10 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
       throw;
     }
   };
+  if (!s.reproduce.empty() && s.reproduce.count(info.name) == 0) {
+    std::cout << "[ property ] " << info.name << ": generated cases skipped (RC_PARAMS reproduce= names other properties)\n";
+    return;
+  }
   rc::detail::TestMetadata metadata;
   metadata.id = info.name;
   metadata.description = info.name;

@@ -50,6 +50,7 @@ bug('CANONICAL_W_ONLY', 'quaternion.cc', 'const double lead = q.w != 0.0 ? q.w :
 bug('NORMALIZE3_SQUARED', 'vector.cc', '  return (1.0 / n) * v;\n}\n\nResult', '  return (1.0 / (n * n)) * v;\n}\n\nResult')
 bug('CHECKED3_SKIPS_FINITE', 'vector.cc', 'if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {', 'if (false) {')
 bug('CHECKED3_THRESHOLD_TOO_HIGH', 'vector.cc', '  if (n < kMinNorm) {\n    return Error', '  if (n < 1e-12) {\n    return Error')
+bug('TRANSPOSE_COPIES', 'vector.cc', 'for (int c = 0; c < 3; ++c) result(r, c) = a(c, r);', 'for (int c = 0; c < 3; ++c) result(r, c) = a(r, c);')
 bug('MATRIX_DIAGONAL_MISSING_TWO', 'rotation.cc', '''  return Mat3{{
       1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),''', '''  return Mat3{{
       1.0 - (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),''')
