@@ -159,7 +159,7 @@ target_link_libraries(mutation_fake_suite PRIVATE GTest::gtest)
 transforms_set_warnings(mutation_fake_suite)
 set(fake_dir ${CMAKE_CURRENT_BINARY_DIR}/selftest)
 set(fake_copies)
-foreach(mode IN ITEMS pass fail crash hang flood scene)
+foreach(mode IN ITEMS pass fail crash hang flood slow interact scene)
   list(APPEND fake_copies ${fake_dir}/mutation_fake_suite_${mode})
 endforeach()
 add_custom_command(OUTPUT ${fake_copies}
@@ -169,6 +169,8 @@ add_custom_command(OUTPUT ${fake_copies}
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_crash
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_hang
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_flood
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_slow
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_interact
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_scene
   DEPENDS mutation_fake_suite VERBATIM)
 add_custom_target(mutation_fake_suites DEPENDS ${fake_copies})
@@ -177,7 +179,8 @@ function(_mutation_fake_manifest path baseline)
   foreach(pair IN ITEMS as-documented:FAKE_AS_DOCUMENTED:fail documented-survivor:FAKE_DOCUMENTED_SURVIVOR:pass
                         crash:FAKE_CRASH:crash hang:FAKE_HANG:hang wrong-signature:FAKE_WRONG_SIGNATURE:fail
                         wrong-magnitude:FAKE_WRONG_MAGNITUDE:fail false-equivalent:FAKE_FALSE_EQUIVALENT:fail
-                        misspelt-pattern:FAKE_MISSPELT_PATTERN:fail flood:FAKE_FLOOD:flood)
+                        misspelt-pattern:FAKE_MISSPELT_PATTERN:fail flood:FAKE_FLOOD:flood
+                        slow:FAKE_SLOW:slow interact:FAKE_INTERACT:interact)
     string(REPLACE ":" ";" pair "${pair}")
     list(GET pair 0 id)
     list(GET pair 1 define)

@@ -338,12 +338,17 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < selected.size(); ++i) {
     MutantReport& r = report.mutants[i];
     CheckStates states;
-    std::vector<std::string> errors;
+    std::vector<std::string> errors, unexplained;
     for (const auto& [suite, run] : r.suites) {
+      bool died = false;
+      for (const TestResult& test : run.tests) {
+        died = died || test.state == TestState::kCrashed || test.state == TestState::kHung;
+      }
       if (run.status == SuiteStatus::kError) errors.push_back(suite + " (" + run.detail + ")");
+      if (run.status == SuiteStatus::kCrashed && !died) unexplained.push_back(suite + " (" + run.detail + ")");
       for (const TestResult& test : run.tests) states[suite + "/" + test.name] = test.state;
     }
-    r.evaluation = evaluate(r.signature, states, universe, r.scene, errors);
+    r.evaluation = evaluate(r.signature, states, universe, r.scene, errors, unexplained);
     std::cout << "  " << r.signature.id << ": " << r.evaluation.outcome << ", " << r.evaluation.failed.size()
               << " failing checks" << (r.evaluation.problems.empty() ? ", matches its signature" : ", MISMATCH")
               << "\n";

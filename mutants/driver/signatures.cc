@@ -99,7 +99,8 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
 }
 
 Evaluation evaluate(const Signature& signature, const CheckStates& states, const std::vector<std::string>& universe,
-                    const nlohmann::json& scene, const std::vector<std::string>& suite_errors) {
+                    const nlohmann::json& scene, const std::vector<std::string>& suite_errors,
+                    const std::vector<std::string>& unexplained_crashes) {
   Evaluation e;
   for (const auto& [name, state] : states) {
     if (state == TestState::kFailed) e.failed.push_back(name);
@@ -108,9 +109,13 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states, const
   }
   e.detected = !e.failed.empty() || !e.crashed.empty() || !e.hung.empty();
   for (const std::string& suite : suite_errors) e.problems.push_back("suite " + suite + " could not be run or read");
-  if (!e.crashed.empty()) {
+  for (const std::string& suite : unexplained_crashes) {
+    e.problems.push_back("suite " + suite + " crashed, but no test crashes alone");
+  }
+  if (!e.crashed.empty() || !unexplained_crashes.empty()) {
     e.outcome = "crashed";
-    if (!signature.allow_crash) e.problems.push_back("crashed: " + join(e.crashed));
+    e.detected = true;
+    if (!signature.allow_crash && !e.crashed.empty()) e.problems.push_back("crashed: " + join(e.crashed));
   } else if (!e.hung.empty()) {
     e.outcome = "hung";
     if (!signature.allow_crash) e.problems.push_back("hung: " + join(e.hung));

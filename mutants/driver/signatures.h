@@ -59,10 +59,12 @@ struct Evaluation {
 };
 
 /// `universe` is every check of the baseline run; `scene` the mutant's scene
-/// output (null if it did not run), `suite_errors` suites that could not be
-/// run or read at all.
+/// output (null if it did not run); `suite_errors` suites that could not be
+/// run or read at all; `unexplained_crashes` suites that crashed although no
+/// test crashes alone (the outcome is then "crashed", and a problem).
 Evaluation evaluate(const Signature& signature, const CheckStates& states, const std::vector<std::string>& universe,
-                    const nlohmann::json& scene, const std::vector<std::string>& suite_errors);
+                    const nlohmann::json& scene, const std::vector<std::string>& suite_errors,
+                    const std::vector<std::string>& unexplained_crashes);
 
 /// fnmatch(3) without flags: '*' also matches '/'.
 bool matches(const std::string& pattern, const std::string& name);

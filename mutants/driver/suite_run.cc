@@ -188,13 +188,21 @@ SuiteRun run_suite(const SuiteJob& job) {
     }
     run.tests.push_back(std::move(result));
   }
-  if (flooded) {
-    bool any_failed = false, any_died = false;
-    for (const TestResult& test : run.tests) {
-      any_failed = any_failed || test.state == TestState::kFailed;
-      any_died = any_died || test.state == TestState::kCrashed || test.state == TestState::kHung;
-    }
-    if (!any_died) run.status = any_failed ? SuiteStatus::kFailed : SuiteStatus::kPassed;
+  bool any_failed = false, any_died = false;
+  for (const TestResult& test : run.tests) {
+    any_failed = any_failed || test.state == TestState::kFailed;
+    any_died = any_died || test.state == TestState::kCrashed || test.state == TestState::kHung;
+  }
+  if (!any_died && (flooded || run.status == SuiteStatus::kHung)) {
+    // Not a hang: every test ended alone within the limit (and a flood was a
+    // failing check). The suite was only slow as a whole, e.g. many failing
+    // tests each printing megabytes; judge it by its tests.
+    run.status = any_failed ? SuiteStatus::kFailed : SuiteStatus::kPassed;
+    run.detail += "; every test ended alone within the limit, so it is judged by its tests";
+  } else if (!any_died) {
+    // It crashed, but no test crashes alone (an interaction between tests, or
+    // a crash after the last one): it stays crashed, and unexplained.
+    run.detail += "; no test crashes alone";
   }
   return run;
 }

@@ -6,6 +6,8 @@
 #     test), never as an ordinary kill, and fails the run for them,
 #   - stops a run that floods its output with failure messages and counts that
 #     test (only) as failed,
+#   - judges a suite that is slow as a whole, but whose tests each end in time,
+#     by its tests; and fails the run for a crash that no single test repeats,
 #   - fails the run for a wrong failing set, a wrong magnitude, a false claim of
 #     equivalence and a pattern that names no check,
 #   - stops with exit code 2, before any mutant, when the baseline is red.
@@ -52,6 +54,10 @@ set(expected_outcome_misspelt-pattern killed)
 set(expected_ok_misspelt-pattern OFF)
 set(expected_outcome_flood killed)
 set(expected_ok_flood ON)
+set(expected_outcome_slow killed)
+set(expected_ok_slow ON)
+set(expected_outcome_interact crashed)
+set(expected_ok_interact OFF)
 set(seen 0)
 foreach(i RANGE ${last})
   string(JSON id GET "${report}" mutants ${i} id)
@@ -61,7 +67,7 @@ foreach(i RANGE ${last})
   expect_equal("${id}: signature_ok" "${ok}" "${expected_ok_${id}}")
   math(EXPR seen "${seen} + 1")
 endforeach()
-expect_equal("mutants reported" "${seen}" "9")
+expect_equal("mutants reported" "${seen}" "11")
 # The crash and the hang are pinned on the test that did it.
 string(JSON crashed GET "${report}" mutants 2 crashed_checks 0)
 expect_equal("crash localized" "${crashed}" "fake/Fake.Beta")

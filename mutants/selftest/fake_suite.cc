@@ -7,6 +7,8 @@
 //   ..._pass   every test passes          ..._crash  Fake.Beta aborts
 //   ..._fail   Fake.Alpha fails           ..._hang   Fake.Gamma never ends
 //   ..._flood  Fake.Epsilon fails without end, flooding its output
+//   ..._slow   Fake.Alpha fails; every test takes 0.4 s (slow together, fine alone)
+//   ..._interact  Fake.Delta aborts only if Fake.Alpha ran before it in the process
 //   ..._scene  prints a stand-in scene: {"figure": 0.25, "quat_convention": 0}
 #include <gtest/gtest.h>
 
@@ -19,22 +21,38 @@
 namespace {
 
 std::string mode = "pass";
+bool alpha_ran = false;
 
-TEST(Fake, Alpha) { EXPECT_NE(mode, "fail") << "asked to fail"; }
+void maybe_slow() {
+  if (mode == "slow") std::this_thread::sleep_for(std::chrono::milliseconds(400));
+}
+
+TEST(Fake, Alpha) {
+  maybe_slow();
+  alpha_ran = true;
+  EXPECT_TRUE(mode != "fail" && mode != "slow") << "asked to fail";
+}
 
 TEST(Fake, Beta) {
+  maybe_slow();
   if (mode == "crash") std::abort();
   SUCCEED();
 }
 
 TEST(Fake, Gamma) {
+  maybe_slow();
   while (mode == "hang") std::this_thread::sleep_for(std::chrono::seconds(1));
   SUCCEED();
 }
 
-TEST(Fake, Delta) { SUCCEED(); }
+TEST(Fake, Delta) {
+  maybe_slow();
+  if (mode == "interact" && alpha_ran) std::abort();
+  SUCCEED();
+}
 
 TEST(Fake, Epsilon) {
+  maybe_slow();
   while (mode == "flood") ADD_FAILURE() << "a failing check in a loop that never stops";
   SUCCEED();
 }
