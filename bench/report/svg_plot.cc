@@ -120,7 +120,8 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
     plotted.emplace_back(&s, std::move(series_s));
   }
   if (plotted.empty()) lo = 1e6, hi = 1e9;
-  const double y_lo = std::log10(step_below(lo)), y_hi = std::log10(step_above(hi));
+  // Headroom above the fastest point for the crossover labels.
+  const double y_lo = std::log10(step_below(lo)), y_hi = std::log10(step_above(1.3 * hi));
   const auto y_of = [&](double v) { return kTop + kPlotH * (1.0 - (std::log10(v) - y_lo) / (y_hi - y_lo)); };
 
   std::string svg;
@@ -184,22 +185,25 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
        "#ff7f0e"},
       {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix", "batch: kMatrix ≥ kSandwich", "#1f77b4"},
   };
+  // In the plot, a dashed line and a short tag "N = 12" at its top (drawn over
+  // the series, with a white halo, so that no line crosses the text); the
+  // sentence goes in the legend panel, where nothing is drawn.
+  std::string marker_tags;
+  std::vector<std::pair<const Marker*, std::optional<std::int64_t>>> found;
+  constexpr const char* kHalo = "stroke=\"white\" stroke-width=\"4\" paint-order=\"stroke\" ";
   int marker_row = 0;
   for (const Marker& m : markers) {
     const Series s = series(run, m.sandwich), mat = series(run, m.matrix);
     if (s.points.empty() || mat.points.empty()) continue;
     const auto n = crossover(s, mat);
-    const double label_y = kTop + 17 + 16 * marker_row++;
-    if (!n) {
-      svg += text(kLeft + 8, label_y, std::string(m.what) + ": no crossover in 1..65536",
-                  (std::string("font-size=\"11\" fill=\"") + m.color + "\"").c_str());
-      continue;
-    }
+    found.emplace_back(&m, n);
+    if (!n) continue;
     const double x = x_of(*n);
     svg += line(x, kTop, x, kTop + kPlotH,
                 (std::string("stroke=\"") + m.color + "\" stroke-width=\"1.5\" stroke-dasharray=\"5 4\"").c_str());
-    svg += text(x + 5, label_y, "crossover: " + std::string(m.what) + " from N = " + std::to_string(*n),
-                (std::string("font-size=\"11\" font-weight=\"bold\" fill=\"") + m.color + "\"").c_str());
+    marker_tags += text(x + 4, kTop + 14 + 14 * marker_row++, "N = " + std::to_string(*n),
+                        (std::string(kHalo) + "font-size=\"11\" font-weight=\"bold\" fill=\"" + m.color + "\"")
+                            .c_str());
   }
 
   // The series.
@@ -215,6 +219,8 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
              "\"/>\n";
     }
   }
+
+  svg += marker_tags;
 
   // Legend, in the order of the speed at N = 256 (fastest first), so it reads
   // like the plot's right-hand side.
@@ -234,6 +240,15 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
     svg += text(lx + 34, ly + 12, v > 0 ? rate_label(v, 3) + " vectors/s" : "", "font-size=\"10\" fill=\"#666\"");
     ly += 8;
   }
+  // The crossovers, in words.
+  ly += 30;
+  svg += text(lx, ly, "crossover (dashed lines)", "font-weight=\"bold\"");
+  for (const auto& [m, n] : found) {
+    ly += 17;
+    svg += text(lx, ly, std::string(m->what) + (n ? " from N = " + std::to_string(*n) : ": never in 1..65536"),
+                (std::string("font-size=\"11\" fill=\"") + m->color + "\"").c_str());
+  }
+  svg += text(lx, ly + 17, "(ahead at that N and the next two)", "font-size=\"10\" fill=\"#666\"");
   svg += "</svg>\n";
   return svg;
 }
