@@ -14,6 +14,12 @@ Vec3 normalize3(const Vec3& v) {
   // Too short to have a direction: fall back to +x, as mju_normalize3 does, so
   // callers that normalize a possibly-zero axis get a valid unit vector.
   if (n < kMinNorm) return Vec3{1.0, 0.0, 0.0};
+  // |v|^2 overflows above ~1.3e154 while v is finite: scale by the largest
+  // component first, on this path only (see normalize in quaternion.cc).
+  if (std::isinf(n) && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) {
+    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    return normalize3((1.0 / m) * v);
+  }
   return (1.0 / n) * v;
 }
 
@@ -29,7 +35,7 @@ Result<Vec3> normalize3_checked(const Vec3& v) {
     return Error{ErrorCode::kZeroNorm, "normalize3_checked: vector " + detail::format_xyz(v) +
                                            " is too short to normalize (norm below 1e-15)"};
   }
-  return (1.0 / n) * v;
+  return normalize3(v);
 }
 
 Mat3 operator*(const Mat3& a, const Mat3& b) {

@@ -74,3 +74,15 @@ TEST(FrameTest, NormalizedRemovesDrift) {
 
 }  // namespace
 }  // namespace transforms
+
+namespace transforms {
+namespace {
+
+TEST(FrameMakeCheckedTest, HugeRotationIsNormalizedNotZeroed) {
+  const auto frame = Frame::make_checked(Quaternion{0, 0, 0, 1e200}, Vec3{1, 2, 3});
+  ASSERT_TRUE(frame.ok());
+  EXPECT_EQ(frame.value().rotation(), (Quaternion{0, 0, 0, 1}));
+}
+
+}  // namespace
+}  // namespace transforms

@@ -94,3 +94,16 @@ TEST(CanonicalTest, MakesLeadingComponentPositive) {
 
 }  // namespace
 }  // namespace transforms
+
+namespace transforms {
+namespace {
+
+TEST(NormalizeTest, HugeFiniteDoesNotOverflowToZero) {
+  // |q|^2 overflows to infinity above ~1.3e154; the quaternion itself is fine.
+  testing::expect_near(normalize(Quaternion{1e155, 0, 0, 0}), Quaternion::identity(), 0.0);
+  testing::expect_near(normalize(Quaternion{0, 3e200, 0, -4e200}), Quaternion{0, 0.6, 0, -0.8}, testing::kUnitTol);
+  testing::expect_near(normalize_checked(Quaternion{-1e300, 0, 0, 0}).value(), Quaternion{-1, 0, 0, 0}, 0.0);
+}
+
+}  // namespace
+}  // namespace transforms

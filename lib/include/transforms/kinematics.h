@@ -30,9 +30,10 @@ Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb);
 Quaternion deriv_quat(const Quaternion& q, const Vec3& vel);
 
 /// Integrates q for `scale` seconds at body angular velocity vel
-/// (mju_quatIntegrate): normalize(q) * axis_angle(vel / |vel|, scale |vel|).
-/// q need not be unit (it is normalized first, with normalize's rules); the
-/// result is unit to rounding. vel == 0 returns normalize(q).
+/// (mju_quatIntegrate): normalize(q * axis_angle(vel / |vel|, scale |vel|)).
+/// q need not be unit: the product is normalized, with normalize's rules (so
+/// a q below kMinNorm gives the identity); the result is unit to rounding.
+/// vel == 0 returns normalize(q).
 Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale);
 
 }  // namespace transforms
