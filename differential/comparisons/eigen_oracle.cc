@@ -80,6 +80,24 @@ constexpr double kZ2VecAntiparallel = 1e-10;
 
 double one_plus_cos_from_z(const Vec3& v) { return 1.0 + v.z / own::length(v); }
 
+// A rotation vector: half the time the family's angle about an axis (tiny
+// angles reach quat_exp's series branch below 1e-6 rad), else the family's
+// vector. Shorter than kExpFloor is redrawn: Eigen's norm() squares |r|,
+// which underflows below ~1e-154, and it then takes r for zero.
+constexpr double kExpFloor = 1e-150;
+
+void draw_rotation_vector(Sampler& s, Sample& x) {
+  x.va = s.chance(0.5) ? own::scaled(s.axis(), s.angle()) : s.vector();
+  while (own::length(x.va) != 0.0 && own::length(x.va) < kExpFloor) x.va = s.in_ball(10.0);
+}
+
+Quaternion eigen_exp(const Vec3& rotation_vector) {
+  const Eigen::Vector3d r = to_eigen(rotation_vector);
+  const double angle = r.norm();
+  if (angle == 0.0) return Quaternion::identity();
+  return from_eigen(Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle)));
+}
+
 // slerp: when a and b are half a turn apart (a . b ~ 0) the shorter arc is not
 // unique and each library breaks the tie by the sign of its own rounded dot
 // product; the two answers are then different rotations. Pairs with
@@ -106,6 +124,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(quat_multiply(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(from_eigen(to_eigen(x.qa) * to_eigen(x.qb))); },
           .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
+          .bound = kDifferentFormulaBound,
       },
       Spec<4>{
           .name = "eigen_quat_conjugate",
@@ -150,6 +169,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(quat_norm(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(to_eigen(x.qa).norm()); },
           .scale = [](const Sample& x) { return own::length(x.qa); },
+          .bound = kDifferentFormulaBound,
       },
       Spec<1>{
           .name = "eigen_quat_dot",
@@ -163,6 +183,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(quat_dot(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(to_eigen(x.qa).dot(to_eigen(x.qb))); },
           .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
+          .bound = kDifferentFormulaBound,
       },
       Spec<9>{
           .name = "eigen_quat_to_matrix",
@@ -205,6 +226,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(rotate_vector(x.qa, x.va)); },
           .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va)))); },
           .scale = vector_scale,
+          .bound = kDifferentFormulaBound,
       },
       Spec<3>{
           .name = "eigen_rotate_vector_fast",
@@ -218,6 +240,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(rotate_vector_fast(x.qa, x.va)); },
           .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va)))); },
           .scale = vector_scale,
+          .bound = kDifferentFormulaBound,
       },
       Spec<3>{
           .name = "eigen_rotate_by_matrix",
@@ -235,6 +258,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(rotate_by_matrix(x.m, x.va)); },
           .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_eigen(x.m) * to_eigen(x.va)))); },
           .scale = vector_scale,
+          .bound = kDifferentFormulaBound,
       },
       Spec<3>{
           .name = "eigen_rotate_by_matrix_transpose",
@@ -255,6 +279,7 @@ std::vector<Comparison> eigen_comparisons() {
                 return out(from_eigen(Eigen::Vector3d(to_eigen(x.m).transpose() * to_eigen(x.va))));
               },
           .scale = vector_scale,
+          .bound = kDifferentFormulaBound,
       },
       Spec<4>{
           .name = "eigen_axis_angle_to_quat",
@@ -299,19 +324,29 @@ std::vector<Comparison> eigen_comparisons() {
           .library = kEigen,
           .output = "[w, x, y, z]",
           .fields = {.va = "r"},
-          .draw = [](Sampler& s, Sample& x) { x.va = s.vector(); },
+          .draw = draw_rotation_vector,
           .fixed = fixed::vectors,
           .run_ours = [](const Sample& x) { return out(quat_exp(x.va)); },
-          .run_oracle =
-              [](const Sample& x) {
-                const Eigen::Vector3d r = to_eigen(x.va);
-                const double angle = r.norm();
-                if (angle == 0.0) return out(Quaternion::identity());
-                return out(from_eigen(Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle))));
-              },
+          .run_oracle = [](const Sample& x) { return out(eigen_exp(x.va)); },
           // The half angle's rounding, eps |r| / 2, moves cos and sin by as
           // much: for angles beyond 1 rad the error is relative to |r|.
           .scale = [](const Sample& x) { return std::fmax(1.0, own::length(x.va)); },
+      },
+      Spec<3>{
+          .name = "eigen_quat_exp_vector",
+          .ours = "quat_exp(r) vector part",
+          .oracle = "Quaterniond(AngleAxisd(|r|, r / |r|)).vec()",
+          .library = kEigen,
+          .output = "(x, y, z)",
+          .fields = {.va = "r"},
+          .draw = draw_rotation_vector,
+          .fixed = fixed::vectors,
+          .run_ours = [](const Sample& x) { return out(quat_exp(x.va).vec()); },
+          .run_oracle = [](const Sample& x) { return out(eigen_exp(x.va).vec()); },
+          // The vector part is about r / 2: relative to |r| (so for tiny r the
+          // bound is relative, which the whole quaternion's w ~ 1 would hide).
+          .scale = [](const Sample& x) { return std::fmax(own::length(x.va), 1e-300); },
+          .note = "|r| >= 1e-150 only: below, Eigen's norm() underflows (|r|^2 < 1e-300)",
       },
       Spec<3>{
           .name = "eigen_quat_log",
@@ -418,6 +453,7 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).transform_point(x.vc)); },
           .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va) * to_eigen(x.vc)))); },
           .scale = point_scale,
+          .bound = kDifferentFormulaBound,
       },
       Spec<3>{
           .name = "eigen_frame_inverse_transform_point",
@@ -434,6 +470,7 @@ std::vector<Comparison> eigen_comparisons() {
                 return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va).inverse(Eigen::Isometry) * to_eigen(x.vc))));
               },
           .scale = intermediate_scale,
+          .bound = kDifferentFormulaBound,
       },
       Spec<3>{
           .name = "eigen_frame_compose_translation",
@@ -450,6 +487,7 @@ std::vector<Comparison> eigen_comparisons() {
                 return out(from_eigen(Eigen::Vector3d((to_isometry(x.qa, x.va) * to_isometry(x.qb, x.vb)).translation())));
               },
           .scale = [](const Sample& x) { return std::fmax(own::length(x.va), own::length(x.vb)); },
+          .bound = kDifferentFormulaBound,
       },
       Spec<4>{
           .name = "eigen_frame_compose_rotation",
@@ -485,6 +523,7 @@ std::vector<Comparison> eigen_comparisons() {
                 return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va).inverse(Eigen::Isometry).translation())));
               },
           .scale = [](const Sample& x) { return own::length(x.va); },
+          .bound = kDifferentFormulaBound,
       },
       Spec<3>{
           .name = "eigen_frame_round_trip",
@@ -506,6 +545,7 @@ std::vector<Comparison> eigen_comparisons() {
                 return out(from_eigen(Eigen::Vector3d(t.inverse(Eigen::Isometry) * (t * to_eigen(x.vc)))));
               },
           .scale = round_trip_scale,
+          .bound = kDifferentFormulaBound,
       },
   };
 }

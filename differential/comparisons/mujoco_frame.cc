@@ -177,6 +177,7 @@ std::vector<Comparison> mujoco_frame_comparisons() {
           .run_ours = [](const Sample& x) { return out(frame_a(x).inverse_transform_point(x.vc)); },
           .run_oracle = [](const Sample& x) { return out(mj::trn_vec_pose(mj::neg_pose(frame_a(x)), x.vc)); },
           .scale = intermediate_scale,
+          .bound = kDifferentFormulaBound,
           .note = "ours rotates p - t, MuJoCo rotates p and adds -R^T t: scale |p| + |t|, the "
                   "intermediates' length (up to 4e-14 allowed at |p| = |t| = 10)",
       },

@@ -66,6 +66,7 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
           .run_ours = [](const Sample& x) { return out(mul_quat_axis(x.qa, x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::mul_quat_axis(x.qa, x.va)); },
           .scale = product_scale,
+          .bound = kDifferentFormulaBound,
           .note = "ours is the full Hamilton product with (0, axis): its y sums the same three "
                   "terms in another order, a few ulps apart",
       },
@@ -85,6 +86,7 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
                 return out(Quaternion{0.5 * p.w, 0.5 * p.x, 0.5 * p.y, 0.5 * p.z});
               },
           .scale = product_scale,
+          .bound = kDifferentFormulaBound,
           .note = "mju_derivQuat itself takes vel in the parent frame (1/2 (0, vel) q); see "
                   "deriv_quat_vs_mju_derivQuat",
       },
@@ -104,6 +106,7 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
           .run_ours = [](const Sample& x) { return out(deriv_quat(x.qa, x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::deriv_quat_local(x.qa, x.va)); },
           .scale = [](const Sample& x) { return own::length(x.va); },
+          .bound = kDifferentFormulaBound,
           .note = "MuJoCo's velocity is in the parent frame: the local one is rotated out first",
       },
       Spec<3>{

@@ -95,6 +95,8 @@ std::vector<Comparison> mujoco_quaternion_comparisons() {
           .run_ours = [](const Sample& x) { return out(quat_dot(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(mj::quat_dot(x.qa, x.qb)); },
           .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
+          .bound = kDifferentFormulaBound,
+          .note = "mju_dot sums the four products in another order",
       },
       Spec<3>{
           .name = "normalize3",

@@ -159,19 +159,30 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
           .run_ours = [](const Sample& x) { return out(rotate_vector(x.qa, x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::rot_vec_quat(x.qa, x.va)); },
           .scale = vector_scale,
+          .bound = kDifferentFormulaBound,
           .note = "two Hamilton products against the two-cross-product form: equal in exact "
                   "arithmetic, a few ulps of |v| apart in rounding",
       },
       Spec<3>{
           .name = "frame_transform_vector",
-          .ours = "Frame(q, 0).transform_vector(v)",
+          .ours = "Frame(q, t).transform_vector(v)",
           .oracle = "mju_rotVecQuat(res, v, q)",
           .library = lib,
           .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "v"},
-          .draw = draw_rotation_and_vector,
-          .fixed = fixed::rotations_with_vectors,
-          .run_ours = [](const Sample& x) { return out(Frame(x.qa, Vec3{}).transform_vector(x.va)); },
+          .fields = {.qa = "q", .va = "v", .vb = "t"},
+          .draw =
+              [](Sampler& s, Sample& x) {
+                draw_rotation_and_vector(s, x);
+                x.vb = s.vector();  // a direction must not feel the translation
+              },
+          .fixed =
+              [](std::vector<Sample>& cases) {
+                fixed::rotations_with_vectors(cases);
+                for (std::size_t i = 0; i < cases.size(); ++i) {
+                  cases[i].vb = FixedCases::vectors()[(i + 1) % FixedCases::vectors().size()];
+                }
+              },
+          .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.vb).transform_vector(x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::rot_vec_quat(x.qa, x.va)); },
           .scale = vector_scale,
           .bit_identical = true,

@@ -8,8 +8,10 @@
 //   differential_run --samples 20000 --set mujoco --jobs 2 --seed random
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -36,6 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--set", set, "which oracle's comparisons")->check(CLI::IsMember({"mujoco", "eigen", "all"}));
   app.add_option("--report", report, "JSON report (default <executable dir>/reports/differential_run.json)");
   app.add_option("--jobs", jobs, "comparisons run at once")->check(CLI::Range(1u, 64u));
+  std::string markdown;
+  app.add_option("--markdown", markdown, "also write the worst-case table as Markdown to this file");
   std::string only;
   app.add_option("--only", only, "run only the comparisons whose name contains this");
   CLI11_PARSE(app, argc, argv);
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
   std::vector<diff::Summary> summaries(all.size());
   std::atomic<std::size_t> next{0};
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   {
     std::vector<std::jthread> workers;
     for (unsigned j = 0; j < jobs; ++j) {
@@ -87,6 +92,9 @@ int main(int argc, char** argv) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // CPU time too: on a shared machine the wall time says more about the
+  // neighbours than about us.
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   diff::print_table(std::cout, summaries);
   std::uint64_t total = 0, failures = 0;
@@ -97,9 +105,9 @@ int main(int argc, char** argv) {
     busy += s.seconds;
   }
   std::cout << fmt::format(
-      "\n{} comparisons, {} samples in {:.2f} s wall ({:.2f} s of comparison time, {:.0f} ns per sample), "
-      "{} over the bound\n",
-      summaries.size(), total, wall, busy, 1e9 * busy / static_cast<double>(total), failures);
+      "\n{} comparisons, {} samples in {:.2f} s wall, {:.2f} s CPU ({:.0f} ns CPU per sample; {:.2f} s summed "
+      "over the comparisons' own clocks), {} over the bound\n",
+      summaries.size(), total, wall, cpu, 1e9 * cpu / static_cast<double>(total), busy, failures);
 
   const diff::RunInfo info{.suite = "differential_run", .command = command, .seed = config.seed, .samples = samples};
   if (const auto error = diff::write_json_atomically(report_path, diff::report_json(info, summaries))) {
@@ -107,5 +115,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << "report: " << std::filesystem::absolute(report_path).string() << '\n';
+  if (!markdown.empty()) {
+    std::ofstream md(markdown);
+    diff::print_markdown_table(md, summaries);
+    if (!md) {
+      std::cerr << "differential_run: could not write " << markdown << '\n';
+      return 1;
+    }
+  }
   return failures == 0 ? 0 : 1;
 }

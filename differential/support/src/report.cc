@@ -190,6 +190,26 @@ void print_table(std::ostream& os, const std::vector<Summary>& summaries) {
   }
 }
 
+// A Markdown table cell: a pipe would end the cell, even inside backticks.
+std::string cell(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (c == '|') escaped += '\\';
+    escaped += c;
+  }
+  return escaped;
+}
+
+void print_markdown_table(std::ostream& os, const std::vector<Summary>& summaries) {
+  os << "| comparison | ours | oracle | samples | worst abs | worst rel | worst ulp | of bound | worst abs at |\n"
+        "|---|---|---|---:|---:|---:|---:|---:|---|\n";
+  for (const Summary& s : summaries) {
+    os << fmt::format("| `{}` | `{}` | `{}` | {} | {:.2g} | {:.2g} | {} | {:.1f}% | {} |\n", s.name, cell(s.ours), cell(s.oracle),
+                      s.samples(), s.worst_absolute, s.worst_relative, s.worst_ulps, 100.0 * s.worst_ratio,
+                      s.worst_absolute > 0.0 ? where(s.at_absolute.sample) : "(exact everywhere)");
+  }
+}
+
 nlohmann::json report_json(const RunInfo& info, const std::vector<Summary>& summaries) {
   nlohmann::json comparisons = nlohmann::json::array();
   bool passed = true;

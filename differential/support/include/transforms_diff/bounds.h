@@ -61,4 +61,13 @@ struct Bound {
 /// The default bound of every comparison.
 inline constexpr Bound kDefaultBound{};
 
+/// For comparisons of two *different* formulas whose output can be up to 10
+/// (or 20, through a frame) long: relative from scale 5 up, where it meets the
+/// absolute bound (kAbsoluteBound / kRelativeBound = 5), so up to 2e-14 is
+/// allowed at scale 10. Why: at a component of size 8 .. 16 an ulp is 1.8e-15
+/// and 1e-14 is 5.6 of them, while two different roundings of the same value
+/// have been seen 5 ulps apart (Eigen's q * v against ours: 8.9e-15 at
+/// |v| = 9.96, seed 0, 1e6 samples). Bit-identical comparisons keep the default.
+inline constexpr Bound kDifferentFormulaBound{.unit_scale = kAbsoluteBound / kRelativeBound};
+
 }  // namespace transforms::diff

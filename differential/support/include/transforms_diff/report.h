@@ -30,6 +30,11 @@ struct RunInfo {
 /// The worst-case table: one row per comparison.
 void print_table(std::ostream& os, const std::vector<Summary>& summaries);
 
+/// The same table in Markdown (for differential/README.md): one row per
+/// comparison, the worst-absolute-error case named by family and sample
+/// number (its full input is in the JSON).
+void print_markdown_table(std::ostream& os, const std::vector<Summary>& summaries);
+
 /// The whole report as JSON.
 nlohmann::json report_json(const RunInfo& info, const std::vector<Summary>& summaries);
 
