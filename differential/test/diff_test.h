@@ -6,9 +6,18 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <vector>
 
 #include "transforms_diff/comparison.h"
+
+namespace transforms::diff {
+
+/// How GoogleTest prints a comparison parameter (found by ADL): its name, not
+/// its bytes.
+inline void PrintTo(const Comparison& comparison, std::ostream* os) { *os << comparison.name(); }
+
+}  // namespace transforms::diff
 
 namespace transforms::diff::testing {
 
