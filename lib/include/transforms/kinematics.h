@@ -25,8 +25,10 @@ Vec3 quat_to_vel(const Quaternion& q, double dt);
 /// expressed in qb's local frame. Precondition: qa, qb unit.
 Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb);
 
-/// dq/dt = 1/2 q (0, vel) for a body angular velocity vel (mju_derivQuat).
-/// Any input.
+/// dq/dt = 1/2 q (0, vel) for a body-frame angular velocity vel. Any input.
+/// Note: MuJoCo 2.2's mju_derivQuat computes 1/2 (0, vel) q, i.e. takes vel in
+/// the parent frame; the two agree when vel is first rotated by q (the
+/// differential suite compares both ways, see its adapter's deriv_quat_local).
 Quaternion deriv_quat(const Quaternion& q, const Vec3& vel);
 
 /// Integrates q for `scale` seconds at body angular velocity vel
