@@ -5,6 +5,17 @@
 # The generators and the harness are header-only and reached by relative
 # includes, and the helper links the toolkit, so the mutation suite relinks
 # these same objects against each mutant toolkit.
+# Each property (each gtest case) is its own CTest test, labelled property and
+# named <binary>/<Unit>.<Law>, discovered from the binary when ctest runs
+# (PRE_TEST: the build never runs a test binary). The whole-binary test that
+# the helper registers is kept, disabled, because the mutation suite reads the
+# binary and its settings from it; so nothing runs twice.
+function(properties_one_test_per_law suite)
+  gtest_discover_tests(${suite} TEST_PREFIX "${suite}/" DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS property TIMEOUT 120)
+  set_tests_properties(${suite} PROPERTIES DISABLED TRUE)
+endfunction()
+
 transforms_add_property_test(properties_quaternion quaternion_properties.cc)
 transforms_add_property_test(properties_vector vector_properties.cc)
 transforms_add_property_test(properties_rotation rotation_properties.cc)
@@ -14,3 +25,8 @@ transforms_add_property_test(properties_frame frame_properties.cc)
 
 # The generators' own checks: what they draw, how they shrink, how they print.
 transforms_add_property_test(properties_generators generators_test.cc)
+
+foreach(suite IN ITEMS properties_quaternion properties_vector properties_rotation properties_lie
+                       properties_kinematics properties_frame properties_generators)
+  properties_one_test_per_law(${suite})
+endforeach()
