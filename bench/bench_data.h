@@ -38,7 +38,8 @@ inline const Inputs& inputs() {
     d.vectors.reserve(kMaxVectors);
     for (std::size_t i = 0; i < kMaxVectors; ++i) {
       d.rotations.push_back(random_unit_quaternion(rng));
-      d.vectors.push_back(Vec3{2.0 * uniform_unit_interval(rng) - 1.0, 2.0 * uniform_unit_interval(rng) - 1.0,
+      d.vectors.push_back(Vec3{2.0 * uniform_unit_interval(rng) - 1.0,
+                               2.0 * uniform_unit_interval(rng) - 1.0,
                                2.0 * uniform_unit_interval(rng) - 1.0});
     }
     return d;

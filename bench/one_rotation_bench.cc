@@ -26,7 +26,9 @@ void sweep(benchmark::internal::Benchmark* b) {
   for (int n = 128; n <= static_cast<int>(kMaxVectors); n *= 2) b->Arg(n);
 }
 
-std::size_t vectors_of(const benchmark::State& state) { return static_cast<std::size_t>(state.range(0)); }
+std::size_t vectors_of(const benchmark::State& state) {
+  return static_cast<std::size_t>(state.range(0));
+}
 
 void finish(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
@@ -105,7 +107,8 @@ void BM_MjuRotVecQuatPerVector(benchmark::State& state) {
   std::vector<std::array<mjtNum, 3>> out(n);
   for (auto _ : state) {
     benchmark::DoNotOptimize(quat);
-    for (std::size_t i = 0; i < n; ++i) mju_rotVecQuat(out[i].data(), in.vecs[i].data(), quat.data());
+    for (std::size_t i = 0; i < n; ++i)
+      mju_rotVecQuat(out[i].data(), in.vecs[i].data(), quat.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -149,7 +152,8 @@ Eigen::Quaterniond eigen_rotation() {
 // The baseline: R * V, Eigen's general matrix product.
 void BM_EigenMatrixProduct(benchmark::State& state) {
   const Eigen::Matrix3Xd v = eigen_vectors(vectors_of(state));
-  Eigen::Matrix3Xd out = Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
+  Eigen::Matrix3Xd out =
+      Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
   Eigen::Quaterniond q = eigen_rotation();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
@@ -166,7 +170,8 @@ BENCHMARK(BM_EigenMatrixProduct)->Apply(sweep);
 // than its general product; reported so that Eigen's best is on the table.
 void BM_EigenLazyProduct(benchmark::State& state) {
   const Eigen::Matrix3Xd v = eigen_vectors(vectors_of(state));
-  Eigen::Matrix3Xd out = Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
+  Eigen::Matrix3Xd out =
+      Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
   Eigen::Quaterniond q = eigen_rotation();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
@@ -190,8 +195,8 @@ void BM_PlainSoaLoop(benchmark::State& state) {
   Quaternion q = the_rotation();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
-    plain_matrix_loop(quat_to_matrix(q), n, in.x.data(), in.y.data(), in.z.data(), o.x.data(), o.y.data(),
-                      o.z.data());
+    plain_matrix_loop(quat_to_matrix(q), n, in.x.data(), in.y.data(), in.z.data(), o.x.data(),
+                      o.y.data(), o.z.data());
     benchmark::DoNotOptimize(o.x.data());
     benchmark::ClobberMemory();
   }
@@ -234,11 +239,19 @@ void rotate_vectors_aos(benchmark::State& state) {
 }
 
 void BM_RotateVectorsSoa(benchmark::State& state) { rotate_vectors_soa<BatchMethod::kAuto>(state); }
-void BM_RotateVectorsSoaSandwich(benchmark::State& state) { rotate_vectors_soa<BatchMethod::kSandwich>(state); }
-void BM_RotateVectorsSoaMatrix(benchmark::State& state) { rotate_vectors_soa<BatchMethod::kMatrix>(state); }
+void BM_RotateVectorsSoaSandwich(benchmark::State& state) {
+  rotate_vectors_soa<BatchMethod::kSandwich>(state);
+}
+void BM_RotateVectorsSoaMatrix(benchmark::State& state) {
+  rotate_vectors_soa<BatchMethod::kMatrix>(state);
+}
 void BM_RotateVectorsAos(benchmark::State& state) { rotate_vectors_aos<BatchMethod::kAuto>(state); }
-void BM_RotateVectorsAosSandwich(benchmark::State& state) { rotate_vectors_aos<BatchMethod::kSandwich>(state); }
-void BM_RotateVectorsAosMatrix(benchmark::State& state) { rotate_vectors_aos<BatchMethod::kMatrix>(state); }
+void BM_RotateVectorsAosSandwich(benchmark::State& state) {
+  rotate_vectors_aos<BatchMethod::kSandwich>(state);
+}
+void BM_RotateVectorsAosMatrix(benchmark::State& state) {
+  rotate_vectors_aos<BatchMethod::kMatrix>(state);
+}
 BENCHMARK(BM_RotateVectorsSoa)->Apply(sweep);
 BENCHMARK(BM_RotateVectorsSoaSandwich)->Apply(sweep);
 BENCHMARK(BM_RotateVectorsSoaMatrix)->Apply(sweep);

@@ -24,9 +24,13 @@ void finish(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
 
-std::size_t pairs_of(const benchmark::State& state) { return static_cast<std::size_t>(state.range(0)); }
+std::size_t pairs_of(const benchmark::State& state) {
+  return static_cast<std::size_t>(state.range(0));
+}
 
-void stream_lengths(benchmark::internal::Benchmark* b) { b->Arg(256)->Arg(static_cast<int>(kMaxPairs)); }
+void stream_lengths(benchmark::internal::Benchmark* b) {
+  b->Arg(256)->Arg(static_cast<int>(kMaxPairs));
+}
 
 // Each loop writes n results, then DoNotOptimize/ClobberMemory make them
 // observable, so nothing is hoisted out of the timed loop or thrown away.
@@ -99,7 +103,8 @@ void BM_MjuRotVecQuat(benchmark::State& state) {
   const auto& in = mujoco_inputs();
   std::vector<std::array<mjtNum, 3>> out(n);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) mju_rotVecQuat(out[i].data(), in.vecs[i].data(), in.quats[i].data());
+    for (std::size_t i = 0; i < n; ++i)
+      mju_rotVecQuat(out[i].data(), in.vecs[i].data(), in.quats[i].data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -148,7 +153,8 @@ const EigenInputs& eigen_inputs() {
 void BM_EigenQuatTimesVec(benchmark::State& state) {
   const std::size_t n = pairs_of(state);
   const auto& in = eigen_inputs();
-  std::vector<Eigen::Vector3d> out(n, Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
+  std::vector<Eigen::Vector3d> out(n,
+                                   Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i] * in.vecs[i];
     benchmark::DoNotOptimize(out.data());
@@ -161,7 +167,8 @@ BENCHMARK(BM_EigenQuatTimesVec)->Apply(stream_lengths);
 void BM_EigenToRotationMatrixTimesVec(benchmark::State& state) {
   const std::size_t n = pairs_of(state);
   const auto& in = eigen_inputs();
-  std::vector<Eigen::Vector3d> out(n, Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
+  std::vector<Eigen::Vector3d> out(n,
+                                   Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i].toRotationMatrix() * in.vecs[i];
     benchmark::DoNotOptimize(out.data());
@@ -174,7 +181,8 @@ BENCHMARK(BM_EigenToRotationMatrixTimesVec)->Apply(stream_lengths);
 // Our batch API, struct of arrays (the fast layout) and arrays of structs.
 void BM_RotatePairsSoa(benchmark::State& state) {
   const std::size_t n = pairs_of(state);
-  const QuaternionArrays q = QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
+  const QuaternionArrays q =
+      QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
   const Vec3Arrays v = vectors_soa(n);
   Vec3Arrays out(n);
   const QuaternionArraysConstView q_view = q.view();
@@ -206,15 +214,16 @@ BENCHMARK(BM_RotatePairsAos)->Apply(stream_lengths);
 // The reference: the same arithmetic inline, no call, no checks.
 void BM_PlainPairsLoopSoa(benchmark::State& state) {
   const std::size_t n = pairs_of(state);
-  const QuaternionArrays q = QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
+  const QuaternionArrays q =
+      QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
   const Vec3Arrays v = vectors_soa(n);
   Vec3Arrays out(n);
   const auto qv = q.view();
   const auto vv = v.view();
   const auto ov = out.view();
   for (auto _ : state) {
-    plain_pairs_loop(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(), vv.y.data(),
-                     vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
+    plain_pairs_loop(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(),
+                     vv.y.data(), vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
     benchmark::DoNotOptimize(ov.x.data());
     benchmark::ClobberMemory();
   }

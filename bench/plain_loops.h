@@ -19,9 +19,11 @@
 namespace transforms::bench {
 
 /// out = R v for n vectors in three arrays each.
-[[gnu::noinline]] inline void plain_matrix_loop(const Mat3& r, std::size_t n, const double* __restrict x,
-                              const double* __restrict y, const double* __restrict z, double* __restrict ox,
-                              double* __restrict oy, double* __restrict oz) {
+[[gnu::noinline]] inline void plain_matrix_loop(const Mat3& r, std::size_t n,
+                                                const double* __restrict x,
+                                                const double* __restrict y,
+                                                const double* __restrict z, double* __restrict ox,
+                                                double* __restrict oy, double* __restrict oz) {
   const double r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
   const double r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
   const double r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
@@ -33,11 +35,11 @@ namespace transforms::bench {
 }
 
 /// out[i] = q[i] v[i] (v + 2 u x (u x v + w v)) for n pairs in arrays.
-[[gnu::noinline]] inline void plain_pairs_loop(std::size_t n, const double* __restrict qw, const double* __restrict qx,
-                             const double* __restrict qy, const double* __restrict qz,
-                             const double* __restrict x, const double* __restrict y,
-                             const double* __restrict z, double* __restrict ox, double* __restrict oy,
-                             double* __restrict oz) {
+[[gnu::noinline]] inline void plain_pairs_loop(
+    std::size_t n, const double* __restrict qw, const double* __restrict qx,
+    const double* __restrict qy, const double* __restrict qz, const double* __restrict x,
+    const double* __restrict y, const double* __restrict z, double* __restrict ox,
+    double* __restrict oy, double* __restrict oz) {
   for (std::size_t i = 0; i < n; ++i) {
     const double w = qw[i], ux = qx[i], uy = qy[i], uz = qz[i];
     const double tx = w * x[i] + uy * z[i] - uz * y[i];

@@ -68,12 +68,14 @@ int main() {
 
   nlohmann::ordered_json out;
   out["quat_convention"] = max_abs_difference(axis_world, axis_world_truth);
-  out["compose_order"] = max_abs_difference(world_from_pusher.translation(), world_from_pusher_truth.pos);
+  out["compose_order"] =
+      max_abs_difference(world_from_pusher.translation(), world_from_pusher_truth.pos);
   out["point_vs_frame"] = max_abs_difference(pusher_tee, pusher_tee_truth);
   // The compose-order bug's alibi: two yaws commute, so the composed rotation
   // is bit for bit the one mju_mulQuat gives, in either order.
   out["compose_rotation_bit_identical"] =
-      bit_identical(world_from_pusher.rotation(), mj::mul_quat(world_from_tee.rotation(), tee_from_pusher.rotation()));
+      bit_identical(world_from_pusher.rotation(),
+                    mj::mul_quat(world_from_tee.rotation(), tee_from_pusher.rotation()));
   out["pusher_in_tee"] = to_json(pusher_tee);
   out["pusher_in_tee_truth"] = to_json(pusher_tee_truth);
   out["tee_long_axis_in_world"] = to_json(axis_world);

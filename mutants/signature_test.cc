@@ -45,12 +45,12 @@ std::vector<Quaternion> hard_and_random_rotations() {
   const double s = std::sqrt(0.5);
   std::vector<Quaternion> cases = {
       Quaternion::identity(),
-      yaw_quaternion(0.9),                               // the chapter's tee
-      Quaternion{0, 1, 0, 0},                            // half turn about x
-      normalize(Quaternion{1e-9, s, -s, 1e-9}),          // just short of a half turn
-      yaw_quaternion(1e-12),                             // tiny angle
-      Quaternion{0.5, 0.5, 0.5, 0.5},                    // third of a turn about the diagonal
-      quat_negate(yaw_quaternion(0.9)),                  // the antipode of the tee's rotation
+      yaw_quaternion(0.9),                       // the chapter's tee
+      Quaternion{0, 1, 0, 0},                    // half turn about x
+      normalize(Quaternion{1e-9, s, -s, 1e-9}),  // just short of a half turn
+      yaw_quaternion(1e-12),                     // tiny angle
+      Quaternion{0.5, 0.5, 0.5, 0.5},            // third of a turn about the diagonal
+      quat_negate(yaw_quaternion(0.9)),          // the antipode of the tee's rotation
   };
   constexpr std::uint64_t kSeed = 20260503;  // fixed: the suite is deterministic
   std::mt19937_64 generator(kSeed);
@@ -64,7 +64,8 @@ std::vector<Quaternion> hard_and_random_rotations() {
 // suite's job).
 TEST(QuatConventionSignature, FramesStillMovePointsByAProperRotation) {
   for (const Quaternion& q : hard_and_random_rotations()) {
-    SCOPED_TRACE(::testing::Message() << "q = [" << q.w << ", " << q.x << ", " << q.y << ", " << q.z << "]");
+    SCOPED_TRACE(::testing::Message()
+                 << "q = [" << q.w << ", " << q.x << ", " << q.y << ", " << q.z << "]");
     const Frame frame(q, Vec3{0.3, -0.2, 0.1});
     const Vec3 c0 = frame.transform_vector(Vec3{1, 0, 0});
     const Vec3 c1 = frame.transform_vector(Vec3{0, 1, 0});
@@ -84,7 +85,8 @@ TEST(QuatConventionSignature, FramesStillMovePointsByAProperRotation) {
 // bit the one mju_mulQuat gives -- in the right order and in the reversed one.
 // Only the translation moves. Cannot catch: a wrong order for yaws (by design).
 TEST(ComposeOrderSignature, TwoYawsComposeToTheBitIdenticalRotation) {
-  const Frame tee_from_pusher(yaw_quaternion(0.7), kWorldFromTee.inverse_transform_point(kPusherWorld));
+  const Frame tee_from_pusher(yaw_quaternion(0.7),
+                              kWorldFromTee.inverse_transform_point(kPusherWorld));
   const Quaternion truth = mj::mul_quat(kWorldFromTee.rotation(), tee_from_pusher.rotation());
   EXPECT_TRUE(bit_identical(kWorldFromTee.compose(tee_from_pusher).rotation(), truth));
   EXPECT_TRUE(bit_identical(tee_from_pusher.compose(kWorldFromTee).rotation(), truth));

@@ -52,19 +52,23 @@ std::string frame_token(const Frame& f) { return Text<Frame>::token(f); }
 TRANSFORMS_PROPERTY(Frame, ComposeWithInverseIsIdentity, (const Frame& a_from_b)) {
   const Frame a_from_a = a_from_b.compose(a_from_b.inverse());
   const double scale = length(a_from_b.translation());
-  REQUIRE_WITHIN("rotation of a o a^-1, max |q -+ identity|", rotation_diff(a_from_a.rotation(), Quaternion::identity()),
-                 kFrameRotationTol, [&] { return "a o a^-1 = " + frame_token(a_from_a); });
+  REQUIRE_WITHIN("rotation of a o a^-1, max |q -+ identity|",
+                 rotation_diff(a_from_a.rotation(), Quaternion::identity()), kFrameRotationTol,
+                 [&] { return "a o a^-1 = " + frame_token(a_from_a); });
   REQUIRE_WITHIN("translation of a o a^-1, max |t|", max_abs_diff(a_from_a.translation(), Vec3{}),
-                 kFrameTranslationTol * scale, [&] { return "a o a^-1 = " + frame_token(a_from_a); });
+                 kFrameTranslationTol * scale,
+                 [&] { return "a o a^-1 = " + frame_token(a_from_a); });
 }
 
 TRANSFORMS_PROPERTY(Frame, InverseComposeIsIdentity, (const Frame& a_from_b)) {
   const Frame b_from_b = a_from_b.inverse().compose(a_from_b);
   const double scale = length(a_from_b.translation());
-  REQUIRE_WITHIN("rotation of a^-1 o a, max |q -+ identity|", rotation_diff(b_from_b.rotation(), Quaternion::identity()),
-                 kFrameRotationTol, [&] { return "a^-1 o a = " + frame_token(b_from_b); });
+  REQUIRE_WITHIN("rotation of a^-1 o a, max |q -+ identity|",
+                 rotation_diff(b_from_b.rotation(), Quaternion::identity()), kFrameRotationTol,
+                 [&] { return "a^-1 o a = " + frame_token(b_from_b); });
   REQUIRE_WITHIN("translation of a^-1 o a, max |t|", max_abs_diff(b_from_b.translation(), Vec3{}),
-                 kFrameTranslationTol * scale, [&] { return "a^-1 o a = " + frame_token(b_from_b); });
+                 kFrameTranslationTol * scale,
+                 [&] { return "a^-1 o a = " + frame_token(b_from_b); });
 }
 
 // ---- points -------------------------------------------------------------------------
@@ -73,65 +77,81 @@ TRANSFORMS_PROPERTY(Frame, TransformPointRoundTrips, (const Frame& a_from_b, con
   const Vec3 p_a = a_from_b.transform_point(p_b);
   const Vec3 back = a_from_b.inverse().transform_point(p_a);
   REQUIRE_WITHIN("max |a^-1(a(p)) - p|", max_abs_diff(back, p_b),
-                 kFrameTranslationTol * (length(p_b) + length(a_from_b.translation())),
-                 [&] { return "a(p) = " + vector_token(p_a) + "\na^-1(a(p)) = " + vector_token(back); });
+                 kFrameTranslationTol * (length(p_b) + length(a_from_b.translation())), [&] {
+                   return "a(p) = " + vector_token(p_a) + "\na^-1(a(p)) = " + vector_token(back);
+                 });
 }
 
-TRANSFORMS_PROPERTY(Frame, InverseTransformPointMatchesInverse, (const Frame& a_from_b, const Vec3& p_a)) {
+TRANSFORMS_PROPERTY(Frame, InverseTransformPointMatchesInverse,
+                    (const Frame& a_from_b, const Vec3& p_a)) {
   const Vec3 direct = a_from_b.inverse_transform_point(p_a);
   const Vec3 via_inverse = a_from_b.inverse().transform_point(p_a);
-  REQUIRE_WITHIN("max |inverse_transform_point(p) - inverse().transform_point(p)|", max_abs_diff(direct, via_inverse),
+  REQUIRE_WITHIN("max |inverse_transform_point(p) - inverse().transform_point(p)|",
+                 max_abs_diff(direct, via_inverse),
                  kFrameTranslationTol * (length(p_a) + length(a_from_b.translation())), [&] {
                    return "inverse_transform_point(p)   = " + vector_token(direct) +
                           "\ninverse().transform_point(p) = " + vector_token(via_inverse);
                  });
 }
 
-TRANSFORMS_PROPERTY(Frame, TransformVectorIgnoresTranslation, (const Frame& a_from_b, const Vec3& v_b)) {
+TRANSFORMS_PROPERTY(Frame, TransformVectorIgnoresTranslation,
+                    (const Frame& a_from_b, const Vec3& v_b)) {
   // A direction is the difference of two points: a(v) - a(0).
   const Vec3 direction = a_from_b.transform_vector(v_b);
   const Vec3 difference = a_from_b.transform_point(v_b) - a_from_b.transform_point(Vec3{});
   REQUIRE_WITHIN("max |transform_vector(v) - (a(v) - a(0))|", max_abs_diff(direction, difference),
                  kFrameTranslationTol * (length(v_b) + length(a_from_b.translation())), [&] {
-                   return "transform_vector(v) = " + vector_token(direction) + "\na(v) - a(0) = " + vector_token(difference);
+                   return "transform_vector(v) = " + vector_token(direction) +
+                          "\na(v) - a(0) = " + vector_token(difference);
                  });
 }
 
 // ---- composition -----------------------------------------------------------------------
 
-TRANSFORMS_PROPERTY(Frame, ComposeActsInOrder, (const Frame& a_from_b, const Frame& b_from_c, const Vec3& p_c)) {
+TRANSFORMS_PROPERTY(Frame, ComposeActsInOrder,
+                    (const Frame& a_from_b, const Frame& b_from_c, const Vec3& p_c)) {
   // a_from_c(p) = a_from_b(b_from_c(p)): the inner names meet.
   const Vec3 composed = a_from_b.compose(b_from_c).transform_point(p_c);
   const Vec3 in_turn = a_from_b.transform_point(b_from_c.transform_point(p_c));
-  const double scale = length(p_c) + length(a_from_b.translation()) + length(b_from_c.translation());
-  REQUIRE_WITHIN("max |(a o b)(p) - a(b(p))|", max_abs_diff(composed, in_turn), kFrameTranslationTol * scale,
-                 [&] { return "(a o b)(p) = " + vector_token(composed) + "\na(b(p))    = " + vector_token(in_turn); });
+  const double scale =
+      length(p_c) + length(a_from_b.translation()) + length(b_from_c.translation());
+  REQUIRE_WITHIN("max |(a o b)(p) - a(b(p))|", max_abs_diff(composed, in_turn),
+                 kFrameTranslationTol * scale, [&] {
+                   return "(a o b)(p) = " + vector_token(composed) +
+                          "\na(b(p))    = " + vector_token(in_turn);
+                 });
 }
 
-TRANSFORMS_PROPERTY(Frame, InverseOfComposeIsReversedInverses, (const Frame& a_from_b, const Frame& b_from_c)) {
+TRANSFORMS_PROPERTY(Frame, InverseOfComposeIsReversedInverses,
+                    (const Frame& a_from_b, const Frame& b_from_c)) {
   const Frame c_from_a = a_from_b.compose(b_from_c).inverse();
   const Frame reversed = b_from_c.inverse().compose(a_from_b.inverse());
   const double scale = length(a_from_b.translation()) + length(b_from_c.translation());
-  REQUIRE_WITHIN("rotation, max |(a o b)^-1 -+ b^-1 o a^-1|", rotation_diff(c_from_a.rotation(), reversed.rotation()),
-                 kComposeRotationTol, [&] {
-                   return "(a o b)^-1    = " + frame_token(c_from_a) + "\nb^-1 o a^-1 = " + frame_token(reversed);
+  REQUIRE_WITHIN("rotation, max |(a o b)^-1 -+ b^-1 o a^-1|",
+                 rotation_diff(c_from_a.rotation(), reversed.rotation()), kComposeRotationTol, [&] {
+                   return "(a o b)^-1    = " + frame_token(c_from_a) +
+                          "\nb^-1 o a^-1 = " + frame_token(reversed);
                  });
   REQUIRE_WITHIN("translation, max |(a o b)^-1 - b^-1 o a^-1|",
-                 max_abs_diff(c_from_a.translation(), reversed.translation()), kFrameTranslationTol * scale, [&] {
-                   return "(a o b)^-1    = " + frame_token(c_from_a) + "\nb^-1 o a^-1 = " + frame_token(reversed);
+                 max_abs_diff(c_from_a.translation(), reversed.translation()),
+                 kFrameTranslationTol * scale, [&] {
+                   return "(a o b)^-1    = " + frame_token(c_from_a) +
+                          "\nb^-1 o a^-1 = " + frame_token(reversed);
                  });
 }
 
 // ---- the chapter's subtle case ----------------------------------------------------------------
 
-TRANSFORMS_PROPERTY(Frame, YawCompositionsShareTheirRotation, (const YawFrame& a, const YawFrame& b)) {
+TRANSFORMS_PROPERTY(Frame, YawCompositionsShareTheirRotation,
+                    (const YawFrame& a, const YawFrame& b)) {
   // Exact, as the chapter says ("bit-for-bit identical"): for two yaws the
   // Hamilton product's surviving terms are c1 c2 - s1 s2 and c1 s2 + s1 c2,
   // the same products in an order that only swaps two-term sums.
   const Frame ab = frame_of(a).compose(frame_of(b));
   const Frame ba = frame_of(b).compose(frame_of(a));
   require(ab.rotation() == ba.rotation(), [&] {
-    return "rotation of a o b = " + quaternion_token(ab.rotation()) + " but of b o a = " + quaternion_token(ba.rotation());
+    return "rotation of a o b = " + quaternion_token(ab.rotation()) +
+           " but of b o a = " + quaternion_token(ba.rotation());
   });
 }
 
@@ -142,12 +162,14 @@ TRANSFORMS_WITNESS(Frame, NotCommutativeEvenForYaws, (const YawFrame& a, const Y
   const Frame ab = frame_of(a).compose(frame_of(b));
   const Frame ba = frame_of(b).compose(frame_of(a));
   if (!(ab.rotation() == ba.rotation())) {
-    not_a_witness("the rotations differ: " + quaternion_token(ab.rotation()) + " vs " + quaternion_token(ba.rotation()));
+    not_a_witness("the rotations differ: " + quaternion_token(ab.rotation()) + " vs " +
+                  quaternion_token(ba.rotation()));
   }
   const double gap = max_abs_diff(ab.translation(), ba.translation());
   if (gap > kCommuteTranslationTol * (length(a.translation) + length(b.translation))) {
     witness("rotations identical bit for bit, translations differ by up to " + number_token(gap) +
-            ": a o b has t = " + vector_token(ab.translation()) + ", b o a has t = " + vector_token(ba.translation()));
+            ": a o b has t = " + vector_token(ab.translation()) +
+            ", b o a has t = " + vector_token(ba.translation()));
   }
 }
 
@@ -163,7 +185,8 @@ TEST(FrameChapterCase, ComposeOrderMovesOnlyTheTranslation) {
   const Frame swapped = tee_from_pusher.compose(world_from_tee);
   EXPECT_EQ(correct.rotation(), swapped.rotation()) << "the two yaws must commute bit for bit";
   const double gap = max_abs_diff(correct.translation(), swapped.translation());
-  std::cout << "[ property ] chapter case: compose order moves the translation by " << number_token(gap) << " m\n";
+  std::cout << "[ property ] chapter case: compose order moves the translation by "
+            << number_token(gap) << " m\n";
   // The chapter prints this gap rounded to three decimals.
   EXPECT_EQ(std::round(gap * 1000.0) / 1000.0, 0.091) << "gap " << gap;
 }
@@ -174,8 +197,9 @@ TRANSFORMS_PROPERTY(Frame, MakeCheckedRejectsBadInput, (const BadFrameInput& inp
   const Result<Frame> got = Frame::make_checked(input.rotation, input.translation);
   require(!got.ok(), [&] { return "accepted, returning " + frame_token(got.value()); });
   // The translation is checked first; a bad rotation passes on normalize_checked's code.
-  const ErrorCode expected = !all_finite(input.translation) || !all_finite(input.rotation) ? ErrorCode::kNonFinite
-                                                                                            : ErrorCode::kZeroNorm;
+  const ErrorCode expected = !all_finite(input.translation) || !all_finite(input.rotation)
+                                 ? ErrorCode::kNonFinite
+                                 : ErrorCode::kZeroNorm;
   require(got.error().code == expected, [&] {
     return "error code " + std::string(to_string(got.error().code)) + ", expected " +
            std::string(to_string(expected)) + " (message: " + got.error().message + ")";
@@ -190,7 +214,8 @@ TRANSFORMS_PROPERTY(Frame, MakeCheckedAcceptsUsableInput, (const UsableFrameInpu
   require(got.value().translation() == input.translation,
           [&] { return "translation changed to " + vector_token(got.value().translation()); });
   const Quaternion expected = scaled(input.rotation, 1.0 / safe_norm(components(input.rotation)));
-  REQUIRE_WITHIN("max |rotation - q / |q||", max_abs_diff(got.value().rotation(), expected), kNormalizeTol,
+  REQUIRE_WITHIN("max |rotation - q / |q||", max_abs_diff(got.value().rotation(), expected),
+                 kNormalizeTol,
                  [&] { return "rotation = " + quaternion_token(got.value().rotation()); });
 }
 

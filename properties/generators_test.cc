@@ -53,7 +53,8 @@ T shrink(rc::Shrinkable<T> s, const std::function<bool(const T&)>& fails) {
 }
 
 template <class T>
-rc::Shrinkable<T> first_draw_where(const rc::Gen<T>& gen, const std::function<bool(const T&)>& accept,
+rc::Shrinkable<T> first_draw_where(const rc::Gen<T>& gen,
+                                   const std::function<bool(const T&)>& accept,
                                    std::uint64_t seed = kSeed) {
   rc::Random random(seed);
   while (true) {
@@ -106,7 +107,8 @@ TEST(UniformRotation, IsHaarDistributed) {
   }
   // Four standard deviations of a proportion near 0.3 over 200000 draws ~ 0.004.
   EXPECT_NEAR(below_90 / double{kCount}, (0.5 * kPi - 1.0) / kPi, 0.004);
-  EXPECT_NEAR(below_120 / double{kCount}, (2.0 * kPi / 3.0 - std::sin(2.0 * kPi / 3.0)) / kPi, 0.004);
+  EXPECT_NEAR(below_120 / double{kCount}, (2.0 * kPi / 3.0 - std::sin(2.0 * kPi / 3.0)) / kPi,
+              0.004);
   EXPECT_NEAR(w2 / kCount, 0.25, 0.004);
   EXPECT_NEAR(z2 / kCount, 0.25, 0.004);
 }
@@ -124,7 +126,8 @@ TEST(UnitQuaternions, MixInEveryHardCaseAtItsShare) {
     tiny += angle > 0.0 && angle < 1e-7;
     cos_is_one += angle > 0.0 && std::cos(angle) == 1.0;
     near_half_turn += q.w != 0.0 && std::fabs(angle - kPi) <= 1.01e-8;
-    for (double c : {q.w, q.x, q.y, q.z}) subnormal += c != 0.0 && std::fabs(c) < std::numeric_limits<double>::min();
+    for (double c : {q.w, q.x, q.y, q.z})
+      subnormal += c != 0.0 && std::fabs(c) < std::numeric_limits<double>::min();
     negative_form += is_negative_form(q);
   }
   const auto share = [&](int n) { return n / double{kCount}; };
@@ -132,10 +135,10 @@ TEST(UnitQuaternions, MixInEveryHardCaseAtItsShare) {
   // the bounds allow for that and for sampling noise).
   EXPECT_NEAR(share(identity), 0.03, 0.004);
   EXPECT_NEAR(share(minus_identity), 0.02, 0.004);
-  EXPECT_NEAR(share(half_turn), 0.08, 0.008);      // both half-turn kinds, plus a zero w now and then
+  EXPECT_NEAR(share(half_turn), 0.08, 0.008);  // both half-turn kinds, plus a zero w now and then
   EXPECT_NEAR(share(quarter_turn), 0.03, 0.004);
   EXPECT_NEAR(share(tiny), 0.07 + 0.06 * 5.0 / 12.5, 0.008);  // tiny kind + log-uniform below 1e-7
-  EXPECT_GT(share(cos_is_one), 0.03);              // 1e-8, 1e-12, kCosIsOneAngle at least
+  EXPECT_GT(share(cos_is_one), 0.03);  // 1e-8, 1e-12, kCosIsOneAngle at least
   EXPECT_NEAR(share(near_half_turn), 0.06 + 0.07 * 0.25 * 7.0 / 9.0, 0.006);  // + w set tiny
   EXPECT_NEAR(share(subnormal), 0.07 * 3.0 / 9.0, 0.005);
   // Half of all but the identity kinds, plus -identity: q and -q equally often.
@@ -147,7 +150,8 @@ TEST(RotationPairs, IncludeEveryRelation) {
   for (const RotationPair& p : draw(rotation_pairs(), 20000)) {
     antipodal += p.b == negated(p.a);
     equal += p.b == p.a;
-    half_turn_apart += std::fabs(hamilton(Quaternion{p.a.w, -p.a.x, -p.a.y, -p.a.z}, p.b).w) < 1e-15;
+    half_turn_apart +=
+        std::fabs(hamilton(Quaternion{p.a.w, -p.a.x, -p.a.y, -p.a.z}, p.b).w) < 1e-15;
   }
   EXPECT_NEAR(antipodal / 20000.0, 0.08, 0.012);
   EXPECT_NEAR(equal / 20000.0, 0.08, 0.012);
@@ -172,8 +176,10 @@ TEST(Vectors, SpanEveryScaleFromMicroToMega) {
 }
 
 TEST(BadInputs, AreBadAndUsableInputsAreUsable) {
-  for (const BadQuaternion& b : draw(bad_quaternions(), 5000)) ASSERT_TRUE(BadDomain{}(b.q)) << quaternion_token(b.q);
-  for (const UsableQuaternion& u : draw(usable_quaternions(), 5000)) ASSERT_TRUE(UsableDomain{}(u.q));
+  for (const BadQuaternion& b : draw(bad_quaternions(), 5000))
+    ASSERT_TRUE(BadDomain{}(b.q)) << quaternion_token(b.q);
+  for (const UsableQuaternion& u : draw(usable_quaternions(), 5000))
+    ASSERT_TRUE(UsableDomain{}(u.q));
   for (const TinyQuaternion& t : draw(tiny_quaternions(), 5000)) ASSERT_TRUE(TinyDomain{}(t.q));
   int non_finite = 0;
   for (const BadVec3& b : draw(bad_vectors(), 5000)) non_finite += !all_finite(b.v);
@@ -186,8 +192,12 @@ TEST(Shrinking, AnyTurnOfTenDegreesOrMoreShrinksToAQuarterTurnAboutAnAxis) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const auto start = first_draw_where<Quaternion>(
         unit_quaternions(),
-        [](const Quaternion& q) { return degrees_of(q) > 10.0 && axis_level(axis_angle_of(q).axis) == 2; }, seed);
-    const Quaternion end = shrink<Quaternion>(start, [](const Quaternion& q) { return degrees_of(q) >= 10.0; });
+        [](const Quaternion& q) {
+          return degrees_of(q) > 10.0 && axis_level(axis_angle_of(q).axis) == 2;
+        },
+        seed);
+    const Quaternion end =
+        shrink<Quaternion>(start, [](const Quaternion& q) { return degrees_of(q) >= 10.0; });
     const AxisAngle aa = axis_angle_of(end);
     EXPECT_EQ(axis_level(aa.axis), 0) << describe_rotation(end);
     EXPECT_FALSE(points_negative(aa.axis)) << describe_rotation(end);
@@ -200,36 +210,39 @@ TEST(Shrinking, ANearHalfTurnThatMustStayNearShrinksToAHalfTurn) {
   const auto start = first_draw_where<Quaternion>(unit_quaternions(), [](const Quaternion& q) {
     return q.w != 0.0 && std::fabs(axis_angle_of(q).radians - kPi) < 1e-6;
   });
-  const Quaternion end =
-      shrink<Quaternion>(start, [](const Quaternion& q) { return std::fabs(axis_angle_of(q).radians - kPi) < 1e-6; });
+  const Quaternion end = shrink<Quaternion>(
+      start, [](const Quaternion& q) { return std::fabs(axis_angle_of(q).radians - kPi) < 1e-6; });
   EXPECT_EQ(end.w, 0.0) << quaternion_token(end);
   EXPECT_EQ(axis_level(end.vec()), 0) << quaternion_token(end);
 }
 
 TEST(Shrinking, AFailureThatNeedsNegativeWShrinksToMinusIdentity) {
-  const auto start = first_draw_where<Quaternion>(unit_quaternions(), [](const Quaternion& q) { return q.w < -0.1; });
+  const auto start = first_draw_where<Quaternion>(unit_quaternions(),
+                                                  [](const Quaternion& q) { return q.w < -0.1; });
   const Quaternion end = shrink<Quaternion>(start, [](const Quaternion& q) { return q.w < 0.0; });
   EXPECT_EQ(end, (Quaternion{-1.0, 0.0, 0.0, 0.0})) << quaternion_token(end);
 }
 
 TEST(Shrinking, AnyLongVectorShrinksToAUnitAxis) {
-  const auto start = first_draw_where<Vec3>(vectors(), [](const Vec3& v) { return length(v) > 10.0; });
+  const auto start =
+      first_draw_where<Vec3>(vectors(), [](const Vec3& v) { return length(v) > 10.0; });
   const Vec3 end = shrink<Vec3>(start, [](const Vec3& v) { return length(v) >= 1.0; });
   EXPECT_EQ(vector_plainness(end), 1) << vector_token(end);
   EXPECT_EQ(length(end), 1.0) << vector_token(end);
 }
 
 TEST(Shrinking, AnAntipodalPairStaysAntipodalAndShrinksToTheIdentity) {
-  const auto start = first_draw_where<RotationPair>(rotation_pairs(), [](const RotationPair& p) {
-    return p.b == negated(p.a) && p.a.w != 1.0;
-  });
-  const RotationPair end = shrink<RotationPair>(start, [](const RotationPair& p) { return p.b == negated(p.a); });
+  const auto start = first_draw_where<RotationPair>(
+      rotation_pairs(), [](const RotationPair& p) { return p.b == negated(p.a) && p.a.w != 1.0; });
+  const RotationPair end =
+      shrink<RotationPair>(start, [](const RotationPair& p) { return p.b == negated(p.a); });
   EXPECT_EQ(end.a, Quaternion::identity()) << Text<RotationPair>::token(end);
   EXPECT_EQ(end.b, (Quaternion{-1.0, 0.0, 0.0, 0.0})) << Text<RotationPair>::token(end);
 }
 
 TEST(Shrinking, AYawBeyondFiftyDegreesShrinksToNinety) {
-  const auto start = first_draw_where<Yaw>(yaws(), [](const Yaw& y) { return std::fabs(y.degrees) > 60.0; });
+  const auto start =
+      first_draw_where<Yaw>(yaws(), [](const Yaw& y) { return std::fabs(y.degrees) > 60.0; });
   const Yaw end = shrink<Yaw>(start, [](const Yaw& y) { return std::fabs(y.degrees) > 50.0; });
   EXPECT_EQ(end.degrees, 90.0);
 }
@@ -241,7 +254,8 @@ TEST(Shrinking, NumbersShrinkToFewerDigits) {
   EXPECT_EQ(plainness(1.0), 1);
   EXPECT_LT(plainness(3e-6), plainness(0.25));
   for (double v : {0.7071067811865476, -12345.678, 3.3e-300, 1e6}) {
-    for (double c : plainer_numbers(v, [](double) { return true; })) EXPECT_LT(plainness(c), plainness(v)) << c;
+    for (double c : plainer_numbers(v, [](double) { return true; }))
+      EXPECT_LT(plainness(c), plainness(v)) << c;
   }
 }
 

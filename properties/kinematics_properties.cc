@@ -50,20 +50,27 @@ TRANSFORMS_PROPERTY(QuatToVel, InvertsExp, (const RotationVector& r, const TimeS
   const Vec3 vel = quat_to_vel(q, step.dt);
   const Vec3 expected = (1.0 / step.dt) * r.r;
   REQUIRE_WITHIN("max |quat_to_vel(exp(r), dt) - r / dt|", max_abs_diff(vel, expected),
-                 kVelocityTol * length(r.r) / step.dt,
-                 [&] { return "quat_to_vel = " + vector_token(vel) + "\nr / dt      = " + vector_token(expected); });
+                 kVelocityTol * length(r.r) / step.dt, [&] {
+                   return "quat_to_vel = " + vector_token(vel) +
+                          "\nr / dt      = " + vector_token(expected);
+                 });
 }
 
-TRANSFORMS_PROPERTY(QuatToVel, NeverTurnsMoreThanHalfATurn, (const Quaternion& q, const TimeStep& step)) {
+TRANSFORMS_PROPERTY(QuatToVel, NeverTurnsMoreThanHalfATurn,
+                    (const Quaternion& q, const TimeStep& step)) {
   // q and -q are one rotation: the velocity that reaches it in dt takes the
   // short way round, an angle of at most pi.
   const Vec3 vel = quat_to_vel(q, step.dt);
   const double angle = length(vel) * step.dt;
-  REQUIRE_WITHIN("how far |quat_to_vel(q, dt)| dt exceeds pi", std::max(0.0, angle - kPi), kHalfTurnTol * kPi,
-                 [&] { return "quat_to_vel(q, dt) = " + vector_token(vel) + ", angle " + number_token(angle); });
+  REQUIRE_WITHIN("how far |quat_to_vel(q, dt)| dt exceeds pi", std::max(0.0, angle - kPi),
+                 kHalfTurnTol * kPi, [&] {
+                   return "quat_to_vel(q, dt) = " + vector_token(vel) + ", angle " +
+                          number_token(angle);
+                 });
 }
 
-TRANSFORMS_PROPERTY(SubQuat, InvertsExpOnTheRight, (const Quaternion& qb, const RotationVector& r)) {
+TRANSFORMS_PROPERTY(SubQuat, InvertsExpOnTheRight,
+                    (const Quaternion& qb, const RotationVector& r)) {
   // qb exp(r) "minus" qb, in qb's local frame, is r.
   const Quaternion qa = hamilton(qb, exp_of(r.r));
   const Vec3 difference = sub_quat(qa, qb);
@@ -76,9 +83,10 @@ TRANSFORMS_PROPERTY(QuatIntegrate, MatchesExponential,
   // Turning at body rate r / dt for dt seconds is q exp(r).
   const Quaternion integrated = quat_integrate(q, (1.0 / step.dt) * r.r, step.dt);
   const Quaternion expected = hamilton(q, exp_of(r.r));
-  REQUIRE_WITHIN("max |quat_integrate(q, r / dt, dt) -+ q exp(r)|", rotation_diff(integrated, expected),
-                 kIntegrateTol, [&] {
-                   return "integrated = " + quaternion_token(integrated) + "\nq exp(r)   = " + quaternion_token(expected);
+  REQUIRE_WITHIN("max |quat_integrate(q, r / dt, dt) -+ q exp(r)|",
+                 rotation_diff(integrated, expected), kIntegrateTol, [&] {
+                   return "integrated = " + quaternion_token(integrated) +
+                          "\nq exp(r)   = " + quaternion_token(expected);
                  });
 }
 
@@ -93,11 +101,12 @@ TRANSFORMS_PROPERTY(DerivQuat, IsTangentToTheUnitSphere, (const Quaternion& q, c
 TRANSFORMS_PROPERTY(DerivQuat, NormIsHalfTheAngularSpeed, (const Quaternion& q, const Vec3& w)) {
   // dq/dt = 1/2 q (0, w), and |q| = 1: its length is |w| / 2.
   const Quaternion dq = deriv_quat(q, w);
-  REQUIRE_WITHIN("| |dq/dt| - |w| / 2 |", std::fabs(length4(dq) - 0.5 * length(w)), kSpeedTol * length(w),
-                 [&] { return "dq/dt = " + quaternion_token(dq); });
+  REQUIRE_WITHIN("| |dq/dt| - |w| / 2 |", std::fabs(length4(dq) - 0.5 * length(w)),
+                 kSpeedTol * length(w), [&] { return "dq/dt = " + quaternion_token(dq); });
 }
 
-TRANSFORMS_PROPERTY(MulQuatAxis, MatchesProductWithPureQuaternion, (const Quaternion& q, const Vec3& v)) {
+TRANSFORMS_PROPERTY(MulQuatAxis, MatchesProductWithPureQuaternion,
+                    (const Quaternion& q, const Vec3& v)) {
   // Exact: the same Hamilton product, with a zero scalar part.
   const Quaternion got = mul_quat_axis(q, v);
   const Quaternion expected = quat_multiply(q, Quaternion{0.0, v.x, v.y, v.z});

@@ -50,8 +50,9 @@ TRANSFORMS_PROPERTY(QuatExp, LogInvertsExp, (const RotationVector& r)) {
 TRANSFORMS_PROPERTY(QuatLog, ExpInvertsLog, (const Quaternion& q)) {
   const Vec3 r = quat_log(q);
   const Quaternion back = quat_exp(r);
-  REQUIRE_WITHIN("max |exp(log(q)) -+ q|", rotation_diff(back, q), kExpLogTol,
-                 [&] { return "log(q) = " + vector_token(r) + "\nexp(log(q)) = " + quaternion_token(back); });
+  REQUIRE_WITHIN("max |exp(log(q)) -+ q|", rotation_diff(back, q), kExpLogTol, [&] {
+    return "log(q) = " + vector_token(r) + "\nexp(log(q)) = " + quaternion_token(back);
+  });
 }
 
 TRANSFORMS_PROPERTY(QuatLog, SameForAntipodes, (const Quaternion& q)) {
@@ -61,7 +62,9 @@ TRANSFORMS_PROPERTY(QuatLog, SameForAntipodes, (const Quaternion& q)) {
   const Vec3 of_q = quat_log(q);
   const Vec3 of_minus_q = quat_log(quat_negate(q));
   const bool same = of_minus_q == of_q || (q.w == 0.0 && of_minus_q == -of_q);
-  require(same, [&] { return "log(q) = " + vector_token(of_q) + " but log(-q) = " + vector_token(of_minus_q); });
+  require(same, [&] {
+    return "log(q) = " + vector_token(of_q) + " but log(-q) = " + vector_token(of_minus_q);
+  });
 }
 
 // ---- slerp ----------------------------------------------------------------------------
@@ -75,7 +78,8 @@ TRANSFORMS_PROPERTY(Slerp, HitsEndpoints, (const RotationPair& p)) {
                  [&] { return "slerp(a, b, 1) = " + quaternion_token(end); });
 }
 
-TRANSFORMS_PROPERTY(Slerp, TurnsAtConstantSpeed, (const RotationPair& p, const Fraction& s, const Fraction& t)) {
+TRANSFORMS_PROPERTY(Slerp, TurnsAtConstantSpeed,
+                    (const RotationPair& p, const Fraction& s, const Fraction& t)) {
   // The angle walked between parameters s and t is |s - t| times the whole
   // angle from a to b (along the shorter arc, which is at most pi).
   const Quaternion at_s = slerp(p.a, p.b, s.t);
@@ -84,9 +88,11 @@ TRANSFORMS_PROPERTY(Slerp, TurnsAtConstantSpeed, (const RotationPair& p, const F
   require_unit("slerp(a, b, t)", at_t);
   const double walked = angular_distance(at_s, at_t);
   const double expected = std::fabs(s.t - t.t) * angular_distance(p.a, p.b);
-  REQUIRE_WITHIN("|angle(slerp(s), slerp(t)) - |s - t| angle(a, b)|", std::fabs(walked - expected), kAngleTol, [&] {
-    return "angle walked " + number_token(walked) + " rad, expected " + number_token(expected) + " rad";
-  });
+  REQUIRE_WITHIN("|angle(slerp(s), slerp(t)) - |s - t| angle(a, b)|", std::fabs(walked - expected),
+                 kAngleTol, [&] {
+                   return "angle walked " + number_token(walked) + " rad, expected " +
+                          number_token(expected) + " rad";
+                 });
 }
 
 // ---- angular distance ----------------------------------------------------------------
@@ -95,18 +101,22 @@ TRANSFORMS_PROPERTY(AngularDistance, SameForAntipodes, (const RotationPair& p)) 
   // Exact: a* (-b) is -(a* b) bit for bit, and the distance uses |w| and |u|.
   const double d = angular_distance(p.a, p.b);
   const double d_minus = angular_distance(p.a, quat_negate(p.b));
-  require(d == d_minus, [&] { return "d(a, b) = " + number_token(d) + " but d(a, -b) = " + number_token(d_minus); });
+  require(d == d_minus, [&] {
+    return "d(a, b) = " + number_token(d) + " but d(a, -b) = " + number_token(d_minus);
+  });
 }
 
-TRANSFORMS_PROPERTY(AngularDistance, InvariantUnderCommonRotation, (const RotationPair& p, const Quaternion& c)) {
+TRANSFORMS_PROPERTY(AngularDistance, InvariantUnderCommonRotation,
+                    (const RotationPair& p, const Quaternion& c)) {
   const Quaternion ca = quat_multiply(c, p.a);
   const Quaternion cb = quat_multiply(c, p.b);
   require_unit("c a", ca);
   require_unit("c b", cb);
   const double before = angular_distance(p.a, p.b);
   const double after = angular_distance(ca, cb);
-  REQUIRE_WITHIN("|d(c a, c b) - d(a, b)|", std::fabs(after - before), kInvarianceTol,
-                 [&] { return "d(a, b) = " + number_token(before) + ", d(c a, c b) = " + number_token(after); });
+  REQUIRE_WITHIN("|d(c a, c b) - d(a, b)|", std::fabs(after - before), kInvarianceTol, [&] {
+    return "d(a, b) = " + number_token(before) + ", d(c a, c b) = " + number_token(after);
+  });
 }
 
 }  // namespace

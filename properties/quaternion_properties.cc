@@ -56,11 +56,12 @@ TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const
 
 TRANSFORMS_PROPERTY(QuatMultiply, TimesConjugateIsIdentity, (const Quaternion& q)) {
   const Quaternion product = quat_multiply(q, quat_conjugate(q));
-  REQUIRE_WITHIN("max |q q* - identity|", max_abs_diff(product, Quaternion::identity()), kInverseTol,
-                 [&] { return "q q* = " + quaternion_token(product); });
+  REQUIRE_WITHIN("max |q q* - identity|", max_abs_diff(product, Quaternion::identity()),
+                 kInverseTol, [&] { return "q q* = " + quaternion_token(product); });
 }
 
-TRANSFORMS_PROPERTY(QuatMultiply, IsAssociative, (const Quaternion& a, const Quaternion& b, const Quaternion& c)) {
+TRANSFORMS_PROPERTY(QuatMultiply, IsAssociative,
+                    (const Quaternion& a, const Quaternion& b, const Quaternion& c)) {
   const Quaternion left = quat_multiply(quat_multiply(a, b), c);
   const Quaternion right = quat_multiply(a, quat_multiply(b, c));
   REQUIRE_WITHIN("max |(a b) c - a (b c)|", max_abs_diff(left, right), kAssociativeTol, [&] {
@@ -73,8 +74,10 @@ TRANSFORMS_PROPERTY(QuatMultiply, IdentityIsNeutral, (const Quaternion& q)) {
   // changes nothing (including q's subnormal components).
   const Quaternion left = quat_multiply(Quaternion::identity(), q);
   const Quaternion right = quat_multiply(q, Quaternion::identity());
-  REQUIRE_WITHIN("max |1 q - q|", max_abs_diff(left, q), kExact, [&] { return "1 q = " + quaternion_token(left); });
-  REQUIRE_WITHIN("max |q 1 - q|", max_abs_diff(right, q), kExact, [&] { return "q 1 = " + quaternion_token(right); });
+  REQUIRE_WITHIN("max |1 q - q|", max_abs_diff(left, q), kExact,
+                 [&] { return "1 q = " + quaternion_token(left); });
+  REQUIRE_WITHIN("max |q 1 - q|", max_abs_diff(right, q), kExact,
+                 [&] { return "q 1 = " + quaternion_token(right); });
 }
 
 TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Quaternion& b)) {
@@ -94,7 +97,8 @@ TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Qua
 TRANSFORMS_PROPERTY(QuatConjugate, UndoesRotation, (const Quaternion& q, const Vec3& v)) {
   const Vec3 there = rotate_vector(q, v);
   const Vec3 back = rotate_vector(quat_conjugate(q), there);
-  REQUIRE_WITHIN("max |q* (q v q*) q - v| / |v|", max_abs_diff(back, v), kConjugateRoundTripTol * length(v),
+  REQUIRE_WITHIN("max |q* (q v q*) q - v| / |v|", max_abs_diff(back, v),
+                 kConjugateRoundTripTol * length(v),
                  [&] { return "back = " + vector_token(back); });
 }
 
@@ -103,16 +107,19 @@ TRANSFORMS_PROPERTY(QuatConjugate, UndoesRotation, (const Quaternion& q, const V
 TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
   const Quaternion once = normalize(input.q);
   const Quaternion twice = normalize(once);
-  REQUIRE_WITHIN("max |normalize(normalize(q)) - normalize(q)|", max_abs_diff(twice, once), kIdempotentTol, [&] {
-    return "normalize(q) = " + quaternion_token(once) + "\nnormalize(normalize(q)) = " + quaternion_token(twice);
-  });
+  REQUIRE_WITHIN("max |normalize(normalize(q)) - normalize(q)|", max_abs_diff(twice, once),
+                 kIdempotentTol, [&] {
+                   return "normalize(q) = " + quaternion_token(once) +
+                          "\nnormalize(normalize(q)) = " + quaternion_token(twice);
+                 });
 }
 
 TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& input)) {
   const Quaternion got = normalize(input.q);
   const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
   REQUIRE_WITHIN("max |normalize(q) - q / |q||", max_abs_diff(got, expected), kNormalizeTol, [&] {
-    return "normalize(q) = " + quaternion_token(got) + "\nq / |q|      = " + quaternion_token(expected);
+    return "normalize(q) = " + quaternion_token(got) +
+           "\nq / |q|      = " + quaternion_token(expected);
   });
 }
 
@@ -139,7 +146,8 @@ TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuatern
   const Result<Quaternion> got = normalize_checked(input.q);
   require(got.ok(), [&] { return "rejected: " + got.error().message; });
   const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
-  REQUIRE_WITHIN("max |normalize_checked(q) - q / |q||", max_abs_diff(got.value(), expected), kNormalizeTol,
+  REQUIRE_WITHIN("max |normalize_checked(q) - q / |q||", max_abs_diff(got.value(), expected),
+                 kNormalizeTol,
                  [&] { return "normalize_checked(q) = " + quaternion_token(got.value()); });
 }
 
@@ -150,15 +158,18 @@ TRANSFORMS_PROPERTY(Canonical, SameForAntipodes, (const Quaternion& q)) {
   const Quaternion from_q = canonical(q);
   const Quaternion from_minus_q = canonical(quat_negate(q));
   require(from_q == from_minus_q, [&] {
-    return "canonical(q) = " + quaternion_token(from_q) + " but canonical(-q) = " + quaternion_token(from_minus_q);
+    return "canonical(q) = " + quaternion_token(from_q) +
+           " but canonical(-q) = " + quaternion_token(from_minus_q);
   });
 }
 
 TRANSFORMS_PROPERTY(Canonical, PicksTheNonNegativeForm, (const Quaternion& q)) {
   const Quaternion c = canonical(q);
-  require(c == q || c == negated(q), [&] { return "canonical(q) = " + quaternion_token(c) + " is neither q nor -q"; });
+  require(c == q || c == negated(q),
+          [&] { return "canonical(q) = " + quaternion_token(c) + " is neither q nor -q"; });
   require(!is_negative_form(c), [&] {
-    return "canonical(q) = " + quaternion_token(c) + " has w < 0 (or w == 0 and a negative leading component)";
+    return "canonical(q) = " + quaternion_token(c) +
+           " has w < 0 (or w == 0 and a negative leading component)";
   });
 }
 

@@ -90,7 +90,8 @@ TRANSFORMS_PROPERTY(QuatToMatrix, IsMultiplicative, (const Quaternion& a, const 
   require_unit("a b", ab);
   const Mat3 of_product = quat_to_matrix(ab);
   const Mat3 product_of = product(quat_to_matrix(a), quat_to_matrix(b));
-  REQUIRE_WITHIN("max |R(a b) - R(a) R(b)|", max_abs_diff(of_product, product_of), kMultiplicativeTol);
+  REQUIRE_WITHIN("max |R(a b) - R(a) R(b)|", max_abs_diff(of_product, product_of),
+                 kMultiplicativeTol);
 }
 
 TRANSFORMS_PROPERTY(QuatToMatrix, SameForAntipodes, (const Quaternion& q)) {
@@ -133,48 +134,57 @@ TRANSFORMS_PROPERTY(RotateVector, PreservesLength, (const Quaternion& q, const V
                  [&] { return "R v = " + vector_token(rv); });
 }
 
-TRANSFORMS_PROPERTY(RotateVector, PreservesDotProduct, (const Quaternion& q, const Vec3& v, const Vec3& w)) {
+TRANSFORMS_PROPERTY(RotateVector, PreservesDotProduct,
+                    (const Quaternion& q, const Vec3& v, const Vec3& w)) {
   const double before = dot(v, w);
   const double after = dot(rotate_vector(q, v), rotate_vector(q, w));
-  REQUIRE_WITHIN("|R v . R w - v . w|", std::fabs(after - before), kBilinearTol * length(v) * length(w),
-                 [&] { return "v . w = " + number_token(before) + ", R v . R w = " + number_token(after); });
+  REQUIRE_WITHIN(
+      "|R v . R w - v . w|", std::fabs(after - before), kBilinearTol * length(v) * length(w),
+      [&] { return "v . w = " + number_token(before) + ", R v . R w = " + number_token(after); });
 }
 
-TRANSFORMS_PROPERTY(RotateVector, PreservesCrossProduct, (const Quaternion& q, const Vec3& v, const Vec3& w)) {
+TRANSFORMS_PROPERTY(RotateVector, PreservesCrossProduct,
+                    (const Quaternion& q, const Vec3& v, const Vec3& w)) {
   // Handedness: a reflection would give R (v x w) = -(R v x R w).
   const Vec3 rotated_cross = rotate_vector(q, cross(v, w));
   const Vec3 cross_of_rotated = cross(rotate_vector(q, v), rotate_vector(q, w));
   REQUIRE_WITHIN("max |R (v x w) - R v x R w|", max_abs_diff(rotated_cross, cross_of_rotated),
                  kBilinearTol * length(v) * length(w), [&] {
-                   return "R (v x w) = " + vector_token(rotated_cross) + "\nR v x R w = " + vector_token(cross_of_rotated);
+                   return "R (v x w) = " + vector_token(rotated_cross) +
+                          "\nR v x R w = " + vector_token(cross_of_rotated);
                  });
 }
 
 TRANSFORMS_PROPERTY(RotateVector, AgreesWithMatrix, (const Quaternion& q, const Vec3& v)) {
   const Vec3 by_sandwich = rotate_vector(q, v);
   const Vec3 by_matrix = rotate_by_matrix(quat_to_matrix(q), v);
-  REQUIRE_WITHIN("max |q v q* - R v|", max_abs_diff(by_sandwich, by_matrix), kRotatedVectorTol * length(v), [&] {
-    return "q v q* = " + vector_token(by_sandwich) + "\nR v    = " + vector_token(by_matrix);
-  });
+  REQUIRE_WITHIN("max |q v q* - R v|", max_abs_diff(by_sandwich, by_matrix),
+                 kRotatedVectorTol * length(v), [&] {
+                   return "q v q* = " + vector_token(by_sandwich) +
+                          "\nR v    = " + vector_token(by_matrix);
+                 });
 }
 
 TRANSFORMS_PROPERTY(RotateVectorFast, AgreesWithSandwich, (const Quaternion& q, const Vec3& v)) {
   const Vec3 fast = rotate_vector_fast(q, v);
   const Vec3 sandwich = rotate_vector(q, v);
-  REQUIRE_WITHIN("max |fast - sandwich|", max_abs_diff(fast, sandwich), kRotatedVectorTol * length(v), [&] {
-    return "fast     = " + vector_token(fast) + "\nsandwich = " + vector_token(sandwich);
-  });
+  REQUIRE_WITHIN(
+      "max |fast - sandwich|", max_abs_diff(fast, sandwich), kRotatedVectorTol * length(v), [&] {
+        return "fast     = " + vector_token(fast) + "\nsandwich = " + vector_token(sandwich);
+      });
 }
 
 TRANSFORMS_PROPERTY(RotateByMatrix, MatchesOurMatrixProduct, (const Quaternion& q, const Vec3& v)) {
   // R v from the toolkit against R v in our own arithmetic, for the same R.
   const Mat3 r = quat_to_matrix(q);
   const Vec3 got = rotate_by_matrix(r, v);
-  REQUIRE_WITHIN("max |rotate_by_matrix(R, v) - R v|", max_abs_diff(got, times(r, v)), kMatrixVectorTol * length(v),
+  REQUIRE_WITHIN("max |rotate_by_matrix(R, v) - R v|", max_abs_diff(got, times(r, v)),
+                 kMatrixVectorTol * length(v),
                  [&] { return "rotate_by_matrix(R, v) = " + vector_token(got); });
 }
 
-TRANSFORMS_PROPERTY(RotateByMatrixTranspose, UndoesRotateByMatrix, (const Quaternion& q, const Vec3& v)) {
+TRANSFORMS_PROPERTY(RotateByMatrixTranspose, UndoesRotateByMatrix,
+                    (const Quaternion& q, const Vec3& v)) {
   const Mat3 r = quat_to_matrix(q);
   const Vec3 back = rotate_by_matrix_transpose(r, rotate_by_matrix(r, v));
   REQUIRE_WITHIN("max |R^T R v - v|", max_abs_diff(back, v), kRotatedVectorTol * length(v),
@@ -188,19 +198,25 @@ TRANSFORMS_PROPERTY(YawQuaternion, MatchesAxisAngleAboutZ, (const Yaw& yaw)) {
   // axis components 0 and 1 is exact.
   const Quaternion by_yaw = yaw_quaternion(yaw.radians());
   const Quaternion by_axis_angle = axis_angle_to_quat(kZ, yaw.radians());
-  REQUIRE_WITHIN("max |yaw(a) - axis_angle(+z, a)|", max_abs_diff(by_yaw, by_axis_angle), kExact, [&] {
-    return "yaw(a)             = " + quaternion_token(by_yaw) + "\naxis_angle(+z, a) = " +
-           quaternion_token(by_axis_angle);
-  });
+  REQUIRE_WITHIN("max |yaw(a) - axis_angle(+z, a)|", max_abs_diff(by_yaw, by_axis_angle), kExact,
+                 [&] {
+                   return "yaw(a)             = " + quaternion_token(by_yaw) +
+                          "\naxis_angle(+z, a) = " + quaternion_token(by_axis_angle);
+                 });
 }
 
-TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis, (const Axis& axis, const Yaw& a, const Yaw& b)) {
+TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis,
+                    (const Axis& axis, const Yaw& a, const Yaw& b)) {
   // Turns about one axis form a one-parameter group: q(a) q(b) = q(a + b).
-  const Quaternion product = quat_multiply(axis_angle_to_quat(axis.n, a.radians()), axis_angle_to_quat(axis.n, b.radians()));
+  const Quaternion product = quat_multiply(axis_angle_to_quat(axis.n, a.radians()),
+                                           axis_angle_to_quat(axis.n, b.radians()));
   const double sum = a.radians() + b.radians();
   const Quaternion of_sum = axis_angle_to_quat(axis.n, sum);
-  REQUIRE_WITHIN("max |q(a) q(b) - q(a + b)|", max_abs_diff(product, of_sum), kAngleSumTol * (1.0 + std::fabs(sum)),
-                 [&] { return "q(a) q(b) = " + quaternion_token(product) + "\nq(a + b)  = " + quaternion_token(of_sum); });
+  REQUIRE_WITHIN("max |q(a) q(b) - q(a + b)|", max_abs_diff(product, of_sum),
+                 kAngleSumTol * (1.0 + std::fabs(sum)), [&] {
+                   return "q(a) q(b) = " + quaternion_token(product) +
+                          "\nq(a + b)  = " + quaternion_token(of_sum);
+                 });
 }
 
 TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input)) {
@@ -208,10 +224,12 @@ TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input
   require_unit("quat_z_to_vec(v)", q);
   const Vec3 turned = rotate_vector(q, kZ);
   const Vec3 direction = unit_from(input.v);
-  REQUIRE_WITHIN("max |rotate(quat_z_to_vec(v), +z) - v / |v||", max_abs_diff(turned, direction), kZToVecTol, [&] {
-    return "quat_z_to_vec(v) = " + quaternion_token(q) + "\nturned +z = " + vector_token(turned) +
-           "\nv / |v|   = " + vector_token(direction);
-  });
+  REQUIRE_WITHIN("max |rotate(quat_z_to_vec(v), +z) - v / |v||", max_abs_diff(turned, direction),
+                 kZToVecTol, [&] {
+                   return "quat_z_to_vec(v) = " + quaternion_token(q) +
+                          "\nturned +z = " + vector_token(turned) +
+                          "\nv / |v|   = " + vector_token(direction);
+                 });
 }
 
 }  // namespace

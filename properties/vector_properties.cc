@@ -18,7 +18,8 @@ constexpr double kNormalizeTol = 6 * kEps;
 /// three-term sums, ~3 eps if summed in another order.
 constexpr double kMatrixProductTol = 4 * kEps;
 
-TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns, (const NearRotationMatrix& a, const NearRotationMatrix& b)) {
+TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns,
+                    (const NearRotationMatrix& a, const NearRotationMatrix& b)) {
   // The inputs are nearly orthonormal matrices built in our own arithmetic, so
   // only the toolkit's product is under test.
   const Mat3 got = a.matrix() * b.matrix();
@@ -28,14 +29,16 @@ TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns, (const NearRotationMat
 
 TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatrix& m)) {
   // Exact: a transpose only moves entries.
-  REQUIRE_WITHIN("max |transpose(M) - M^T|", max_abs_diff(transpose(m.matrix()), transposed(m.matrix())), kExact);
+  REQUIRE_WITHIN("max |transpose(M) - M^T|",
+                 max_abs_diff(transpose(m.matrix()), transposed(m.matrix())), kExact);
 }
 
 TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)) {
   const Vec3 got = normalize3(input.v);
   const Vec3 expected = (1.0 / safe_norm(components(input.v))) * input.v;
-  REQUIRE_WITHIN("max |normalize3(v) - v / |v||", max_abs_diff(got, expected), kNormalizeTol,
-                 [&] { return "normalize3(v) = " + vector_token(got) + "\nv / |v|       = " + vector_token(expected); });
+  REQUIRE_WITHIN("max |normalize3(v) - v / |v||", max_abs_diff(got, expected), kNormalizeTol, [&] {
+    return "normalize3(v) = " + vector_token(got) + "\nv / |v|       = " + vector_token(expected);
+  });
 }
 
 TRANSFORMS_PROPERTY(Normalize3Checked, RejectsZeroAndNonFinite, (const BadVec3& input)) {
@@ -54,7 +57,8 @@ TRANSFORMS_PROPERTY(Normalize3Checked, AcceptsFiniteNonzero, (const UsableVec3& 
   const Result<Vec3> got = normalize3_checked(input.v);
   require(got.ok(), [&] { return "rejected: " + got.error().message; });
   const Vec3 expected = (1.0 / safe_norm(components(input.v))) * input.v;
-  REQUIRE_WITHIN("max |normalize3_checked(v) - v / |v||", max_abs_diff(got.value(), expected), kNormalizeTol,
+  REQUIRE_WITHIN("max |normalize3_checked(v) - v / |v||", max_abs_diff(got.value(), expected),
+                 kNormalizeTol,
                  [&] { return "normalize3_checked(v) = " + vector_token(got.value()); });
 }
 

@@ -16,7 +16,8 @@
 namespace {
 
 int usage() {
-  std::cerr << "usage: bench_report <run.json> --label <build> [--table <out.md>] [--svg <out.svg>]\n";
+  std::cerr
+      << "usage: bench_report <run.json> --label <build> [--table <out.md>] [--svg <out.svg>]\n";
   return 2;
 }
 
@@ -61,7 +62,9 @@ int main(int argc, char** argv) {
     if (!svg.empty()) write_atomically(svg, transforms::bench::svg_plot(run, label));
     std::cout << markdown;
     for (const auto& goal : transforms::bench::goals(run)) {
-      if (!goal.ratio) std::cerr << "bench_report: goal not evaluated (missing benchmark): " << goal.description << "\n";
+      if (!goal.ratio)
+        std::cerr << "bench_report: goal not evaluated (missing benchmark): " << goal.description
+                  << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_report: " << input << ": " << e.what() << "\n";

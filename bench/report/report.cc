@@ -13,7 +13,8 @@ namespace {
 
 double items_of(const nlohmann::json& b, const std::string& name) {
   if (!b.contains("items_per_second") || !b["items_per_second"].is_number()) {
-    throw std::runtime_error("benchmark JSON: " + name + " has no items_per_second (SetItemsProcessed missing?)");
+    throw std::runtime_error("benchmark JSON: " + name +
+                             " has no items_per_second (SetItemsProcessed missing?)");
   }
   return b["items_per_second"].get<double>();
 }
@@ -58,7 +59,8 @@ std::string cv_of(const BenchmarkRun& run, const std::string& name) {
 }
 
 // The fastest of `candidates` (by name) in `run`, with `suffix` appended.
-std::optional<std::string> fastest(const BenchmarkRun& run, const std::vector<std::string>& candidates,
+std::optional<std::string> fastest(const BenchmarkRun& run,
+                                   const std::vector<std::string>& candidates,
                                    const std::string& suffix) {
   std::optional<std::string> best;
   for (const std::string& c : candidates) {
@@ -114,14 +116,19 @@ struct CrossoverRow {
 constexpr CrossoverRow kCrossovers[] = {
     {"BM_RotateVectorPerVector", "BM_QuatToMatrixOnceThenRotate",
      "chapter sandwich per vector vs `quat_to_matrix` once (the issue's question)"},
-    {"BM_RotateVectorFastPerVector", "BM_QuatToMatrixOnceThenRotate", "`rotate_vector_fast` per vector vs matrix once"},
-    {"BM_MjuRotVecQuatPerVector", "BM_MjuQuat2MatOnceThenRotVecMat", "MuJoCo: `mju_rotVecQuat` vs `mju_quat2Mat` once"},
-    {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix", "our batch, SoA: kSandwich vs kMatrix (sets kAuto)"},
-    {"BM_RotateVectorsAosSandwich", "BM_RotateVectorsAosMatrix", "our batch, Vec3 array: kSandwich vs kMatrix"},
+    {"BM_RotateVectorFastPerVector", "BM_QuatToMatrixOnceThenRotate",
+     "`rotate_vector_fast` per vector vs matrix once"},
+    {"BM_MjuRotVecQuatPerVector", "BM_MjuQuat2MatOnceThenRotVecMat",
+     "MuJoCo: `mju_rotVecQuat` vs `mju_quat2Mat` once"},
+    {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix",
+     "our batch, SoA: kSandwich vs kMatrix (sets kAuto)"},
+    {"BM_RotateVectorsAosSandwich", "BM_RotateVectorsAosMatrix",
+     "our batch, Vec3 array: kSandwich vs kMatrix"},
 };
 
-const char* kPerPairCandidates[] = {"BM_RotateVector", "BM_RotateVectorFast", "BM_QuatToMatrixThenRotate",
-                                    "BM_RotatePairsSoa", "BM_RotatePairsAos"};
+const char* kPerPairCandidates[] = {"BM_RotateVector", "BM_RotateVectorFast",
+                                    "BM_QuatToMatrixThenRotate", "BM_RotatePairsSoa",
+                                    "BM_RotatePairsAos"};
 const char* kOneRotationCandidates[] = {"BM_RotateVectorsSoa", "BM_RotateVectorsAos",
                                         "BM_QuatToMatrixOnceThenRotate"};
 
@@ -135,8 +142,10 @@ std::string context_line(const BenchmarkRun& run, const char* key) {
 // --- parsing -----------------------------------------------------------------------
 
 BenchmarkRun parse_run(const nlohmann::json& document) {
-  if (!document.is_object() || !document.contains("benchmarks") || !document["benchmarks"].is_array()) {
-    throw std::runtime_error("benchmark JSON: no \"benchmarks\" array (is this Google Benchmark output?)");
+  if (!document.is_object() || !document.contains("benchmarks") ||
+      !document["benchmarks"].is_array()) {
+    throw std::runtime_error(
+        "benchmark JSON: no \"benchmarks\" array (is this Google Benchmark output?)");
   }
   BenchmarkRun run;
   if (document.contains("context") && document["context"].is_object()) {
@@ -223,25 +232,27 @@ std::optional<std::int64_t> first_win(const Series& sandwich, const Series& matr
 
 std::vector<Goal> goals(const BenchmarkRun& run) {
   std::vector<Goal> result;
-  const std::vector<std::string> per_pair(std::begin(kPerPairCandidates), std::end(kPerPairCandidates));
-  const std::vector<std::string> one_rotation(std::begin(kOneRotationCandidates), std::end(kOneRotationCandidates));
+  const std::vector<std::string> per_pair(std::begin(kPerPairCandidates),
+                                          std::end(kPerPairCandidates));
+  const std::vector<std::string> one_rotation(std::begin(kOneRotationCandidates),
+                                              std::end(kOneRotationCandidates));
 
   for (const char* stream : {"/256", "/4096"}) {
     Goal g{std::string("fastest per-pair path ≥ 2× `mju_rotVecQuat`, ") + (stream + 1) + " pairs",
-           fastest(run, per_pair, stream).value_or("(none)"), std::string("BM_MjuRotVecQuat") + stream, 2.0,
-           std::nullopt};
+           fastest(run, per_pair, stream).value_or("(none)"),
+           std::string("BM_MjuRotVecQuat") + stream, 2.0, std::nullopt};
     g.ratio = ratio(run, g.ours, g.reference);
     result.push_back(g);
   }
 
   const std::string ours256 = fastest(run, one_rotation, "/256").value_or("(none)");
-  Goal g2{"one-rotation path ≥ 2× Eigen's `R * V` at N = 256", ours256, "BM_EigenMatrixProduct/256", 2.0,
-          std::nullopt};
+  Goal g2{"one-rotation path ≥ 2× Eigen's `R * V` at N = 256", ours256, "BM_EigenMatrixProduct/256",
+          2.0, std::nullopt};
   g2.ratio = ratio(run, g2.ours, g2.reference);
   result.push_back(g2);
 
-  Goal g3{"one-rotation path ≥ 80% of the plain SoA loop at N = 256", ours256, "BM_PlainSoaLoop/256", 0.8,
-          std::nullopt};
+  Goal g3{"one-rotation path ≥ 80% of the plain SoA loop at N = 256", ours256,
+          "BM_PlainSoaLoop/256", 0.8, std::nullopt};
   g3.ratio = ratio(run, g3.ours, g3.reference);
   result.push_back(g3);
   return result;
@@ -252,26 +263,31 @@ std::vector<Goal> goals(const BenchmarkRun& run) {
 std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   std::string md;
   md += "### Build: " + label + "\n\n";
-  md += "- flags: `" + context_line(run, "transforms_cxx_flags") + "`; FMA available to the compiler: " +
-        context_line(run, "fma_available") + "\n";
-  md += "- machine: " + context_line(run, "cpu_model") + ", " + context_line(run, "num_cpus") + " CPUs (host " +
-        context_line(run, "host_name") + "); compiler GCC " + context_line(run, "compiler") + "\n";
-  md += "- run: " + context_line(run, "date") + ", load average at start " + context_line(run, "load_avg") +
-        ", " + std::to_string(run.repetitions) + (run.repetitions == 1 ? " repetition" : " repetitions") +
-        " (medians; cv = spread across them), seed " +
-        context_line(run, "seed") + "\n\n";
+  md += "- flags: `" + context_line(run, "transforms_cxx_flags") +
+        "`; FMA available to the compiler: " + context_line(run, "fma_available") + "\n";
+  md += "- machine: " + context_line(run, "cpu_model") + ", " + context_line(run, "num_cpus") +
+        " CPUs (host " + context_line(run, "host_name") + "); compiler GCC " +
+        context_line(run, "compiler") + "\n";
+  md += "- run: " + context_line(run, "date") + ", load average at start " +
+        context_line(run, "load_avg") + ", " + std::to_string(run.repetitions) +
+        (run.repetitions == 1 ? " repetition" : " repetitions") +
+        " (medians; cv = spread across them), seed " + context_line(run, "seed") + "\n\n";
 
   md += "#### One quaternion per vector: a stream of different (rotation, vector) pairs\n\n";
   md += "256 pairs stay in L1, 4096 in L2.\n\n";
-  md += "| path | benchmark | M pairs/s (256) | cv | × `mju_rotVecQuat` | M pairs/s (4096) | × `mju_rotVecQuat` |\n"
-        "|---|---|--:|--:|--:|--:|--:|\n";
+  md +=
+      "| path | benchmark | M pairs/s (256) | cv | × `mju_rotVecQuat` | M pairs/s (4096) | × "
+      "`mju_rotVecQuat` |\n"
+      "|---|---|--:|--:|--:|--:|--:|\n";
   for (const Described& row : kPairRows) {
     const std::string name = row.name;
     const std::string short_stream = name + "/256", long_stream = name + "/4096";
     if (!lookup(run, short_stream)) continue;
-    add(md, {"| ", row.what, " | ", name, " | ", mega(lookup(run, short_stream)), " | ", cv_of(run, short_stream),
-             " | ", times(ratio(run, short_stream, "BM_MjuRotVecQuat/256")), " | ", mega(lookup(run, long_stream)),
-             " | ", times(ratio(run, long_stream, "BM_MjuRotVecQuat/4096")), " |\n"});
+    add(md,
+        {"| ", row.what, " | ", name, " | ", mega(lookup(run, short_stream)), " | ",
+         cv_of(run, short_stream), " | ", times(ratio(run, short_stream, "BM_MjuRotVecQuat/256")),
+         " | ", mega(lookup(run, long_stream)), " | ",
+         times(ratio(run, long_stream, "BM_MjuRotVecQuat/4096")), " |\n"});
   }
 
   md += "\n#### One rotation, N = 256 vectors\n\n";
@@ -279,36 +295,47 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   for (const Described& row : kSweepRows) {
     const std::string name = std::string(row.name) + "/256";
     if (!lookup(run, name)) continue;
-    md += std::string("| ") + row.what + " | " + giga(lookup(run, name)) + " | " + cv_of(run, name) + " | " +
-          times(ratio(run, name, "BM_EigenMatrixProduct/256")) + " | " +
+    md += std::string("| ") + row.what + " | " + giga(lookup(run, name)) + " | " +
+          cv_of(run, name) + " | " + times(ratio(run, name, "BM_EigenMatrixProduct/256")) + " | " +
           times(ratio(run, name, "BM_PlainSoaLoop/256")) + " |\n";
   }
 
   md += "\n#### Crossover: from which N the matrix, built once, beats the sandwich per vector\n\n";
-  md += "Crossover: the first N where the matrix is at least as fast and stays so at the next two measured N.\n\n";
-  md += "| comparison | crossover N | first N where the matrix is ahead | matrix ÷ sandwich at N = 1 | at N = 256 |\n"
-        "|---|--:|--:|--:|--:|\n";
+  md +=
+      "Crossover: the first N where the matrix is at least as fast and stays so at the next two "
+      "measured N.\n\n";
+  md +=
+      "| comparison | crossover N | first N where the matrix is ahead | matrix ÷ sandwich at N = 1 "
+      "| at N = 256 |\n"
+      "|---|--:|--:|--:|--:|\n";
   for (const CrossoverRow& row : kCrossovers) {
     const Series s = series(run, row.sandwich), m = series(run, row.matrix);
     if (s.points.empty() || m.points.empty()) continue;
     const auto n = crossover(s, m);
     const auto r1 = ratio(run, std::string(row.matrix) + "/1", std::string(row.sandwich) + "/1");
-    const auto r256 = ratio(run, std::string(row.matrix) + "/256", std::string(row.sandwich) + "/256");
+    const auto r256 =
+        ratio(run, std::string(row.matrix) + "/256", std::string(row.sandwich) + "/256");
     const auto first = first_win(s, m);
-    add(md, {"| ", row.what, " | ", n ? std::to_string(*n) : "never", " | ",
-             first ? std::to_string(*first) : "never", " | ", times(r1), " | ", times(r256), " |\n"});
+    add(md,
+        {"| ", row.what, " | ", n ? std::to_string(*n) : "never", " | ",
+         first ? std::to_string(*first) : "never", " | ", times(r1), " | ", times(r256), " |\n"});
   }
-  md += "\nThe library's `kMatrixCrossover` (kAuto's switch) is " + std::to_string(kMatrixCrossover) + ".\n";
+  md += "\nThe library's `kMatrixCrossover` (kAuto's switch) is " +
+        std::to_string(kMatrixCrossover) + ".\n";
 
   md += "\n#### Layout: struct of arrays ÷ array of Vec3 (same function, same run)\n\n";
   md += "| N | `rotate_vectors` kAuto | kSandwich | kMatrix |\n|--:|--:|--:|--:|\n";
   for (const char* n : {"1", "16", "256", "4096", "65536"}) {
     const std::string s = std::string("/") + n;
-    md += std::string("| ") + n + " | " + times(ratio(run, "BM_RotateVectorsSoa" + s, "BM_RotateVectorsAos" + s)) +
-          " | " + times(ratio(run, "BM_RotateVectorsSoaSandwich" + s, "BM_RotateVectorsAosSandwich" + s)) + " | " +
-          times(ratio(run, "BM_RotateVectorsSoaMatrix" + s, "BM_RotateVectorsAosMatrix" + s)) + " |\n";
+    md += std::string("| ") + n + " | " +
+          times(ratio(run, "BM_RotateVectorsSoa" + s, "BM_RotateVectorsAos" + s)) + " | " +
+          times(ratio(run, "BM_RotateVectorsSoaSandwich" + s, "BM_RotateVectorsAosSandwich" + s)) +
+          " | " +
+          times(ratio(run, "BM_RotateVectorsSoaMatrix" + s, "BM_RotateVectorsAosMatrix" + s)) +
+          " |\n";
   }
-  add(md, {"| 256 pairs | `rotate_pairs`: ", times(ratio(run, "BM_RotatePairsSoa/256", "BM_RotatePairsAos/256")),
+  add(md, {"| 256 pairs | `rotate_pairs`: ",
+           times(ratio(run, "BM_RotatePairsSoa/256", "BM_RotatePairsAos/256")),
            " | | |\n| 4096 pairs | `rotate_pairs`: ",
            times(ratio(run, "BM_RotatePairsSoa/4096", "BM_RotatePairsAos/4096")), " | | |\n"});
 
@@ -319,8 +346,8 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
     if (g.ratio) {
       verdict = g.met() ? "met" : "missed by " + fixed(100.0 * (1.0 - *g.ratio / g.target), 0, "%");
     }
-    md += "| " + g.description + " | " + g.ours + " | " + g.reference + " | " + times(g.ratio) + " | " + verdict +
-          " |\n";
+    md += "| " + g.description + " | " + g.ours + " | " + g.reference + " | " + times(g.ratio) +
+          " | " + verdict + " |\n";
   }
 
   md += "\n#### The whole sweep, G vectors/s\n\n| benchmark |";

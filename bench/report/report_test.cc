@@ -35,19 +35,23 @@ TEST(CrossoverTest, AWinBeforeALaterLossDoesNotCount) {
   const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}});
   const Series matrix = make_series({{1, 12}, {2, 9}, {4, 11}, {8, 30}});
   EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{4});
-  EXPECT_EQ(first_win(sandwich, matrix), std::int64_t{1});  // the noisy win is still reported as the first
+  EXPECT_EQ(first_win(sandwich, matrix),
+            std::int64_t{1});  // the noisy win is still reported as the first
 }
 
 TEST(CrossoverTest, ALateNoisyDipDoesNotMoveIt) {
-  const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}, {16, 10}, {32, 10}, {64, 10}, {128, 10}});
-  const Series matrix = make_series({{1, 5}, {2, 11}, {4, 12}, {8, 13}, {16, 14}, {32, 15}, {64, 9}, {128, 16}});
+  const Series sandwich =
+      make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}, {16, 10}, {32, 10}, {64, 10}, {128, 10}});
+  const Series matrix =
+      make_series({{1, 5}, {2, 11}, {4, 12}, {8, 13}, {16, 14}, {32, 15}, {64, 9}, {128, 16}});
   EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{2});
 }
 
 TEST(CrossoverTest, TwoInARowAreNotEnoughBeforeTheEnd) {
   const Series sandwich = make_series({{1, 10}, {2, 10}, {4, 10}, {8, 10}, {16, 10}});
   const Series matrix = make_series({{1, 11}, {2, 11}, {4, 9}, {8, 5}, {16, 20}});
-  EXPECT_EQ(crossover(sandwich, matrix), std::int64_t{16});  // ahead at the last N, and nothing follows it
+  EXPECT_EQ(crossover(sandwich, matrix),
+            std::int64_t{16});  // ahead at the last N, and nothing follows it
   EXPECT_EQ(first_win(sandwich, matrix), std::int64_t{1});
 }
 
@@ -106,14 +110,17 @@ TEST(ParseRunTest, MedianOfRepetitionsWithoutAggregates) {
 TEST(ParseRunTest, BadInputIsNamed) {
   EXPECT_THROW(parse_run(nlohmann::json::parse(R"({"context": {}})")), std::runtime_error);
   try {
-    parse_run(nlohmann::json::parse(R"({"benchmarks": [{"name": "BM_NoItems", "real_time": 3.0}]})"));
+    parse_run(
+        nlohmann::json::parse(R"({"benchmarks": [{"name": "BM_NoItems", "real_time": 3.0}]})"));
     ADD_FAILURE() << "expected a runtime_error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("BM_NoItems has no items_per_second"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("BM_NoItems has no items_per_second"), std::string::npos)
+        << e.what();
   }
-  EXPECT_THROW(parse_run(nlohmann::json::parse(
-                   R"({"benchmarks": [{"name": "BM_E", "error_occurred": true, "error_message": "boom"}]})")),
-               std::runtime_error);
+  EXPECT_THROW(
+      parse_run(nlohmann::json::parse(
+          R"({"benchmarks": [{"name": "BM_E", "error_occurred": true, "error_message": "boom"}]})")),
+      std::runtime_error);
 }
 
 BenchmarkRun run_with(std::initializer_list<std::pair<const std::string, double>> items) {
@@ -123,15 +130,16 @@ BenchmarkRun run_with(std::initializer_list<std::pair<const std::string, double>
 }
 
 TEST(GoalsTest, FastestCandidateAgainstEachReference) {
-  const BenchmarkRun run = run_with({{"BM_MjuRotVecQuat/256", 100},
-                                     {"BM_RotateVectorFast/256", 150},
-                                     {"BM_RotatePairsSoa/256", 250},  // the fastest of ours: 2.5x, met
-                                     {"BM_MjuRotVecQuat/4096", 100},
-                                     {"BM_RotatePairsSoa/4096", 199},  // 1.99x: missed, if only just
-                                     {"BM_EigenMatrixProduct/256", 100},
-                                     {"BM_PlainSoaLoop/256", 300},
-                                     {"BM_RotateVectorsAos/256", 120},
-                                     {"BM_RotateVectorsSoa/256", 180}});  // 1.8x Eigen, 60% of plain: missed
+  const BenchmarkRun run =
+      run_with({{"BM_MjuRotVecQuat/256", 100},
+                {"BM_RotateVectorFast/256", 150},
+                {"BM_RotatePairsSoa/256", 250},  // the fastest of ours: 2.5x, met
+                {"BM_MjuRotVecQuat/4096", 100},
+                {"BM_RotatePairsSoa/4096", 199},  // 1.99x: missed, if only just
+                {"BM_EigenMatrixProduct/256", 100},
+                {"BM_PlainSoaLoop/256", 300},
+                {"BM_RotateVectorsAos/256", 120},
+                {"BM_RotateVectorsSoa/256", 180}});  // 1.8x Eigen, 60% of plain: missed
   const auto g = goals(run);
   ASSERT_EQ(g.size(), 4u);
   EXPECT_EQ(g[0].ours, "BM_RotatePairsSoa/256");
@@ -158,11 +166,11 @@ TEST(GoalsTest, MissingBenchmarkIsNotEvaluated) {
 
 TEST(SvgPlotTest, MarksTheCrossoverAndLabelsTheAxes) {
   const BenchmarkRun run = run_with({{"BM_RotateVectorPerVector/1", 2e8},
-                            {"BM_RotateVectorPerVector/2", 2e8},
-                            {"BM_RotateVectorPerVector/4", 2e8},
-                            {"BM_QuatToMatrixOnceThenRotate/1", 1e8},
-                            {"BM_QuatToMatrixOnceThenRotate/2", 1.9e8},
-                            {"BM_QuatToMatrixOnceThenRotate/4", 3e8}});
+                                     {"BM_RotateVectorPerVector/2", 2e8},
+                                     {"BM_RotateVectorPerVector/4", 2e8},
+                                     {"BM_QuatToMatrixOnceThenRotate/1", 1e8},
+                                     {"BM_QuatToMatrixOnceThenRotate/2", 1.9e8},
+                                     {"BM_QuatToMatrixOnceThenRotate/4", 3e8}});
   const std::string svg = svg_plot(run, "test");
   EXPECT_NE(svg.find("matrix once ≥ rotate_vector from N = 4"), std::string::npos) << svg;
   EXPECT_NE(svg.find("(log scale)"), std::string::npos);

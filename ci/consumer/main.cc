@@ -20,7 +20,8 @@ int main() {
   constexpr double kTol = 1e-15;
   const bool ok = std::fabs(pusher_tee.x - expected_x) <= kTol &&
                   std::fabs(pusher_tee.y - expected_y) <= kTol && std::fabs(pusher_tee.z) <= kTol;
-  std::printf("consumer: find_package(transforms) links; pusher in tee frame (%.6f, %.6f, %.6f): %s\n",
-              pusher_tee.x, pusher_tee.y, pusher_tee.z, ok ? "ok" : "WRONG");
+  std::printf(
+      "consumer: find_package(transforms) links; pusher in tee frame (%.6f, %.6f, %.6f): %s\n",
+      pusher_tee.x, pusher_tee.y, pusher_tee.z, ok ? "ok" : "WRONG");
   return ok ? 0 : 1;
 }

@@ -79,10 +79,11 @@ bool print_suites(const fs::path& path) {
     SuiteLine s;
     if (!(fields >> s.label >> s.status >> s.passed >> s.total >> s.seconds)) continue;
     all_pass = all_pass && s.status == "PASS";
-    std::printf("  %-14s %-6s %5d/%-4d %10.1f\n", s.label.c_str(), s.status.c_str(), s.passed, s.total,
-                s.seconds);
+    std::printf("  %-14s %-6s %5d/%-4d %10.1f\n", s.label.c_str(), s.status.c_str(), s.passed,
+                s.total, s.seconds);
   }
-  std::cout << "  => " << (all_pass ? "every suite passed" : "SOME SUITE FAILED (see above)") << "\n";
+  std::cout << "  => " << (all_pass ? "every suite passed" : "SOME SUITE FAILED (see above)")
+            << "\n";
   return true;
 }
 
@@ -113,10 +114,12 @@ bool print_differential(const fs::path& dir) {
     if (!report || !report->contains("comparisons")) continue;
     for (const json& c : (*report)["comparisons"]) {
       const std::string name = c.value("name", "?"), library = c.value("library", "?");
-      auto row = std::find_if(rows.begin(), rows.end(),
-                              [&](const Comparison& r) { return r.name == name && r.library == library; });
+      auto row = std::find_if(rows.begin(), rows.end(), [&](const Comparison& r) {
+        return r.name == name && r.library == library;
+      });
       if (row == rows.end()) {
-        rows.push_back(Comparison{name, library, c.value("oracle", "?"), true, 0, 0.0, 0.0, json()});
+        rows.push_back(
+            Comparison{name, library, c.value("oracle", "?"), true, 0, 0.0, 0.0, json()});
         row = rows.end() - 1;
       }
       row->passed = row->passed && c.value("passed", false);
@@ -125,7 +128,8 @@ bool print_differential(const fs::path& dir) {
       const double fraction = c.value("worst_fraction_of_bound", 0.0);
       if (fraction >= row->fraction_of_bound) {
         row->fraction_of_bound = fraction;
-        if (c.contains("worst_fraction_of_bound_case")) row->closest_case = c["worst_fraction_of_bound_case"];
+        if (c.contains("worst_fraction_of_bound_case"))
+          row->closest_case = c["worst_fraction_of_bound_case"];
       }
     }
   }
@@ -146,27 +150,34 @@ bool print_differential(const fs::path& dir) {
       if (!closest || row.fraction_of_bound > closest->fraction_of_bound) closest = &row;
     }
     if (!closest) continue;
-    std::cout << "  against " << (library == std::string("mujoco") ? "MuJoCo" : "Eigen") << ": " << count
-              << " comparisons, " << samples << " samples, " << (failed ? std::to_string(failed) + " FAILED" : "all within bound")
-              << "\n";
+    std::cout << "  against " << (library == std::string("mujoco") ? "MuJoCo" : "Eigen") << ": "
+              << count << " comparisons, " << samples << " samples, "
+              << (failed ? std::to_string(failed) + " FAILED" : "all within bound") << "\n";
     std::cout << "    closest to its bound: " << closest->name << " vs " << closest->oracle << ", "
               << fixed(100.0 * closest->fraction_of_bound, 0) << "% of it";
     if (!closest->closest_case.is_null()) {
       const json& c = closest->closest_case;
-      std::cout << " (error " << sci(c.value("absolute", 0.0)) << ", allowed " << sci(c.value("allowed", 0.0))
-                << ", " << c.value("ulps", 0L) << " ulps)\n    at input " << c["input"].dump();
+      std::cout << " (error " << sci(c.value("absolute", 0.0)) << ", allowed "
+                << sci(c.value("allowed", 0.0)) << ", " << c.value("ulps", 0L)
+                << " ulps)\n    at input " << c["input"].dump();
     }
     std::cout << "\n";
   }
-  std::cout << "  MuJoCo twins (bound: 1e-14 absolute up to length 10, relative above; see differential/README.md)\n";
-  std::cout << "    (at each function's closest case: its error, what the bound allows at that input's scale)\n";
-  std::printf("    %-30s %9s %10s %10s %9s\n", "function", "samples", "error", "allowed", "of bound");
+  std::cout << "  MuJoCo twins (bound: 1e-14 absolute up to length 10, relative above; see "
+               "differential/README.md)\n";
+  std::cout << "    (at each function's closest case: its error, what the bound allows at that "
+               "input's scale)\n";
+  std::printf("    %-30s %9s %10s %10s %9s\n", "function", "samples", "error", "allowed",
+              "of bound");
   for (const Comparison& row : rows) {
     if (row.library.rfind("mujoco", 0) != 0) continue;
-    const double error = row.closest_case.is_null() ? row.worst_absolute : row.closest_case.value("absolute", 0.0);
-    const double allowed = row.closest_case.is_null() ? 0.0 : row.closest_case.value("allowed", 0.0);
-    std::printf("    %-30s %9ld %10s %10s %8.0f%% %s\n", row.name.c_str(), row.samples, sci(error).c_str(),
-                sci(allowed).c_str(), 100.0 * row.fraction_of_bound, row.passed ? "" : "FAILED");
+    const double error =
+        row.closest_case.is_null() ? row.worst_absolute : row.closest_case.value("absolute", 0.0);
+    const double allowed =
+        row.closest_case.is_null() ? 0.0 : row.closest_case.value("allowed", 0.0);
+    std::printf("    %-30s %9ld %10s %10s %8.0f%% %s\n", row.name.c_str(), row.samples,
+                sci(error).c_str(), sci(allowed).c_str(), 100.0 * row.fraction_of_bound,
+                row.passed ? "" : "FAILED");
   }
   return true;
 }
@@ -185,18 +196,20 @@ bool print_mutation(const fs::path& path) {
     if (m.value("kind", "") == "chapter" && m.contains("scene")) {
       const json& scene = m["scene"];
       const std::string id = m.value("id", "");
-      const char* key = id == "quat-convention" ? "quat_convention"
-                        : id == "compose-order" ? "compose_order"
+      const char* key = id == "quat-convention"  ? "quat_convention"
+                        : id == "compose-order"  ? "compose_order"
                         : id == "point-vs-frame" ? "point_vs_frame"
                                                  : nullptr;
-      if (key && scene.contains(key)) extra = "  error on the chapter's scene " + fixed(scene[key].get<double>(), 4) + " m";
+      if (key && scene.contains(key))
+        extra = "  error on the chapter's scene " + fixed(scene[key].get<double>(), 4) + " m";
     }
-    std::printf("  %-30s %-8s %-10s %-9s%s\n", m.value("id", "?").c_str(), m.value("kind", "?").c_str(),
-                m.value("outcome", "?").c_str(), m.value("signature_ok", false) ? "matches" : "MISMATCH",
-                extra.c_str());
+    std::printf("  %-30s %-8s %-10s %-9s%s\n", m.value("id", "?").c_str(),
+                m.value("kind", "?").c_str(), m.value("outcome", "?").c_str(),
+                m.value("signature_ok", false) ? "matches" : "MISMATCH", extra.c_str());
   }
-  std::cout << "  mutation score " << score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0)
-            << "/" << score.value("mutants", 0) - score.value("equivalent", 0) << " ("
+  std::cout << "  mutation score "
+            << score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0) << "/"
+            << score.value("mutants", 0) - score.value("equivalent", 0) << " ("
             << fixed(100.0 * score.value("score", 0.0), 1) << "%), " << score.value("survived", 0)
             << " survived, " << score.value("equivalent", 0) << " equivalent; suite "
             << (matrix->value("passed", false) ? "passed" : "FAILED") << "\n";
@@ -211,13 +224,14 @@ bool print_demo(const fs::path& path) {
   }
   const auto vec = [](const json& v) {
     std::string out = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + fixed(v[i].get<double>(), 4);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out += (i ? ", " : "") + fixed(v[i].get<double>(), 4);
     return out + "]";
   };
-  std::cout << "Demo (transforms_demo, the chapter's scene, seed " << metrics->value("seed", 0) << ", "
-            << metrics->value("samples", 0) << " samples)\n";
-  std::cout << "  pusher in the tee's frame " << vec((*metrics)["pusher_in_tee"]) << ", recovered world "
-            << vec((*metrics)["pusher_recovered"]) << "\n";
+  std::cout << "Demo (transforms_demo, the chapter's scene, seed " << metrics->value("seed", 0)
+            << ", " << metrics->value("samples", 0) << " samples)\n";
+  std::cout << "  pusher in the tee's frame " << vec((*metrics)["pusher_in_tee"])
+            << ", recovered world " << vec((*metrics)["pusher_recovered"]) << "\n";
   std::cout << "  residuals against mju_* (rounded to 6 decimals): multiply "
             << metrics->value("quat_multiply_max_err", -1.0) << ", to matrix "
             << metrics->value("quat_to_matrix_max_err", -1.0) << ", rotate "

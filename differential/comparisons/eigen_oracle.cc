@@ -122,7 +122,8 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.any_quaternion_pair(); },
           .fixed = fixed::rotation_pairs,
           .run_ours = [](const Sample& x) { return out(quat_multiply(x.qa, x.qb)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(to_eigen(x.qa) * to_eigen(x.qb))); },
+          .run_oracle =
+              [](const Sample& x) { return out(from_eigen(to_eigen(x.qa) * to_eigen(x.qb))); },
           .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
           .bound = kDifferentFormulaBound,
       },
@@ -153,7 +154,8 @@ std::vector<Comparison> eigen_comparisons() {
               },
           .fixed = fixed::rotations,
           .run_ours = [](const Sample& x) { return out(normalize(x.qa)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).normalized())); },
+          .run_oracle =
+              [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).normalized())); },
           .scale = unit_scale,
           .note = "only |q| >= 1e-13: the zero rules differ by design (MuJoCo's is ours)",
       },
@@ -195,7 +197,8 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = [](Sampler& s, Sample& x) { x.qa = s.rotation(); },
           .fixed = fixed::rotations,
           .run_ours = [](const Sample& x) { return out(quat_to_matrix(x.qa)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).toRotationMatrix())); },
+          .run_oracle =
+              [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).toRotationMatrix())); },
           .scale = unit_scale,
       },
       Spec<4>{
@@ -208,7 +211,8 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = [](Sampler& s, Sample& x) { x.m = s.rotation_matrix(); },
           .fixed = nullptr,
           .run_ours = [](const Sample& x) { return out(matrix_to_quat(x.m)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Quaterniond(to_eigen(x.m)))); },
+          .run_oracle =
+              [](const Sample& x) { return out(from_eigen(Eigen::Quaterniond(to_eigen(x.m)))); },
           .scale = unit_scale,
           .up_to_sign = true,
           .note = "Eigen does not normalise its result; for matrices orthonormal to rounding the "
@@ -224,7 +228,10 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = draw_rotation_and_vector,
           .fixed = fixed::rotations_with_vectors,
           .run_ours = [](const Sample& x) { return out(rotate_vector(x.qa, x.va)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va)))); },
+          .run_oracle =
+              [](const Sample& x) {
+                return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va))));
+              },
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
@@ -238,7 +245,10 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = draw_rotation_and_vector,
           .fixed = fixed::rotations_with_vectors,
           .run_ours = [](const Sample& x) { return out(rotate_vector_fast(x.qa, x.va)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va)))); },
+          .run_oracle =
+              [](const Sample& x) {
+                return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va))));
+              },
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
@@ -256,7 +266,10 @@ std::vector<Comparison> eigen_comparisons() {
               },
           .fixed = nullptr,
           .run_ours = [](const Sample& x) { return out(rotate_by_matrix(x.m, x.va)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_eigen(x.m) * to_eigen(x.va)))); },
+          .run_oracle =
+              [](const Sample& x) {
+                return out(from_eigen(Eigen::Vector3d(to_eigen(x.m) * to_eigen(x.va))));
+              },
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
@@ -313,7 +326,8 @@ std::vector<Comparison> eigen_comparisons() {
           .run_ours = [](const Sample& x) { return out(yaw_quaternion(x.s)); },
           .run_oracle =
               [](const Sample& x) {
-                return out(from_eigen(Eigen::Quaterniond(Eigen::AngleAxisd(x.s, Eigen::Vector3d::UnitZ()))));
+                return out(from_eigen(
+                    Eigen::Quaterniond(Eigen::AngleAxisd(x.s, Eigen::Vector3d::UnitZ()))));
               },
           .scale = unit_scale,
       },
@@ -383,13 +397,20 @@ std::vector<Comparison> eigen_comparisons() {
           .fixed =
               [](std::vector<Sample>& cases) {
                 fixed::rotation_pairs(cases);
-                std::erase_if(cases, [](const Sample& x) { return std::fabs(own_dot(x.qa, x.qb)) < kSlerpTie; });
-                for (std::size_t i = 0; i < cases.size(); ++i) cases[i].s = static_cast<double>(i % 5) / 4.0;
+                std::erase_if(cases, [](const Sample& x) {
+                  return std::fabs(own_dot(x.qa, x.qb)) < kSlerpTie;
+                });
+                for (std::size_t i = 0; i < cases.size(); ++i)
+                  cases[i].s = static_cast<double>(i % 5) / 4.0;
               },
           .run_ours = [](const Sample& x) { return out(slerp(x.qa, x.qb, x.s)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).slerp(x.s, to_eigen(x.qb)))); },
+          .run_oracle =
+              [](const Sample& x) {
+                return out(from_eigen(to_eigen(x.qa).slerp(x.s, to_eigen(x.qb))));
+              },
           .scale = unit_scale,
-          .note = "pairs half a turn apart (|a.b| < 1e-9: the shorter arc is a tie) are not compared",
+          .note =
+              "pairs half a turn apart (|a.b| < 1e-9: the shorter arc is a tie) are not compared",
       },
       Spec<1>{
           .name = "eigen_angular_distance",
@@ -401,7 +422,8 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.rotation_pair(); },
           .fixed = fixed::rotation_pairs,
           .run_ours = [](const Sample& x) { return out(angular_distance(x.qa, x.qb)); },
-          .run_oracle = [](const Sample& x) { return out(to_eigen(x.qa).angularDistance(to_eigen(x.qb))); },
+          .run_oracle =
+              [](const Sample& x) { return out(to_eigen(x.qa).angularDistance(to_eigen(x.qb))); },
           .scale = unit_scale,
       },
       Spec<4>{
@@ -420,7 +442,8 @@ std::vector<Comparison> eigen_comparisons() {
                 } else {
                   x.va = s.vector();
                 }
-                while (own::length(x.va) < kNormalizeFloor || one_plus_cos_from_z(x.va) < kZ2VecAntiparallel) {
+                while (own::length(x.va) < kNormalizeFloor ||
+                       one_plus_cos_from_z(x.va) < kZ2VecAntiparallel) {
                   x.va = s.unit_vector();
                 }
               },
@@ -428,13 +451,15 @@ std::vector<Comparison> eigen_comparisons() {
               [](std::vector<Sample>& cases) {
                 fixed::vectors(cases);
                 std::erase_if(cases, [](const Sample& x) {
-                  return own::length(x.va) < kNormalizeFloor || one_plus_cos_from_z(x.va) < kZ2VecAntiparallel;
+                  return own::length(x.va) < kNormalizeFloor ||
+                         one_plus_cos_from_z(x.va) < kZ2VecAntiparallel;
                 });
               },
           .run_ours = [](const Sample& x) { return out(quat_z_to_vec(x.va)); },
           .run_oracle =
               [](const Sample& x) {
-                return out(from_eigen(Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to_eigen(x.va))));
+                return out(from_eigen(
+                    Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to_eigen(x.va))));
               },
           .scale = unit_scale,
           .note = "near -z Eigen loses digits (allowance 4 eps / (1 + cos)); within 1e-10 of -z "
@@ -451,7 +476,10 @@ std::vector<Comparison> eigen_comparisons() {
           .draw = draw_frame_and_point,
           .fixed = nullptr,
           .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).transform_point(x.vc)); },
-          .run_oracle = [](const Sample& x) { return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va) * to_eigen(x.vc)))); },
+          .run_oracle =
+              [](const Sample& x) {
+                return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va) * to_eigen(x.vc))));
+              },
           .scale = point_scale,
           .bound = kDifferentFormulaBound,
       },
@@ -464,10 +492,12 @@ std::vector<Comparison> eigen_comparisons() {
           .fields = {.qa = "q", .va = "t", .vc = "p_a"},
           .draw = draw_frame_and_point,
           .fixed = nullptr,
-          .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).inverse_transform_point(x.vc)); },
+          .run_ours =
+              [](const Sample& x) { return out(Frame(x.qa, x.va).inverse_transform_point(x.vc)); },
           .run_oracle =
               [](const Sample& x) {
-                return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va).inverse(Eigen::Isometry) * to_eigen(x.vc))));
+                return out(from_eigen(Eigen::Vector3d(
+                    to_isometry(x.qa, x.va).inverse(Eigen::Isometry) * to_eigen(x.vc))));
               },
           .scale = intermediate_scale,
           .bound = kDifferentFormulaBound,
@@ -481,10 +511,14 @@ std::vector<Comparison> eigen_comparisons() {
           .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
           .draw = draw_frame_pair,
           .fixed = nullptr,
-          .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).compose(Frame(x.qb, x.vb)).translation()); },
+          .run_ours =
+              [](const Sample& x) {
+                return out(Frame(x.qa, x.va).compose(Frame(x.qb, x.vb)).translation());
+              },
           .run_oracle =
               [](const Sample& x) {
-                return out(from_eigen(Eigen::Vector3d((to_isometry(x.qa, x.va) * to_isometry(x.qb, x.vb)).translation())));
+                return out(from_eigen(Eigen::Vector3d(
+                    (to_isometry(x.qa, x.va) * to_isometry(x.qb, x.vb)).translation())));
               },
           .scale = [](const Sample& x) { return std::fmax(own::length(x.va), own::length(x.vb)); },
           .bound = kDifferentFormulaBound,
@@ -498,15 +532,20 @@ std::vector<Comparison> eigen_comparisons() {
           .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
           .draw = draw_frame_pair,
           .fixed = nullptr,
-          .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).compose(Frame(x.qb, x.vb)).rotation()); },
+          .run_ours =
+              [](const Sample& x) {
+                return out(Frame(x.qa, x.va).compose(Frame(x.qb, x.vb)).rotation());
+              },
           .run_oracle =
               [](const Sample& x) {
-                const Eigen::Matrix3d r = (to_isometry(x.qa, x.va) * to_isometry(x.qb, x.vb)).linear();
+                const Eigen::Matrix3d r =
+                    (to_isometry(x.qa, x.va) * to_isometry(x.qb, x.vb)).linear();
                 return out(from_eigen(Eigen::Quaterniond(r)));
               },
           .scale = unit_scale,
           .up_to_sign = true,
-          .note = "through matrices: product of two rotation matrices, then Eigen's matrix-to-quaternion",
+          .note = "through matrices: product of two rotation matrices, then Eigen's "
+                  "matrix-to-quaternion",
       },
       Spec<3>{
           .name = "eigen_frame_inverse_translation",
@@ -517,10 +556,12 @@ std::vector<Comparison> eigen_comparisons() {
           .fields = {.qa = "q", .va = "t"},
           .draw = draw_frame_and_point,
           .fixed = nullptr,
-          .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).inverse().translation()); },
+          .run_ours =
+              [](const Sample& x) { return out(Frame(x.qa, x.va).inverse().translation()); },
           .run_oracle =
               [](const Sample& x) {
-                return out(from_eigen(Eigen::Vector3d(to_isometry(x.qa, x.va).inverse(Eigen::Isometry).translation())));
+                return out(from_eigen(Eigen::Vector3d(
+                    to_isometry(x.qa, x.va).inverse(Eigen::Isometry).translation())));
               },
           .scale = [](const Sample& x) { return own::length(x.va); },
           .bound = kDifferentFormulaBound,
@@ -542,7 +583,8 @@ std::vector<Comparison> eigen_comparisons() {
           .run_oracle =
               [](const Sample& x) {
                 const Eigen::Isometry3d t = to_isometry(x.qa, x.va);
-                return out(from_eigen(Eigen::Vector3d(t.inverse(Eigen::Isometry) * (t * to_eigen(x.vc)))));
+                return out(
+                    from_eigen(Eigen::Vector3d(t.inverse(Eigen::Isometry) * (t * to_eigen(x.vc)))));
               },
           .scale = round_trip_scale,
           .bound = kDifferentFormulaBound,

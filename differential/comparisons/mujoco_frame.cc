@@ -52,7 +52,9 @@ double intermediate_scale(const Sample& x) { return own::length(x.vc) + own::len
 // Against exact arithmetic, the round trip R^T (R p + t) - R^T t has an
 // intermediate |p| + |t| long and subtracts R^T t, |t| long: its rounding is
 // of order |p| + 2 |t|.
-double round_trip_error_scale(const Sample& x) { return own::length(x.vc) + 2.0 * own::length(x.va); }
+double round_trip_error_scale(const Sample& x) {
+  return own::length(x.vc) + 2.0 * own::length(x.va);
+}
 
 Vec3 round_trip(const Sample& x) {
   const Frame a_from_b = frame_a(x);
@@ -104,8 +106,10 @@ std::vector<Comparison> mujoco_frame_comparisons() {
           .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
           .draw = draw_frame_pair,
           .fixed = fixed::frame_pairs,
-          .run_ours = [](const Sample& x) { return out(frame_a(x).compose(frame_b(x)).translation()); },
-          .run_oracle = [](const Sample& x) { return out(mj::mul_pose(frame_a(x), frame_b(x)).pos); },
+          .run_ours =
+              [](const Sample& x) { return out(frame_a(x).compose(frame_b(x)).translation()); },
+          .run_oracle =
+              [](const Sample& x) { return out(mj::mul_pose(frame_a(x), frame_b(x)).pos); },
           .scale = [](const Sample& x) { return std::fmax(own::length(x.va), own::length(x.vb)); },
           .bit_identical = true,
       },
@@ -118,8 +122,10 @@ std::vector<Comparison> mujoco_frame_comparisons() {
           .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
           .draw = draw_frame_pair,
           .fixed = fixed::frame_pairs,
-          .run_ours = [](const Sample& x) { return out(frame_a(x).compose(frame_b(x)).rotation()); },
-          .run_oracle = [](const Sample& x) { return out(mj::mul_pose(frame_a(x), frame_b(x)).quat); },
+          .run_ours =
+              [](const Sample& x) { return out(frame_a(x).compose(frame_b(x)).rotation()); },
+          .run_oracle =
+              [](const Sample& x) { return out(mj::mul_pose(frame_a(x), frame_b(x)).quat); },
           .scale = unit_scale,
           .note = "mju_mulPose normalises the product, compose does not: a few ulps apart",
       },
@@ -175,7 +181,8 @@ std::vector<Comparison> mujoco_frame_comparisons() {
           .draw = draw_frame_and_point,
           .fixed = fixed_frames_with_points,
           .run_ours = [](const Sample& x) { return out(frame_a(x).inverse_transform_point(x.vc)); },
-          .run_oracle = [](const Sample& x) { return out(mj::trn_vec_pose(mj::neg_pose(frame_a(x)), x.vc)); },
+          .run_oracle =
+              [](const Sample& x) { return out(mj::trn_vec_pose(mj::neg_pose(frame_a(x)), x.vc)); },
           .scale = intermediate_scale,
           .bound = kDifferentFormulaBound,
           .note = "ours rotates p - t, MuJoCo rotates p and adds -R^T t: scale |p| + |t|, the "

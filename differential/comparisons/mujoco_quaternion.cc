@@ -177,7 +177,8 @@ std::vector<Comparison> mujoco_quaternion_comparisons() {
               },
           .fixed = nullptr,
           .run_ours = [](const Sample& x) { return out(x.m * own::matrix_of(x.qa)); },
-          .run_oracle = [](const Sample& x) { return out(mj::mul_mat_mat(x.m, own::matrix_of(x.qa))); },
+          .run_oracle =
+              [](const Sample& x) { return out(mj::mul_mat_mat(x.m, own::matrix_of(x.qa))); },
           .scale = unit_scale,
           .bit_identical = true,
       },

@@ -114,8 +114,9 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
           .run_ours = [](const Sample& x) { return out(quat_to_matrix(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(mj::quat_to_mat(x.qa)); },
           .scale = unit_scale,
-          .note = "diagonal: ours 1 - 2(y^2 + z^2), MuJoCo w^2 + x^2 - y^2 - z^2: equal for unit q, "
-                  "a few ulps apart in rounding",
+          .note =
+              "diagonal: ours 1 - 2(y^2 + z^2), MuJoCo w^2 + x^2 - y^2 - z^2: equal for unit q, "
+              "a few ulps apart in rounding",
       },
       Spec<4>{
           .name = "matrix_to_quat",
@@ -244,7 +245,10 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
           .draw = [](Sampler& s, Sample& x) { x.s = s.angle(); },
           .fixed = fixed_yaws,
           .run_ours = [](const Sample& x) { return out(yaw_quaternion(x.s)); },
-          .run_oracle = [](const Sample& x) { return out(mj::axis_angle_to_quat(Vec3{0, 0, 1}, x.s)); },
+          .run_oracle =
+              [](const Sample& x) {
+                return out(mj::axis_angle_to_quat(Vec3{0, 0, 1}, x.s));
+              },
           .scale = unit_scale,
       },
       Spec<4>{

@@ -43,21 +43,24 @@ inline constexpr bool kMayFuseMultiplyAdd =
 inline void expect_agreement(const Comparison& comparison) {
   Summary summary = comparison.run(run_config());
   for (const Case& c : summary.kept_failures) ADD_FAILURE() << describe_failure(summary, c);
-  EXPECT_EQ(summary.failures, 0u) << summary.failures << " of " << summary.samples() << " samples of "
-                                  << summary.name << " over the bound (" << summary.kept_failures.size()
-                                  << " shown above)";
+  EXPECT_EQ(summary.failures, 0u) << summary.failures << " of " << summary.samples()
+                                  << " samples of " << summary.name << " over the bound ("
+                                  << summary.kept_failures.size() << " shown above)";
   if (summary.bit_identical_expected && !kMayFuseMultiplyAdd) {
     EXPECT_EQ(summary.worst_ulps, 0u)
         << summary.ours << " and " << summary.oracle << " are the same formula in the same order, "
-        << "yet differ by " << summary.worst_ulps << " ulps at " << to_string(summary.at_ulps.sample.family)
-        << " #" << summary.at_ulps.sample.index << ": " << describe_input(summary.fields, summary.at_ulps.sample);
+        << "yet differ by " << summary.worst_ulps << " ulps at "
+        << to_string(summary.at_ulps.sample.family) << " #" << summary.at_ulps.sample.index << ": "
+        << describe_input(summary.fields, summary.at_ulps.sample);
   }
   summaries().push_back(std::move(summary));
 }
 
 /// gtest's name for a parameterised comparison test: the comparison's name.
 struct ComparisonName {
-  std::string operator()(const ::testing::TestParamInfo<Comparison>& info) const { return info.param.name(); }
+  std::string operator()(const ::testing::TestParamInfo<Comparison>& info) const {
+    return info.param.name();
+  }
 };
 
 }  // namespace transforms::diff::testing

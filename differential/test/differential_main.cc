@@ -35,9 +35,10 @@ int main(int argc, char** argv) {
   }
   for (const std::string& error : options.errors) std::cerr << suite << ": " << error << '\n';
   if (!options.errors.empty() || options.rest.size() > 1) {
-    std::cerr << "usage: " << suite
-              << " [--seed=N|random] [--samples=N] [--first-sample=K] [--report=FILE] [--max-failures=N]"
-                 " [gtest flags]\n";
+    std::cerr
+        << "usage: " << suite
+        << " [--seed=N|random] [--samples=N] [--first-sample=K] [--report=FILE] [--max-failures=N]"
+           " [gtest flags]\n";
     return 2;
   }
   diff::testing::run_config() = options.run;
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
                            .seed = options.run.seed,
                            .samples = options.run.samples,
                            .first_sample = options.run.first_sample};
-  if (const auto error = diff::write_json_atomically(options.report, diff::report_json(info, summaries))) {
+  if (const auto error =
+          diff::write_json_atomically(options.report, diff::report_json(info, summaries))) {
     std::cerr << suite << ": could not write the report: " << *error << '\n';
     return result == 0 ? 1 : result;
   }

@@ -94,15 +94,16 @@ using FromEigen = Quaternion (*)(const Eigen::Quaterniond&);
 // The checks above, as one predicate over a pair of adapter functions.
 bool seam_holds(ToEigen to, FromEigen from) {
   const Eigen::Quaterniond e = to(kDistinct);
-  return e.w() == kDistinct.w && e.x() == kDistinct.x && e.y() == kDistinct.y && e.z() == kDistinct.z &&
-         from(Eigen::Quaterniond(0.125, 0.25, 0.5, 0.75)) == kDistinct;
+  return e.w() == kDistinct.w && e.x() == kDistinct.x && e.y() == kDistinct.y &&
+         e.z() == kDistinct.z && from(Eigen::Quaterniond(0.125, 0.25, 0.5, 0.75)) == kDistinct;
 }
 
 // The two classic wrong adapters: our storage order handed to Eigen's
 // constructor, and Eigen's storage read as if it were [w, x, y, z].
 Eigen::Quaterniond to_eigen_through_constructor(const Quaternion& q) {
   const std::array<double, 4> xyzw = to_xyzw(q);
-  return Eigen::Quaterniond(xyzw[0], xyzw[1], xyzw[2], xyzw[3]);  // wrong: the constructor wants w first
+  return Eigen::Quaterniond(xyzw[0], xyzw[1], xyzw[2],
+                            xyzw[3]);  // wrong: the constructor wants w first
 }
 Quaternion from_eigen_storage_as_wxyz(const Eigen::Quaterniond& e) {
   const Eigen::Vector4d c = e.coeffs();

@@ -9,7 +9,8 @@ class Eigen : public ::testing::TestWithParam<Comparison> {};
 
 TEST_P(Eigen, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
 
-INSTANTIATE_TEST_SUITE_P(Differential, Eigen, ::testing::ValuesIn(eigen_comparisons()), testing::ComparisonName());
+INSTANTIATE_TEST_SUITE_P(Differential, Eigen, ::testing::ValuesIn(eigen_comparisons()),
+                         testing::ComparisonName());
 
 }  // namespace
 }  // namespace transforms::diff

@@ -15,7 +15,8 @@ class MujocoKinematics : public ::testing::TestWithParam<Comparison> {};
 
 TEST_P(MujocoKinematics, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
 
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoKinematics, ::testing::ValuesIn(mujoco_kinematics_comparisons()),
+INSTANTIATE_TEST_SUITE_P(Differential, MujocoKinematics,
+                         ::testing::ValuesIn(mujoco_kinematics_comparisons()),
                          testing::ComparisonName());
 
 double max_abs_difference(const Quaternion& a, const Quaternion& b) {

@@ -9,7 +9,8 @@ class MujocoQuaternion : public ::testing::TestWithParam<Comparison> {};
 
 TEST_P(MujocoQuaternion, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
 
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoQuaternion, ::testing::ValuesIn(mujoco_quaternion_comparisons()),
+INSTANTIATE_TEST_SUITE_P(Differential, MujocoQuaternion,
+                         ::testing::ValuesIn(mujoco_quaternion_comparisons()),
                          testing::ComparisonName());
 
 }  // namespace

@@ -15,7 +15,8 @@ class MujocoRotation : public ::testing::TestWithParam<Comparison> {};
 
 TEST_P(MujocoRotation, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
 
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoRotation, ::testing::ValuesIn(mujoco_rotation_comparisons()),
+INSTANTIATE_TEST_SUITE_P(Differential, MujocoRotation,
+                         ::testing::ValuesIn(mujoco_rotation_comparisons()),
                          testing::ComparisonName());
 
 // mju_rotVecQuat copies v for the exact identity and returns 0 for a zero v;

@@ -47,7 +47,9 @@ TEST(Rng, UniformStaysInTheUnitInterval) {
   }
 }
 
-double angle_of(const Quaternion& q) { return 2.0 * std::atan2(own::length(q.vec()), std::fabs(q.w)); }
+double angle_of(const Quaternion& q) {
+  return 2.0 * std::atan2(own::length(q.vec()), std::fabs(q.w));
+}
 
 // How far a "unit" draw may be from unit: a normalisation or a sin/cos pair.
 constexpr double kDrawUnitRounding = 4 * kEps;
@@ -55,11 +57,13 @@ constexpr double kDrawUnitRounding = 4 * kEps;
 TEST(Sampler, EveryFamilyIsDrawnAboutAsOftenAsPlanned) {
   std::array<int, kFamilyCount> count{};
   constexpr int kDraws = 140000;
-  for (int i = 0; i < kDraws; ++i) ++count[static_cast<std::size_t>(Sampler(0, 1, static_cast<std::uint64_t>(i)).family())];
+  for (int i = 0; i < kDraws; ++i)
+    ++count[static_cast<std::size_t>(Sampler(0, 1, static_cast<std::uint64_t>(i)).family())];
   // Planned: uniform 1/2, each of the seven hard families 1/14. The standard
   // deviation of a 1/14 count out of 140000 is ~96; allow 6 of them.
   EXPECT_NEAR(count[static_cast<std::size_t>(Family::kUniform)], kDraws / 2, 600);
-  for (int f = 1; f <= 7; ++f) EXPECT_NEAR(count[static_cast<std::size_t>(f)], kDraws / 14, 600) << "family " << f;
+  for (int f = 1; f <= 7; ++f)
+    EXPECT_NEAR(count[static_cast<std::size_t>(f)], kDraws / 14, 600) << "family " << f;
   EXPECT_EQ(count[static_cast<std::size_t>(Family::kFixed)], 0);
 }
 
@@ -75,7 +79,9 @@ TEST(Sampler, FamiliesDrawWhatTheyPromise) {
     const double length = own::length(v);
     switch (family) {
       case Family::kTinyAngle: EXPECT_LE(angle_of(q), 1e-3) << i; break;
-      case Family::kNearPi: EXPECT_TRUE(angle_of(q) >= pi - 1e-2 || q.w < -0.99) << i; break;  // or near a full turn
+      case Family::kNearPi:
+        EXPECT_TRUE(angle_of(q) >= pi - 1e-2 || q.w < -0.99) << i;
+        break;  // or near a full turn
       case Family::kAntipodal: EXPECT_LE(q.w, 0.0) << i; break;
       case Family::kIdentity: EXPECT_EQ(std::fabs(q.w), 1.0) << i; break;
       case Family::kTinyMagnitude: EXPECT_LT(length, 1e-3 * std::sqrt(3.0)) << i; break;
@@ -94,9 +100,7 @@ TEST(Sampler, PairsAreRelatedAsTheirFamilySays) {
     Sampler s(5, 6, i);
     const auto [a, b] = s.rotation_pair();
     const Quaternion d = own::hamilton(Quaternion{a.w, -a.x, -a.y, -a.z}, b);  // a* b
-    if (s.family() == Family::kTinyAngle) {
-      EXPECT_LE(angle_of(d), 1e-3 + 1e-12) << i;
-    }
+    if (s.family() == Family::kTinyAngle) { EXPECT_LE(angle_of(d), 1e-3 + 1e-12) << i; }
     if (s.family() == Family::kNearPi) {
       EXPECT_TRUE(angle_of(d) >= pi - 1e-2 - 1e-12 || d.w < -0.99) << i;
     }
@@ -104,7 +108,8 @@ TEST(Sampler, PairsAreRelatedAsTheirFamilySays) {
 }
 
 TEST(Sampler, RotationMatricesAreOrthonormalToRounding) {
-  constexpr double kMatrixRounding = 8 * kEps;  // a product of two rotations, each entry a 3-term sum
+  constexpr double kMatrixRounding =
+      8 * kEps;  // a product of two rotations, each entry a 3-term sum
   for (std::uint64_t i = 0; i < 5000; ++i) {
     const Mat3 r = Sampler(1, 2, i).rotation_matrix();
     for (int a = 0; a < 3; ++a) {
@@ -121,7 +126,8 @@ TEST(FixedCases, AreMujocoStyle) {
   EXPECT_EQ(FixedCases::rotations().size(), 1u + 5u * 6u);  // identity + 5 axes x 6 angles
   EXPECT_EQ(FixedCases::axes().size(), 5u);
   for (const Vec3& a : FixedCases::axes()) EXPECT_NEAR(own::length(a), 1.0, kEps);
-  for (const Quaternion& q : FixedCases::rotations()) EXPECT_NEAR(own::length(q), 1.0, kDrawUnitRounding);
+  for (const Quaternion& q : FixedCases::rotations())
+    EXPECT_NEAR(own::length(q), 1.0, kDrawUnitRounding);
   // The 1e-8 rad rotation: cos(angle / 2) == 1.0 to double accuracy.
   EXPECT_EQ(FixedCases::rotations()[1].w, 1.0);
   EXPECT_GT(FixedCases::rotations()[1].x, 0.0);
@@ -177,7 +183,8 @@ TEST(Bound, AbsoluteOnUnitScaleRelativeOutside) {
 
 Output<3> oracle_rotation(const Sample& x) {  // v rotated by q, the harness's own way
   const Mat3 r = own::matrix_of(x.qa);
-  return {r(0, 0) * x.va.x + r(0, 1) * x.va.y + r(0, 2) * x.va.z, r(1, 0) * x.va.x + r(1, 1) * x.va.y + r(1, 2) * x.va.z,
+  return {r(0, 0) * x.va.x + r(0, 1) * x.va.y + r(0, 2) * x.va.z,
+          r(1, 0) * x.va.x + r(1, 1) * x.va.y + r(1, 2) * x.va.z,
           r(2, 0) * x.va.x + r(2, 1) * x.va.y + r(2, 2) * x.va.z};
 }
 
@@ -214,7 +221,8 @@ TEST(RunSpec, FailsAnImplementationWithSwappedComponents) {
     const Output<3> r = oracle_rotation(x);
     return Output<3>{r[1], r[0], r[2]};
   };
-  const Summary s = run_spec(rotation_spec(swapped), RunConfig{.seed = 1, .samples = 2000, .max_failures_kept = 3});
+  const Summary s = run_spec(rotation_spec(swapped),
+                             RunConfig{.seed = 1, .samples = 2000, .max_failures_kept = 3});
   EXPECT_GT(s.failures, 1500u);
   ASSERT_EQ(s.kept_failures.size(), 3u);
   const std::string message = describe_failure(s, s.kept_failures[0]);
@@ -232,7 +240,8 @@ TEST(RunSpec, ReplaysOneSampleFromItsIndex) {
   const Summary all = run_spec(rotation_spec(swapped), RunConfig{.seed = 9, .samples = 100});
   const Case& worst = all.at_absolute;
   const Summary one =
-      run_spec(rotation_spec(swapped), RunConfig{.seed = 9, .samples = 1, .first_sample = worst.sample.index});
+      run_spec(rotation_spec(swapped),
+               RunConfig{.seed = 9, .samples = 1, .first_sample = worst.sample.index});
   EXPECT_EQ(one.worst_absolute, all.worst_absolute);
   EXPECT_EQ(one.at_absolute.sample.qa, worst.sample.qa);
 }
@@ -241,7 +250,8 @@ TEST(RunSpec, ReplaysOneSampleFromItsIndex) {
 
 TEST(Report, JsonWrittenAtomicallyAndReadable) {
   const Summary s = run_spec(rotation_spec(oracle_rotation), RunConfig{.seed = 1, .samples = 10});
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "transforms_diff_report_test";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "transforms_diff_report_test";
   std::filesystem::remove_all(dir);
   const std::filesystem::path path = dir / "sub" / "r.json";
   const RunInfo info{.suite = "support_test", .command = "x", .seed = 1, .samples = 10};
@@ -254,7 +264,8 @@ TEST(Report, JsonWrittenAtomicallyAndReadable) {
   EXPECT_TRUE(j["passed"].get<bool>());
   // Nothing but the report is left in the directory (no temporary file).
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir / "sub")) files += entry.is_regular_file() ? 1 : 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "sub"))
+    files += entry.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 1);
   std::filesystem::remove_all(dir);
 }
@@ -268,7 +279,8 @@ TEST(Report, UnwritablePathIsAnErrorNotACrash) {
 // --- options -------------------------------------------------------------------------------
 
 TEST(Options, FlagsAreRead) {
-  const char* argv[] = {"prog", "--seed=42", "--samples=7", "--first-sample=3", "--report=/tmp/x.json", "--other"};
+  const char* argv[] = {
+      "prog", "--seed=42", "--samples=7", "--first-sample=3", "--report=/tmp/x.json", "--other"};
   const Options o = parse_options(6, argv, "suite");
   EXPECT_TRUE(o.errors.empty());
   EXPECT_EQ(o.run.seed, 42u);

@@ -35,11 +35,14 @@ int main(int argc, char** argv) {
   unsigned jobs = 1;
   app.add_option("--samples", samples, "random samples per comparison (fixed cases are added)");
   app.add_option("--seed", seed_text, "seed: a non-negative integer, or 'random'");
-  app.add_option("--set", set, "which oracle's comparisons")->check(CLI::IsMember({"mujoco", "eigen", "all"}));
-  app.add_option("--report", report, "JSON report (default <executable dir>/reports/differential_run.json)");
+  app.add_option("--set", set, "which oracle's comparisons")
+      ->check(CLI::IsMember({"mujoco", "eigen", "all"}));
+  app.add_option("--report", report,
+                 "JSON report (default <executable dir>/reports/differential_run.json)");
   app.add_option("--jobs", jobs, "comparisons run at once")->check(CLI::Range(1u, 64u));
   std::string markdown;
-  app.add_option("--markdown", markdown, "also write the worst-case table as Markdown to this file");
+  app.add_option("--markdown", markdown,
+                 "also write the worst-case table as Markdown to this file");
   std::string only;
   app.add_option("--only", only, "run only the comparisons whose name contains this");
   CLI11_PARSE(app, argc, argv);
@@ -47,7 +50,8 @@ int main(int argc, char** argv) {
   diff::RunConfig config;
   config.samples = samples;
   if (!diff::parse_seed(seed_text, config.seed)) {
-    std::cerr << "differential_run: --seed expects a non-negative integer or 'random', got '" << seed_text << "'\n";
+    std::cerr << "differential_run: --seed expects a non-negative integer or 'random', got '"
+              << seed_text << "'\n";
     return 2;
   }
   const std::filesystem::path report_path =
@@ -65,18 +69,20 @@ int main(int argc, char** argv) {
     append(diff::mujoco_frame_comparisons());
   }
   if (set != "mujoco") append(diff::eigen_comparisons());
-  std::erase_if(all, [&only](const diff::Comparison& c) { return c.name().find(only) == std::string::npos; });
+  std::erase_if(
+      all, [&only](const diff::Comparison& c) { return c.name().find(only) == std::string::npos; });
   if (all.empty()) {
     std::cerr << "differential_run: no comparison matches --only '" << only << "'\n";
     return 2;
   }
 
   const std::string command =
-      fmt::format("differential_run --samples {} --seed {} --set {} --jobs {}{}", samples, config.seed, set, jobs,
-                  only.empty() ? "" : " --only " + only);
-  std::cout << fmt::format("differential_run: seed {}, {} random samples per comparison, {} comparisons, {} job(s)\n"
-                           "  replay: {}\n",
-                           config.seed, samples, all.size(), jobs, command);
+      fmt::format("differential_run --samples {} --seed {} --set {} --jobs {}{}", samples,
+                  config.seed, set, jobs, only.empty() ? "" : " --only " + only);
+  std::cout << fmt::format(
+      "differential_run: seed {}, {} random samples per comparison, {} comparisons, {} job(s)\n"
+      "  replay: {}\n",
+      config.seed, samples, all.size(), jobs, command);
 
   // Each comparison is independent; jobs threads take them in turn.
   std::vector<diff::Summary> summaries(all.size());
@@ -91,7 +97,8 @@ int main(int argc, char** argv) {
       });
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // CPU time too: on a shared machine the wall time says more about the
   // neighbours than about us.
   const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -105,12 +112,15 @@ int main(int argc, char** argv) {
     busy += s.seconds;
   }
   std::cout << fmt::format(
-      "\n{} comparisons, {} samples in {:.2f} s wall, {:.2f} s CPU ({:.0f} ns CPU per sample; {:.2f} s summed "
+      "\n{} comparisons, {} samples in {:.2f} s wall, {:.2f} s CPU ({:.0f} ns CPU per sample; "
+      "{:.2f} s summed "
       "over the comparisons' own clocks), {} over the bound\n",
       summaries.size(), total, wall, cpu, 1e9 * cpu / static_cast<double>(total), busy, failures);
 
-  const diff::RunInfo info{.suite = "differential_run", .command = command, .seed = config.seed, .samples = samples};
-  if (const auto error = diff::write_json_atomically(report_path, diff::report_json(info, summaries))) {
+  const diff::RunInfo info{
+      .suite = "differential_run", .command = command, .seed = config.seed, .samples = samples};
+  if (const auto error =
+          diff::write_json_atomically(report_path, diff::report_json(info, summaries))) {
     std::cerr << "differential_run: could not write the report: " << *error << '\n';
     return 1;
   }

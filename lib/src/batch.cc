@@ -34,13 +34,14 @@ bool overlap(const Extent& a, const Extent& b) { return a.begin < b.end && b.beg
 
 enum class Problem { kLength, kOutputsOverlap, kOverlap };
 
-[[noreturn, gnu::cold, gnu::noinline]] void reject(const char* function, Problem problem, const char* a_name,
-                                                   std::size_t a_size, const char* b_name, std::size_t b_size) {
+[[noreturn, gnu::cold, gnu::noinline]] void reject(const char* function, Problem problem,
+                                                   const char* a_name, std::size_t a_size,
+                                                   const char* b_name, std::size_t b_size) {
   std::string message = std::string("transforms::") + function + ": ";
   switch (problem) {
     case Problem::kLength:
-      message += std::string(a_name) + " has " + std::to_string(a_size) + " elements but " + b_name + " has " +
-                 std::to_string(b_size);
+      message += std::string(a_name) + " has " + std::to_string(a_size) + " elements but " +
+                 b_name + " has " + std::to_string(b_size);
       break;
     case Problem::kOutputsOverlap:
       message += std::string("outputs ") + a_name + " and " + b_name + " overlap";
@@ -70,17 +71,20 @@ bool check_arrays(const char* function, const std::array<Extent, kInputs + kOutp
   if (arrays[0].size == 0) return false;  // nothing to read or write
   for (std::size_t o = kInputs; o < kAll; ++o) {
     for (std::size_t p = o + 1; p < kAll; ++p) {
-      if (overlap(arrays[o], arrays[p])) reject(function, Problem::kOutputsOverlap, names[o], 0, names[p], 0);
+      if (overlap(arrays[o], arrays[p]))
+        reject(function, Problem::kOutputsOverlap, names[o], 0, names[p], 0);
     }
   }
   bool in_place = true;
-  for (std::size_t k = 0; k < kOutputs; ++k) in_place = in_place && arrays[kInputs + k].begin == arrays[partner[k]].begin;
+  for (std::size_t k = 0; k < kOutputs; ++k)
+    in_place = in_place && arrays[kInputs + k].begin == arrays[partner[k]].begin;
   for (std::size_t i = 0; i < kInputs; ++i) {
     bool is_partner = false;
     for (std::size_t k = 0; k < kOutputs; ++k) is_partner = is_partner || partner[k] == i;
     if (in_place && is_partner) continue;  // it is its output, already checked against the others
     for (std::size_t o = kInputs; o < kAll; ++o) {
-      if (overlap(arrays[o], arrays[i])) reject(function, Problem::kOverlap, names[o], 0, names[i], 0);
+      if (overlap(arrays[o], arrays[i]))
+        reject(function, Problem::kOverlap, names[o], 0, names[i], 0);
     }
   }
   return in_place;
@@ -152,15 +156,16 @@ struct Matrix {
 template <class Op>
 [[gnu::noinline]] void soa_kernel(double qw, double qx, double qy, double qz, std::size_t n,
                                   const double* __restrict vx, const double* __restrict vy,
-                                  const double* __restrict vz, double* __restrict ox, double* __restrict oy,
-                                  double* __restrict oz) {
+                                  const double* __restrict vz, double* __restrict ox,
+                                  double* __restrict oy, double* __restrict oz) {
   const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) op.apply(vx[i], vy[i], vz[i], ox[i], oy[i], oz[i]);
 }
 
 template <class Op>
-[[gnu::noinline]] void soa_kernel_in_place(double qw, double qx, double qy, double qz, std::size_t n,
-                                           double* __restrict x, double* __restrict y, double* __restrict z) {
+[[gnu::noinline]] void soa_kernel_in_place(double qw, double qx, double qy, double qz,
+                                           std::size_t n, double* __restrict x,
+                                           double* __restrict y, double* __restrict z) {
   const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) {
     const double vx = x[i], vy = y[i], vz = z[i];
@@ -172,12 +177,13 @@ template <class Op>
 [[gnu::noinline]] void aos_kernel(double qw, double qx, double qy, double qz, std::size_t n,
                                   const Vec3* __restrict v, Vec3* __restrict out) {
   const Op op(Quaternion{qw, qx, qy, qz});
-  for (std::size_t i = 0; i < n; ++i) op.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
+  for (std::size_t i = 0; i < n; ++i)
+    op.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
 }
 
 template <class Op>
-[[gnu::noinline]] void aos_kernel_in_place(double qw, double qx, double qy, double qz, std::size_t n,
-                                           Vec3* __restrict v) {
+[[gnu::noinline]] void aos_kernel_in_place(double qw, double qx, double qy, double qz,
+                                           std::size_t n, Vec3* __restrict v) {
   const Op op(Quaternion{qw, qx, qy, qz});
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 in = v[i];
@@ -186,19 +192,23 @@ template <class Op>
 }
 
 // Many pairs: quaternion i on vector i (the sandwich, coefficients per element).
-[[gnu::noinline]] void pairs_soa_kernel(std::size_t n, const double* __restrict qw, const double* __restrict qx,
-                      const double* __restrict qy, const double* __restrict qz, const double* __restrict vx,
-                      const double* __restrict vy, const double* __restrict vz, double* __restrict ox,
-                      double* __restrict oy, double* __restrict oz) {
+[[gnu::noinline]] void pairs_soa_kernel(std::size_t n, const double* __restrict qw,
+                                        const double* __restrict qx, const double* __restrict qy,
+                                        const double* __restrict qz, const double* __restrict vx,
+                                        const double* __restrict vy, const double* __restrict vz,
+                                        double* __restrict ox, double* __restrict oy,
+                                        double* __restrict oz) {
   for (std::size_t i = 0; i < n; ++i) {
     const Sandwich s(Quaternion{qw[i], qx[i], qy[i], qz[i]});
     s.apply(vx[i], vy[i], vz[i], ox[i], oy[i], oz[i]);
   }
 }
 
-[[gnu::noinline]] void pairs_soa_kernel_in_place(std::size_t n, const double* __restrict qw, const double* __restrict qx,
-                               const double* __restrict qy, const double* __restrict qz, double* __restrict x,
-                               double* __restrict y, double* __restrict z) {
+[[gnu::noinline]] void pairs_soa_kernel_in_place(std::size_t n, const double* __restrict qw,
+                                                 const double* __restrict qx,
+                                                 const double* __restrict qy,
+                                                 const double* __restrict qz, double* __restrict x,
+                                                 double* __restrict y, double* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
     const Sandwich s(Quaternion{qw[i], qx[i], qy[i], qz[i]});
     const double vx = x[i], vy = y[i], vz = z[i];
@@ -206,15 +216,16 @@ template <class Op>
   }
 }
 
-[[gnu::noinline]] void pairs_aos_kernel(std::size_t n, const Quaternion* __restrict q, const Vec3* __restrict v,
-                      Vec3* __restrict out) {
+[[gnu::noinline]] void pairs_aos_kernel(std::size_t n, const Quaternion* __restrict q,
+                                        const Vec3* __restrict v, Vec3* __restrict out) {
   for (std::size_t i = 0; i < n; ++i) {
     const Sandwich s(q[i]);
     s.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
   }
 }
 
-[[gnu::noinline]] void pairs_aos_kernel_in_place(std::size_t n, const Quaternion* __restrict q, Vec3* __restrict v) {
+[[gnu::noinline]] void pairs_aos_kernel_in_place(std::size_t n, const Quaternion* __restrict q,
+                                                 Vec3* __restrict v) {
   for (std::size_t i = 0; i < n; ++i) {
     const Sandwich s(q[i]);
     const Vec3 in = v[i];
@@ -224,12 +235,9 @@ template <class Op>
 
 bool use_matrix(BatchMethod method, std::size_t n) {
   switch (method) {
-    case BatchMethod::kSandwich:
-      return false;
-    case BatchMethod::kMatrix:
-      return true;
-    case BatchMethod::kAuto:
-      break;
+    case BatchMethod::kSandwich: return false;
+    case BatchMethod::kMatrix: return true;
+    case BatchMethod::kAuto: break;
   }
   return n >= kMatrixCrossover;
 }
@@ -240,13 +248,14 @@ void rotate_soa(const Quaternion& q, bool in_place, Vec3ArraysConstView v_b, Vec
   if (in_place) {
     soa_kernel_in_place<Op>(q.w, q.x, q.y, q.z, n, v_a.x.data(), v_a.y.data(), v_a.z.data());
   } else {
-    soa_kernel<Op>(q.w, q.x, q.y, q.z, n, v_b.x.data(), v_b.y.data(), v_b.z.data(), v_a.x.data(), v_a.y.data(),
-                   v_a.z.data());
+    soa_kernel<Op>(q.w, q.x, q.y, q.z, n, v_b.x.data(), v_b.y.data(), v_b.z.data(), v_a.x.data(),
+                   v_a.y.data(), v_a.z.data());
   }
 }
 
 template <class Op>
-void rotate_aos(const Quaternion& q, bool in_place, std::span<const Vec3> v_b, std::span<Vec3> v_a) {
+void rotate_aos(const Quaternion& q, bool in_place, std::span<const Vec3> v_b,
+                std::span<Vec3> v_a) {
   if (in_place) {
     aos_kernel_in_place<Op>(q.w, q.x, q.y, q.z, v_a.size(), v_a.data());
   } else {
@@ -274,10 +283,12 @@ QuaternionArrays QuaternionArrays::from_quaternions(std::span<const Quaternion> 
   return result;
 }
 
-void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView v_a, BatchMethod method) {
+void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView v_a,
+                    BatchMethod method) {
   TRANSFORMS_ASSERT_UNIT(q);
   const bool in_place = check_arrays<3, 3>(
-      "rotate_vectors", {extent(v_b.x), extent(v_b.y), extent(v_b.z), extent(v_a.x), extent(v_a.y), extent(v_a.z)},
+      "rotate_vectors",
+      {extent(v_b.x), extent(v_b.y), extent(v_b.z), extent(v_a.x), extent(v_a.y), extent(v_a.z)},
       {0, 1, 2}, {"v_b.x", "v_b.y", "v_b.z", "v_a.x", "v_a.y", "v_a.z"});
   if (use_matrix(method, v_b.x.size())) {
     rotate_soa<Matrix>(q, in_place, v_b, v_a);
@@ -286,9 +297,11 @@ void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView
   }
 }
 
-void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Vec3> v_a, BatchMethod method) {
+void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Vec3> v_a,
+                    BatchMethod method) {
   TRANSFORMS_ASSERT_UNIT(q);
-  const bool in_place = check_arrays<1, 1>("rotate_vectors", {extent(v_b), extent(v_a)}, {0}, {"v_b", "v_a"});
+  const bool in_place =
+      check_arrays<1, 1>("rotate_vectors", {extent(v_b), extent(v_a)}, {0}, {"v_b", "v_a"});
   if (use_matrix(method, v_b.size())) {
     rotate_aos<Matrix>(q, in_place, v_b, v_a);
   } else {
@@ -296,15 +309,17 @@ void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Ve
   }
 }
 
-void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3ArraysView out, BatchMethod method) {
-  const bool in_place = check_arrays<7, 3>("rotate_pairs",
-                                           {extent(q.w), extent(q.x), extent(q.y), extent(q.z), extent(v.x),
-                                            extent(v.y), extent(v.z), extent(out.x), extent(out.y), extent(out.z)},
-                                           {4, 5, 6},
-                                           {"q.w", "q.x", "q.y", "q.z", "v.x", "v.y", "v.z", "out.x", "out.y", "out.z"});
+void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3ArraysView out,
+                  BatchMethod method) {
+  const bool in_place = check_arrays<7, 3>(
+      "rotate_pairs",
+      {extent(q.w), extent(q.x), extent(q.y), extent(q.z), extent(v.x), extent(v.y), extent(v.z),
+       extent(out.x), extent(out.y), extent(out.z)},
+      {4, 5, 6}, {"q.w", "q.x", "q.y", "q.z", "v.x", "v.y", "v.z", "out.x", "out.y", "out.z"});
   const std::size_t n = q.w.size();
 #ifndef NDEBUG
-  for (std::size_t i = 0; i < n; ++i) TRANSFORMS_ASSERT_UNIT((Quaternion{q.w[i], q.x[i], q.y[i], q.z[i]}));
+  for (std::size_t i = 0; i < n; ++i)
+    TRANSFORMS_ASSERT_UNIT((Quaternion{q.w[i], q.x[i], q.y[i], q.z[i]}));
 #endif
   if (method == BatchMethod::kMatrix) {
     // Asked for explicitly: one matrix per pair (slower; for measurement).
@@ -316,18 +331,18 @@ void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3Arrays
     return;
   }
   if (in_place) {
-    pairs_soa_kernel_in_place(n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), out.x.data(), out.y.data(),
-                              out.z.data());
+    pairs_soa_kernel_in_place(n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), out.x.data(),
+                              out.y.data(), out.z.data());
   } else {
-    pairs_soa_kernel(n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), v.x.data(), v.y.data(), v.z.data(),
-                     out.x.data(), out.y.data(), out.z.data());
+    pairs_soa_kernel(n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), v.x.data(), v.y.data(),
+                     v.z.data(), out.x.data(), out.y.data(), out.z.data());
   }
 }
 
 void rotate_pairs(std::span<const Quaternion> q, std::span<const Vec3> v, std::span<Vec3> out,
                   BatchMethod method) {
-  const bool in_place =
-      check_arrays<2, 1>("rotate_pairs", {extent(q), extent(v), extent(out)}, {1}, {"q", "v", "out"});
+  const bool in_place = check_arrays<2, 1>("rotate_pairs", {extent(q), extent(v), extent(out)}, {1},
+                                           {"q", "v", "out"});
 #ifndef NDEBUG
   for (const Quaternion& qi : q) TRANSFORMS_ASSERT_UNIT(qi);
 #endif

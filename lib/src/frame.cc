@@ -43,10 +43,12 @@ Vec3 Frame::transform_point(const Vec3& p_b) const {
 Vec3 Frame::transform_vector(const Vec3& v_b) const { return rotate_vector_fast(rotation_, v_b); }
 
 Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
-#if defined(TRANSFORMS_MUTANT_POINT_VS_FRAME)  // mutant point-vs-frame: the frame applied forward, not inverted
+#if defined(TRANSFORMS_MUTANT_POINT_VS_FRAME)  // mutant point-vs-frame: the frame applied forward,
+                                               // not inverted
   return transform_point(p_a);
 #endif
-#if defined(TRANSFORMS_MUTANT_INVERSE_POINT_NO_CONJUGATE)  // mutant inverse-point-no-conjugate: R, not R^T
+#if defined(TRANSFORMS_MUTANT_INVERSE_POINT_NO_CONJUGATE)  // mutant inverse-point-no-conjugate: R,
+                                                           // not R^T
   return rotate_vector_fast(rotation_, p_a - translation_);
 #endif
   return rotate_vector_fast(quat_conjugate(rotation_), p_a - translation_);
@@ -54,17 +56,21 @@ Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
 
 Frame Frame::compose(const Frame& b_from_c) const {
   // a_from_c: R_ac = R_ab R_bc, and c's origin (t_bc, in b) sent through a_from_b.
-#if defined(TRANSFORMS_MUTANT_COMPOSE_ORDER)  // mutant compose-order: b_from_c.compose(*this), the reversed order
-  return Frame(quat_multiply(b_from_c.rotation_, rotation_), b_from_c.transform_point(translation_));
+#if defined(TRANSFORMS_MUTANT_COMPOSE_ORDER)  // mutant compose-order: b_from_c.compose(*this), the
+                                              // reversed order
+  return Frame(quat_multiply(b_from_c.rotation_, rotation_),
+               b_from_c.transform_point(translation_));
 #endif
-  return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_));
+  return Frame(quat_multiply(rotation_, b_from_c.rotation_),
+               transform_point(b_from_c.translation_));
 }
 
 Frame Frame::inverse() const {
   // b_from_a: R_ba = R_ab^T (the conjugate), and a's origin seen from b is
   // -R_ab^T t_ab: the translation rotated into b, then negated.
   const Quaternion inverse_rotation = quat_conjugate(rotation_);
-#if defined(TRANSFORMS_MUTANT_INVERSE_NEGATES_TRANSLATION)  // mutant inverse-negates-translation: -t, not -R^T t
+#if defined(TRANSFORMS_MUTANT_INVERSE_NEGATES_TRANSLATION)  // mutant inverse-negates-translation:
+                                                            // -t, not -R^T t
   return Frame(inverse_rotation, -translation_);
 #endif
   return Frame(inverse_rotation, -rotate_vector_fast(inverse_rotation, translation_));

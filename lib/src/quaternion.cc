@@ -9,19 +9,21 @@ namespace transforms {
 
 Quaternion quat_multiply(const Quaternion& a, const Quaternion& b) {
   // The Hamilton product written out term by term; i*j = k, j*k = i, k*i = j.
-  return Quaternion{
-#if defined(TRANSFORMS_MUTANT_HAMILTON_SCALAR_SIGN)  // mutant hamilton-scalar-sign: + z1 z2 in the scalar part
-      a.w * b.w - a.x * b.x - a.y * b.y + a.z * b.z,
+  return Quaternion {
+#if defined(TRANSFORMS_MUTANT_HAMILTON_SCALAR_SIGN)  // mutant hamilton-scalar-sign: + z1 z2 in the
+                                                     // scalar part
+    a.w *b.w - a.x *b.x - a.y *b.y + a.z *b.z,
 #else
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,  // scalar part
+    a.w *b.w - a.x *b.x - a.y *b.y - a.z *b.z,      // scalar part
 #endif
-#if defined(TRANSFORMS_MUTANT_HAMILTON_CROSS_SIGN)  // mutant hamilton-cross-sign: - y1 z2 in the x part
-      a.w * b.x + a.x * b.w - a.y * b.z - a.z * b.y,
+#if defined(TRANSFORMS_MUTANT_HAMILTON_CROSS_SIGN)  // mutant hamilton-cross-sign: - y1 z2 in the x
+                                                    // part
+        a.w *b.x + a.x *b.w - a.y *b.z - a.z *b.y,
 #else
-      a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,  // x
+        a.w *b.x + a.x *b.w + a.y *b.z - a.z *b.y,  // x
 #endif
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,  // y
-      a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,  // z
+        a.w *b.y - a.x *b.z + a.y *b.w + a.z *b.x,  // y
+        a.w *b.z + a.x *b.y - a.y *b.x + a.z *b.w,  // z
   };
 }
 
@@ -49,11 +51,14 @@ Quaternion normalize(const Quaternion& q) {
   // finite; dividing by that infinity would give [0, 0, 0, 0]. Scale by the
   // largest component first (the ratios survive, to rounding); only on this
   // path, so ordinary input rounds exactly as mju_normalize4's does.
-  if (std::isinf(n) && std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)) {
-    const double m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
+  if (std::isinf(n) && std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
+      std::isfinite(q.z)) {
+    const double m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)),
+                               std::fmax(std::fabs(q.y), std::fabs(q.z)));
     return normalize(Quaternion{q.w / m, q.x / m, q.y / m, q.z / m});
   }
-#if defined(TRANSFORMS_MUTANT_NORMALIZE_SQUARED_NORM)  // mutant normalize-squared-norm: divides by |q|^2
+#if defined(TRANSFORMS_MUTANT_NORMALIZE_SQUARED_NORM)  // mutant normalize-squared-norm: divides by
+                                                       // |q|^2
   return Quaternion{q.w / (n * n), q.x / (n * n), q.y / (n * n), q.z / (n * n)};
 #endif
   const double inv = 1.0 / n;

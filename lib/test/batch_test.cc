@@ -70,36 +70,40 @@ Cases make_cases(std::size_t random_count) {
   const Vec3 diagonal = normalize3(Vec3{1, 1, 1});
   c.rotations = {
       Quaternion::identity(),
-      quat_negate(Quaternion::identity()),                   // the same rotation, antipodal
-      axis_angle_to_quat(Vec3{0, 0, 1}, 1e-9),               // tiny angle: cos(angle/2) == 1 to double accuracy
-      axis_angle_to_quat(diagonal, pi - 1e-9),               // near a half turn, w ~ 5e-10
-      Quaternion{0, 1, 0, 0},                                // exact half turn about x
-      axis_angle_to_quat(Vec3{0, 1, 0}, pi / 2),             // axis-aligned quarter turn
-      quat_negate(axis_angle_to_quat(diagonal, 2 * pi / 3)), // w < 0
+      quat_negate(Quaternion::identity()),      // the same rotation, antipodal
+      axis_angle_to_quat(Vec3{0, 0, 1}, 1e-9),  // tiny angle: cos(angle/2) == 1 to double accuracy
+      axis_angle_to_quat(diagonal, pi - 1e-9),  // near a half turn, w ~ 5e-10
+      Quaternion{0, 1, 0, 0},                   // exact half turn about x
+      axis_angle_to_quat(Vec3{0, 1, 0}, pi / 2),              // axis-aligned quarter turn
+      quat_negate(axis_angle_to_quat(diagonal, 2 * pi / 3)),  // w < 0
       yaw_quaternion(-0.7),
   };
   c.vectors = {
-      Vec3{0, 0, 0}, Vec3{1, 0, 0},     Vec3{0, -1, 0},      Vec3{0, 0, 1},
-      Vec3{1e150, -2e150, 3e150},       Vec3{1e-150, 2e-150, -3e-150},
-      Vec3{0.3, -0.2, 0.9},             Vec3{-5, 7, 11},
+      Vec3{0, 0, 0},
+      Vec3{1, 0, 0},
+      Vec3{0, -1, 0},
+      Vec3{0, 0, 1},
+      Vec3{1e150, -2e150, 3e150},
+      Vec3{1e-150, 2e-150, -3e-150},
+      Vec3{0.3, -0.2, 0.9},
+      Vec3{-5, 7, 11},
   };
   for (std::size_t i = 0; i < random_count; ++i) {
     c.rotations.push_back(random_unit_quaternion(rng));
-    c.vectors.push_back(Vec3{uniform_symmetric(rng), uniform_symmetric(rng), uniform_symmetric(rng)});
+    c.vectors.push_back(
+        Vec3{uniform_symmetric(rng), uniform_symmetric(rng), uniform_symmetric(rng)});
   }
   return c;
 }
 
-constexpr BatchMethod kAllMethods[] = {BatchMethod::kAuto, BatchMethod::kSandwich, BatchMethod::kMatrix};
+constexpr BatchMethod kAllMethods[] = {BatchMethod::kAuto, BatchMethod::kSandwich,
+                                       BatchMethod::kMatrix};
 
 std::string method_name(BatchMethod m) {
   switch (m) {
-    case BatchMethod::kAuto:
-      return "kAuto";
-    case BatchMethod::kSandwich:
-      return "kSandwich";
-    case BatchMethod::kMatrix:
-      return "kMatrix";
+    case BatchMethod::kAuto: return "kAuto";
+    case BatchMethod::kSandwich: return "kSandwich";
+    case BatchMethod::kMatrix: return "kMatrix";
   }
   return "?";
 }
@@ -159,8 +163,10 @@ TEST(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
     const Mat3 r = quat_to_matrix(q);
     for (std::size_t i = 0; i < in.size(); ++i) {
       const double scale = norm(c.vectors[i]);
-      expect_same_bits_unless_contracted(sandwich.get(i), rotate_vector_fast(q, c.vectors[i]), scale);
-      expect_same_bits_unless_contracted(sandwich_aos[i], rotate_vector_fast(q, c.vectors[i]), scale);
+      expect_same_bits_unless_contracted(sandwich.get(i), rotate_vector_fast(q, c.vectors[i]),
+                                         scale);
+      expect_same_bits_unless_contracted(sandwich_aos[i], rotate_vector_fast(q, c.vectors[i]),
+                                         scale);
       expect_same_bits_unless_contracted(matrix.get(i), rotate_by_matrix(r, c.vectors[i]), scale);
       expect_same_bits_unless_contracted(matrix_aos[i], rotate_by_matrix(r, c.vectors[i]), scale);
     }
@@ -194,7 +200,8 @@ TEST(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
     const std::span<const Vec3> in_aos(picked.data(), n);
     std::vector<Vec3> automatic_aos(n), forced_aos(n);
     rotate_vectors(q, in_aos, automatic_aos, BatchMethod::kAuto);
-    rotate_vectors(q, in_aos, forced_aos, n >= kMatrixCrossover ? BatchMethod::kMatrix : BatchMethod::kSandwich);
+    rotate_vectors(q, in_aos, forced_aos,
+                   n >= kMatrixCrossover ? BatchMethod::kMatrix : BatchMethod::kSandwich);
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_EQ(automatic.get(i), forced.get(i));
       EXPECT_EQ(automatic_aos[i], forced_aos[i]);
@@ -260,8 +267,9 @@ TEST(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
   expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), bad_in, out.view()); },
                           "rotate_vectors: v_b.y has 3 elements but v_b.x has 4");
   Vec3Arrays short_out(3);
-  expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), in.view(), short_out.view()); },
-                          "v_a.x has 3 elements");
+  expect_invalid_argument(
+      [&] { rotate_vectors(Quaternion::identity(), in.view(), short_out.view()); },
+      "v_a.x has 3 elements");
   std::vector<Vec3> in_aos(4), out_aos(5, sentinel);
   expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), in_aos, out_aos); },
                           "v_a has 5 elements but v_b has 4");
@@ -281,7 +289,8 @@ TEST(RotateVectorsTest, PartialOverlapThrows) {
                           "output v_a.x overlaps input v_b.x");
   // In place for x only, y and z elsewhere: not "exactly in place".
   const Vec3ArraysView x_only{whole.subspan(0, 4), oy, oz};
-  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), in, x_only); }, "only exactly in place");
+  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), in, x_only); },
+                          "only exactly in place");
   // Two outputs on one array.
   const Vec3ArraysView twice{oy, oy, oz};
   expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), in, twice); },
@@ -289,8 +298,9 @@ TEST(RotateVectorsTest, PartialOverlapThrows) {
   // Array of Vec3 shifted by one vector.
   std::vector<Vec3> aos(5);
   const std::span<Vec3> all(aos);
-  expect_invalid_argument([&] { rotate_vectors(yaw_quaternion(1.0), all.subspan(0, 4), all.subspan(1, 4)); },
-                          "output v_a overlaps input v_b");
+  expect_invalid_argument(
+      [&] { rotate_vectors(yaw_quaternion(1.0), all.subspan(0, 4), all.subspan(1, 4)); },
+      "output v_a overlaps input v_b");
   for (double b : buffer) EXPECT_EQ(b, 1.0);  // nothing written
 }
 
@@ -306,8 +316,10 @@ TEST(RotatePairsTest, EachPairIsRotateVectorFast) {
   rotate_pairs(c.rotations, c.vectors, out_aos);
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double scale = norm(c.vectors[i]);
-    expect_same_bits_unless_contracted(out.get(i), rotate_vector_fast(c.rotations[i], c.vectors[i]), scale);
-    expect_same_bits_unless_contracted(out_aos[i], rotate_vector_fast(c.rotations[i], c.vectors[i]), scale);
+    expect_same_bits_unless_contracted(out.get(i), rotate_vector_fast(c.rotations[i], c.vectors[i]),
+                                       scale);
+    expect_same_bits_unless_contracted(out_aos[i], rotate_vector_fast(c.rotations[i], c.vectors[i]),
+                                       scale);
     // And against the chapter's sandwich, a formula not shared.
     expect_near(out.get(i), rotate_vector(c.rotations[i], c.vectors[i]), kAgreementTol * scale);
   }
@@ -354,7 +366,8 @@ TEST(RotatePairsTest, BadArgumentsThrow) {
   std::vector<double> qw(4, 1.0), qx(4, 0.0), qy(4, 0.0), qz(4, 0.0);
   const QuaternionArraysConstView qv{qw, qx, qy, qz};
   const Vec3ArraysView onto_q{qx, out.view().y, out.view().z};
-  expect_invalid_argument([&] { rotate_pairs(qv, v.view(), onto_q); }, "output out.x overlaps input q.x");
+  expect_invalid_argument([&] { rotate_pairs(qv, v.view(), onto_q); },
+                          "output out.x overlaps input q.x");
   std::vector<Quaternion> qs(4);
   std::vector<Vec3> vs(4), outs(2);
   expect_invalid_argument([&] { rotate_pairs(qs, vs, outs); }, "out has 2 elements but q has 4");
@@ -375,7 +388,8 @@ TEST(Vec3ArraysTest, ArraysStartOnCacheLinesNeverAMultipleOf4KiBApart) {
   // QuaternionArrays' four) would share a cache set; measured, the batch then
   // ran at 0.6x. Includes the sizes where packing lands on 2 KiB and 4 KiB.
   const auto bytes = [](const double* p, const double* q) {
-    return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(q) - reinterpret_cast<std::uintptr_t>(p));
+    return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(q) -
+                                    reinterpret_cast<std::uintptr_t>(p));
   };
   for (std::size_t n : {1, 7, 248, 256, 511, 512, 4088, 4096, 4099, 65536}) {
     SCOPED_TRACE("n = " + std::to_string(n));
@@ -384,7 +398,7 @@ TEST(Vec3ArraysTest, ArraysStartOnCacheLinesNeverAMultipleOf4KiBApart) {
     const std::size_t gap = bytes(a.view().x.data(), a.view().y.data());
     EXPECT_EQ(gap, bytes(a.view().y.data(), a.view().z.data()));
     EXPECT_EQ(gap, bytes(q.view().w.data(), q.view().x.data()));
-    EXPECT_GE(gap, n * sizeof(double));  // no overlap
+    EXPECT_GE(gap, n * sizeof(double));                                       // no overlap
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.view().x.data()) % 64, 0u);  // on a cache line
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(q.view().w.data()) % 64, 0u);
     EXPECT_EQ(gap % 64, 0u);  // and so are the others

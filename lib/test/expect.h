@@ -23,7 +23,8 @@ inline void expect_near(const Quaternion& actual, const Quaternion& expected, do
 
 inline void expect_near(const Mat3& actual, const Mat3& expected, double tol) {
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(actual(r, c), expected(r, c), tol) << "at (" << r << ", " << c << ")";
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(actual(r, c), expected(r, c), tol) << "at (" << r << ", " << c << ")";
   }
 }
 

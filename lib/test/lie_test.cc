@@ -53,7 +53,8 @@ TEST(SlerpTest, TakesShorterArcAcrossAntipode) {
 
 TEST(AngularDistanceTest, KnownAngles) {
   EXPECT_NEAR(angular_distance(yaw_quaternion(0.1), yaw_quaternion(0.5)), 0.4, 4 * kUnitTol);
-  EXPECT_NEAR(angular_distance(yaw_quaternion(0.1), quat_negate(yaw_quaternion(0.1))), 0.0, kUnitTol);
+  EXPECT_NEAR(angular_distance(yaw_quaternion(0.1), quat_negate(yaw_quaternion(0.1))), 0.0,
+              kUnitTol);
   EXPECT_NEAR(angular_distance(Quaternion::identity(), Quaternion{0, 1, 0, 0}), pi, kUnitTol);
   // Near zero, where 2 acos(w) would round to 0 or to ~2e-8.
   EXPECT_NEAR(angular_distance(Quaternion::identity(), yaw_quaternion(1e-12)), 1e-12, 1e-27);

@@ -68,8 +68,9 @@ TEST(NormalizeCheckedTest, RejectsZero) {
 }
 
 TEST(NormalizeCheckedTest, RejectsNonFinite) {
-  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity()}) {
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
     const auto result = normalize_checked(Quaternion{1, 0, bad, 0});
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.error().code, ErrorCode::kNonFinite);
@@ -77,7 +78,8 @@ TEST(NormalizeCheckedTest, RejectsNonFinite) {
 }
 
 TEST(NormalizeCheckedTest, AcceptsOrdinary) {
-  expect_near(normalize_checked(Quaternion{0, 0, 0, -3}).value(), Quaternion{0, 0, 0, -1}, kUnitTol);
+  expect_near(normalize_checked(Quaternion{0, 0, 0, -3}).value(), Quaternion{0, 0, 0, -1},
+              kUnitTol);
 }
 
 TEST(IsUnitTest, Boundaries) {
@@ -101,8 +103,10 @@ namespace {
 TEST(NormalizeTest, HugeFiniteDoesNotOverflowToZero) {
   // |q|^2 overflows to infinity above ~1.3e154; the quaternion itself is fine.
   testing::expect_near(normalize(Quaternion{1e155, 0, 0, 0}), Quaternion::identity(), 0.0);
-  testing::expect_near(normalize(Quaternion{0, 3e200, 0, -4e200}), Quaternion{0, 0.6, 0, -0.8}, testing::kUnitTol);
-  testing::expect_near(normalize_checked(Quaternion{-1e300, 0, 0, 0}).value(), Quaternion{-1, 0, 0, 0}, 0.0);
+  testing::expect_near(normalize(Quaternion{0, 3e200, 0, -4e200}), Quaternion{0, 0.6, 0, -0.8},
+                       testing::kUnitTol);
+  testing::expect_near(normalize_checked(Quaternion{-1e300, 0, 0, 0}).value(),
+                       Quaternion{-1, 0, 0, 0}, 0.0);
 }
 
 }  // namespace

@@ -69,8 +69,8 @@ TEST(RotateByMatrixTest, AndItsTranspose) {
 }
 
 TEST(AxisAngleToQuatTest, HalfAngle) {
-  expect_near(axis_angle_to_quat(Vec3{0, 1, 0}, pi / 3), Quaternion{std::cos(pi / 6), 0, std::sin(pi / 6), 0},
-              kUnitTol);
+  expect_near(axis_angle_to_quat(Vec3{0, 1, 0}, pi / 3),
+              Quaternion{std::cos(pi / 6), 0, std::sin(pi / 6), 0}, kUnitTol);
   EXPECT_EQ(axis_angle_to_quat(Vec3{0, 0, 0}, 0.0), Quaternion::identity());
 }
 

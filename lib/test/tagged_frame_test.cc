@@ -16,10 +16,14 @@ struct Pusher {};
 
 // Whether a.compose(b) is well-formed.
 template <class A, class B>
-concept Composable = requires(const A& a, const B& b) { a.compose(b); };
+concept Composable = requires(const A& a, const B& b) {
+  a.compose(b);
+};
 // Whether f.transform_point(p) is well-formed.
 template <class F, class P>
-concept Transforms = requires(const F& f, const P& p) { f.transform_point(p); };
+concept Transforms = requires(const F& f, const P& p) {
+  f.transform_point(p);
+};
 
 using WorldFromTee = TaggedFrame<World, Tee>;
 using TeeFromPusher = TaggedFrame<Tee, Pusher>;

@@ -66,7 +66,8 @@ namespace {
 
 TEST(Normalize3Test, HugeFiniteDoesNotOverflowToZero) {
   testing::expect_near(normalize3(Vec3{0, 1e200, 0}), Vec3{0, 1, 0}, 0.0);
-  testing::expect_near(normalize3_checked(Vec3{3e300, 4e300, 0}).value(), Vec3{0.6, 0.8, 0}, testing::kUnitTol);
+  testing::expect_near(normalize3_checked(Vec3{3e300, 4e300, 0}).value(), Vec3{0.6, 0.8, 0},
+                       testing::kUnitTol);
 }
 
 }  // namespace

@@ -69,12 +69,15 @@ Manifest load_manifest(const std::filesystem::path& path) {
   m.scene = j.at("scene").get<std::string>();
   m.scene_measurements = j.at("scene_measurements").get<std::vector<std::string>>();
   for (const auto& s : j.at("suites")) {
-    ManifestSuite suite{s.at("name").get<std::string>(), s.at("label").get<std::string>(),
-                        s.at("executable").get<std::string>(), {}};
+    ManifestSuite suite{s.at("name").get<std::string>(),
+                        s.at("label").get<std::string>(),
+                        s.at("executable").get<std::string>(),
+                        {}};
     for (const auto& assignment : s.value("environment", nlohmann::json::array())) {
       const std::string text = assignment.get<std::string>();
       const auto equals = text.find('=');
-      if (equals == std::string::npos) throw std::runtime_error("suite " + suite.name + ": bad environment " + text);
+      if (equals == std::string::npos)
+        throw std::runtime_error("suite " + suite.name + ": bad environment " + text);
       suite.environment[text.substr(0, equals)] = text.substr(equals + 1);
     }
     m.suites.push_back(std::move(suite));
@@ -84,7 +87,8 @@ Manifest load_manifest(const std::filesystem::path& path) {
     mutant.id = x.at("id").get<std::string>();
     mutant.define = x.at("define").get<std::string>();
     mutant.sources = x.at("sources").get<std::vector<std::string>>();
-    for (const auto& [suite, exe] : x.at("suites").items()) mutant.suites[suite] = exe.get<std::string>();
+    for (const auto& [suite, exe] : x.at("suites").items())
+      mutant.suites[suite] = exe.get<std::string>();
     mutant.scene = x.at("scene").get<std::string>();
     m.mutants.push_back(std::move(mutant));
   }
@@ -104,10 +108,11 @@ void run_all(std::vector<std::function<void()>>& tasks, int jobs) {
 }
 
 // The scene program's stdout, parsed; null (and `detail`) if it failed.
-nlohmann::json run_scene(const std::filesystem::path& exe, const std::filesystem::path& dir, double limit,
-                         std::string& detail, double& seconds) {
+nlohmann::json run_scene(const std::filesystem::path& exe, const std::filesystem::path& dir,
+                         double limit, std::string& detail, double& seconds) {
   std::filesystem::create_directories(dir);
-  const ProcessResult r = run_process({exe.string()}, {}, dir / "scene.json", dir / "scene.err", limit);
+  const ProcessResult r =
+      run_process({exe.string()}, {}, dir / "scene.json", dir / "scene.err", limit);
   detail = r.describe();
   seconds = r.seconds;
   if (r.outcome != ProcessResult::Outcome::kExited || r.exit_code != 0) return nullptr;
@@ -122,12 +127,14 @@ nlohmann::json run_scene(const std::filesystem::path& exe, const std::filesystem
 
 std::string joined_command(int argc, char** argv) {
   std::string command;
-  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(i == 0 ? "mutation_driver" : argv[i]);
+  for (int i = 0; i < argc; ++i)
+    command += (i ? " " : "") + std::string(i == 0 ? "mutation_driver" : argv[i]);
   return command;
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"The mutation suite: baseline, then every mutant against its signature (mutants/README.md)."};
+  CLI::App app{
+      "The mutation suite: baseline, then every mutant against its signature (mutants/README.md)."};
   std::string manifest_path, output_dir;
   int jobs = 2;
   double time_factor = 10.0;
@@ -139,27 +146,34 @@ int run(int argc, char** argv) {
   std::optional<std::uint64_t> rc_seed;
   std::vector<std::string> only;
   double output_limit_mb = 32.0;
-  app.add_option("--manifest", manifest_path, "manifest.json written by mutants/CMakeLists.txt")->required();
+  app.add_option("--manifest", manifest_path, "manifest.json written by mutants/CMakeLists.txt")
+      ->required();
   app.add_option("--jobs", jobs, "suites run at once")->check(CLI::Range(1, 64));
-  app.add_option("--time-factor", time_factor, "a mutant's suite may take this many times its baseline time")
+  app.add_option("--time-factor", time_factor,
+                 "a mutant's suite may take this many times its baseline time")
       ->check(CLI::PositiveNumber);
   app.add_option("--min-time-limit", min_time_limit, "seconds; floor of the time limit")
       ->check(CLI::PositiveNumber);
-  app.add_option("--baseline-time-limit", baseline_time_limit, "seconds allowed to each baseline suite")
+  app.add_option("--baseline-time-limit", baseline_time_limit,
+                 "seconds allowed to each baseline suite")
       ->check(CLI::PositiveNumber);
   app.add_option("--output-limit-mb", output_limit_mb,
-                 "a run writing more than this (MB) is stopped and its tests run one by one; a test stopped so "
+                 "a run writing more than this (MB) is stopped and its tests run one by one; a "
+                 "test stopped so "
                  "counts as failed if it wrote GoogleTest failure messages")
       ->check(CLI::PositiveNumber);
   app.add_option("--rc-seed", rc_seed,
-                 "RapidCheck seed for every suite whose RC_PARAMS names none (default: leave RC_PARAMS alone, so "
+                 "RapidCheck seed for every suite whose RC_PARAMS names none (default: leave "
+                 "RC_PARAMS alone, so "
                  "each suite uses its own fixed default seed, exactly as ctest runs it)");
   app.add_option("--only", only, "run only these mutant ids (the baseline always runs)");
   std::vector<std::string> suite_patterns;
   app.add_option("--suites", suite_patterns,
-                 "run only the suites matching these globs (for iterating; the report says so, and a signature "
+                 "run only the suites matching these globs (for iterating; the report says so, and "
+                 "a signature "
                  "naming a check outside them reports it as matching no check)");
-  app.add_option("--output-dir", output_dir, "where kill_matrix.{json,md} and the logs go (default: the manifest's)");
+  app.add_option("--output-dir", output_dir,
+                 "where kill_matrix.{json,md} and the logs go (default: the manifest's)");
   CLI11_PARSE(app, argc, argv);
 
   Manifest manifest;
@@ -186,7 +200,8 @@ int run(int argc, char** argv) {
   for (const ManifestMutant& m : manifest.mutants) {
     const auto found = signature_of.find(m.id);
     if (found == signature_of.end() || found->second->define != m.define) {
-      std::cerr << "mutation_driver: mutant " << m.id << " (" << m.define << ") has no matching signature\n";
+      std::cerr << "mutation_driver: mutant " << m.id << " (" << m.define
+                << ") has no matching signature\n";
       return 3;
     }
   }
@@ -203,7 +218,8 @@ int run(int argc, char** argv) {
   std::string rc_params = std::getenv("RC_PARAMS") ? std::getenv("RC_PARAMS") : "";
   if (rc_seed) {
     for (ManifestSuite& suite : manifest.suites) {
-      std::string params = suite.environment.count("RC_PARAMS") ? suite.environment["RC_PARAMS"] : rc_params;
+      std::string params =
+          suite.environment.count("RC_PARAMS") ? suite.environment["RC_PARAMS"] : rc_params;
       if (params.find("seed=") == std::string::npos) {
         params += (params.empty() ? "" : " ") + ("seed=" + std::to_string(*rc_seed));
       }
@@ -221,13 +237,15 @@ int run(int argc, char** argv) {
   report.time_factor = time_factor;
   report.min_time_limit = min_time_limit;
   report.jobs = jobs;
-  for (const ManifestSuite& suite : manifest.suites) report.suites.push_back({suite.name, suite.label});
+  for (const ManifestSuite& suite : manifest.suites)
+    report.suites.push_back({suite.name, suite.label});
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path out = manifest.output_dir;
   std::mutex mutex;
 
   const auto finish = [&](int status) {
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string markdown = to_markdown(report);
     try {
       write_atomically(out / "kill_matrix.json", to_json(report).dump(2) + "\n");
@@ -236,7 +254,8 @@ int run(int argc, char** argv) {
       std::cerr << "mutation_driver: " << error.what() << "\n";
       return 3;
     }
-    std::cout << "\n" << markdown << "\nwritten: " << (out / "kill_matrix.json").string() << ", "
+    std::cout << "\n"
+              << markdown << "\nwritten: " << (out / "kill_matrix.json").string() << ", "
               << (out / "kill_matrix.md").string() << "\n";
     return status;
   };
@@ -260,18 +279,20 @@ int run(int argc, char** argv) {
   }
   std::string scene_detail;
   double scene_seconds = 0.0;
-  report.baseline_scene = run_scene(manifest.scene, out / "baseline", baseline_time_limit, scene_detail, scene_seconds);
+  report.baseline_scene =
+      run_scene(manifest.scene, out / "baseline", baseline_time_limit, scene_detail, scene_seconds);
   for (const ManifestSuite& suite : manifest.suites) {
     const SuiteRun& run = report.baseline[suite.name];
-    std::cout << "  " << suite.name << ": " << to_string(run.status) << ", " << run.tests.size() << " tests, "
-              << run.seconds << " s\n";
+    std::cout << "  " << suite.name << ": " << to_string(run.status) << ", " << run.tests.size()
+              << " tests, " << run.seconds << " s\n";
     if (run.status != SuiteStatus::kPassed) {
       std::string failing;
       for (const TestResult& t : run.tests) {
-        if (t.state != TestState::kPassed && t.state != TestState::kSkipped) failing += " " + t.name;
+        if (t.state != TestState::kPassed && t.state != TestState::kSkipped)
+          failing += " " + t.name;
       }
-      report.baseline_problems.push_back(suite.name + " is " + to_string(run.status) + " (" + run.detail + ")" +
-                                         (failing.empty() ? "" : ":" + failing));
+      report.baseline_problems.push_back(suite.name + " is " + to_string(run.status) + " (" +
+                                         run.detail + ")" + (failing.empty() ? "" : ":" + failing));
     } else if (run.tests.empty()) {
       report.baseline_problems.push_back(suite.name + " ran no test");
     }
@@ -281,28 +302,33 @@ int run(int argc, char** argv) {
   } else {
     for (const std::string& key : manifest.scene_measurements) {
       const nlohmann::json value = report.baseline_scene.value(key, nlohmann::json());
-      if (!value.is_number() || !(std::fabs(value.get<double>()) <= signatures.scene_baseline_tolerance)) {
-        report.baseline_problems.push_back("scene figure " + key + " of the real toolkit is " + value.dump() +
-                                           ", not ~0 (tolerance " +
-                                           std::to_string(signatures.scene_baseline_tolerance) + ")");
+      if (!value.is_number() ||
+          !(std::fabs(value.get<double>()) <= signatures.scene_baseline_tolerance)) {
+        report.baseline_problems.push_back(
+            "scene figure " + key + " of the real toolkit is " + value.dump() +
+            ", not ~0 (tolerance " + std::to_string(signatures.scene_baseline_tolerance) + ")");
       }
     }
   }
   report.baseline_passed = report.baseline_problems.empty();
   if (!report.baseline_passed) {
-    std::cout << "BASELINE NOT GREEN -- the mutation suite stops here; fix the real toolkit's suites first:\n";
-    for (const std::string& problem : report.baseline_problems) std::cout << "  " << problem << "\n";
+    std::cout << "BASELINE NOT GREEN -- the mutation suite stops here; fix the real toolkit's "
+                 "suites first:\n";
+    for (const std::string& problem : report.baseline_problems)
+      std::cout << "  " << problem << "\n";
     return finish(2);
   }
   std::vector<std::string> universe;
   for (const ManifestSuite& suite : manifest.suites) {
-    for (const TestResult& test : report.baseline[suite.name].tests) universe.push_back(suite.name + "/" + test.name);
+    for (const TestResult& test : report.baseline[suite.name].tests)
+      universe.push_back(suite.name + "/" + test.name);
   }
 
   // 2. Mutants.
   std::vector<const ManifestMutant*> selected;
   for (const ManifestMutant& m : manifest.mutants) {
-    if (only.empty() || std::find(only.begin(), only.end(), m.id) != only.end()) selected.push_back(&m);
+    if (only.empty() || std::find(only.begin(), only.end(), m.id) != only.end())
+      selected.push_back(&m);
   }
   report.mutants.resize(selected.size());
   std::vector<std::function<void()>> tasks;
@@ -314,9 +340,11 @@ int run(int argc, char** argv) {
     for (const ManifestSuite& suite : manifest.suites) {
       const auto exe = m.suites.find(suite.name);
       if (exe == m.suites.end()) continue;
-      const double limit = std::max(time_factor * report.baseline[suite.name].seconds, min_time_limit);
+      const double limit =
+          std::max(time_factor * report.baseline[suite.name].seconds, min_time_limit);
       tasks.push_back([&, suite, limit, exe_path = exe->second] {
-        SuiteRun run = run_suite({suite.name, exe_path, suite.environment, out / m.id, limit, output_limit});
+        SuiteRun run =
+            run_suite({suite.name, exe_path, suite.environment, out / m.id, limit, output_limit});
         std::lock_guard<std::mutex> lock(mutex);
         r.suites[suite.name] = std::move(run);
       });
@@ -331,7 +359,8 @@ int run(int argc, char** argv) {
       r.scene_detail = detail;
     });
   }
-  std::cout << "mutants: " << selected.size() << ", " << tasks.size() << " runs on " << jobs << " jobs\n";
+  std::cout << "mutants: " << selected.size() << ", " << tasks.size() << " runs on " << jobs
+            << " jobs\n";
   run_all(tasks, jobs);
 
   // 3. Signatures.
@@ -345,14 +374,16 @@ int run(int argc, char** argv) {
         died = died || test.state == TestState::kCrashed || test.state == TestState::kHung;
       }
       if (run.status == SuiteStatus::kError) errors.push_back(suite + " (" + run.detail + ")");
-      if (run.status == SuiteStatus::kCrashed && !died) unexplained.push_back(suite + " (" + run.detail + ")");
+      if (run.status == SuiteStatus::kCrashed && !died)
+        unexplained.push_back(suite + " (" + run.detail + ")");
       for (const TestResult& test : run.tests) states[suite + "/" + test.name] = test.state;
     }
     r.evaluation = evaluate(r.signature, states, universe, r.scene, errors, unexplained);
-    std::cout << "  " << r.signature.id << ": " << r.evaluation.outcome << ", " << r.evaluation.failed.size()
-              << " failing checks" << (r.evaluation.problems.empty() ? ", matches its signature" : ", MISMATCH")
-              << "\n";
-    for (const std::string& problem : r.evaluation.problems) std::cout << "      " << problem << "\n";
+    std::cout << "  " << r.signature.id << ": " << r.evaluation.outcome << ", "
+              << r.evaluation.failed.size() << " failing checks"
+              << (r.evaluation.problems.empty() ? ", matches its signature" : ", MISMATCH") << "\n";
+    for (const std::string& problem : r.evaluation.problems)
+      std::cout << "      " << problem << "\n";
   }
   return finish(passed(report) ? 0 : 1);
 }

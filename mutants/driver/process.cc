@@ -19,21 +19,13 @@ namespace mutation {
 std::string ProcessResult::describe() const {
   std::ostringstream out;
   switch (outcome) {
-    case Outcome::kExited:
-      out << "exit code " << exit_code;
-      break;
-    case Outcome::kSignaled:
-      out << "signal " << signal << " (" << strsignal(signal) << ")";
-      break;
-    case Outcome::kTimedOut:
-      out << "timed out after " << seconds << " s";
-      break;
+    case Outcome::kExited: out << "exit code " << exit_code; break;
+    case Outcome::kSignaled: out << "signal " << signal << " (" << strsignal(signal) << ")"; break;
+    case Outcome::kTimedOut: out << "timed out after " << seconds << " s"; break;
     case Outcome::kOutputLimit:
       out << "stopped after " << seconds << " s: its output passed the limit";
       break;
-    case Outcome::kCouldNotStart:
-      out << "could not start: " << error;
-      break;
+    case Outcome::kCouldNotStart: out << "could not start: " << error; break;
   }
   return out.str();
 }
@@ -61,9 +53,11 @@ std::vector<char*> as_pointers(std::vector<std::string>& strings) {
 
 }  // namespace
 
-ProcessResult run_process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& environment,
-                          const std::filesystem::path& stdout_path, const std::filesystem::path& stderr_path,
-                          double time_limit_seconds, std::uintmax_t output_limit_bytes) {
+ProcessResult run_process(const std::vector<std::string>& argv,
+                          const std::map<std::string, std::string>& environment,
+                          const std::filesystem::path& stdout_path,
+                          const std::filesystem::path& stderr_path, double time_limit_seconds,
+                          std::uintmax_t output_limit_bytes) {
   ProcessResult result;
   if (argv.empty()) {
     result.error = "empty command";
@@ -77,8 +71,10 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::map<s
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
@@ -86,8 +82,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::map<s
 
   const auto start = std::chrono::steady_clock::now();
   pid_t pid = 0;
-  const int spawn_error = posix_spawn(&pid, argument_pointers[0], &actions, &attributes, argument_pointers.data(),
-                                      environment_pointers.data());
+  const int spawn_error = posix_spawn(&pid, argument_pointers[0], &actions, &attributes,
+                                      argument_pointers.data(), environment_pointers.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
   if (spawn_error != 0) {
@@ -111,13 +107,15 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::map<s
     bool flooded = false;
     if (output_limit_bytes > 0 && ++polls % 16 == 0) {
       std::error_code ignored;
-      flooded = std::filesystem::file_size(stdout_path, ignored) + std::filesystem::file_size(stderr_path, ignored) >
+      flooded = std::filesystem::file_size(stdout_path, ignored) +
+                    std::filesystem::file_size(stderr_path, ignored) >
                 output_limit_bytes;
     }
     if (timed_out || flooded) {
       kill(-pid, SIGKILL);
       waitpid(pid, &status, 0);
-      result.outcome = timed_out ? ProcessResult::Outcome::kTimedOut : ProcessResult::Outcome::kOutputLimit;
+      result.outcome =
+          timed_out ? ProcessResult::Outcome::kTimedOut : ProcessResult::Outcome::kOutputLimit;
       result.seconds = elapsed();
       return result;
     }

@@ -34,8 +34,10 @@ struct ProcessResult {
 /// (truncated first). If it has not ended after `time_limit_seconds`, the
 /// whole group is sent SIGKILL and the result is kTimedOut; likewise, with
 /// kOutputLimit, once stdout and stderr together exceed `output_limit_bytes`.
-ProcessResult run_process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& environment,
-                          const std::filesystem::path& stdout_path, const std::filesystem::path& stderr_path,
-                          double time_limit_seconds, std::uintmax_t output_limit_bytes = 0);
+ProcessResult run_process(const std::vector<std::string>& argv,
+                          const std::map<std::string, std::string>& environment,
+                          const std::filesystem::path& stdout_path,
+                          const std::filesystem::path& stderr_path, double time_limit_seconds,
+                          std::uintmax_t output_limit_bytes = 0);
 
 }  // namespace mutation

@@ -41,7 +41,8 @@ std::vector<std::string> labels_of(const RunReport& report) {
 int failing_checks(const SuiteRun& run) {
   int count = 0;
   for (const TestResult& test : run.tests) {
-    count += test.state == TestState::kFailed || test.state == TestState::kCrashed || test.state == TestState::kHung;
+    count += test.state == TestState::kFailed || test.state == TestState::kCrashed ||
+             test.state == TestState::kHung;
   }
   return count;
 }
@@ -84,8 +85,10 @@ nlohmann::ordered_json suite_json(const SuiteRun& run) {
   out["tests"] = run.tests.size();
   nlohmann::ordered_json failing = nlohmann::ordered_json::array();
   for (const TestResult& test : run.tests) {
-    if (test.state == TestState::kFailed || test.state == TestState::kCrashed || test.state == TestState::kHung) {
-      failing.push_back({{"test", test.name}, {"state", to_string(test.state)}, {"message", test.message}});
+    if (test.state == TestState::kFailed || test.state == TestState::kCrashed ||
+        test.state == TestState::kHung) {
+      failing.push_back(
+          {{"test", test.name}, {"state", to_string(test.state)}, {"message", test.message}});
     }
   }
   out["failing"] = failing;
@@ -125,7 +128,8 @@ nlohmann::ordered_json to_json(const RunReport& report) {
   out["command"] = report.command;
   out["rc_params"] = report.rc_params;
   out["jobs"] = report.jobs;
-  out["time_limit_rule"] = {{"factor", report.time_factor}, {"minimum_seconds", report.min_time_limit}};
+  out["time_limit_rule"] = {{"factor", report.time_factor},
+                            {"minimum_seconds", report.min_time_limit}};
   out["seconds"] = report.seconds;
 
   nlohmann::ordered_json suites = nlohmann::ordered_json::array();
@@ -145,8 +149,8 @@ nlohmann::ordered_json to_json(const RunReport& report) {
                      {"scene", report.baseline_scene}};
 
   const Score s = score_of(report);
-  out["score"] = {{"mutants", s.total},       {"killed", s.killed}, {"crashed", s.crashed},
-                  {"hung", s.hung},           {"survived", s.survived}, {"equivalent", s.equivalent},
+  out["score"] = {{"mutants", s.total}, {"killed", s.killed},     {"crashed", s.crashed},
+                  {"hung", s.hung},     {"survived", s.survived}, {"equivalent", s.equivalent},
                   {"score", s.score}};
 
   nlohmann::ordered_json mutants = nlohmann::ordered_json::array();
@@ -168,10 +172,10 @@ nlohmann::ordered_json to_json(const RunReport& report) {
     entry["hung_checks"] = m.evaluation.hung;
     if (m.signature.magnitude) {
       const Magnitude& g = *m.signature.magnitude;
-      nlohmann::ordered_json magnitude = {{"measurement", g.measurement},
-                                          {"expected", g.value},
-                                          {"tolerance", g.tolerance}};
-      magnitude["measured"] = m.evaluation.measured ? nlohmann::ordered_json(*m.evaluation.measured) : nullptr;
+      nlohmann::ordered_json magnitude = {
+          {"measurement", g.measurement}, {"expected", g.value}, {"tolerance", g.tolerance}};
+      magnitude["measured"] =
+          m.evaluation.measured ? nlohmann::ordered_json(*m.evaluation.measured) : nullptr;
       if (g.chapter) magnitude["chapter"] = *g.chapter;
       entry["magnitude"] = magnitude;
     }
@@ -209,13 +213,14 @@ std::string to_markdown(const RunReport& report) {
     for (const std::string& problem : report.baseline_problems) md << "- " << problem << "\n";
     return md.str();
   }
-  md << "**Mutation score: " << (s.killed + s.crashed + s.hung) << " / " << (s.total - s.equivalent) << " = "
-     << fixed(100.0 * s.score, 1) << "%** (" << s.total << " mutants: " << s.killed << " killed by a failing check, "
-     << s.crashed << " by a crash, " << s.hung << " by a hang; " << s.survived << " survived; " << s.equivalent
-     << " equivalent, not counted).\n\n";
+  md << "**Mutation score: " << (s.killed + s.crashed + s.hung) << " / " << (s.total - s.equivalent)
+     << " = " << fixed(100.0 * s.score, 1) << "%** (" << s.total << " mutants: " << s.killed
+     << " killed by a failing check, " << s.crashed << " by a crash, " << s.hung << " by a hang; "
+     << s.survived << " survived; " << s.equivalent << " equivalent, not counted).\n\n";
 
   const std::vector<std::string> labels = labels_of(report);
-  md << "Cells: number of failing checks per label (`.`: none failed, the mutant survived that label).\n\n";
+  md << "Cells: number of failing checks per label (`.`: none failed, the mutant survived that "
+        "label).\n\n";
   md << "| mutant | kind | file |";
   for (const std::string& label : labels) md << " " << label << " |";
   md << " outcome | signature | magnitude |\n|---|---|---|";
@@ -236,13 +241,14 @@ std::string to_markdown(const RunReport& report) {
       }
       md << " " << (failing > 0 ? std::to_string(failing) : std::string(".")) << " |";
     }
-    md << " " << m.evaluation.outcome << " | " << (m.evaluation.problems.empty() ? "matches" : "**MISMATCH**")
-       << " | ";
+    md << " " << m.evaluation.outcome << " | "
+       << (m.evaluation.problems.empty() ? "matches" : "**MISMATCH**") << " | ";
     if (m.evaluation.measured) md << fixed(*m.evaluation.measured, 4);
     md << " |\n";
   }
 
-  md << "\nPer suite (`K` killed: a check failed; `.` survived; `C` crashed; `H` hung; `E` could not run):\n\n";
+  md << "\nPer suite (`K` killed: a check failed; `.` survived; `C` crashed; `H` hung; `E` could "
+        "not run):\n\n";
   md << "| mutant |";
   for (const SuiteInfo& suite : report.suites) md << " " << suite.name << " |";
   md << "\n|---|";
@@ -265,7 +271,8 @@ std::string to_markdown(const RunReport& report) {
     md << "- **" << m.signature.id << "** (" << m.evaluation.outcome << ")";
     if (!m.signature.reason.empty()) md << ": " << m.signature.reason;
     md << "\n";
-    for (const std::string& problem : m.evaluation.problems) md << "  - MISMATCH: " << problem << "\n";
+    for (const std::string& problem : m.evaluation.problems)
+      md << "  - MISMATCH: " << problem << "\n";
   }
   return md.str();
 }
@@ -273,7 +280,8 @@ std::string to_markdown(const RunReport& report) {
 void write_atomically(const std::filesystem::path& path, const std::string& contents) {
   const std::filesystem::path temporary = path.string() + ".tmp." + std::to_string(getpid());
   const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = write(fd, contents.data() + written, contents.size() - written);

@@ -16,19 +16,24 @@ bool matches(const std::string& pattern, const std::string& name) {
 
 namespace {
 
-std::vector<std::string> string_list(const nlohmann::json& object, const char* key, const std::string& where) {
+std::vector<std::string> string_list(const nlohmann::json& object, const char* key,
+                                     const std::string& where) {
   std::vector<std::string> result;
   if (!object.contains(key)) return result;
-  if (!object.at(key).is_array()) throw std::runtime_error(where + ": \"" + key + "\" must be an array of strings");
+  if (!object.at(key).is_array())
+    throw std::runtime_error(where + ": \"" + key + "\" must be an array of strings");
   for (const auto& item : object.at(key)) {
-    if (!item.is_string()) throw std::runtime_error(where + ": \"" + key + "\" must be an array of strings");
+    if (!item.is_string())
+      throw std::runtime_error(where + ": \"" + key + "\" must be an array of strings");
     result.push_back(item.get<std::string>());
   }
   return result;
 }
 
-std::string required_string(const nlohmann::json& object, const char* key, const std::string& where) {
-  if (!object.contains(key) || !object.at(key).is_string() || object.at(key).get<std::string>().empty()) {
+std::string required_string(const nlohmann::json& object, const char* key,
+                            const std::string& where) {
+  if (!object.contains(key) || !object.at(key).is_string() ||
+      object.at(key).get<std::string>().empty()) {
     throw std::runtime_error(where + ": \"" + key + "\" (a non-empty string) is required");
   }
   return object.at(key).get<std::string>();
@@ -49,7 +54,8 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
   const nlohmann::json file = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (file.is_discarded()) throw std::runtime_error(path.string() + " is not valid JSON");
   if (file.value("schema", "") != "transforms.mutant_signatures/1") {
-    throw std::runtime_error(path.string() + ": \"schema\" must be \"transforms.mutant_signatures/1\"");
+    throw std::runtime_error(path.string() +
+                             ": \"schema\" must be \"transforms.mutant_signatures/1\"");
   }
   SignatureFile result;
   result.scene_baseline_tolerance = file.at("scene").at("baseline_tolerance").get<double>();
@@ -63,7 +69,8 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
     s.kind = required_string(entry, "kind", where);
     s.bug = required_string(entry, "bug", where);
     s.expect = required_string(entry, "expect", where);
-    if (s.kind != "chapter" && s.kind != "extra") throw std::runtime_error(where + ": kind is chapter or extra");
+    if (s.kind != "chapter" && s.kind != "extra")
+      throw std::runtime_error(where + ": kind is chapter or extra");
     if (s.expect != "killed" && s.expect != "equivalent" && s.expect != "survives") {
       throw std::runtime_error(where + ": expect is killed, equivalent or survives");
     }
@@ -76,7 +83,8 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
     s.must_pass = string_list(entry, "must_pass", where);
     s.may_fail = string_list(entry, "may_fail", where);
     if (s.expect == "killed" && s.must_fail.empty()) {
-      throw std::runtime_error(where + ": a killed mutant's signature names at least one must_fail check");
+      throw std::runtime_error(where +
+                               ": a killed mutant's signature names at least one must_fail check");
     }
     if (entry.contains("magnitude")) {
       const auto& m = entry.at("magnitude");
@@ -88,7 +96,8 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
         magnitude.chapter = m.at("chapter").get<double>();
         magnitude.chapter_tolerance = m.at("chapter_tolerance").get<double>();
       }
-      if (!(magnitude.tolerance > 0.0)) throw std::runtime_error(where + ": magnitude tolerance must be > 0");
+      if (!(magnitude.tolerance > 0.0))
+        throw std::runtime_error(where + ": magnitude tolerance must be > 0");
       s.magnitude = magnitude;
     }
     if (entry.contains("scene")) s.scene = entry.at("scene");
@@ -98,8 +107,9 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
   return result;
 }
 
-Evaluation evaluate(const Signature& signature, const CheckStates& states, const std::vector<std::string>& universe,
-                    const nlohmann::json& scene, const std::vector<std::string>& suite_errors,
+Evaluation evaluate(const Signature& signature, const CheckStates& states,
+                    const std::vector<std::string>& universe, const nlohmann::json& scene,
+                    const std::vector<std::string>& suite_errors,
                     const std::vector<std::string>& unexplained_crashes) {
   Evaluation e;
   for (const auto& [name, state] : states) {
@@ -108,14 +118,16 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states, const
     if (state == TestState::kHung) e.hung.push_back(name);
   }
   e.detected = !e.failed.empty() || !e.crashed.empty() || !e.hung.empty();
-  for (const std::string& suite : suite_errors) e.problems.push_back("suite " + suite + " could not be run or read");
+  for (const std::string& suite : suite_errors)
+    e.problems.push_back("suite " + suite + " could not be run or read");
   for (const std::string& suite : unexplained_crashes) {
     e.problems.push_back("suite " + suite + " crashed, but no test crashes alone");
   }
   if (!e.crashed.empty() || !unexplained_crashes.empty()) {
     e.outcome = "crashed";
     e.detected = true;
-    if (!signature.allow_crash && !e.crashed.empty()) e.problems.push_back("crashed: " + join(e.crashed));
+    if (!signature.allow_crash && !e.crashed.empty())
+      e.problems.push_back("crashed: " + join(e.crashed));
   } else if (!e.hung.empty()) {
     e.outcome = "hung";
     if (!signature.allow_crash) e.problems.push_back("hung: " + join(e.hung));
@@ -127,14 +139,16 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states, const
 
   const auto state_of = [&states](const std::string& name) {
     const auto found = states.find(name);
-    return found == states.end() ? std::optional<TestState>() : std::optional<TestState>(found->second);
+    return found == states.end() ? std::optional<TestState>()
+                                 : std::optional<TestState>(found->second);
   };
   const auto expand = [&](const std::string& pattern, const char* list) {
     std::vector<std::string> hits;
     for (const std::string& name : universe) {
       if (matches(pattern, name)) hits.push_back(name);
     }
-    if (hits.empty()) e.problems.push_back(std::string(list) + " pattern '" + pattern + "' matches no check");
+    if (hits.empty())
+      e.problems.push_back(std::string(list) + " pattern '" + pattern + "' matches no check");
     return hits;
   };
 
@@ -144,8 +158,9 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states, const
       std::vector<std::string> passed;
       for (const std::string& name : expand(pattern, "must_fail")) {
         const auto state = state_of(name);
-        const bool failed = state == TestState::kFailed ||
-                            (signature.allow_crash && (state == TestState::kCrashed || state == TestState::kHung));
+        const bool failed =
+            state == TestState::kFailed ||
+            (signature.allow_crash && (state == TestState::kCrashed || state == TestState::kHung));
         if (!failed) passed.push_back(name + (state ? "" : " (no result)"));
       }
       if (!passed.empty()) e.problems.push_back("must fail but did not: " + join(passed));
@@ -177,7 +192,8 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states, const
       for (const std::string& p : signature.may_fail) allowed = allowed || matches(p, name);
       if (!allowed) unexpected.push_back(name);
     }
-    if (!unexpected.empty()) e.problems.push_back("failed outside its signature: " + join(unexpected));
+    if (!unexpected.empty())
+      e.problems.push_back("failed outside its signature: " + join(unexpected));
   }
 
   if (signature.magnitude || !signature.scene.empty()) {
@@ -196,12 +212,12 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states, const
       std::ostringstream text;
       text.precision(6);
       if (!(std::fabs(measured - m.value) <= m.tolerance)) {
-        text << "magnitude " << m.measurement << " = " << std::fixed << measured << ", signature says " << m.value
-             << " +- " << std::scientific << m.tolerance;
+        text << "magnitude " << m.measurement << " = " << std::fixed << measured
+             << ", signature says " << m.value << " +- " << std::scientific << m.tolerance;
         e.problems.push_back(text.str());
       } else if (m.chapter && !(std::fabs(measured - *m.chapter) <= m.chapter_tolerance)) {
-        text << "magnitude " << m.measurement << " = " << std::fixed << measured << ", the chapter says ~"
-             << *m.chapter;
+        text << "magnitude " << m.measurement << " = " << std::fixed << measured
+             << ", the chapter says ~" << *m.chapter;
         e.problems.push_back(text.str());
       }
     }

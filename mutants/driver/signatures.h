@@ -16,18 +16,18 @@ namespace mutation {
 
 /// A figure the scene program must report for this mutant.
 struct Magnitude {
-  std::string measurement;  // a key of the scene program's output
-  double value = 0.0;       // stated to four decimals
-  double tolerance = 0.0;   // the suite checks |measured - value| <= tolerance
-  std::optional<double> chapter;  // the chapter's rounded figure, if it gives one
+  std::string measurement;         // a key of the scene program's output
+  double value = 0.0;              // stated to four decimals
+  double tolerance = 0.0;          // the suite checks |measured - value| <= tolerance
+  std::optional<double> chapter;   // the chapter's rounded figure, if it gives one
   double chapter_tolerance = 0.0;  // half a unit in the chapter's last digit
 };
 
 struct Signature {
   std::string id;
   std::string define;
-  std::string kind;  // "chapter" or "extra"
-  std::string bug;   // one line: what the mutant gets wrong
+  std::string kind;    // "chapter" or "extra"
+  std::string bug;     // one line: what the mutant gets wrong
   std::string expect;  // "killed", "equivalent" or "survives"
   std::string reason;  // equivalent: why no check can see it; survives: the missing property
   std::vector<std::string> must_fail;  // glob patterns over "suite/Group.Test"
@@ -62,8 +62,9 @@ struct Evaluation {
 /// output (null if it did not run); `suite_errors` suites that could not be
 /// run or read at all; `unexplained_crashes` suites that crashed although no
 /// test crashes alone (the outcome is then "crashed", and a problem).
-Evaluation evaluate(const Signature& signature, const CheckStates& states, const std::vector<std::string>& universe,
-                    const nlohmann::json& scene, const std::vector<std::string>& suite_errors,
+Evaluation evaluate(const Signature& signature, const CheckStates& states,
+                    const std::vector<std::string>& universe, const nlohmann::json& scene,
+                    const std::vector<std::string>& suite_errors,
                     const std::vector<std::string>& unexplained_crashes);
 
 /// fnmatch(3) without flags: '*' also matches '/'.

@@ -35,7 +35,8 @@ namespace {
 
 // Reads gtest's --gtest_output=json report. False (and `error`) if the file is
 // missing or not a gtest report.
-bool read_report(const std::filesystem::path& path, std::vector<TestResult>& tests, std::string& error) {
+bool read_report(const std::filesystem::path& path, std::vector<TestResult>& tests,
+                 std::string& error) {
   std::ifstream in(path);
   if (!in) {
     error = "no gtest report at " + path.string();
@@ -99,21 +100,25 @@ struct Attempt {
   std::string report_error;
 };
 
-Attempt run_once(const SuiteJob& job, const std::string& stem, const std::vector<std::string>& extra_args) {
+Attempt run_once(const SuiteJob& job, const std::string& stem,
+                 const std::vector<std::string>& extra_args) {
   const std::filesystem::path report = job.work_dir / (stem + ".json");
   std::filesystem::remove(report);
-  std::vector<std::string> argv = {job.executable.string(), "--gtest_output=json:" + report.string()};
+  std::vector<std::string> argv = {job.executable.string(),
+                                   "--gtest_output=json:" + report.string()};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   Attempt attempt;
-  attempt.process = run_process(argv, job.environment, job.work_dir / (stem + ".out"), job.work_dir / (stem + ".err"),
-                                job.time_limit, job.output_limit_bytes);
+  attempt.process =
+      run_process(argv, job.environment, job.work_dir / (stem + ".out"),
+                  job.work_dir / (stem + ".err"), job.time_limit, job.output_limit_bytes);
   attempt.report_ok = read_report(report, attempt.tests, attempt.report_error);
   // Keep the logs readable and the disk small: a failing loop can print tens of MB.
   constexpr std::uintmax_t kMaxLogBytes = 1 << 20;
   for (const char* extension : {".out", ".err"}) {
     const std::filesystem::path log = job.work_dir / (stem + extension);
     std::error_code ignored;
-    if (std::filesystem::file_size(log, ignored) > kMaxLogBytes) std::filesystem::resize_file(log, kMaxLogBytes, ignored);
+    if (std::filesystem::file_size(log, ignored) > kMaxLogBytes)
+      std::filesystem::resize_file(log, kMaxLogBytes, ignored);
   }
   return attempt;
 }
@@ -141,7 +146,8 @@ SuiteRun run_suite(const SuiteJob& job) {
   if (ended_normally(whole)) {
     run.tests = whole.tests;
     bool any_failed = false;
-    for (const TestResult& test : run.tests) any_failed = any_failed || test.state == TestState::kFailed;
+    for (const TestResult& test : run.tests)
+      any_failed = any_failed || test.state == TestState::kFailed;
     if (whole.process.exit_code == 1 && !any_failed) {
       run.status = SuiteStatus::kError;
       run.detail = "exit code 1 but the report shows no failure";
@@ -158,18 +164,21 @@ SuiteRun run_suite(const SuiteJob& job) {
   }
 
   // It died, hung or flooded its output: find out which test did it.
-  run.status = whole.process.outcome == ProcessResult::Outcome::kTimedOut ? SuiteStatus::kHung : SuiteStatus::kCrashed;
+  run.status = whole.process.outcome == ProcessResult::Outcome::kTimedOut ? SuiteStatus::kHung
+                                                                          : SuiteStatus::kCrashed;
   const bool flooded = whole.process.outcome == ProcessResult::Outcome::kOutputLimit;
   const std::filesystem::path listing = job.work_dir / (job.suite + ".list");
-  const ProcessResult list = run_process({job.executable.string(), "--gtest_list_tests"}, job.environment, listing,
-                                         job.work_dir / (job.suite + ".list.err"), job.time_limit);
+  const ProcessResult list =
+      run_process({job.executable.string(), "--gtest_list_tests"}, job.environment, listing,
+                  job.work_dir / (job.suite + ".list.err"), job.time_limit);
   if (list.outcome != ProcessResult::Outcome::kExited || list.exit_code != 0) {
     run.detail += "; listing its tests also failed (" + list.describe() + ")";
     return run;
   }
   int index = 0;
   for (const std::string& name : parse_listing(listing)) {
-    const Attempt alone = run_once(job, job.suite + ".single" + std::to_string(index++), {"--gtest_filter=" + name});
+    const Attempt alone =
+        run_once(job, job.suite + ".single" + std::to_string(index++), {"--gtest_filter=" + name});
     TestResult result;
     result.name = name;
     if (ended_normally(alone) && alone.tests.size() == 1) {
@@ -178,10 +187,12 @@ SuiteRun run_suite(const SuiteJob& job) {
       result.state = TestState::kHung;
       result.message = alone.process.describe();
     } else if (alone.process.outcome == ProcessResult::Outcome::kOutputLimit) {
-      const bool failures = wrote_gtest_failures(job.work_dir / (job.suite + ".single" + std::to_string(index - 1) + ".out"));
+      const bool failures = wrote_gtest_failures(
+          job.work_dir / (job.suite + ".single" + std::to_string(index - 1) + ".out"));
       result.state = failures ? TestState::kFailed : TestState::kCrashed;
       result.message = alone.process.describe() +
-                       (failures ? " (GoogleTest failure messages: a failing check in a loop)" : " (not failures)");
+                       (failures ? " (GoogleTest failure messages: a failing check in a loop)"
+                                 : " (not failures)");
     } else {
       result.state = TestState::kCrashed;
       result.message = alone.process.describe();

@@ -77,7 +77,8 @@ class Bits {
 /// (v finite and nonzero): 1 for 3e-06, 2 for 0.25, 17 for most random doubles.
 inline int significant_digits(double v) {
   char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
+  const auto [end, ec] =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
   if (ec != std::errc()) return 17;
   int digits = 0;
   for (const char* p = buffer; p != end && *p != 'e'; ++p) {
@@ -132,9 +133,8 @@ template <class Draw, class Keep>
 rc::Gen<double> plain_shrinking_doubles(Draw draw, Keep keep) {
   return rc::Gen<double>([draw, keep](const rc::Random& random, int /*size*/) {
     Bits bits(random);
-    return rc::shrinkable::shrinkRecur(draw(bits), [keep](double v) {
-      return rc::seq::fromContainer(plainer_numbers(v, keep));
-    });
+    return rc::shrinkable::shrinkRecur(
+        draw(bits), [keep](double v) { return rc::seq::fromContainer(plainer_numbers(v, keep)); });
   });
 }
 

@@ -44,15 +44,16 @@ inline double length4(const Quaternion& q) {
   return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
 }
 inline Quaternion negated(const Quaternion& q) { return {-q.w, -q.x, -q.y, -q.z}; }
-inline Quaternion scaled(const Quaternion& q, double s) { return {s * q.w, s * q.x, s * q.y, s * q.z}; }
+inline Quaternion scaled(const Quaternion& q, double s) {
+  return {s * q.w, s * q.x, s * q.y, s * q.z};
+}
 inline Vec3 unit_from(const Vec3& v) {
   const double n = length(v);
   return {v.x / n, v.y / n, v.z / n};
 }
 /// The Hamilton product a b, written independently of the toolkit's.
 inline Quaternion hamilton(const Quaternion& a, const Quaternion& b) {
-  return {a.w * b.w - dot(a.vec(), b.vec()),
-          a.w * b.x + b.w * a.x + (a.y * b.z - a.z * b.y),
+  return {a.w * b.w - dot(a.vec(), b.vec()), a.w * b.x + b.w * a.x + (a.y * b.z - a.z * b.y),
           a.w * b.y + b.w * a.y + (a.z * b.x - a.x * b.z),
           a.w * b.z + b.w * a.z + (a.x * b.y - a.y * b.x)};
 }
@@ -182,7 +183,8 @@ inline int rotation_plainness(const Quaternion& q) {
   const AxisAngle aa = axis_angle_of(q);
   const int sign = aa.negative ? 1 : 0;
   if (aa.radians == 0.0) return sign;
-  return 20 * axis_level(aa.axis) + 2 * angle_level(aa.radians) + (points_negative(aa.axis) ? 1 : 0) + sign;
+  return 20 * axis_level(aa.axis) + 2 * angle_level(aa.radians) +
+         (points_negative(aa.axis) ? 1 : 0) + sign;
 }
 
 /// Plainer axes to try for `axis`: +x, +y, +z, the nearest coordinate axis
@@ -201,7 +203,8 @@ inline std::vector<Vec3> plainer_axes(const Vec3& axis) {
     for (int j = -1; j <= 1; ++j) {
       for (int l = -1; l <= 1; ++l) {
         if ((i != 0) + (j != 0) + (l != 0) < 2) continue;
-        const Vec3 d = unit_from(Vec3{static_cast<double>(i), static_cast<double>(j), static_cast<double>(l)});
+        const Vec3 d =
+            unit_from(Vec3{static_cast<double>(i), static_cast<double>(j), static_cast<double>(l)});
         if (dot(d, axis) > best_dot) best_dot = dot(d, axis), best = d;
       }
     }
@@ -338,19 +341,24 @@ enum class RotationKind : std::size_t {
 };
 inline constexpr std::array<int, 10> kRotationKindPercent = {58, 3, 2, 4, 4, 3, 7, 6, 7, 6};
 
-inline constexpr std::array<double, 4> kTinyAngles = {1e-8, 1e-12, kCosIsOneAngle, kHalfCosIsOneAngle};
+inline constexpr std::array<double, 4> kTinyAngles = {1e-8, 1e-12, kCosIsOneAngle,
+                                                      kHalfCosIsOneAngle};
 inline constexpr std::array<double, 9> kSmallComponents = {
-    0.0, -0.0, 1e-17, -1e-17, 1e-200, 2.2250738585072014e-308 /* smallest normal */,
-    1e-310 /* subnormal */, -1e-310, 4.9406564584124654e-324 /* smallest subnormal */};
+    0.0,
+    -0.0,
+    1e-17,
+    -1e-17,
+    1e-200,
+    2.2250738585072014e-308 /* smallest normal */,
+    1e-310 /* subnormal */,
+    -1e-310,
+    4.9406564584124654e-324 /* smallest subnormal */};
 
 inline Quaternion draw_rotation(Bits& bits, RotationKind kind) {
   switch (kind) {
-    case RotationKind::kUniform:
-      return uniform_rotation(bits);
-    case RotationKind::kIdentity:
-      return Quaternion::identity();
-    case RotationKind::kNegIdentity:
-      return Quaternion{-1.0, 0.0, 0.0, 0.0};
+    case RotationKind::kUniform: return uniform_rotation(bits);
+    case RotationKind::kIdentity: return Quaternion::identity();
+    case RotationKind::kNegIdentity: return Quaternion{-1.0, 0.0, 0.0, 0.0};
     case RotationKind::kHalfTurnAxis: {
       const Vec3 a = coordinate_axis(bits);
       return {0.0, a.x, a.y, a.z};
@@ -359,8 +367,7 @@ inline Quaternion draw_rotation(Bits& bits, RotationKind kind) {
       const Vec3 a = bits.below(2) == 0 ? diagonal_axis(bits) : uniform_axis(bits);
       return {0.0, a.x, a.y, a.z};
     }
-    case RotationKind::kQuarterTurn:
-      return turn_degrees(coordinate_axis(bits), 90.0);
+    case RotationKind::kQuarterTurn: return turn_degrees(coordinate_axis(bits), 90.0);
     case RotationKind::kTinyAngle:
       return turn_radians(hard_case_axis(bits), bits.element(kTinyAngles));
     case RotationKind::kNearHalfTurn: {
@@ -434,13 +441,16 @@ inline std::vector<RotationVector> plainer_rotation_vectors(const RotationVector
   for (std::size_t i = 0; i < axes.size(); ++i) {
     for (std::size_t j = 0; j < angles.size(); ++j) {
       if (i + 1 == axes.size() && j + 1 == angles.size()) continue;
-      const double radians = angles[j].in_degrees ? angles[j].value * kRadiansPerDegree : angles[j].value;
+      const double radians =
+          angles[j].in_degrees ? angles[j].value * kRadiansPerDegree : angles[j].value;
       candidates.push_back(radians * axes[i]);
     }
   }
   for (const Vec3& c : candidates) {
     if (c == v.r || rotation_vector_plainness(c) >= current) continue;
-    if (std::find_if(out.begin(), out.end(), [&](const RotationVector& o) { return o.r == c; }) != out.end()) continue;
+    if (std::find_if(out.begin(), out.end(), [&](const RotationVector& o) { return o.r == c; }) !=
+        out.end())
+      continue;
     out.push_back({c});
   }
   return out;
@@ -450,13 +460,17 @@ inline std::vector<RotationVector> plainer_rotation_vectors(const RotationVector
 /// around 1e-6 (where quat_exp switches to its Taylor series), small, and
 /// just below pi.
 inline std::array<double, 12> special_rotation_vector_angles() {
-  return {1e-12, 1e-8, kCosIsOneAngle, std::nextafter(1e-6, 0.0), 1e-6, std::nextafter(1e-6, 1.0),
-          1e-4, 1e-2, 0.5 * kPi, kPi - 1e-6, kPi - 1e-8, 0.0};
+  return {1e-12,          1e-8,
+          kCosIsOneAngle, std::nextafter(1e-6, 0.0),
+          1e-6,           std::nextafter(1e-6, 1.0),
+          1e-4,           1e-2,
+          0.5 * kPi,      kPi - 1e-6,
+          kPi - 1e-8,     0.0};
 }
 
 inline RotationVector draw_rotation_vector(Bits& bits) {
   const Vec3 axis = bits.weighted(std::array<int, 3>{20, 10, 70}) == 0 ? coordinate_axis(bits)
-                                                                        : hard_case_axis(bits);
+                                                                       : hard_case_axis(bits);
   double angle = 0.0;
   switch (bits.weighted(std::array<int, 3>{30, 25, 45})) {
     case 0: angle = bits.element(special_rotation_vector_angles()); break;
@@ -497,7 +511,9 @@ inline rc::Gen<Axis> axes() {
       std::vector<Axis> out;
       for (const Vec3& c : candidates) {
         if (c == a.n || axis_plainness(c) >= axis_plainness(a.n)) continue;
-        if (std::find_if(out.begin(), out.end(), [&](const Axis& o) { return o.n == c; }) != out.end()) continue;
+        if (std::find_if(out.begin(), out.end(), [&](const Axis& o) { return o.n == c; }) !=
+            out.end())
+          continue;
         out.push_back({c});
       }
       return rc::seq::fromContainer(out);
@@ -539,15 +555,17 @@ inline std::vector<Yaw> plainer_yaws(const Yaw& yaw) {
   std::vector<Yaw> out;
   for (double c : candidates) {
     if (c == d || yaw_plainness(c) >= yaw_plainness(d)) continue;
-    if (std::find_if(out.begin(), out.end(), [&](const Yaw& o) { return o.degrees == c; }) != out.end()) continue;
+    if (std::find_if(out.begin(), out.end(), [&](const Yaw& o) { return o.degrees == c; }) !=
+        out.end())
+      continue;
     out.push_back({c});
   }
   return out;
 }
 
 inline Yaw draw_yaw(Bits& bits) {
-  constexpr std::array<double, 11> kSpecial = {0.0, 90.0, -90.0, 180.0, -180.0, 45.0, 360.0,
-                                               1e-6, -1e-6, 180.0 - 1e-7, 180.0 + 1e-7};
+  constexpr std::array<double, 11> kSpecial = {0.0,   90.0, -90.0, 180.0,        -180.0,      45.0,
+                                               360.0, 1e-6, -1e-6, 180.0 - 1e-7, 180.0 + 1e-7};
   if (bits.below(100) < 30) return {bits.element(kSpecial)};
   return {bits.uniform(-360.0, 360.0)};
 }
@@ -555,9 +573,8 @@ inline Yaw draw_yaw(Bits& bits) {
 inline rc::Gen<Yaw> yaws() {
   return rc::Gen<Yaw>([](const rc::Random& random, int /*size*/) {
     Bits bits(random);
-    return rc::shrinkable::shrinkRecur(draw_yaw(bits), [](const Yaw& y) {
-      return rc::seq::fromContainer(plainer_yaws(y));
-    });
+    return rc::shrinkable::shrinkRecur(
+        draw_yaw(bits), [](const Yaw& y) { return rc::seq::fromContainer(plainer_yaws(y)); });
   });
 }
 
@@ -587,7 +604,8 @@ inline RotationPair relate(const Quaternion& a, const Quaternion& other, PairRel
     case PairRelation::kAntipodal: return {a, negated(a)};
     case PairRelation::kEqual: return {a, a};
     case PairRelation::kNearlyEqual: return {a, hamilton(a, turn_radians(axis, 1e-9))};
-    case PairRelation::kHalfTurnApart: return {a, hamilton(a, Quaternion{0.0, axis.x, axis.y, axis.z})};
+    case PairRelation::kHalfTurnApart:
+      return {a, hamilton(a, Quaternion{0.0, axis.x, axis.y, axis.z})};
     case PairRelation::kNearHalfTurn: return {a, hamilton(a, turn_radians(axis, kPi - 1e-8))};
   }
   return {a, other};
@@ -607,10 +625,11 @@ rc::Gen<int> weighted_index(const std::array<int, N>& percent) {
 }
 
 inline rc::Gen<RotationPair> rotation_pairs() {
-  return rc::gen::map(rc::gen::tuple(unit_quaternions(), unit_quaternions(), weighted_index(kPairRelationPercent)),
-                      [](const std::tuple<Quaternion, Quaternion, int>& t) {
-                        return relate(std::get<0>(t), std::get<1>(t), static_cast<PairRelation>(std::get<2>(t)));
-                      });
+  return rc::gen::map(
+      rc::gen::tuple(unit_quaternions(), unit_quaternions(), weighted_index(kPairRelationPercent)),
+      [](const std::tuple<Quaternion, Quaternion, int>& t) {
+        return relate(std::get<0>(t), std::get<1>(t), static_cast<PairRelation>(std::get<2>(t)));
+      });
 }
 
 }  // namespace transforms::properties

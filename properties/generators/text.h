@@ -75,8 +75,7 @@ inline std::string describe_axis(const Vec3& n) {
     }
     return s + (nonzero == 2 ? "/sqrt2" : "/sqrt3");
   }
-  return "(" + g_string(n.x, 4) + ", " + g_string(n.y, 4) + ", " +
-         g_string(n.z, 4) + ")";
+  return "(" + g_string(n.x, 4) + ", " + g_string(n.y, 4) + ", " + g_string(n.z, 4) + ")";
 }
 
 /// "90 deg", "0.002 rad (0.1146 deg)", "1e-08 rad", or "179.9999994 deg".
@@ -84,7 +83,8 @@ inline std::string describe_angle(double radians) {
   const double degrees = radians / kRadiansPerDegree;
   if (angle_level(radians) <= 6) return g_string(std::round(degrees), 6) + " deg";
   if (degrees < 1e-3) return g_string(radians, 3) + " rad";
-  if (significant_digits(radians) <= 3) return g_string(radians, 3) + " rad (" + g_string(degrees, 4) + " deg)";
+  if (significant_digits(radians) <= 3)
+    return g_string(radians, 3) + " rad (" + g_string(degrees, 4) + " deg)";
   return g_string(degrees, 10) + " deg";
 }
 
@@ -92,8 +92,10 @@ inline std::string describe_angle(double radians) {
 /// w < 0 form, "90 deg about +z, as -q".
 inline std::string describe_rotation(const Quaternion& q) {
   const AxisAngle aa = axis_angle_of(q);
-  if (aa.radians == 0.0) return aa.negative ? "-identity: the identity rotation, as -q" : "identity";
-  return describe_angle(aa.radians) + " about " + describe_axis(aa.axis) + (aa.negative ? ", as -q" : "");
+  if (aa.radians == 0.0)
+    return aa.negative ? "-identity: the identity rotation, as -q" : "identity";
+  return describe_angle(aa.radians) + " about " + describe_axis(aa.axis) +
+         (aa.negative ? ", as -q" : "");
 }
 
 inline std::string describe_length(const Vec3& v) {
@@ -134,7 +136,8 @@ class Reader {
     return v;
   }
   [[noreturn]] void fail(const std::string& what) const {
-    throw ParseError(what + " at column " + std::to_string(pos_ + 1) + " of \"" + std::string(text_) + "\"");
+    throw ParseError(what + " at column " + std::to_string(pos_ + 1) + " of \"" +
+                     std::string(text_) + "\"");
   }
 
  private:
@@ -173,7 +176,8 @@ inline Vec3 read_vector(Reader& in) {
 inline Quaternion read_unit_quaternion(Reader& in) {
   const Quaternion q = read_quaternion(in);
   const double n = safe_norm(components(q));
-  if (!(std::fabs(n - 1.0) <= 1e-12)) in.fail("not a unit quaternion (norm " + number_token(n) + ")");
+  if (!(std::fabs(n - 1.0) <= 1e-12))
+    in.fail("not a unit quaternion (norm " + number_token(n) + ")");
   return q;
 }
 
@@ -220,7 +224,8 @@ struct Text<Frame> {
     return Frame(q, t);
   }
   static std::string describe(const Frame& f) {
-    return "rotation " + describe_rotation(f.rotation()) + ", translation " + describe_length(f.translation());
+    return "rotation " + describe_rotation(f.rotation()) + ", translation " +
+           describe_length(f.translation());
   }
 };
 
@@ -235,7 +240,8 @@ struct Text<RotationVector> {
   static std::string describe(const RotationVector& r) {
     const double angle = length(r.r);
     if (angle == 0.0) return "no turn";
-    return describe_angle(angle) + " about " + describe_axis(Vec3{r.r.x / angle, r.r.y / angle, r.r.z / angle});
+    return describe_angle(angle) + " about " +
+           describe_axis(Vec3{r.r.x / angle, r.r.y / angle, r.r.z / angle});
   }
 };
 
@@ -271,7 +277,8 @@ struct Text<YawFrame> {
     return {y, t};
   }
   static std::string describe(const YawFrame& f) {
-    return "yaw " + number_token(f.yaw.degrees) + " deg, translation " + describe_length(f.translation);
+    return "yaw " + number_token(f.yaw.degrees) + " deg, translation " +
+           describe_length(f.translation);
   }
 };
 
@@ -295,7 +302,8 @@ struct Text<RotationPair> {
     } else if (p.b == p.a) {
       relation = "b = a";
     } else {
-      const double angle = axis_angle_of(hamilton(Quaternion{p.a.w, -p.a.x, -p.a.y, -p.a.z}, p.b)).radians;
+      const double angle =
+          axis_angle_of(hamilton(Quaternion{p.a.w, -p.a.x, -p.a.y, -p.a.z}, p.b)).radians;
       relation = describe_angle(angle) + " apart";
     }
     return "a: " + describe_rotation(p.a) + "; b: " + describe_rotation(p.b) + "; " + relation;
@@ -335,7 +343,8 @@ struct Text<NearRotationMatrix> {
     in.expect(',');
     const Vec3 e = read_vector(in);
     in.expect('}');
-    if (!(std::fabs(e.x) <= kMaxStretch && std::fabs(e.y) <= kMaxStretch && std::fabs(e.z) <= kMaxStretch)) {
+    if (!(std::fabs(e.x) <= kMaxStretch && std::fabs(e.y) <= kMaxStretch &&
+          std::fabs(e.z) <= kMaxStretch)) {
       in.fail("stretch beyond 1e-6");
     }
     return {q, e};
@@ -343,8 +352,8 @@ struct Text<NearRotationMatrix> {
   static std::string describe(const NearRotationMatrix& m) {
     const std::string r = "R(" + describe_rotation(m.q) + ")";
     if (m.stretch == Vec3{}) return r;
-    return r + " with columns stretched by 1 + (" + g_string(m.stretch.x, 3) + ", " + g_string(m.stretch.y, 3) + ", " +
-           g_string(m.stretch.z, 3) + ")";
+    return r + " with columns stretched by 1 + (" + g_string(m.stretch.x, 3) + ", " +
+           g_string(m.stretch.y, 3) + ", " + g_string(m.stretch.z, 3) + ")";
   }
 };
 
@@ -367,16 +376,24 @@ struct QuaternionInputText {
 inline bool is_usable_norm(double n) { return n >= kUsableNormMin && n <= kUsableNormMax; }
 
 struct AnyDomain {
-  bool operator()(const Quaternion& q) const { return all_finite(q) && safe_norm(components(q)) <= kUsableNormMax; }
+  bool operator()(const Quaternion& q) const {
+    return all_finite(q) && safe_norm(components(q)) <= kUsableNormMax;
+  }
 };
 struct UsableDomain {
-  bool operator()(const Quaternion& q) const { return all_finite(q) && is_usable_norm(safe_norm(components(q))); }
+  bool operator()(const Quaternion& q) const {
+    return all_finite(q) && is_usable_norm(safe_norm(components(q)));
+  }
 };
 struct TinyDomain {
-  bool operator()(const Quaternion& q) const { return all_finite(q) && safe_norm(components(q)) <= kTinyNormMax; }
+  bool operator()(const Quaternion& q) const {
+    return all_finite(q) && safe_norm(components(q)) <= kTinyNormMax;
+  }
 };
 struct BadDomain {
-  bool operator()(const Quaternion& q) const { return !all_finite(q) || safe_norm(components(q)) <= kTinyNormMax; }
+  bool operator()(const Quaternion& q) const {
+    return !all_finite(q) || safe_norm(components(q)) <= kTinyNormMax;
+  }
 };
 
 template <>
@@ -393,7 +410,8 @@ struct Text<UsableVec3> {
   static std::string token(const UsableVec3& u) { return vector_token(u.v); }
   static UsableVec3 read(Reader& in) {
     const Vec3 v = read_vector(in);
-    if (!all_finite(v) || !is_usable_norm(safe_norm(components(v)))) in.fail("vector outside the usable domain");
+    if (!all_finite(v) || !is_usable_norm(safe_norm(components(v))))
+      in.fail("vector outside the usable domain");
     return {v};
   }
   static std::string describe(const UsableVec3& u) { return describe_length(u.v); }
@@ -404,10 +422,13 @@ struct Text<BadVec3> {
   static std::string token(const BadVec3& b) { return vector_token(b.v); }
   static BadVec3 read(Reader& in) {
     const Vec3 v = read_vector(in);
-    if (all_finite(v) && safe_norm(components(v)) > kTinyNormMax) in.fail("vector is not bad input");
+    if (all_finite(v) && safe_norm(components(v)) > kTinyNormMax)
+      in.fail("vector is not bad input");
     return {v};
   }
-  static std::string describe(const BadVec3& b) { return all_finite(b.v) ? describe_length(b.v) : "non-finite"; }
+  static std::string describe(const BadVec3& b) {
+    return all_finite(b.v) ? describe_length(b.v) : "non-finite";
+  }
 };
 
 template <>
@@ -423,11 +444,15 @@ struct Text<NonFiniteVec3> {
 
 /// Frame::make_checked must reject: a non-finite translation, or a bad rotation.
 struct BadFrameDomain {
-  bool operator()(const Quaternion& q, const Vec3& t) const { return !all_finite(t) || BadDomain{}(q); }
+  bool operator()(const Quaternion& q, const Vec3& t) const {
+    return !all_finite(t) || BadDomain{}(q);
+  }
 };
 /// Frame::make_checked must accept: a finite translation and a usable rotation.
 struct UsableFrameDomain {
-  bool operator()(const Quaternion& q, const Vec3& t) const { return all_finite(t) && UsableDomain{}(q); }
+  bool operator()(const Quaternion& q, const Vec3& t) const {
+    return all_finite(t) && UsableDomain{}(q);
+  }
 };
 
 template <class Input, class Domain>
@@ -445,9 +470,11 @@ struct FrameInputText {
     return {q, t};
   }
   static std::string describe(const Input& f) {
-    const std::string rotation =
-        all_finite(f.rotation) ? "norm " + g_string(safe_norm(components(f.rotation)), 3) : "non-finite";
-    const std::string translation = all_finite(f.translation) ? describe_length(f.translation) : "non-finite";
+    const std::string rotation = all_finite(f.rotation)
+                                     ? "norm " + g_string(safe_norm(components(f.rotation)), 3)
+                                     : "non-finite";
+    const std::string translation =
+        all_finite(f.translation) ? describe_length(f.translation) : "non-finite";
     return "rotation " + rotation + ", translation " + translation;
   }
 };

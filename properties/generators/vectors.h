@@ -24,13 +24,16 @@ namespace transforms::properties {
 
 // ---- vectors --------------------------------------------------------------------
 
-inline int vector_plainness(const Vec3& v) { return plainness(v.x) + plainness(v.y) + plainness(v.z); }
+inline int vector_plainness(const Vec3& v) {
+  return plainness(v.x) + plainness(v.y) + plainness(v.z);
+}
 
 inline std::vector<Vec3> plainer_vectors(const Vec3& v) {
   const auto any = [](double) { return true; };
-  std::vector<Vec3> candidates{Vec3{0.0, 0.0, 0.0},
-                               Vec3{round_significant(v.x, 1), round_significant(v.y, 1), round_significant(v.z, 1)},
-                               Vec3{round_significant(v.x, 2), round_significant(v.y, 2), round_significant(v.z, 2)}};
+  std::vector<Vec3> candidates{
+      Vec3{0.0, 0.0, 0.0},
+      Vec3{round_significant(v.x, 1), round_significant(v.y, 1), round_significant(v.z, 1)},
+      Vec3{round_significant(v.x, 2), round_significant(v.y, 2), round_significant(v.z, 2)}};
   for (double c : plainer_numbers(v.x, any)) candidates.push_back({c, v.y, v.z});
   for (double c : plainer_numbers(v.y, any)) candidates.push_back({v.x, c, v.z});
   for (double c : plainer_numbers(v.z, any)) candidates.push_back({v.x, v.y, c});
@@ -48,7 +51,9 @@ inline std::vector<Vec3> plainer_vectors(const Vec3& v) {
 inline constexpr double kMinMagnitudeExp10 = -6.0;
 inline constexpr double kMaxMagnitudeExp10 = 6.0;
 
-inline double draw_magnitude(Bits& bits) { return bits.log_uniform(kMinMagnitudeExp10, kMaxMagnitudeExp10); }
+inline double draw_magnitude(Bits& bits) {
+  return bits.log_uniform(kMinMagnitudeExp10, kMaxMagnitudeExp10);
+}
 
 /// Shares in percent: zero, coordinate axis times a magnitude, uniform
 /// direction times a magnitude, independent magnitudes per component (some
@@ -84,9 +89,9 @@ inline rc::Gen<Vec3> vectors() {
 /// Frames from a generated rotation and a generated translation; each part
 /// shrinks on its own.
 inline rc::Gen<Frame> frames() {
-  return rc::gen::map(rc::gen::tuple(unit_quaternions(), vectors()), [](const std::tuple<Quaternion, Vec3>& t) {
-    return Frame(std::get<0>(t), std::get<1>(t));
-  });
+  return rc::gen::map(
+      rc::gen::tuple(unit_quaternions(), vectors()),
+      [](const std::tuple<Quaternion, Vec3>& t) { return Frame(std::get<0>(t), std::get<1>(t)); });
 }
 
 /// A frame that only turns about +z (the PushT block's kind), with any translation.
@@ -113,9 +118,10 @@ struct NearRotationMatrix {
   /// R(q) diag(1 + stretch), in our own arithmetic.
   Mat3 matrix() const {
     const double w = q.w, x = q.x, y = q.y, z = q.z;
-    const double r[9] = {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
-                         2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
-                         2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)};
+    const double r[9] = {
+        1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z),       2.0 * (x * z + w * y),
+        2.0 * (x * y + w * z),       1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+        2.0 * (x * z - w * y),       2.0 * (y * z + w * x),       1.0 - 2.0 * (x * x + y * y)};
     const double s[3] = {1.0 + stretch.x, 1.0 + stretch.y, 1.0 + stretch.z};
     Mat3 m;
     for (int i = 0; i < 3; ++i) {
@@ -129,12 +135,15 @@ inline constexpr double kMaxStretch = 1e-6;
 
 inline rc::Gen<NearRotationMatrix> near_rotation_matrices() {
   const auto stretch = [] {
-    const auto draw = [](Bits& bits) { return bits.below(5) == 0 ? 0.0 : bits.sign() * bits.log_uniform(-12.0, -6.0); };
+    const auto draw = [](Bits& bits) {
+      return bits.below(5) == 0 ? 0.0 : bits.sign() * bits.log_uniform(-12.0, -6.0);
+    };
     return plain_shrinking_doubles(draw, [](double e) { return std::fabs(e) <= kMaxStretch; });
   };
   return rc::gen::map(rc::gen::tuple(unit_quaternions(), stretch(), stretch(), stretch()),
                       [](const std::tuple<Quaternion, double, double, double>& t) {
-                        return NearRotationMatrix{std::get<0>(t), Vec3{std::get<1>(t), std::get<2>(t), std::get<3>(t)}};
+                        return NearRotationMatrix{
+                            std::get<0>(t), Vec3{std::get<1>(t), std::get<2>(t), std::get<3>(t)}};
                       });
 }
 
@@ -147,7 +156,8 @@ struct Fraction {
 
 inline rc::Gen<Fraction> fractions() {
   const auto draw = [](Bits& bits) {
-    constexpr std::array<double, 7> kSpecial = {0.0, 1.0, 0.5, 1e-12, 1.0 - 1e-12, 0x1p-53, 1.0 - 0x1p-53};
+    constexpr std::array<double, 7> kSpecial = {0.0,         1.0,     0.5,          1e-12,
+                                                1.0 - 1e-12, 0x1p-53, 1.0 - 0x1p-53};
     return bits.below(100) < 30 ? bits.element(kSpecial) : bits.unit();
   };
   const auto keep = [](double t) { return t >= 0.0 && t <= 1.0; };
@@ -185,7 +195,9 @@ inline std::array<double, 3> components(const Vec3& v) { return {v.x, v.y, v.z};
 inline bool all_finite(const Quaternion& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
-inline bool all_finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+inline bool all_finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 /// Tiny inputs have a true norm at most half of the library's kMinNorm (1e-15),
 /// usable ones at least ten times it, so that neither sits on the threshold,
@@ -239,15 +251,20 @@ inline rc::Gen<AnyQuaternion> any_quaternions() {
 }
 
 inline rc::Gen<UsableQuaternion> usable_quaternions() {
-  const auto draw = [](Bits& bits) { return bits.below(10) == 0 ? 1.0 : bits.log_uniform(-14.0, 150.0); };
-  return rc::gen::map(rc::gen::tuple(unit_quaternions(), scales(draw, kUsableNormMin, kUsableNormMax)),
-                      [](const std::tuple<Quaternion, double>& t) {
-                        return UsableQuaternion{scaled(std::get<0>(t), std::get<1>(t))};
-                      });
+  const auto draw = [](Bits& bits) {
+    return bits.below(10) == 0 ? 1.0 : bits.log_uniform(-14.0, 150.0);
+  };
+  return rc::gen::map(
+      rc::gen::tuple(unit_quaternions(), scales(draw, kUsableNormMin, kUsableNormMax)),
+      [](const std::tuple<Quaternion, double>& t) {
+        return UsableQuaternion{scaled(std::get<0>(t), std::get<1>(t))};
+      });
 }
 
 inline rc::Gen<TinyQuaternion> tiny_quaternions() {
-  const auto draw = [](Bits& bits) { return bits.below(4) == 0 ? 0.0 : bits.log_uniform(-320.0, std::log10(kTinyNormMax)); };
+  const auto draw = [](Bits& bits) {
+    return bits.below(4) == 0 ? 0.0 : bits.log_uniform(-320.0, std::log10(kTinyNormMax));
+  };
   return rc::gen::map(rc::gen::tuple(unit_quaternions(), scales(draw, 0.0, kTinyNormMax)),
                       [](const std::tuple<Quaternion, double>& t) {
                         return TinyQuaternion{scaled(std::get<0>(t), std::get<1>(t))};
@@ -255,7 +272,9 @@ inline rc::Gen<TinyQuaternion> tiny_quaternions() {
 }
 
 inline rc::Gen<UsableVec3> usable_vectors() {
-  const auto draw = [](Bits& bits) { return bits.below(10) == 0 ? 1.0 : bits.log_uniform(-14.0, 150.0); };
+  const auto draw = [](Bits& bits) {
+    return bits.below(10) == 0 ? 1.0 : bits.log_uniform(-14.0, 150.0);
+  };
   return rc::gen::map(rc::gen::tuple(axes(), scales(draw, kUsableNormMin, kUsableNormMax)),
                       [](const std::tuple<Axis, double>& t) {
                         return UsableVec3{std::get<1>(t) * std::get<0>(t).n};
@@ -263,9 +282,9 @@ inline rc::Gen<UsableVec3> usable_vectors() {
 }
 
 /// The non-finite values a component can take, plainest (NaN) first.
-inline constexpr std::array<double, 3> kNonFiniteValues = {std::numeric_limits<double>::quiet_NaN(),
-                                                           std::numeric_limits<double>::infinity(),
-                                                           -std::numeric_limits<double>::infinity()};
+inline constexpr std::array<double, 3> kNonFiniteValues = {
+    std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity()};
 
 /// Replaces the components selected by `mask` (bit i: component i) by kNonFiniteValues[value].
 template <std::size_t N>
@@ -279,15 +298,16 @@ std::array<double, N> poison(std::array<double, N> c, int mask, int value) {
 /// Bad quaternions: 40% tiny or zero, 60% a finite quaternion of any norm with
 /// one or more components (a nonempty mask, shrinking to w alone) NaN or infinite.
 inline rc::Gen<BadQuaternion> bad_quaternions() {
-  return rc::gen::map(rc::gen::tuple(weighted_index(std::array<int, 2>{40, 60}), tiny_quaternions(),
-                                     any_quaternions(), weighted_index(std::array<int, 15>{
-                                                            20, 20, 5, 20, 5, 5, 2, 20, 5, 5, 2, 5, 2, 2, 2}),
-                                     weighted_index(std::array<int, 3>{40, 30, 30})),
-                      [](const std::tuple<int, TinyQuaternion, AnyQuaternion, int, int>& t) {
-                        if (std::get<0>(t) == 0) return BadQuaternion{std::get<1>(t).q};
-                        const auto c = poison(components(std::get<2>(t).q), std::get<3>(t) + 1, std::get<4>(t));
-                        return BadQuaternion{Quaternion{c[0], c[1], c[2], c[3]}};
-                      });
+  return rc::gen::map(
+      rc::gen::tuple(
+          weighted_index(std::array<int, 2>{40, 60}), tiny_quaternions(), any_quaternions(),
+          weighted_index(std::array<int, 15>{20, 20, 5, 20, 5, 5, 2, 20, 5, 5, 2, 5, 2, 2, 2}),
+          weighted_index(std::array<int, 3>{40, 30, 30})),
+      [](const std::tuple<int, TinyQuaternion, AnyQuaternion, int, int>& t) {
+        if (std::get<0>(t) == 0) return BadQuaternion{std::get<1>(t).q};
+        const auto c = poison(components(std::get<2>(t).q), std::get<3>(t) + 1, std::get<4>(t));
+        return BadQuaternion{Quaternion{c[0], c[1], c[2], c[3]}};
+      });
 }
 
 /// A finite vector of any magnitude with one or more components NaN or infinite.
@@ -296,17 +316,20 @@ struct NonFiniteVec3 {
 };
 
 inline rc::Gen<NonFiniteVec3> non_finite_vectors() {
-  return rc::gen::map(rc::gen::tuple(vectors(), weighted_index(std::array<int, 7>{25, 25, 5, 25, 5, 5, 10}),
-                                     weighted_index(std::array<int, 3>{40, 30, 30})),
-                      [](const std::tuple<Vec3, int, int>& t) {
-                        const auto c = poison(components(std::get<0>(t)), std::get<1>(t) + 1, std::get<2>(t));
-                        return NonFiniteVec3{Vec3{c[0], c[1], c[2]}};
-                      });
+  return rc::gen::map(
+      rc::gen::tuple(vectors(), weighted_index(std::array<int, 7>{25, 25, 5, 25, 5, 5, 10}),
+                     weighted_index(std::array<int, 3>{40, 30, 30})),
+      [](const std::tuple<Vec3, int, int>& t) {
+        const auto c = poison(components(std::get<0>(t)), std::get<1>(t) + 1, std::get<2>(t));
+        return NonFiniteVec3{Vec3{c[0], c[1], c[2]}};
+      });
 }
 
 /// Bad vectors: 40% tiny or zero (norm at most kTinyNormMax), 60% non-finite.
 inline rc::Gen<BadVec3> bad_vectors() {
-  const auto draw = [](Bits& bits) { return bits.below(4) == 0 ? 0.0 : bits.log_uniform(-320.0, std::log10(kTinyNormMax)); };
+  const auto draw = [](Bits& bits) {
+    return bits.below(4) == 0 ? 0.0 : bits.log_uniform(-320.0, std::log10(kTinyNormMax));
+  };
   return rc::gen::map(rc::gen::tuple(weighted_index(std::array<int, 2>{40, 60}), axes(),
                                      scales(draw, 0.0, kTinyNormMax), non_finite_vectors()),
                       [](const std::tuple<int, Axis, double, NonFiniteVec3>& t) {
@@ -330,15 +353,16 @@ struct UsableFrameInput {
 };
 
 inline rc::Gen<BadFrameInput> bad_frame_inputs() {
-  return rc::gen::map(rc::gen::tuple(weighted_index(std::array<int, 3>{40, 40, 20}), bad_quaternions(),
-                                     usable_quaternions(), non_finite_vectors(), vectors()),
-                      [](const std::tuple<int, BadQuaternion, UsableQuaternion, NonFiniteVec3, Vec3>& t) {
-                        switch (std::get<0>(t)) {
-                          case 0: return BadFrameInput{std::get<1>(t).q, std::get<4>(t)};
-                          case 1: return BadFrameInput{std::get<2>(t).q, std::get<3>(t).v};
-                          default: return BadFrameInput{std::get<1>(t).q, std::get<3>(t).v};
-                        }
-                      });
+  return rc::gen::map(
+      rc::gen::tuple(weighted_index(std::array<int, 3>{40, 40, 20}), bad_quaternions(),
+                     usable_quaternions(), non_finite_vectors(), vectors()),
+      [](const std::tuple<int, BadQuaternion, UsableQuaternion, NonFiniteVec3, Vec3>& t) {
+        switch (std::get<0>(t)) {
+          case 0: return BadFrameInput{std::get<1>(t).q, std::get<4>(t)};
+          case 1: return BadFrameInput{std::get<2>(t).q, std::get<3>(t).v};
+          default: return BadFrameInput{std::get<1>(t).q, std::get<3>(t).v};
+        }
+      });
 }
 
 inline rc::Gen<UsableFrameInput> usable_frame_inputs() {
@@ -353,30 +377,45 @@ inline rc::Gen<UsableFrameInput> usable_frame_inputs() {
 // ---- every generated type's Arbitrary, so a property can take it as an argument ----------
 
 namespace rc {
-#define TRANSFORMS_PROPERTIES_ARBITRARY(Type, generator)            \
-  template <>                                                      \
-  struct Arbitrary<Type> {                                         \
-    static Gen<Type> arbitrary() { return generator(); }           \
+#define TRANSFORMS_PROPERTIES_ARBITRARY(Type, generator) \
+  template <>                                            \
+  struct Arbitrary<Type> {                               \
+    static Gen<Type> arbitrary() { return generator(); } \
   }
 TRANSFORMS_PROPERTIES_ARBITRARY(transforms::Quaternion, transforms::properties::unit_quaternions);
 TRANSFORMS_PROPERTIES_ARBITRARY(transforms::Vec3, transforms::properties::vectors);
 TRANSFORMS_PROPERTIES_ARBITRARY(transforms::Frame, transforms::properties::frames);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::RotationVector, transforms::properties::rotation_vectors);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::RotationVector,
+                                transforms::properties::rotation_vectors);
 TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::Axis, transforms::properties::axes);
 TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::Yaw, transforms::properties::yaws);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::RotationPair, transforms::properties::rotation_pairs);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::YawFrame, transforms::properties::yaw_frames);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::Fraction, transforms::properties::fractions);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::NearRotationMatrix, transforms::properties::near_rotation_matrices);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::TimeStep, transforms::properties::time_steps);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::AnyQuaternion, transforms::properties::any_quaternions);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::UsableQuaternion, transforms::properties::usable_quaternions);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::TinyQuaternion, transforms::properties::tiny_quaternions);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::BadQuaternion, transforms::properties::bad_quaternions);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::UsableVec3, transforms::properties::usable_vectors);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::BadVec3, transforms::properties::bad_vectors);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::NonFiniteVec3, transforms::properties::non_finite_vectors);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::BadFrameInput, transforms::properties::bad_frame_inputs);
-TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::UsableFrameInput, transforms::properties::usable_frame_inputs);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::RotationPair,
+                                transforms::properties::rotation_pairs);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::YawFrame,
+                                transforms::properties::yaw_frames);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::Fraction,
+                                transforms::properties::fractions);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::NearRotationMatrix,
+                                transforms::properties::near_rotation_matrices);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::TimeStep,
+                                transforms::properties::time_steps);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::AnyQuaternion,
+                                transforms::properties::any_quaternions);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::UsableQuaternion,
+                                transforms::properties::usable_quaternions);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::TinyQuaternion,
+                                transforms::properties::tiny_quaternions);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::BadQuaternion,
+                                transforms::properties::bad_quaternions);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::UsableVec3,
+                                transforms::properties::usable_vectors);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::BadVec3,
+                                transforms::properties::bad_vectors);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::NonFiniteVec3,
+                                transforms::properties::non_finite_vectors);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::BadFrameInput,
+                                transforms::properties::bad_frame_inputs);
+TRANSFORMS_PROPERTIES_ARBITRARY(transforms::properties::UsableFrameInput,
+                                transforms::properties::usable_frame_inputs);
 #undef TRANSFORMS_PROPERTIES_ARBITRARY
 }  // namespace rc

@@ -36,7 +36,9 @@ inline constexpr std::string_view kNotAWitness = "not a witness: ";
 [[noreturn]] inline void witness(const std::string& what) { fail("witness: " + what); }
 
 /// For TRANSFORMS_WITNESS bodies: this case breaks the claim for the wrong reason.
-[[noreturn]] inline void not_a_witness(const std::string& why) { fail(std::string(kNotAWitness) + why); }
+[[noreturn]] inline void not_a_witness(const std::string& why) {
+  fail(std::string(kNotAWitness) + why);
+}
 
 /// The largest error / tolerance seen per tolerance during one property's run.
 inline std::map<std::string, double, std::less<>>& closest_approach() {
@@ -45,7 +47,9 @@ inline std::map<std::string, double, std::less<>>& closest_approach() {
 }
 
 inline void record_approach(std::string_view tolerance_name, double error, double tolerance) {
-  const double ratio = tolerance > 0.0 ? error / tolerance : (error == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
+  const double ratio = tolerance > 0.0
+                           ? error / tolerance
+                           : (error == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
   auto& worst = closest_approach();
   const auto it = worst.find(tolerance_name);
   if (it == worst.end()) {
@@ -62,22 +66,23 @@ struct NoDetails {
 /// Fails the case unless error <= tolerance (a NaN error fails). `details`, a
 /// callable returning a string, is evaluated only on failure.
 template <class Details = NoDetails>
-void require_within(std::string_view what, double error, double tolerance, std::string_view tolerance_name,
-                    Details details = {}) {
+void require_within(std::string_view what, double error, double tolerance,
+                    std::string_view tolerance_name, Details details = {}) {
   if (error <= tolerance) {
     record_approach(tolerance_name, error, tolerance);
     return;
   }
-  std::string why = std::string(what) + " = " + number_token(error) + ", beyond " + std::string(tolerance_name) +
-                    " = " + number_token(tolerance);
+  std::string why = std::string(what) + " = " + number_token(error) + ", beyond " +
+                    std::string(tolerance_name) + " = " + number_token(tolerance);
   const std::string more = details();
   if (!more.empty()) why += "\n" + more;
   fail(why);
 }
 
 /// require_within with the tolerance's own name.
-#define REQUIRE_WITHIN(what, error, tolerance, ...) \
-  ::transforms::properties::require_within(what, error, tolerance, #tolerance __VA_OPT__(, ) __VA_ARGS__)
+#define REQUIRE_WITHIN(what, error, tolerance, ...)                \
+  ::transforms::properties::require_within(what, error, tolerance, \
+                                           #tolerance __VA_OPT__(, ) __VA_ARGS__)
 
 /// Fails the case with `why()` unless `ok`.
 template <class Why>
@@ -88,7 +93,8 @@ void require(bool ok, Why why) {
 // ---- distances, in our own arithmetic ------------------------------------------------
 
 inline double max_abs_diff(const Quaternion& a, const Quaternion& b) {
-  return std::max({std::fabs(a.w - b.w), std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
+  return std::max(
+      {std::fabs(a.w - b.w), std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
 }
 inline double max_abs_diff(const Vec3& a, const Vec3& b) {
   return std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
@@ -117,7 +123,9 @@ inline Mat3 transposed(const Mat3& a) {
   }
   return r;
 }
-inline Vec3 times(const Mat3& a, const Vec3& v) { return {dot(a.row(0), v), dot(a.row(1), v), dot(a.row(2), v)}; }
+inline Vec3 times(const Mat3& a, const Vec3& v) {
+  return {dot(a.row(0), v), dot(a.row(1), v), dot(a.row(2), v)};
+}
 
 /// Before a law hands a quaternion the toolkit computed (a product, a
 /// conversion) to a function that requires a unit one: a broken toolkit must

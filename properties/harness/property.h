@@ -1,8 +1,10 @@
 // The property harness: one law per GoogleTest test, checked by RapidCheck on
 // generated input after the checked-in regression cases.
 //
-//   TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion& b)) {
-//     REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length4(quat_multiply(a, b)) - 1.0), kProductNormTol);
+//   TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion&
+//   b)) {
+//     REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length4(quat_multiply(a, b)) - 1.0),
+//     kProductNormTol);
 //   }
 //
 // Each argument is drawn from the generator of its type (generators/*.h) and
@@ -97,8 +99,9 @@ inline int parse_case_count(const char* text) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
   if (end == text || *end != '\0' || v < 1 || v > 100000000) {
-    throw std::invalid_argument(std::string("TRANSFORMS_PROPERTY_CASES must be a whole number from 1 to 1e8, got '") +
-                                text + "'");
+    throw std::invalid_argument(
+        std::string("TRANSFORMS_PROPERTY_CASES must be a whole number from 1 to 1e8, got '") +
+        text + "'");
   }
   return static_cast<int>(v);
 }
@@ -134,7 +137,8 @@ inline const Settings& settings() {
 /// The RC_PARAMS value that replays this run.
 inline std::string replay_params() {
   const Settings& s = settings();
-  std::string r = "seed=" + std::to_string(s.params.seed) + " max_success=" + std::to_string(s.params.maxSuccess);
+  std::string r = "seed=" + std::to_string(s.params.seed) +
+                  " max_success=" + std::to_string(s.params.maxSuccess);
   if (s.params.maxSize != kMaxSize) r += " max_size=" + std::to_string(s.params.maxSize);
   if (s.params.disableShrinking) r += " noshrink=1";
   return r;
@@ -153,18 +157,20 @@ inline std::filesystem::path regression_file(const std::string& source_file) {
   const std::filesystem::path source(source_file);
   std::string unit = source.stem().string();
   const std::string suffix = "_properties";
-  if (unit.size() > suffix.size() && unit.compare(unit.size() - suffix.size(), suffix.size(), suffix) == 0) {
+  if (unit.size() > suffix.size() &&
+      unit.compare(unit.size() - suffix.size(), suffix.size(), suffix) == 0) {
     unit.resize(unit.size() - suffix.size());
   }
   std::filesystem::path folder = source.parent_path() / "regressions";
-  if (const char* override_folder = std::getenv("TRANSFORMS_PROPERTY_REGRESSIONS")) folder = override_folder;
+  if (const char* override_folder = std::getenv("TRANSFORMS_PROPERTY_REGRESSIONS"))
+    folder = override_folder;
   return folder / (unit + ".txt");
 }
 
 struct RegressionLine {
-  int number;         ///< line number in the file, from 1
-  std::string name;   ///< the property it belongs to
-  std::string text;   ///< its arguments, as tokens
+  int number;        ///< line number in the file, from 1
+  std::string name;  ///< the property it belongs to
+  std::string text;  ///< its arguments, as tokens
 };
 
 /// The regression lines of a file: "<Unit.Law> <argument tokens>", one per
@@ -177,8 +183,9 @@ inline const std::vector<RegressionLine>& regression_lines(const std::filesystem
   if (found != cache.end()) return found->second;
   std::ifstream in(file);
   if (!in) {
-    throw std::runtime_error("regression file " + file.string() +
-                             " cannot be read (TRANSFORMS_PROPERTY_REGRESSIONS names another folder)");
+    throw std::runtime_error(
+        "regression file " + file.string() +
+        " cannot be read (TRANSFORMS_PROPERTY_REGRESSIONS names another folder)");
   }
   std::vector<RegressionLine> lines;
   std::string line;
@@ -210,7 +217,8 @@ inline bool register_property(const char* source_file, const char* name) {
 // ---- arguments: names, drawing, reading, writing ------------------------------------------
 
 /// The parameter names of "(const Quaternion& a, const Vec3& p_b)": {"a", "p_b"}.
-inline std::vector<std::string> argument_names(const std::string& parameter_list, std::size_t count) {
+inline std::vector<std::string> argument_names(const std::string& parameter_list,
+                                               std::size_t count) {
   std::vector<std::string> names;
   std::string current;
   int depth = 0;
@@ -218,7 +226,8 @@ inline std::vector<std::string> argument_names(const std::string& parameter_list
     std::size_t end = current.size();
     while (end > 0 && current[end - 1] == ' ') --end;
     std::size_t begin = end;
-    while (begin > 0 && (std::isalnum(static_cast<unsigned char>(current[begin - 1])) || current[begin - 1] == '_')) {
+    while (begin > 0 && (std::isalnum(static_cast<unsigned char>(current[begin - 1])) ||
+                         current[begin - 1] == '_')) {
       --begin;
     }
     names.push_back(current.substr(begin, end - begin));
@@ -265,7 +274,8 @@ std::string argument_tokens(const Tuple& args, std::index_sequence<I...>) {
 }
 
 template <class Tuple, std::size_t... I>
-std::string argument_display(const Tuple& args, const std::vector<std::string>& names, std::index_sequence<I...>) {
+std::string argument_display(const Tuple& args, const std::vector<std::string>& names,
+                             std::index_sequence<I...>) {
   std::string out;
   ((out += "    " + names[I] + " = " + show(std::get<I>(args)) + "\n"), ...);
   return out;
@@ -308,16 +318,17 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
     if (line.name == info.name) lines.push_back(line);
   }
   const char* what = kind == Kind::kLaw ? "law" : "witness search";
-  std::cout << "[ property ] " << info.name << " (" << what << "): seed " << s.params.seed << " (" << s.seed_origin
-            << "), " << s.params.maxSuccess << " cases (" << s.cases_origin << "), " << lines.size()
-            << " regression case(s) from " << file.string() << "\n";
+  std::cout << "[ property ] " << info.name << " (" << what << "): seed " << s.params.seed << " ("
+            << s.seed_origin << "), " << s.params.maxSuccess << " cases (" << s.cases_origin
+            << "), " << lines.size() << " regression case(s) from " << file.string() << "\n";
   closest_approach().clear();
 
   const auto regression_entry = [&](const Tuple& args) {
     return info.name + argument_tokens(args, Indices{});
   };
   const auto replay = [&] {
-    return "RC_PARAMS=\"" + replay_params() + "\" " + this_executable() + " --gtest_filter=" + info.name;
+    return "RC_PARAMS=\"" + replay_params() + "\" " + this_executable() +
+           " --gtest_filter=" + info.name;
   };
   const std::unordered_map<std::string, rc::detail::Reproduce> no_reproduce;
   QuietListener listener;
@@ -329,7 +340,8 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
     try {
       args = read_arguments<Tuple>(line.text, Indices{});
     } catch (const ParseError& e) {
-      ADD_FAILURE() << where << ": regression line for " << info.name << " does not read: " << e.what();
+      ADD_FAILURE() << where << ": regression line for " << info.name
+                    << " does not read: " << e.what();
       continue;
     }
     rc::detail::TestParams once;
@@ -337,8 +349,8 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
     once.disableShrinking = true;
     rc::detail::TestMetadata metadata;
     metadata.id = info.name + "/regression";
-    const auto result = rc::detail::checkTestable([&] { std::apply(law, args); }, metadata, once, listener,
-                                                  no_reproduce);
+    const auto result = rc::detail::checkTestable([&] { std::apply(law, args); }, metadata, once,
+                                                  listener, no_reproduce);
     const auto* failure = result.template is<rc::detail::FailureResult>()
                               ? &result.template get<rc::detail::FailureResult>()
                               : nullptr;
@@ -346,10 +358,13 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
       ADD_FAILURE() << info.name << " fails its regression case " << where << ":\n"
                     << argument_display(args, names, Indices{}) << "  " << failure->description;
     } else if (kind == Kind::kWitness &&
-               (failure == nullptr || failure->description.find(kNotAWitness) != std::string::npos)) {
-      ADD_FAILURE() << info.name << ": regression witness " << where << " no longer refutes the claim:\n"
+               (failure == nullptr ||
+                failure->description.find(kNotAWitness) != std::string::npos)) {
+      ADD_FAILURE() << info.name << ": regression witness " << where
+                    << " no longer refutes the claim:\n"
                     << argument_display(args, names, Indices{})
-                    << (failure != nullptr ? "  " + failure->description : std::string("  (the claim held)"));
+                    << (failure != nullptr ? "  " + failure->description
+                                           : std::string("  (the claim held)"));
     }
   }
 
@@ -370,40 +385,45 @@ void check(const PropertyInfo& info, Kind kind, void (*law)(Args...)) {
     }
   };
   if (!s.reproduce.empty() && s.reproduce.count(info.name) == 0) {
-    std::cout << "[ property ] " << info.name << ": generated cases skipped (RC_PARAMS reproduce= names other properties)\n";
+    std::cout << "[ property ] " << info.name
+              << ": generated cases skipped (RC_PARAMS reproduce= names other properties)\n";
     return;
   }
   rc::detail::TestMetadata metadata;
   metadata.id = info.name;
   metadata.description = info.name;
-  const rc::detail::TestResult result = rc::detail::checkTestable(testable, metadata, s.params, listener, s.reproduce);
+  const rc::detail::TestResult result =
+      rc::detail::checkTestable(testable, metadata, s.params, listener, s.reproduce);
 
   if (result.template is<rc::detail::SuccessResult>()) {
     const auto* success = &result.template get<rc::detail::SuccessResult>();
     if (kind == Kind::kLaw) {
       std::cout << "[ property ] " << info.name << ": holds for " << success->numSuccess
-                << " cases; closest approach to each tolerance (error / tolerance): " << closest_approach_summary()
-                << "\n";
+                << " cases; closest approach to each tolerance (error / tolerance): "
+                << closest_approach_summary() << "\n";
     } else {
       ADD_FAILURE() << info.name << ": no witness in " << success->numSuccess
-                    << " cases: the claim, expected to be false, held for every one.\nReplay: " << replay();
+                    << " cases: the claim, expected to be false, held for every one.\nReplay: "
+                    << replay();
     }
   } else if (result.template is<rc::detail::FailureResult>()) {
     const auto* failure = &result.template get<rc::detail::FailureResult>();
     const std::string counterexample =
         last_failure ? argument_display(*last_failure, names, Indices{}) : describe_result(result);
-    const std::string entry = last_failure ? regression_entry(*last_failure) : std::string("(unavailable)");
+    const std::string entry =
+        last_failure ? regression_entry(*last_failure) : std::string("(unavailable)");
     const std::size_t shrinks = failure->reproduce.shrinkPath.size();
     if (kind == Kind::kWitness && failure->description.find(kNotAWitness) == std::string::npos) {
       std::cout << "[ property ] " << info.name << ": witness found after " << failure->numSuccess
                 << " cases, shrunk in " << shrinks << " step(s):\n"
-                << counterexample << "  " << failure->description << "\n  regression line: " << entry << "\n";
+                << counterexample << "  " << failure->description
+                << "\n  regression line: " << entry << "\n";
     } else {
-      ADD_FAILURE() << info.name << " is false. Counterexample, shrunk in " << shrinks << " step(s) after "
-                    << failure->numSuccess << " passing cases:\n"
+      ADD_FAILURE() << info.name << " is false. Counterexample, shrunk in " << shrinks
+                    << " step(s) after " << failure->numSuccess << " passing cases:\n"
                     << counterexample << "  " << failure->description << "\n"
-                    << "Keep it as a regression case: add this line to " << file.string() << ":\n  " << entry
-                    << "\nReplay this run: " << replay();
+                    << "Keep it as a regression case: add this line to " << file.string() << ":\n  "
+                    << entry << "\nReplay this run: " << replay();
     }
   } else {
     ADD_FAILURE() << info.name << ": " << describe_result(result) << "\nReplay: " << replay();
@@ -422,7 +442,8 @@ class RegressionNamesTest : public ::testing::Test {
           std::string known;
           for (const std::string& n : names) known += "\n  " + n;
           ADD_FAILURE() << file.string() << ":" << line.number << " names '" << line.name
-                        << "', which is not a property of " << source << "; its properties are:" << known;
+                        << "', which is not a property of " << source
+                        << "; its properties are:" << known;
         }
       }
     }
@@ -447,20 +468,22 @@ class SettingsBanner : public ::testing::Environment {
 
 inline const bool kHarnessRegistered = [] {
   ::testing::AddGlobalTestEnvironment(new SettingsBanner);
-  ::testing::RegisterTest("PropertyRegressions", "EveryLineNamesAPropertyOfItsFile", nullptr, nullptr, __FILE__,
-                          __LINE__, []() -> ::testing::Test* { return new RegressionNamesTest; });
+  ::testing::RegisterTest("PropertyRegressions", "EveryLineNamesAPropertyOfItsFile", nullptr,
+                          nullptr, __FILE__, __LINE__,
+                          []() -> ::testing::Test* { return new RegressionNamesTest; });
   return true;
 }();
 
 }  // namespace transforms::properties
 
-#define TRANSFORMS_PROPERTY_DEFINE(Unit, Law, ArgList, kind)                                                     \
-  static void transforms_property_##Unit##_##Law ArgList;                                                        \
-  [[maybe_unused]] static const bool transforms_property_registered_##Unit##_##Law =                             \
-      ::transforms::properties::register_property(__FILE__, #Unit "." #Law);                                     \
-  TEST(Unit, Law) {                                                                                              \
-    ::transforms::properties::check({#Unit "." #Law, __FILE__, #ArgList}, kind, &transforms_property_##Unit##_##Law); \
-  }                                                                                                              \
+#define TRANSFORMS_PROPERTY_DEFINE(Unit, Law, ArgList, kind)                         \
+  static void transforms_property_##Unit##_##Law ArgList;                            \
+  [[maybe_unused]] static const bool transforms_property_registered_##Unit##_##Law = \
+      ::transforms::properties::register_property(__FILE__, #Unit "." #Law);         \
+  TEST(Unit, Law) {                                                                  \
+    ::transforms::properties::check({#Unit "." #Law, __FILE__, #ArgList}, kind,      \
+                                    &transforms_property_##Unit##_##Law);            \
+  }                                                                                  \
   static void transforms_property_##Unit##_##Law ArgList
 
 /// A law: its body must hold for every generated argument list.

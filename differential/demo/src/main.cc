@@ -135,11 +135,13 @@ int run(const Options& options) {
   std::printf("  quat_multiply %.2e   quat_to_matrix %.2e   rotate_vector %.2e\n",
               agreement.quat_multiply, agreement.quat_to_matrix, agreement.rotate_vector);
   if (agrees) {
-    std::printf("  frame round-trip %.2e  (all ~machine epsilon => the from-scratch math is correct)\n",
-                agreement.frame_roundtrip);
+    std::printf(
+        "  frame round-trip %.2e  (all ~machine epsilon => the from-scratch math is correct)\n",
+        agreement.frame_roundtrip);
   } else {
-    std::printf("  frame round-trip %.2e  (DISAGREEMENT above %.0e: the from-scratch math is wrong)\n",
-                agreement.frame_roundtrip, kAgreementTolerance);
+    std::printf(
+        "  frame round-trip %.2e  (DISAGREEMENT above %.0e: the from-scratch math is wrong)\n",
+        agreement.frame_roundtrip, kAgreementTolerance);
   }
   std::printf("pusher in the tee's frame: %s  (recovered world: %s)\n",
               rounded4(pusher.pusher_tee).c_str(), rounded4(pusher.pusher_recovered_world).c_str());
@@ -147,8 +149,9 @@ int run(const Options& options) {
     std::printf("break: none \u2014 the convention check agrees with MuJoCo to %.2e\n",
                 outcome.max_error);
   } else {
-    std::printf("break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
-                std::string(to_string(options.break_mode)).c_str(), outcome.max_error);
+    std::printf(
+        "break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
+        std::string(to_string(options.break_mode)).c_str(), outcome.max_error);
   }
   std::printf("metrics: %s\n", (options.out / "metrics.json").string().c_str());
   if (options.write_svg) {

@@ -15,8 +15,8 @@ double round_to_6_decimals(double x) {
   // binary value (like printf's %.6f, but independent of the C locale);
   // from_chars reads it back as the nearest double.
   std::array<char, 400> text{};  // |x| <= 1.8e308: 309 digits, sign, point, 6 decimals
-  const auto printed = std::to_chars(text.data(), text.data() + text.size(), x,
-                                     std::chars_format::fixed, 6);
+  const auto printed =
+      std::to_chars(text.data(), text.data() + text.size(), x, std::chars_format::fixed, 6);
   if (printed.ec != std::errc{}) return x;  // cannot happen with this buffer size
   double rounded = 0.0;
   std::from_chars(text.data(), printed.ptr, rounded);

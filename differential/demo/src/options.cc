@@ -64,9 +64,10 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
       ->type_name("N")
       ->default_str("0");
   CLI::Option* samples_option =
-      app.add_option("--samples", samples_text,
-                     "How many random (quaternion, point) samples to check against mju_*: a whole "
-                     "number >= 1 (0 is refused: it would check nothing and report a perfect score).")
+      app.add_option(
+             "--samples", samples_text,
+             "How many random (quaternion, point) samples to check against mju_*: a whole "
+             "number >= 1 (0 is refused: it would check nothing and report a perfect score).")
           ->type_name("N")
           ->default_str(std::to_string(kSmokeSamples));
   app.add_flag("--smoke", smoke,
@@ -102,7 +103,8 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
     return ParseExit{kExitOk};
   } catch (const CLI::ExtrasError&) {
     std::string extras;
-    for (const std::string& extra : app.remaining()) extras += (extras.empty() ? "'" : ", '") + extra + "'";
+    for (const std::string& extra : app.remaining())
+      extras += (extras.empty() ? "'" : ", '") + extra + "'";
     return fail(err, "unknown argument " + extras + "; " + std::string(kFlags));
   } catch (const CLI::ParseError& e) {
     return fail(err, std::string(e.what()) + "; " + std::string(kFlags));
@@ -121,8 +123,9 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
   }
   const std::optional<std::uint64_t> samples = parse_decimal(samples_text);
   if (!samples || *samples == 0) {
-    return fail(err, "--samples: expected a whole number >= 1 (at most 18446744073709551615), got '" +
-                         samples_text + "'");
+    return fail(err,
+                "--samples: expected a whole number >= 1 (at most 18446744073709551615), got '" +
+                    samples_text + "'");
   }
   options.samples = smoke ? kSmokeSamples : *samples;
   options.smoke = smoke;

@@ -43,13 +43,14 @@ struct MissingParts {
 
 std::variant<MissingParts, IoError> find_missing_parts(const fs::path& requested) {
   const fs::path dir = without_trailing_separator(requested);
-  if (dir.empty()) return IoError{"--out is empty; give a directory, e.g. --out outputs/ch0.3-transforms"};
+  if (dir.empty())
+    return IoError{"--out is empty; give a directory, e.g. --out outputs/ch0.3-transforms"};
   MissingParts parts;
   for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
     std::error_code ec;
     const fs::file_status status = fs::status(p, ec);
     if (status.type() == fs::file_type::not_found) {
-      parts.missing.push_back(p);  // deepest first; reversed below
+      parts.missing.push_back(p);       // deepest first; reversed below
       if (p == p.parent_path()) break;  // a root that does not exist
       continue;
     }

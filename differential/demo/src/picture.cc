@@ -36,9 +36,9 @@ constexpr double kInPlaneFraction = 1.0 - 1e-9;
 // inside the plot (DejaVu Sans averages ~0.55 em).
 constexpr double kCharWidth = 7.2;
 
-constexpr std::string_view kColorX = "#e54c40";  // the chapter's [229, 76, 64]
-constexpr std::string_view kColorY = "#4cb24c";  // [76, 178, 76]
-constexpr std::string_view kColorZ = "#4c66e5";  // [76, 102, 229]
+constexpr std::string_view kColorX = "#e54c40";       // the chapter's [229, 76, 64]
+constexpr std::string_view kColorY = "#4cb24c";       // [76, 178, 76]
+constexpr std::string_view kColorZ = "#4c66e5";       // [76, 102, 229]
 constexpr std::string_view kColorPusher = "#4073d9";  // [64, 115, 217]
 constexpr std::string_view kColorArc = "#8e44ad";
 constexpr std::string_view kColorBug = "#e67e00";
@@ -49,8 +49,8 @@ constexpr std::string_view kColorGrid = "#e4e4e4";
 // A fixed-point number, locale-independent, with -0 printed as 0.
 std::string num(double value, int decimals) {
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
-                                    decimals);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   std::string text(buffer, result.ptr);
   if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
   return text;
@@ -59,8 +59,8 @@ std::string num(double value, int decimals) {
 // "1.39e-17": for residues near machine epsilon.
 std::string sci(double value) {
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
-                                    std::chars_format::scientific, 2);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific, 2);
   return std::string(buffer, result.ptr);
 }
 
@@ -202,17 +202,18 @@ void draw_frame(Svg& svg, const View& view, const std::string& id, const Quatern
     const double in_plane = std::hypot(a.x, a.y) / kAxisLength;
     if (in_plane < kEndOnFraction) {
       // Seen end-on: the usual "out of the page" dot, or "into the page" cross.
-      svg.circle(o, 9.0, "id=\"" + element_id + "\" class=\"end-on\" fill=\"none\" " +
-                             stroke(axis.color, 2.0));
+      svg.circle(
+          o, 9.0,
+          "id=\"" + element_id + "\" class=\"end-on\" fill=\"none\" " + stroke(axis.color, 2.0));
       if (a.z > 0.0) {
         svg.circle(o, 2.6, fill(axis.color));
       } else {
         svg.line(Px{o.x - 6.0, o.y - 6.0}, Px{o.x + 6.0, o.y + 6.0}, stroke(axis.color, 2.0));
         svg.line(Px{o.x - 6.0, o.y + 6.0}, Px{o.x + 6.0, o.y - 6.0}, stroke(axis.color, 2.0));
       }
-      end_on_labels.emplace_back(std::string(axis.name) +
-                                     (a.z > 0.0 ? " (out of the page)" : " (into the page)"),
-                                 axis.color);
+      end_on_labels.emplace_back(
+          std::string(axis.name) + (a.z > 0.0 ? " (out of the page)" : " (into the page)"),
+          axis.color);
       continue;
     }
     const Px tip = view(origin + Vec3{a.x, a.y, 0.0});
@@ -241,12 +242,12 @@ void draw_frame(Svg& svg, const View& view, const std::string& id, const Quatern
   // On a tie, below the origin comes first (a frame's name reads well there,
   // and the arrows of an unrotated frame point up and right).
   constexpr double kD = 0.70710678118654752;  // cos 45 deg
-  constexpr std::array<Px, 8> kDirections{Px{-kD, kD}, Px{0.0, 1.0}, Px{kD, kD}, Px{-1.0, 0.0},
+  constexpr std::array<Px, 8> kDirections{Px{-kD, kD},  Px{0.0, 1.0}, Px{kD, kD},    Px{-1.0, 0.0},
                                           Px{1.0, 0.0}, Px{-kD, -kD}, Px{0.0, -1.0}, Px{kD, -kD}};
   std::array<std::pair<double, Px>, 8> candidates;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const Px dir = kDirections[k];  // pixel space: y down
-    double clearance = 2.0;  // the largest possible 1 - cos
+    double clearance = 2.0;         // the largest possible 1 - cos
     for (const Px& arrow : arrow_directions) {
       clearance = std::min(clearance, 1.0 - (dir.x * arrow.x + dir.y * arrow.y));
     }
@@ -265,8 +266,8 @@ void draw_frame(Svg& svg, const View& view, const std::string& id, const Quatern
       if (taken[k]) continue;
       if (pick == candidates.size()) pick = k;  // fallback: the best free one
       const LabelSpot spot = label_spot(o, candidates[k].second, 16.0, text.size());
-      if (inside_plot(spot) &&
-          std::none_of(placed.begin(), placed.end(), [&](const LabelSpot& p) { return overlap(p, spot); })) {
+      if (inside_plot(spot) && std::none_of(placed.begin(), placed.end(),
+                                            [&](const LabelSpot& p) { return overlap(p, spot); })) {
         pick = k;
         break;
       }
@@ -329,20 +330,24 @@ std::string render_svg(const PictureInput& in) {
   svg.raw("<title>transforms_demo: the chapter's scene from above, --break " +
           std::string(to_string(in.mode)) + "</title>\n");
   svg.raw("<defs>\n");
-  for (const auto& [id, color] : {std::pair{"head-x", kColorX}, std::pair{"head-y", kColorY},
-                                  std::pair{"head-z", kColorZ}, std::pair{"head-legend", kColorText}}) {
+  for (const auto& [id, color] :
+       {std::pair{"head-x", kColorX}, std::pair{"head-y", kColorY}, std::pair{"head-z", kColorZ},
+        std::pair{"head-legend", kColorText}}) {
     svg.raw("<marker id=\"" + std::string(id) +
             "\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"4\" markerHeight=\"4\" "
-            "orient=\"auto\"><path d=\"M 0 0 L 10 5 L 0 10 z\" " + fill(color) + "/></marker>\n");
+            "orient=\"auto\"><path d=\"M 0 0 L 10 5 L 0 10 z\" " +
+            fill(color) + "/></marker>\n");
   }
   // A white halo under every label keeps it readable where it crosses a line.
-  svg.raw("<style>text { paint-order: stroke; stroke: #ffffff; stroke-width: 3px; "
-          "stroke-linejoin: round; }</style>\n");
+  svg.raw(
+      "<style>text { paint-order: stroke; stroke: #ffffff; stroke-width: 3px; "
+      "stroke-linejoin: round; }</style>\n");
   svg.raw("</defs>\n");
   svg.raw("<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n");
 
   // --- title ----------------------------------------------------------------
-  svg.text(Px{kPlotLeft - 50.0, 28.0}, "ch0.3 transforms: the tee, the pusher and their frames, seen from above",
+  svg.text(Px{kPlotLeft - 50.0, 28.0},
+           "ch0.3 transforms: the tee, the pusher and their frames, seen from above",
            fill(kColorText) + " font-size=\"17\" font-weight=\"bold\"");
   svg.text(Px{kPlotLeft - 50.0, 50.0},
            "seed " + std::to_string(in.seed) + " \u00b7 " + std::to_string(in.samples) +
@@ -390,8 +395,8 @@ std::string render_svg(const PictureInput& in) {
 
   // --- the "watch compositions" arc -----------------------------------------
   svg.raw("<g id=\"arc\">\n");
-  std::string polyline = "<polyline fill=\"none\" " + stroke(kColorArc, 1.2) +
-                         " stroke-opacity=\"0.5\" points=\"";
+  std::string polyline =
+      "<polyline fill=\"none\" " + stroke(kColorArc, 1.2) + " stroke-opacity=\"0.5\" points=\"";
   for (std::size_t k = 0; k < in.arc.size(); ++k) {
     const Px p = view(in.arc[k]);
     if (k > 0) polyline += ' ';
@@ -400,7 +405,8 @@ std::string render_svg(const PictureInput& in) {
   svg.raw(polyline + "\"/>\n");
   for (std::size_t k = 0; k < in.arc.size(); ++k) {
     // Fading in with k, so the direction of travel reads at a glance.
-    const double opacity = 0.35 + 0.65 * static_cast<double>(k) / static_cast<double>(in.arc.size() - 1);
+    const double opacity =
+        0.35 + 0.65 * static_cast<double>(k) / static_cast<double>(in.arc.size() - 1);
     svg.circle(view(in.arc[k]), k == 0 ? 5.0 : 3.6,
                "class=\"arc-tip\" data-step=\"" + std::to_string(k) + "\" " + fill(kColorArc) +
                    " fill-opacity=\"" + num(opacity, 2) + "\"");
@@ -433,14 +439,15 @@ std::string render_svg(const PictureInput& in) {
   // --- the pusher -----------------------------------------------------------
   const Px pusher = view(scene.pusher_world);
   svg.raw("<g id=\"pusher-group\">\n");
-  svg.circle(pusher, 8.0, "id=\"pusher\" " + fill(kColorPusher) +
-                              " stroke=\"#ffffff\" stroke-width=\"1.5\"");
+  svg.circle(pusher, 8.0,
+             "id=\"pusher\" " + fill(kColorPusher) + " stroke=\"#ffffff\" stroke-width=\"1.5\"");
   {
     // Three lines above the dot, centred on it but kept inside the plot.
     const std::string tee_line = xyz(in.pusher.pusher_tee) + " m";
     const std::string world_line = "world " + xyz(scene.pusher_world) + " m";
     const double half_width = 0.5 * kCharWidth * static_cast<double>(world_line.size());
-    const double cx = std::clamp(pusher.x, kPlotLeft + half_width + 4.0, kPlotRight - half_width - 4.0);
+    const double cx =
+        std::clamp(pusher.x, kPlotLeft + half_width + 4.0, kPlotRight - half_width - 4.0);
     svg.text(Px{cx, pusher.y - 46.0}, "pusher, in the tee's frame:",
              fill(kColorPusher) + " font-size=\"12\" text-anchor=\"middle\"");
     svg.text(Px{cx, pusher.y - 30.0}, tee_line,
@@ -509,7 +516,8 @@ std::string render_svg(const PictureInput& in) {
   y += 36.0;
   if (in.mode != BreakMode::kNone) {
     svg.circle(Px{gx + 10.0, y}, 6.0, "fill=\"none\" " + stroke(kColorBug, 2.5));
-    svg.text(Px{tx, y + 4.0}, "where the bug puts the " + std::string(bug_subject(in.mode)) + ";", "");
+    svg.text(Px{tx, y + 4.0}, "where the bug puts the " + std::string(bug_subject(in.mode)) + ";",
+             "");
     svg.text(Px{tx, y + 18.0}, "dashed: to where it belongs", "");
     y += 36.0;
   }
@@ -529,8 +537,8 @@ std::string render_svg(const PictureInput& in) {
     legend_line("--break none: the convention check");
     legend_line("agrees with MuJoCo to " + sci(in.outcome.max_error) + " m");
   } else {
-    legend_line("--break " + std::string(to_string(in.mode)) + ":", "fill=\"" + std::string(kColorBug) +
-                                                                     "\" font-weight=\"bold\"");
+    legend_line("--break " + std::string(to_string(in.mode)) + ":",
+                "fill=\"" + std::string(kColorBug) + "\" font-weight=\"bold\"");
     legend_line(num(in.outcome.max_error, 4) + " m of error, no error message",
                 "fill=\"" + std::string(kColorBug) + "\"");
     const std::string bug_fill = "fill=\"" + std::string(kColorBug) + "\"";

@@ -16,8 +16,8 @@ double max_abs_diff(const Vec3& a, const Vec3& b) {
 }
 
 double max_abs_diff(const Quaternion& a, const Quaternion& b) {
-  return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y),
-                   std::abs(a.z - b.z)});
+  return std::max(
+      {std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
 }
 
 double max_abs_diff(const Mat3& a, const Mat3& b) {
@@ -64,12 +64,12 @@ AgreementErrors max_error_against_mujoco(std::mt19937_64& generator, std::uint64
     const Quaternion q1 = random_unit_quaternion(generator);
     const Quaternion q2 = random_unit_quaternion(generator);
     const Vec3 v = normal.vec3(generator);
-    worst.quat_multiply =
-        std::max(worst.quat_multiply, max_abs_diff(quat_multiply(q1, q2), mujoco::mul_quat(q1, q2)));
+    worst.quat_multiply = std::max(worst.quat_multiply,
+                                   max_abs_diff(quat_multiply(q1, q2), mujoco::mul_quat(q1, q2)));
     worst.quat_to_matrix =
         std::max(worst.quat_to_matrix, max_abs_diff(quat_to_matrix(q1), mujoco::quat_to_mat(q1)));
-    worst.rotate_vector =
-        std::max(worst.rotate_vector, max_abs_diff(rotate_vector(q1, v), mujoco::rot_vec_quat(q1, v)));
+    worst.rotate_vector = std::max(worst.rotate_vector,
+                                   max_abs_diff(rotate_vector(q1, v), mujoco::rot_vec_quat(q1, v)));
     // A Frame and its inverse must return any point exactly where it started.
     const Frame frame(q1, normal.vec3(generator));
     const Vec3 roundtrip = frame.inverse().transform_point(frame.transform_point(v));
@@ -100,7 +100,8 @@ BreakOutcome measure_break(const Scene& scene, const PusherReadout& pusher, Brea
     case BreakMode::kComposeOrder: {
       const Frame tee_from_pusher(yaw_quaternion(scene.tee_from_pusher_yaw), pusher.pusher_tee);
       const Vec3 correct = world_from_tee.compose(tee_from_pusher).translation();
-      const Vec3 swapped = tee_from_pusher.compose(world_from_tee).translation();  // the reversed order
+      const Vec3 swapped =
+          tee_from_pusher.compose(world_from_tee).translation();  // the reversed order
       return BreakOutcome{max_abs_diff(correct, swapped), correct, swapped};
     }
     case BreakMode::kPointVsFrame: {
@@ -113,7 +114,8 @@ BreakOutcome measure_break(const Scene& scene, const PusherReadout& pusher, Brea
     case BreakMode::kNone: break;
   }
   // The correct rotation residual, ~machine epsilon.
-  const double residual = max_abs_diff(rotate_vector(world_from_tee.rotation(), axis_tee), axis_world);
+  const double residual =
+      max_abs_diff(rotate_vector(world_from_tee.rotation(), axis_tee), axis_world);
   return BreakOutcome{residual, tip_world, tip_world};
 }
 

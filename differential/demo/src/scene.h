@@ -19,9 +19,9 @@ namespace transforms::demo {
 enum class BreakMode { kNone, kQuatConvention, kComposeOrder, kPointVsFrame };
 
 /// Every mode, in the order --help lists them.
-inline constexpr std::array<BreakMode, 4> kBreakModes{
-    BreakMode::kNone, BreakMode::kQuatConvention, BreakMode::kComposeOrder,
-    BreakMode::kPointVsFrame};
+inline constexpr std::array<BreakMode, 4> kBreakModes{BreakMode::kNone, BreakMode::kQuatConvention,
+                                                      BreakMode::kComposeOrder,
+                                                      BreakMode::kPointVsFrame};
 
 /// The flag spelling: "none", "quat-convention", "compose-order", "point-vs-frame".
 std::string_view to_string(BreakMode mode);

@@ -55,7 +55,9 @@ constexpr double kLongAxis = 0.06;
 constexpr double kTeeFromPusherYaw = 0.7;
 
 using P = std::array<double, 2>;
-P rot(double a, P v) { return {v[0] * std::cos(a) - v[1] * std::sin(a), v[0] * std::sin(a) + v[1] * std::cos(a)}; }
+P rot(double a, P v) {
+  return {v[0] * std::cos(a) - v[1] * std::sin(a), v[0] * std::sin(a) + v[1] * std::cos(a)};
+}
 P add(P a, P b) { return {a[0] + b[0], a[1] + b[1]}; }
 P sub(P a, P b) { return {a[0] - b[0], a[1] - b[1]}; }
 double max_abs(P d) { return std::max(std::abs(d[0]), std::abs(d[1])); }
@@ -141,9 +143,15 @@ TEST(SmokeRun, FixesTheSampleCountAt512) {
 TEST(Metrics, HasTheChaptersKeysSortedAndRounded) {
   const DemoRun run({"--samples", "64", "--seed", "12345"});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
-  const std::vector<std::string> keys{"break_max_err", "break_mode", "frame_roundtrip_max_err",
-                                      "pusher_in_tee", "pusher_recovered", "quat_multiply_max_err",
-                                      "quat_to_matrix_max_err", "rotate_vector_max_err", "samples",
+  const std::vector<std::string> keys{"break_max_err",
+                                      "break_mode",
+                                      "frame_roundtrip_max_err",
+                                      "pusher_in_tee",
+                                      "pusher_recovered",
+                                      "quat_multiply_max_err",
+                                      "quat_to_matrix_max_err",
+                                      "rotate_vector_max_err",
+                                      "samples",
                                       "seed"};
   std::vector<std::string> found;
   for (const auto& [key, value] : run.metrics.items()) found.push_back(key);
@@ -166,8 +174,8 @@ TEST(Metrics, HasTheChaptersKeysSortedAndRounded) {
   EXPECT_EQ(run.metrics.at("samples").get<int>(), 64);
   EXPECT_EQ(run.metrics.at("break_mode").get<std::string>(), "none");
   // Agreement residues are ~1e-15: rounded to six decimals they read 0.
-  for (const char* key : {"quat_multiply_max_err", "quat_to_matrix_max_err", "rotate_vector_max_err",
-                          "frame_roundtrip_max_err", "break_max_err"}) {
+  for (const char* key : {"quat_multiply_max_err", "quat_to_matrix_max_err",
+                          "rotate_vector_max_err", "frame_roundtrip_max_err", "break_max_err"}) {
     EXPECT_EQ(run.metrics.at(key).get<double>(), 0.0) << key;
   }
   EXPECT_EQ(run.metrics_text.back(), '\n');
@@ -196,7 +204,9 @@ TEST(Metrics, SameSeedReplaysAndAnotherSeedRecordsIt) {
   ASSERT_EQ(a.done.status, 0) << a.done.err;
   EXPECT_EQ(a.metrics_text, b.metrics_text);
   // The unrounded residues printed to stdout replay exactly too.
-  const auto residues = [](const std::string& out) { return out.substr(out.find("checked"), out.find("pusher") - out.find("checked")); };
+  const auto residues = [](const std::string& out) {
+    return out.substr(out.find("checked"), out.find("pusher") - out.find("checked"));
+  };
   EXPECT_EQ(residues(a.done.out), residues(b.done.out));
   EXPECT_EQ(c.metrics.at("seed").get<int>(), 100);
 }
@@ -224,12 +234,14 @@ TEST(Stdout, PrintsBannerResiduesPusherAndPaths) {
   EXPECT_TRUE(std::regex_search(out, std::regex(R"(^transforms_demo .*\| build \S+)")));
   EXPECT_TRUE(std::regex_search(out, std::regex(R"(\nwall-clock: [0-9.]+ s)")));
   EXPECT_EQ(run.metrics_text.find("wall"), std::string::npos);  // never in the metrics
-  for (const char* name : {"quat_multiply", "quat_to_matrix", "rotate_vector", "frame round-trip"}) {
+  for (const char* name :
+       {"quat_multiply", "quat_to_matrix", "rotate_vector", "frame round-trip"}) {
     EXPECT_LE(number_after(out, std::string(name) + R"( (\S+))"), kMachineTolerance) << name;
   }
   const planar::P tee = planar::pusher_tee();
   char expected[128];
-  std::snprintf(expected, sizeof expected, "pusher in the tee's frame: [%.4f, %.4f, 0.0000]", tee[0], tee[1]);
+  std::snprintf(expected, sizeof expected, "pusher in the tee's frame: [%.4f, %.4f, 0.0000]",
+                tee[0], tee[1]);
   EXPECT_NE(out.find(expected), std::string::npos) << out;
   EXPECT_NE(out.find("(recovered world: [0.2000, 0.1000, 0.0000])"), std::string::npos) << out;
   EXPECT_NE(out.find("metrics: " + (run.out / "metrics.json").string()), std::string::npos);
@@ -242,7 +254,8 @@ TEST(Stdout, PrintsBannerResiduesPusherAndPaths) {
 TEST(Breaks, NoneAgreesWithMujocoToMachinePrecision) {
   const DemoRun run({"--break", "none"});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
-  EXPECT_LE(number_after(run.done.out, R"(break: none .* agrees with MuJoCo to (\S+))"), kMachineTolerance);
+  EXPECT_LE(number_after(run.done.out, R"(break: none .* agrees with MuJoCo to (\S+))"),
+            kMachineTolerance);
   EXPECT_EQ(run.metrics.at("break_max_err").get<double>(), 0.0);
 }
 
@@ -253,8 +266,9 @@ TEST_P(BreakMode, ErrorMatchesPlanarTrigonometry) {
   ASSERT_EQ(run.done.status, 0) << run.done.err;
   const double expected = planar::break_error(GetParam());
   EXPECT_NEAR(run.metrics.at("break_max_err").get<double>(), expected, kSignatureTolerance);
-  EXPECT_NEAR(number_after(run.done.out, "break: '" + GetParam() + R"(' introduces ([0-9.]+) of error)"),
-              expected, kSignatureTolerance);
+  EXPECT_NEAR(
+      number_after(run.done.out, "break: '" + GetParam() + R"(' introduces ([0-9.]+) of error)"),
+      expected, kSignatureTolerance);
   EXPECT_EQ(run.metrics.at("break_mode").get<std::string>(), GetParam());
 }
 
@@ -262,8 +276,10 @@ TEST_P(BreakMode, LeavesTheAgreementChecksAlone) {
   // The toolkit is still correct under --break: only the break line changes.
   const DemoRun run({"--break", GetParam(), "--no-svg"});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
-  for (const char* name : {"quat_multiply", "quat_to_matrix", "rotate_vector", "frame round-trip"}) {
-    EXPECT_LE(number_after(run.done.out, std::string(name) + R"( (\S+))"), kMachineTolerance) << name;
+  for (const char* name :
+       {"quat_multiply", "quat_to_matrix", "rotate_vector", "frame round-trip"}) {
+    EXPECT_LE(number_after(run.done.out, std::string(name) + R"( (\S+))"), kMachineTolerance)
+        << name;
   }
 }
 
@@ -288,7 +304,8 @@ TEST_P(MutationSignature, BreakErrorMatchesTheSignatureMagnitude) {
     }
   }
   ASSERT_TRUE(found) << "no mutant with id " << GetParam() << " in " << kSignatures;
-  ASSERT_NE(magnitude, nullptr) << "mutant " << GetParam() << " in " << kSignatures << " has no magnitude";
+  ASSERT_NE(magnitude, nullptr) << "mutant " << GetParam() << " in " << kSignatures
+                                << " has no magnitude";
   const DemoRun run({"--break", GetParam(), "--no-svg"});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
   EXPECT_NEAR(run.metrics.at("break_max_err").get<double>(), magnitude->at("value").get<double>(),
@@ -318,7 +335,9 @@ struct Point {
 // Endpoints of the <line> with this id, in pixels.
 std::array<Point, 2> line_by_id(const std::string& svg, const std::string& id) {
   std::smatch m;
-  const std::regex pattern("<line x1=\"([-0-9.]+)\" y1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" y2=\"([-0-9.]+)\" id=\"" + id + "\"");
+  const std::regex pattern(
+      "<line x1=\"([-0-9.]+)\" y1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" y2=\"([-0-9.]+)\" id=\"" + id +
+      "\"");
   if (!std::regex_search(svg, m, pattern)) {
     ADD_FAILURE() << "no line with id " << id;
     return {};
@@ -343,19 +362,26 @@ Point circle_centre(const std::string& svg, const std::string& marker) {
   return {std::stod(m[1]), std::stod(m[2])};
 }
 
-double px_per_m(const std::string& svg) { return number_after(svg, R"(data-px-per-m="([0-9.]+)\")"); }
+double px_per_m(const std::string& svg) {
+  return number_after(svg, R"(data-px-per-m="([0-9.]+)\")");
+}
 
 TEST(Picture, IsAnSvgNextToTheMetricsLabellingThePusher) {
   const DemoRun run({});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
   ASSERT_TRUE(fs::exists(run.out / "transforms.svg"));
-  EXPECT_EQ(run.svg.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_EQ(
+      run.svg.rfind(
+          "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"",
+          0),
+      0u);
   EXPECT_EQ(run.svg.substr(run.svg.size() - 7), "</svg>\n");
   const planar::P tee = planar::pusher_tee();
   char label[96];
   std::snprintf(label, sizeof label, "(%.3f, %.3f, 0.000) m", tee[0], tee[1]);
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(run.svg, m, std::regex(R"(id="pusher-label"[^>]*>([^<]*)</text>)")));
+  ASSERT_TRUE(
+      std::regex_search(run.svg, m, std::regex(R"(id="pusher-label"[^>]*>([^<]*)</text>)")));
   EXPECT_EQ(m[1].str(), label);
   EXPECT_NE(run.svg.find("world x (m)"), std::string::npos);
   EXPECT_NE(run.svg.find("world y (m)"), std::string::npos);
@@ -374,10 +400,12 @@ TEST(Picture, NoSvgSkipsItAndTheChaptersSpellingToo) {
 TEST(Picture, FramesAreDrawnWithTheirRotations) {
   const DemoRun run({});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
-  const Point wx = direction(line_by_id(run.svg, "world-x")), wy = direction(line_by_id(run.svg, "world-y"));
+  const Point wx = direction(line_by_id(run.svg, "world-x")),
+              wy = direction(line_by_id(run.svg, "world-y"));
   EXPECT_NEAR(wx.x, 1.0, kDirectionTolerance);
   EXPECT_NEAR(wy.y, 1.0, kDirectionTolerance);
-  const Point tx = direction(line_by_id(run.svg, "tee-x")), ty = direction(line_by_id(run.svg, "tee-y"));
+  const Point tx = direction(line_by_id(run.svg, "tee-x")),
+              ty = direction(line_by_id(run.svg, "tee-y"));
   EXPECT_NEAR(tx.x, std::cos(planar::kTeeYaw), kDirectionTolerance);
   EXPECT_NEAR(tx.y, std::sin(planar::kTeeYaw), kDirectionTolerance);
   EXPECT_NEAR(ty.x, -std::sin(planar::kTeeYaw), kDirectionTolerance);
@@ -399,7 +427,9 @@ TEST(Picture, QuatConventionDrawsTheTeeArrowsWrong) {
   const Point tx = direction(line_by_id(run.svg, "tee-x"));
   EXPECT_NEAR(tx.x, -1.0, kDirectionTolerance);
   EXPECT_NEAR(tx.y, 0.0, kDirectionTolerance);
-  EXPECT_NE(run.svg.find("id=\"tee-y\" stroke=\"#4cb24c\" stroke-width=\"3.0\" stroke-linecap=\"round\" marker-end=\"url(#head-y)\" stroke-dasharray"), std::string::npos);
+  EXPECT_NE(run.svg.find("id=\"tee-y\" stroke=\"#4cb24c\" stroke-width=\"3.0\" "
+                         "stroke-linecap=\"round\" marker-end=\"url(#head-y)\" stroke-dasharray"),
+            std::string::npos);
   EXPECT_EQ(run.svg.find("id=\"tee-z\" class=\"end-on\""), std::string::npos);
   // The world frame stays put.
   EXPECT_NEAR(direction(line_by_id(run.svg, "world-x")).x, 1.0, kDirectionTolerance);
@@ -410,9 +440,11 @@ TEST(Picture, ArcTracesTwentyFourCompositionsOfFifteenDegrees) {
   ASSERT_EQ(run.done.status, 0) << run.done.err;
   const Point centre = circle_centre(run.svg, "id=\"tee-origin\"");
   const double scale = px_per_m(run.svg);
-  const std::regex tip(R"re(<circle cx="([-0-9.]+)" cy="([-0-9.]+)" r="[0-9.]+" class="arc-tip" data-step="(\d+)")re");
+  const std::regex tip(
+      R"re(<circle cx="([-0-9.]+)" cy="([-0-9.]+)" r="[0-9.]+" class="arc-tip" data-step="(\d+)")re");
   int count = 0;
-  for (auto it = std::sregex_iterator(run.svg.begin(), run.svg.end(), tip); it != std::sregex_iterator(); ++it, ++count) {
+  for (auto it = std::sregex_iterator(run.svg.begin(), run.svg.end(), tip);
+       it != std::sregex_iterator(); ++it, ++count) {
     const double dx = std::stod((*it)[1]) - centre.x, dy = -(std::stod((*it)[2]) - centre.y);
     const int step = std::stoi((*it)[3]);
     EXPECT_EQ(step, count);
@@ -420,7 +452,8 @@ TEST(Picture, ArcTracesTwentyFourCompositionsOfFifteenDegrees) {
     const double expected = planar::kTeeYaw + step * std::numbers::pi / 12.0;
     const double angle = std::atan2(dy, dx);
     EXPECT_NEAR(std::remainder(angle - expected, 2.0 * std::numbers::pi), 0.0,
-                kPixelTolerance / (planar::kLongAxis * scale) * 2.0) << "step " << step;
+                kPixelTolerance / (planar::kLongAxis * scale) * 2.0)
+        << "step " << step;
   }
   EXPECT_EQ(count, 24);
 }
@@ -432,7 +465,8 @@ TEST(Picture, BugMarkerSitsWhereTheBugPutsThePusher) {
   ASSERT_EQ(run.done.status, 0) << run.done.err;
   const Point pusher = circle_centre(run.svg, "id=\"pusher\"");
   const Point marker = circle_centre(run.svg, "id=\"bug-marker\"");
-  const planar::P swapped = planar::add(planar::rot(planar::kTeeFromPusherYaw, planar::kTeeOrigin), planar::pusher_tee());
+  const planar::P swapped =
+      planar::add(planar::rot(planar::kTeeFromPusherYaw, planar::kTeeOrigin), planar::pusher_tee());
   const planar::P d = planar::sub(swapped, planar::kPusherWorld);
   const double scale = px_per_m(run.svg);
   EXPECT_NEAR(marker.x - pusher.x, d[0] * scale, kPixelTolerance);
@@ -458,26 +492,31 @@ TEST_P(BadInputTest, ExitsTwoWithOneLineAndWritesNothing) {
   { std::ofstream(scratch.path() / "file") << "keep me\n"; }
   std::vector<std::string> args;
   for (const std::string& arg : GetParam().args) {
-    args.push_back(arg == "@FILE" ? (scratch.path() / "file").string()
+    args.push_back(arg == "@FILE"         ? (scratch.path() / "file").string()
                    : arg == "@UNDER_FILE" ? (scratch.path() / "file" / "sub").string()
-                   : arg == "@OUT" ? (scratch.path() / "out").string() : arg);
+                   : arg == "@OUT"        ? (scratch.path() / "out").string()
+                                          : arg);
   }
   const auto before = tree(scratch.path());
-  const Completed done = run_command(kDemo, args, scratch.path());  // cwd: the default --out lands here
+  const Completed done =
+      run_command(kDemo, args, scratch.path());  // cwd: the default --out lands here
   EXPECT_EQ(done.status, 2);
   EXPECT_EQ(std::count(done.err.begin(), done.err.end(), '\n'), 1) << done.err;
   EXPECT_EQ(done.err.back(), '\n');
   EXPECT_EQ(done.err.rfind("transforms_demo: error: ", 0), 0u) << done.err;
   for (const std::string& mention : GetParam().message_mentions) {
-    EXPECT_NE(done.err.find(mention), std::string::npos) << "'" << mention << "' not in: " << done.err;
+    EXPECT_NE(done.err.find(mention), std::string::npos)
+        << "'" << mention << "' not in: " << done.err;
   }
   EXPECT_TRUE(done.out.empty()) << done.out;
   EXPECT_EQ(tree(scratch.path()), before);
   EXPECT_EQ(read_file(scratch.path() / "file"), "keep me\n");
 }
 
-const std::vector<std::string> kAllFlags{"--seed", "--samples", "--smoke", "--out", "--break", "--no-svg", "--help"};
-const std::vector<std::string> kAllModes{"none", "quat-convention", "compose-order", "point-vs-frame"};
+const std::vector<std::string> kAllFlags{"--seed",  "--samples", "--smoke", "--out",
+                                         "--break", "--no-svg",  "--help"};
+const std::vector<std::string> kAllModes{"none", "quat-convention", "compose-order",
+                                         "point-vs-frame"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -487,23 +526,46 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 INSTANTIATE_TEST_SUITE_P(
     Flags, BadInputTest,
     ::testing::Values(
-        BadInput{"UnknownFlag", {"--bogus", "--out", "@OUT"}, with({"unknown argument '--bogus'"}, kAllFlags)},
-        BadInput{"StrayArgument", {"stray", "--out", "@OUT"}, with({"unknown argument 'stray'"}, kAllFlags)},
-        BadInput{"SamplesNotANumber", {"--samples", "abc", "--out", "@OUT"}, {"--samples", "'abc'", ">= 1"}},
-        BadInput{"SamplesNegative", {"--samples", "-3", "--out", "@OUT"}, {"--samples", "'-3'", ">= 1"}},
-        BadInput{"SamplesNegativeWithEquals", {"--samples=-3", "--out", "@OUT"}, {"--samples", "'-3'", ">= 1"}},
+        BadInput{"UnknownFlag",
+                 {"--bogus", "--out", "@OUT"},
+                 with({"unknown argument '--bogus'"}, kAllFlags)},
+        BadInput{"StrayArgument",
+                 {"stray", "--out", "@OUT"},
+                 with({"unknown argument 'stray'"}, kAllFlags)},
+        BadInput{"SamplesNotANumber",
+                 {"--samples", "abc", "--out", "@OUT"},
+                 {"--samples", "'abc'", ">= 1"}},
+        BadInput{
+            "SamplesNegative", {"--samples", "-3", "--out", "@OUT"}, {"--samples", "'-3'", ">= 1"}},
+        BadInput{"SamplesNegativeWithEquals",
+                 {"--samples=-3", "--out", "@OUT"},
+                 {"--samples", "'-3'", ">= 1"}},
         BadInput{"SamplesZero", {"--samples", "0", "--out", "@OUT"}, {"--samples", "'0'", ">= 1"}},
-        BadInput{"SamplesFraction", {"--samples", "1.5", "--out", "@OUT"}, {"--samples", "'1.5'", ">= 1"}},
+        BadInput{"SamplesFraction",
+                 {"--samples", "1.5", "--out", "@OUT"},
+                 {"--samples", "'1.5'", ">= 1"}},
         BadInput{"SamplesHex", {"--samples", "0x10", "--out", "@OUT"}, {"--samples", "'0x10'"}},
-        BadInput{"SamplesTooLarge", {"--samples", "18446744073709551616", "--out", "@OUT"}, {"--samples", "18446744073709551615"}},
+        BadInput{"SamplesTooLarge",
+                 {"--samples", "18446744073709551616", "--out", "@OUT"},
+                 {"--samples", "18446744073709551615"}},
         BadInput{"SamplesMissing", {"--out", "@OUT", "--samples"}, {"--samples", "missing"}},
-        BadInput{"SeedNegative", {"--seed", "-1", "--out", "@OUT"}, {"--seed", "'-1'", "0 to 18446744073709551615"}},
+        BadInput{"SeedNegative",
+                 {"--seed", "-1", "--out", "@OUT"},
+                 {"--seed", "'-1'", "0 to 18446744073709551615"}},
         BadInput{"SeedNotANumber", {"--seed", "x1", "--out", "@OUT"}, {"--seed", "'x1'"}},
-        BadInput{"SmokeWithSamples", {"--smoke", "--samples", "100", "--out", "@OUT"}, {"--smoke", "--samples", "512"}},
-        BadInput{"BreakUnknown", {"--break", "quat_convention", "--out", "@OUT"}, with({"--break", "'quat_convention'"}, kAllModes)},
+        BadInput{"SmokeWithSamples",
+                 {"--smoke", "--samples", "100", "--out", "@OUT"},
+                 {"--smoke", "--samples", "512"}},
+        BadInput{"BreakUnknown",
+                 {"--break", "quat_convention", "--out", "@OUT"},
+                 with({"--break", "'quat_convention'"}, kAllModes)},
         BadInput{"BreakMissing", {"--out", "@OUT", "--break"}, {"--break", "missing"}},
-        BadInput{"OutUnderARegularFile", {"--out", "@UNDER_FILE"}, {"--out", "file' exists and is not a directory"}},
-        BadInput{"OutIsARegularFile", {"--out", "@FILE"}, {"--out", "file' exists and is not a directory"}},
+        BadInput{"OutUnderARegularFile",
+                 {"--out", "@UNDER_FILE"},
+                 {"--out", "file' exists and is not a directory"}},
+        BadInput{"OutIsARegularFile",
+                 {"--out", "@FILE"},
+                 {"--out", "file' exists and is not a directory"}},
         BadInput{"OutEmpty", {"--out", ""}, {"--out", "empty"}}),
     [](const auto& param_info) { return param_info.param.name; });
 
@@ -522,10 +584,12 @@ TEST(BadInputDefaults, HelpDocumentsEveryFlagAndExitsZero) {
   ScratchDirectory scratch;
   const Completed done = run_command(kDemo, {"--help"}, scratch.path());
   EXPECT_EQ(done.status, 0);
-  for (const char* flag : {"--seed", "--samples", "--smoke", "--out", "--break", "--no-svg", "--no-rerun", "--help"}) {
+  for (const char* flag :
+       {"--seed", "--samples", "--smoke", "--out", "--break", "--no-svg", "--no-rerun", "--help"}) {
     EXPECT_NE(done.out.find(flag), std::string::npos) << flag;
   }
-  for (const std::string& mode : kAllModes) EXPECT_NE(done.out.find(mode), std::string::npos) << mode;
+  for (const std::string& mode : kAllModes)
+    EXPECT_NE(done.out.find(mode), std::string::npos) << mode;
   EXPECT_NE(done.out.find("Exit status"), std::string::npos);
   EXPECT_TRUE(tree(scratch.path()).empty());
 }

@@ -119,7 +119,8 @@ TEST(CreatedDirectories, RefusesAPathThroughARegularFileAndCreatesNothing) {
   CreatedDirectories created;
   const auto error = created.create(scratch.path() / "file" / "sub" / "deeper");
   ASSERT_TRUE(error.has_value());
-  EXPECT_NE(error->message.find("exists and is not a directory"), std::string::npos) << error->message;
+  EXPECT_NE(error->message.find("exists and is not a directory"), std::string::npos)
+      << error->message;
   EXPECT_EQ(tree(scratch.path()), std::set<std::string>{"file"});
   EXPECT_TRUE(check_creatable_directory(scratch.path() / "file" / "sub").has_value());
   EXPECT_FALSE(check_creatable_directory(scratch.path() / "new" / "sub").has_value());

@@ -20,7 +20,8 @@ bool parse_count(std::string_view text, std::uint64_t& value) {
 
 void set_seed(std::string_view text, const char* source, Options& o) {
   if (!parse_seed(text, o.run.seed)) {
-    o.errors.push_back(fmt::format("{} expects a non-negative integer or 'random', got '{}'", source, text));
+    o.errors.push_back(
+        fmt::format("{} expects a non-negative integer or 'random', got '{}'", source, text));
   }
 }
 
@@ -54,7 +55,8 @@ std::filesystem::path executable_directory(int argc, const char* const* argv) {
 Options parse_options(int argc, const char* const* argv, const std::string& suite) {
   Options o;
   o.report = executable_directory(argc, argv) / "reports" / (suite + ".json");
-  if (const char* e = std::getenv("TRANSFORMS_DIFF_SEED"); e != nullptr) set_seed(e, "TRANSFORMS_DIFF_SEED", o);
+  if (const char* e = std::getenv("TRANSFORMS_DIFF_SEED"); e != nullptr)
+    set_seed(e, "TRANSFORMS_DIFF_SEED", o);
   if (const char* e = std::getenv("TRANSFORMS_DIFF_SAMPLES"); e != nullptr) {
     set_count(e, "TRANSFORMS_DIFF_SAMPLES", o.run.samples, o);
   }
@@ -101,8 +103,10 @@ Options parse_options(int argc, const char* const* argv, const std::string& suit
 }
 
 std::string replay_command(const std::string& program, const Options& options) {
-  std::string command = fmt::format("{} --seed={} --samples={}", program, options.run.seed, options.run.samples);
-  if (options.run.first_sample != 0) command += fmt::format(" --first-sample={}", options.run.first_sample);
+  std::string command =
+      fmt::format("{} --seed={} --samples={}", program, options.run.seed, options.run.samples);
+  if (options.run.first_sample != 0)
+    command += fmt::format(" --first-sample={}", options.run.first_sample);
   return command;
 }
 

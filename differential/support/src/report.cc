@@ -17,13 +17,17 @@ namespace {
 std::string format_quat(const Quaternion& q) {
   return fmt::format("[{:.17g}, {:.17g}, {:.17g}, {:.17g}]", q.w, q.x, q.y, q.z);
 }
-std::string format_vec(const Vec3& v) { return fmt::format("({:.17g}, {:.17g}, {:.17g})", v.x, v.y, v.z); }
+std::string format_vec(const Vec3& v) {
+  return fmt::format("({:.17g}, {:.17g}, {:.17g})", v.x, v.y, v.z);
+}
 std::string format_mat(const Mat3& m) {
-  return fmt::format("[{}, {}, {}]", format_vec(m.row(0)), format_vec(m.row(1)), format_vec(m.row(2)));
+  return fmt::format("[{}, {}, {}]", format_vec(m.row(0)), format_vec(m.row(1)),
+                     format_vec(m.row(2)));
 }
 std::string format_values(const std::vector<double>& values) {
   std::string s = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) s += fmt::format("{}{:.17g}", i == 0 ? "" : ", ", values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    s += fmt::format("{}{:.17g}", i == 0 ? "" : ", ", values[i]);
   return s + "]";
 }
 
@@ -62,9 +66,7 @@ nlohmann::json case_json(const Summary& summary, const Case& c) {
           {"allowed", number(c.allowed)}};
 }
 
-std::string where(const Sample& s) {
-  return fmt::format("{} #{}", to_string(s.family), s.index);
-}
+std::string where(const Sample& s) { return fmt::format("{} #{}", to_string(s.family), s.index); }
 
 }  // namespace
 
@@ -95,16 +97,18 @@ std::string describe_failure(const Summary& summary, const Case& c) {
       "  replay: {}",
       summary.ours, summary.oracle, summary.library, c.distance.absolute, c.allowed, c.scale,
       c.distance.negated ? ", against -oracle (sign free)" : "", where(c.sample),
-      describe_input(summary.fields, c.sample), summary.output, format_values(c.ours), summary.output,
-      format_values(c.oracle),
-      random ? fmt::format("--seed={} --first-sample={} --samples=1 --gtest_filter=*/{}", summary.seed,
-                           c.sample.index, summary.name)
-             : fmt::format("fixed case #{} (in every run) --gtest_filter=*/{}", c.sample.index, summary.name));
+      describe_input(summary.fields, c.sample), summary.output, format_values(c.ours),
+      summary.output, format_values(c.oracle),
+      random ? fmt::format("--seed={} --first-sample={} --samples=1 --gtest_filter=*/{}",
+                           summary.seed, c.sample.index, summary.name)
+             : fmt::format("fixed case #{} (in every run) --gtest_filter=*/{}", c.sample.index,
+                           summary.name));
 }
 
 Summary summary_header(const char* name, const char* ours, const char* oracle, const char* library,
-                       const char* output, const char* note, const Fields& fields, const Bound& bound,
-                       bool up_to_sign, bool bit_identical, std::uint64_t seed) {
+                       const char* output, const char* note, const Fields& fields,
+                       const Bound& bound, bool up_to_sign, bool bit_identical,
+                       std::uint64_t seed) {
   Summary s;
   s.name = name;
   s.ours = ours;
@@ -130,8 +134,8 @@ double seconds_since(std::int64_t start_ticks) {
 Accumulator::Accumulator(Summary header, std::size_t max_failures_kept)
     : summary_(std::move(header)), max_failures_kept_(max_failures_kept) {}
 
-void Accumulator::add(const Sample& sample, std::span<const double> ours, std::span<const double> oracle,
-                      double scale, double allowance) {
+void Accumulator::add(const Sample& sample, std::span<const double> ours,
+                      std::span<const double> oracle, double scale, double allowance) {
   const Distance d = distance(ours, oracle, summary_.up_to_sign);
   const double allowed = summary_.bound.allowed(scale) + allowance;
   // A NaN scale (bad input to the scale function) must fail, not pass.
@@ -144,8 +148,12 @@ void Accumulator::add(const Sample& sample, std::span<const double> ours, std::s
     ++summary_.random_samples;
   }
   const auto keep = [&] {
-    return Case{sample, std::vector<double>(ours.begin(), ours.end()),
-                std::vector<double>(oracle.begin(), oracle.end()), d, scale, allowed};
+    return Case{sample,
+                std::vector<double>(ours.begin(), ours.end()),
+                std::vector<double>(oracle.begin(), oracle.end()),
+                d,
+                scale,
+                allowed};
   };
   const bool first = !any_;
   any_ = true;
@@ -167,7 +175,8 @@ void Accumulator::add(const Sample& sample, std::span<const double> ours, std::s
   }
   if (!ok) {
     ++summary_.failures;
-    if (summary_.kept_failures.size() < max_failures_kept_) summary_.kept_failures.push_back(keep());
+    if (summary_.kept_failures.size() < max_failures_kept_)
+      summary_.kept_failures.push_back(keep());
   }
 }
 
@@ -177,12 +186,12 @@ Summary Accumulator::finish(double seconds) {
 }
 
 void print_table(std::ostream& os, const std::vector<Summary>& summaries) {
-  os << fmt::format("{:<34} {:<36} {:>8} {:>9} {:>9} {:>9} {:>8} {:>6}\n", "ours", "oracle", "samples",
-                    "worst abs", "worst rel", "worst ulp", "of bound", "fails");
+  os << fmt::format("{:<34} {:<36} {:>8} {:>9} {:>9} {:>9} {:>8} {:>6}\n", "ours", "oracle",
+                    "samples", "worst abs", "worst rel", "worst ulp", "of bound", "fails");
   for (const Summary& s : summaries) {
-    os << fmt::format("{:<34} {:<36} {:>8} {:>9.2g} {:>9.2g} {:>9} {:>7.1f}% {:>6}\n", s.ours, s.oracle,
-                      s.samples(), s.worst_absolute, s.worst_relative, s.worst_ulps, 100.0 * s.worst_ratio,
-                      s.failures);
+    os << fmt::format("{:<34} {:<36} {:>8} {:>9.2g} {:>9.2g} {:>9} {:>7.1f}% {:>6}\n", s.ours,
+                      s.oracle, s.samples(), s.worst_absolute, s.worst_relative, s.worst_ulps,
+                      100.0 * s.worst_ratio, s.failures);
     if (s.worst_absolute > 0.0) {
       os << fmt::format("    worst abs at {}: {}\n", where(s.at_absolute.sample),
                         describe_input(s.fields, s.at_absolute.sample));
@@ -201,11 +210,13 @@ std::string cell(const std::string& text) {
 }
 
 void print_markdown_table(std::ostream& os, const std::vector<Summary>& summaries) {
-  os << "| comparison | ours | oracle | samples | worst abs | worst rel | worst ulp | of bound | worst abs at |\n"
+  os << "| comparison | ours | oracle | samples | worst abs | worst rel | worst ulp | of bound | "
+        "worst abs at |\n"
         "|---|---|---|---:|---:|---:|---:|---:|---|\n";
   for (const Summary& s : summaries) {
-    os << fmt::format("| `{}` | `{}` | `{}` | {} | {:.2g} | {:.2g} | {} | {:.1f}% | {} |\n", s.name, cell(s.ours), cell(s.oracle),
-                      s.samples(), s.worst_absolute, s.worst_relative, s.worst_ulps, 100.0 * s.worst_ratio,
+    os << fmt::format("| `{}` | `{}` | `{}` | {} | {:.2g} | {:.2g} | {} | {:.1f}% | {} |\n", s.name,
+                      cell(s.ours), cell(s.oracle), s.samples(), s.worst_absolute, s.worst_relative,
+                      s.worst_ulps, 100.0 * s.worst_ratio,
                       s.worst_absolute > 0.0 ? where(s.at_absolute.sample) : "(exact everywhere)");
   }
 }
@@ -258,11 +269,14 @@ nlohmann::json report_json(const RunInfo& info, const std::vector<Summary>& summ
           {"comparisons", comparisons}};
 }
 
-std::optional<std::string> write_json_atomically(const std::filesystem::path& path, const nlohmann::json& json) {
+std::optional<std::string> write_json_atomically(const std::filesystem::path& path,
+                                                 const nlohmann::json& json) {
   std::error_code ec;
   if (path.has_parent_path()) {
     std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) return fmt::format("cannot create directory {}: {}", path.parent_path().string(), ec.message());
+    if (ec)
+      return fmt::format("cannot create directory {}: {}", path.parent_path().string(),
+                         ec.message());
   }
   const std::filesystem::path temporary = path.string() + fmt::format(".tmp.{}", ::getpid());
   {
@@ -278,7 +292,8 @@ std::optional<std::string> write_json_atomically(const std::filesystem::path& pa
   }
   std::filesystem::rename(temporary, path, ec);
   if (ec) {
-    const std::string message = fmt::format("cannot rename {} to {}: {}", temporary.string(), path.string(), ec.message());
+    const std::string message =
+        fmt::format("cannot rename {} to {}: {}", temporary.string(), path.string(), ec.message());
     std::filesystem::remove(temporary, ec);
     return message;
   }

@@ -110,7 +110,8 @@ Quaternion Sampler::rotation_of(Family family) {
       const Vec3 a = chance(0.25) ? coordinate_axis() : unit_vector();
       switch (rng_.below(8)) {
         case 0: return Quaternion{0.0, a.x, a.y, a.z};  // exactly a half turn
-        case 1: return own::about_axis(a, sign() * (2.0 * pi - log_uniform(1e-15, 1e-2)));  // w ~ -1
+        case 1:
+          return own::about_axis(a, sign() * (2.0 * pi - log_uniform(1e-15, 1e-2)));  // w ~ -1
         default: return own::about_axis(a, sign() * (pi + sign() * log_uniform(1e-15, 1e-2)));
       }
     }
@@ -152,7 +153,8 @@ std::pair<Quaternion, Quaternion> Sampler::rotation_pair() {
       if (chance(0.5)) return {qa, own::negated(qa)};
       return {qa, own::negated(own::hamilton(qa, rotation_of(Family::kTinyAngle)))};
     }
-    case Family::kAxisAligned: return {rotation_of(Family::kAxisAligned), rotation_of(Family::kAxisAligned)};
+    case Family::kAxisAligned:
+      return {rotation_of(Family::kAxisAligned), rotation_of(Family::kAxisAligned)};
     case Family::kUniform:
     case Family::kTinyMagnitude:
     case Family::kLargeMagnitude:
@@ -189,7 +191,8 @@ Vec3 Sampler::vector_of(Family family) {
       if (chance(0.5)) return Vec3{0.0, 0.0, 0.0};
       return in_ball(10.0);
     }
-    case Family::kAxisAligned: return own::scaled(coordinate_axis(), chance(0.5) ? 1.0 : uniform(0.0, 10.0));
+    case Family::kAxisAligned:
+      return own::scaled(coordinate_axis(), chance(0.5) ? 1.0 : uniform(0.0, 10.0));
     case Family::kTinyMagnitude: {
       if (chance(0.25)) {  // components of wildly different sizes
         return Vec3{sign() * log_uniform(1e-140, 1e-3), sign() * log_uniform(1e-140, 1e-3),
@@ -252,7 +255,8 @@ Mat3 Sampler::rotation_matrix() {
     return r;
   }
   const Mat3 r = own::matrix_of(rotation());
-  if (family_ == Family::kUniform && chance(0.25)) return own::product(r, own::matrix_of(uniform_rotation()));
+  if (family_ == Family::kUniform && chance(0.25))
+    return own::product(r, own::matrix_of(uniform_rotation()));
   return r;
 }
 
@@ -280,7 +284,8 @@ const std::vector<Vec3>& FixedCases::axes() {
 const std::vector<double>& FixedCases::angles() {
   static const std::vector<double> kAngles = [] {
     std::vector<double> result{0.0};
-    for (const double a : {1e-8, 1e-8 * kDegree, 31 * kDegree, 47 * kDegree, 181 * kDegree, 271 * kDegree}) {
+    for (const double a :
+         {1e-8, 1e-8 * kDegree, 31 * kDegree, 47 * kDegree, 181 * kDegree, 271 * kDegree}) {
       result.push_back(a);
       result.push_back(-a);
     }
@@ -294,7 +299,8 @@ const std::vector<Quaternion>& FixedCases::rotations() {
     // The 1e-8 rad rotation about (1, 0, 0) is the first of the loop's.
     std::vector<Quaternion> result{Quaternion::identity()};
     for (const Vec3& a : axes()) {
-      for (const double angle : {1e-8, 1e-8 * kDegree, 31 * kDegree, 47 * kDegree, 181 * kDegree, 271 * kDegree}) {
+      for (const double angle :
+           {1e-8, 1e-8 * kDegree, 31 * kDegree, 47 * kDegree, 181 * kDegree, 271 * kDegree}) {
         result.push_back(own::about_axis(a, angle));
       }
     }

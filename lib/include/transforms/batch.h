@@ -103,7 +103,8 @@ struct CacheLineAllocator {
 
   CacheLineAllocator() = default;
   template <class U>
-  constexpr CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}  // NOLINT: rebinding, as std::allocator
+  constexpr CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {
+  }  // NOLINT: rebinding, as std::allocator
 
   T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
   void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, kAlignment); }
@@ -134,7 +135,8 @@ class Vec3Arrays {
  public:
   Vec3Arrays() = default;
   /// n zero vectors.
-  explicit Vec3Arrays(std::size_t n) : n_(n), stride_(detail::staggered_stride(n)), data_(3 * stride_) {}
+  explicit Vec3Arrays(std::size_t n)
+      : n_(n), stride_(detail::staggered_stride(n)), data_(3 * stride_) {}
   /// A copy of an array of Vec3 in this layout.
   static Vec3Arrays from_vec3s(std::span<const Vec3> vectors);
   /// A copy as an array of Vec3.
@@ -142,7 +144,9 @@ class Vec3Arrays {
 
   std::size_t size() const { return n_; }
   /// Vector i. Precondition: i < size().
-  Vec3 get(std::size_t i) const { return Vec3{data_[i], data_[stride_ + i], data_[2 * stride_ + i]}; }
+  Vec3 get(std::size_t i) const {
+    return Vec3{data_[i], data_[stride_ + i], data_[2 * stride_ + i]};
+  }
   /// Sets vector i. Precondition: i < size().
   void set(std::size_t i, const Vec3& v) {
     data_[i] = v.x;
@@ -154,7 +158,9 @@ class Vec3Arrays {
   Vec3ArraysConstView view() const { return {array(0), array(1), array(2)}; }
 
  private:
-  std::span<double> array(std::size_t k) { return std::span<double>(data_.data() + k * stride_, n_); }
+  std::span<double> array(std::size_t k) {
+    return std::span<double>(data_.data() + k * stride_, n_);
+  }
   std::span<const double> array(std::size_t k) const {
     return std::span<const double>(data_.data() + k * stride_, n_);
   }
@@ -170,7 +176,8 @@ class QuaternionArrays {
  public:
   QuaternionArrays() = default;
   /// n identity quaternions.
-  explicit QuaternionArrays(std::size_t n) : n_(n), stride_(detail::staggered_stride(n)), data_(4 * stride_) {
+  explicit QuaternionArrays(std::size_t n)
+      : n_(n), stride_(detail::staggered_stride(n)), data_(4 * stride_) {
     for (std::size_t i = 0; i < n; ++i) data_[i] = 1.0;
   }
   /// A copy of an array of Quaternion in this layout.

@@ -19,7 +19,8 @@ namespace transforms {
 template <class G>
 concept Uniform64BitGenerator = requires(G& g) {
   { g() } -> std::convertible_to<std::uint64_t>;
-} && G::min() == 0 && G::max() == std::numeric_limits<std::uint64_t>::max();
+}
+&&G::min() == 0 && G::max() == std::numeric_limits<std::uint64_t>::max();
 
 /// A double uniform on [0, 1), from the generator's top 53 bits.
 template <Uniform64BitGenerator G>

@@ -62,14 +62,19 @@ struct Mat3 {
   /// Reads nine doubles in row-major order (MuJoCo's mat[9]).
   static constexpr Mat3 from_row_major(std::span<const double, 9> rows) {
     Mat3 result;
-    for (int i = 0; i < 9; ++i) result.m[static_cast<std::size_t>(i)] = rows[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 9; ++i)
+      result.m[static_cast<std::size_t>(i)] = rows[static_cast<std::size_t>(i)];
     return result;
   }
   /// The nine entries in row-major order.
   constexpr const std::array<double, 9>& row_major() const { return m; }
 
-  constexpr double operator()(int row, int col) const { return m[static_cast<std::size_t>(3 * row + col)]; }
-  constexpr double& operator()(int row, int col) { return m[static_cast<std::size_t>(3 * row + col)]; }
+  constexpr double operator()(int row, int col) const {
+    return m[static_cast<std::size_t>(3 * row + col)];
+  }
+  constexpr double& operator()(int row, int col) {
+    return m[static_cast<std::size_t>(3 * row + col)];
+  }
 
   /// Column c as a vector: for a rotation a_from_b, the image of b's axis c in a.
   constexpr Vec3 column(int c) const { return {(*this)(0, c), (*this)(1, c), (*this)(2, c)}; }

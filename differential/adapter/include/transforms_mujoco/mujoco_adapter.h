@@ -152,7 +152,8 @@ inline Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
 /// convention): the velocity is first rotated into the parent frame with
 /// mju_rotVecQuat. Meaningful for a unit q only.
 inline Quaternion deriv_quat_local(const Quaternion& q, const Vec3& vel_local) {
-  return mujoco::deriv_quat(q, mujoco::rot_vec_quat(q, vel_local));  // qualified: ADL also finds ours
+  return mujoco::deriv_quat(q,
+                            mujoco::rot_vec_quat(q, vel_local));  // qualified: ADL also finds ours
 }
 
 inline Quaternion quat_z_to_vec(const Vec3& v) {

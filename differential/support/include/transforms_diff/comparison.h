@@ -151,8 +151,8 @@ struct Spec {
 };
 
 Summary summary_header(const char* name, const char* ours, const char* oracle, const char* library,
-                       const char* output, const char* note, const Fields& fields, const Bound& bound,
-                       bool up_to_sign, bool bit_identical, std::uint64_t seed);
+                       const char* output, const char* note, const Fields& fields,
+                       const Bound& bound, bool up_to_sign, bool bit_identical, std::uint64_t seed);
 
 /// Elapsed seconds on a steady clock since `start_ticks` (from now_ticks()).
 std::int64_t now_ticks();
@@ -161,9 +161,10 @@ double seconds_since(std::int64_t start_ticks);
 template <std::size_t N>
 Summary run_spec(const Spec<N>& spec, const RunConfig& config) {
   const std::int64_t start = now_ticks();
-  Accumulator acc(summary_header(spec.name, spec.ours, spec.oracle, spec.library, spec.output, spec.note,
-                                 spec.fields, spec.bound, spec.up_to_sign, spec.bit_identical, config.seed),
-                  config.max_failures_kept);
+  Accumulator acc(
+      summary_header(spec.name, spec.ours, spec.oracle, spec.library, spec.output, spec.note,
+                     spec.fields, spec.bound, spec.up_to_sign, spec.bit_identical, config.seed),
+      config.max_failures_kept);
   const auto observe = [&](const Sample& s) {
     const Output<N> ours = spec.run_ours(s);
     const Output<N> oracle = spec.run_oracle(s);
@@ -195,7 +196,8 @@ class Comparison {
  public:
   template <std::size_t N>
   Comparison(const Spec<N>& spec)  // NOLINT: implicit, so lists of Specs read naturally
-      : name_(spec.name), run_([spec](const RunConfig& config) { return run_spec(spec, config); }) {}
+      : name_(spec.name),
+        run_([spec](const RunConfig& config) { return run_spec(spec, config); }) {}
 
   const std::string& name() const { return name_; }
   Summary run(const RunConfig& config) const { return run_(config); }

@@ -4,7 +4,8 @@
 //   --seed=N | --seed=random     TRANSFORMS_DIFF_SEED        default 0
 //   --samples=N                  TRANSFORMS_DIFF_SAMPLES     default kDefaultSamples
 //   --first-sample=K             (replay one sample: --first-sample=K --samples=1)
-//   --report=FILE                TRANSFORMS_DIFF_REPORT_DIR  default <executable dir>/reports/<suite>.json
+//   --report=FILE                TRANSFORMS_DIFF_REPORT_DIR  default <executable
+//   dir>/reports/<suite>.json
 //                                (a directory: <dir>/<suite>.json)
 //   --max-failures=N             failures kept with full detail, default 5
 //

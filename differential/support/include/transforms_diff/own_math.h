@@ -19,7 +19,9 @@ inline double length(const Quaternion& q) {
 }
 
 /// Largest absolute component (the max norm); the harness's error metric.
-inline double max_abs(const Vec3& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))); }
+inline double max_abs(const Vec3& v) {
+  return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+}
 
 inline Vec3 scaled(const Vec3& v, double s) { return Vec3{s * v.x, s * v.y, s * v.z}; }
 
