@@ -27,6 +27,18 @@ endif()
 
 if(TRANSFORMS_BUILD_HARNESS)
   enable_testing()
+  # Every package the harness uses, found once, here: their imported targets
+  # are then visible in every folder below (the mutants' relinks included).
+  # ci/install-deps.sh installs them all (Debian 12 packages).
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  find_package(mujoco REQUIRED)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(fmt REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(benchmark REQUIRED)
+  find_package(Threads REQUIRED)
   include(TransformsTesting)
 endif()
 

@@ -1,10 +1,6 @@
 # Benchmarks: rotate_vector against the matrix path, against MuJoCo and Eigen,
 # and our batch API. Measured by ci/bench.sh (JSON, ratio table, SVG plot);
 # CTest runs the benchmark once, briefly, only to prove it runs (label bench).
-find_package(mujoco REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3 REQUIRED)
-
 transforms_add_bench(bench_rotation
   bench_main.cc pairs_bench.cc one_rotation_bench.cc
   LINK mujoco::mujoco Eigen3::Eigen)

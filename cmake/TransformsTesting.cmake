@@ -30,7 +30,8 @@
 # compile and every mutant's link. (Settings made with set_source_files_properties
 # apply as usual: the objects are built in the same directory.)
 
-find_package(GTest REQUIRED)
+# The packages the helpers link (GTest, rapidcheck, mujoco, benchmark) are
+# found once, in the top-level CMakeLists.txt, before this file is included.
 include(GoogleTest)
 
 function(_transforms_add_gtest name label)
@@ -92,12 +93,10 @@ function(transforms_add_unit_test name)
 endfunction()
 
 function(transforms_add_property_test name)
-  find_package(rapidcheck REQUIRED)
   _transforms_add_gtest(${name} property ${ARGN} LINK rapidcheck rapidcheck_gtest)
 endfunction()
 
 function(transforms_add_differential_test name)
-  find_package(mujoco REQUIRED)
   _transforms_add_gtest(${name} differential ${ARGN} LINK mujoco::mujoco)
 endfunction()
 
@@ -124,7 +123,6 @@ endfunction()
 # briefly, only to prove it runs (label bench). Timing is never asserted.
 function(transforms_add_bench name)
   cmake_parse_arguments(ARG "" "" "LINK" ${ARGN})
-  find_package(benchmark REQUIRED)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE transforms::transforms ${ARG_LINK} benchmark::benchmark)
   transforms_set_warnings(${name})

@@ -1,10 +1,5 @@
 # The differential harness: every toolkit function with a twin, against MuJoCo
 # 2.2 (and Eigen as a second oracle). See differential/README.md.
-find_package(mujoco REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(fmt REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 
 # The adapter: MuJoCo's conventions stated once (header-only).
 add_library(transforms_mujoco_adapter INTERFACE)
@@ -40,44 +35,20 @@ transforms_set_warnings(transforms_differential_support)
 
 # --- the suites ---------------------------------------------------------------------
 # Each suite is its comparison file, its test file and the shared main, linked
-# against the toolkit under test. The mutation suite relinks exactly these
-# sources against mutant toolkits; the cache variables below say what they are:
-#   TRANSFORMS_DIFFERENTIAL_SUITES              suite names
-#   TRANSFORMS_DIFFERENTIAL_<suite>_SOURCES     the sources of that suite
-#   TRANSFORMS_DIFFERENTIAL_LINK                what to pass as LINK
+# against the toolkit under test (so the mutation suite relinks it against each
+# mutant toolkit).
 set(_diff ${CMAKE_CURRENT_SOURCE_DIR})
-set(_diff_main ${_diff}/test/differential_main.cc)
 set(_diff_link transforms::mujoco_adapter transforms::eigen_adapter transforms::differential_support)
-set(_diff_includes ${_diff}/comparisons ${_diff}/test)
+set(_diff_suites mujoco_quaternion mujoco_rotation mujoco_kinematics mujoco_frame eigen_oracle)
 
-set(TRANSFORMS_DIFFERENTIAL_mujoco_quaternion_SOURCES
-  ${_diff}/comparisons/mujoco_quaternion.cc ${_diff}/test/mujoco_quaternion_test.cc ${_diff_main}
-  CACHE INTERNAL "")
-set(TRANSFORMS_DIFFERENTIAL_mujoco_rotation_SOURCES
-  ${_diff}/comparisons/mujoco_rotation.cc ${_diff}/test/mujoco_rotation_test.cc ${_diff_main}
-  CACHE INTERNAL "")
-set(TRANSFORMS_DIFFERENTIAL_mujoco_kinematics_SOURCES
-  ${_diff}/comparisons/mujoco_kinematics.cc ${_diff}/test/mujoco_kinematics_test.cc ${_diff_main}
-  CACHE INTERNAL "")
-set(TRANSFORMS_DIFFERENTIAL_mujoco_frame_SOURCES
-  ${_diff}/comparisons/mujoco_frame.cc ${_diff}/test/mujoco_frame_test.cc ${_diff_main}
-  CACHE INTERNAL "")
-set(TRANSFORMS_DIFFERENTIAL_eigen_oracle_SOURCES
-  ${_diff}/comparisons/eigen_oracle.cc ${_diff}/test/eigen_oracle_test.cc ${_diff_main}
-  CACHE INTERNAL "")
-set(TRANSFORMS_DIFFERENTIAL_SUITES mujoco_quaternion mujoco_rotation mujoco_kinematics mujoco_frame eigen_oracle
-  CACHE INTERNAL "Differential suites; each has TRANSFORMS_DIFFERENTIAL_<suite>_SOURCES")
-set(TRANSFORMS_DIFFERENTIAL_LINK ${_diff_link} CACHE INTERNAL "LINK libraries of every differential suite")
-set(TRANSFORMS_DIFFERENTIAL_INCLUDE_DIRS ${_diff_includes} CACHE INTERNAL "Private include dirs of the suites")
-
-foreach(suite IN LISTS TRANSFORMS_DIFFERENTIAL_SUITES)
-  transforms_add_differential_test(differential_${suite}_test ${TRANSFORMS_DIFFERENTIAL_${suite}_SOURCES}
-    LINK ${_diff_link})
-  target_include_directories(differential_${suite}_test PRIVATE ${_diff_includes})
+foreach(suite IN LISTS _diff_suites)
+  transforms_add_differential_test(differential_${suite}_test
+    comparisons/${suite}.cc test/${suite}_test.cc test/differential_main.cc LINK ${_diff_link})
+  target_include_directories(differential_${suite}_test PRIVATE ${_diff}/comparisons ${_diff}/test)
 endforeach()
 
-# The seams and the harness itself (not comparisons; nothing to relink against
-# mutants, which is why they are not in TRANSFORMS_DIFFERENTIAL_SUITES).
+# The seams and the harness itself (not comparisons: nothing to relink against
+# mutants).
 transforms_add_differential_test(differential_eigen_adapter_test test/eigen_adapter_test.cc
   LINK transforms::eigen_adapter NO_MUTANTS)
 transforms_add_differential_test(differential_support_test test/support_test.cc
@@ -94,10 +65,9 @@ set_tests_properties(differential_support_link_check PROPERTIES LABELS different
 # The whole set in one process, timed: the million-sample measurement (a tool,
 # not a timed test) and the one report covering every comparison. The smoke
 # test only proves it runs and agrees, on few samples.
-find_package(Threads REQUIRED)
-add_executable(differential_run tools/differential_run.cc
-  comparisons/mujoco_quaternion.cc comparisons/mujoco_rotation.cc comparisons/mujoco_kinematics.cc
-  comparisons/mujoco_frame.cc comparisons/eigen_oracle.cc)
+list(TRANSFORM _diff_suites PREPEND comparisons/ OUTPUT_VARIABLE _diff_comparisons)
+list(TRANSFORM _diff_comparisons APPEND .cc)
+add_executable(differential_run tools/differential_run.cc ${_diff_comparisons})
 target_include_directories(differential_run PRIVATE ${_diff}/comparisons)
 target_link_libraries(differential_run PRIVATE transforms::transforms ${_diff_link} CLI11::CLI11 Threads::Threads)
 transforms_set_warnings(differential_run)

@@ -16,17 +16,11 @@ function(properties_one_test_per_law suite)
   set_tests_properties(${suite} PROPERTIES DISABLED TRUE)
 endfunction()
 
-transforms_add_property_test(properties_quaternion quaternion_properties.cc)
-transforms_add_property_test(properties_vector vector_properties.cc)
-transforms_add_property_test(properties_rotation rotation_properties.cc)
-transforms_add_property_test(properties_lie lie_properties.cc)
-transforms_add_property_test(properties_kinematics kinematics_properties.cc)
-transforms_add_property_test(properties_frame frame_properties.cc)
+foreach(unit IN ITEMS quaternion vector rotation lie kinematics frame)
+  transforms_add_property_test(properties_${unit} ${unit}_properties.cc)
+  properties_one_test_per_law(properties_${unit})
+endforeach()
 
 # The generators' own checks: what they draw, how they shrink, how they print.
 transforms_add_property_test(properties_generators generators_test.cc)
-
-foreach(suite IN ITEMS properties_quaternion properties_vector properties_rotation properties_lie
-                       properties_kinematics properties_frame properties_generators)
-  properties_one_test_per_law(${suite})
-endforeach()
+properties_one_test_per_law(properties_generators)

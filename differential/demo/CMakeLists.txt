@@ -1,7 +1,5 @@
 # transforms_demo: the chapter's transforms.py demo as a command (issue 7).
 # See README.md in this folder.
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
 include(GNUInstallDirs)
 
 # Everything but the command line, so that tests can call it directly.
