@@ -18,10 +18,12 @@ string(STRIP "${_bench_flags}" _bench_flags)
 target_compile_definitions(bench_rotation PRIVATE
   TRANSFORMS_BENCH_BUILD="${_bench_build}" TRANSFORMS_BENCH_FLAGS="${_bench_flags}")
 
-# The report: benchmark JSON in, ratio table and SVG plot out (no python).
+# The report: benchmark JSON in, ratio table and SVG plot out (no python). The
+# plot is written with the demo's SVG writer (differential/demo/svg).
 add_library(transforms_bench_report STATIC report/report.cc report/svg_plot.cc)
 target_include_directories(transforms_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
 target_link_libraries(transforms_bench_report PUBLIC transforms::transforms nlohmann_json::nlohmann_json)
+target_link_libraries(transforms_bench_report PRIVATE transforms::svg)
 transforms_set_warnings(transforms_bench_report)
 
 add_executable(bench_report report/bench_report.cc)

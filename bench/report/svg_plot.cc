@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "report.h"
+#include "transforms_svg/svg.h"
 
 namespace transforms::bench {
 namespace {
@@ -41,37 +42,10 @@ constexpr Style kStyles[] = {
     {"BM_RotateVectorsSoa", "rotate_vectors, SoA (ours, batch)", "#1f77b4", "", 3.0},
 };
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
+using svg::Point;
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
-std::string text(double x, double y, const std::string& s, const char* extra = "") {
-  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" " + extra + ">" + escape(s) + "</text>\n";
-}
-
-std::string line(double x1, double y1, double x2, double y2, const char* style) {
-  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" +
-         num(y2) + "\" " + style + "/>\n";
-}
+// Every coordinate of the plot is written with one decimal.
+constexpr int kDecimals = 1;
 
 double x_of(std::int64_t n) {
   return kLeft + kPlotW * (std::log2(static_cast<double>(n)) - kLog2Lo) / (kLog2Hi - kLog2Lo);
@@ -109,172 +83,233 @@ std::string context(const BenchmarkRun& run, const char* key) {
   return it == run.context.end() ? "?" : it->second;
 }
 
-}  // namespace
+// A series the run measured, with the style it is drawn in.
+struct Plotted {
+  const Style* style;
+  Series series;
+};
 
-std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
-  // The y range: the 1-2-5 steps around every plotted value.
-  double lo = 1e300, hi = 0;
-  std::vector<std::pair<const Style*, Series>> plotted;
-  for (const Style& s : kStyles) {
-    Series series_s = series(run, s.name);
-    if (series_s.points.empty()) continue;
-    for (const auto& [n, v] : series_s.points) {
-      static_cast<void>(n);
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    plotted.emplace_back(&s, std::move(series_s));
+std::vector<Plotted> plotted_series(const BenchmarkRun& run) {
+  std::vector<Plotted> plotted;
+  for (const Style& style : kStyles) {
+    Series s = series(run, style.name);
+    if (!s.points.empty()) plotted.push_back(Plotted{&style, std::move(s)});
   }
-  if (plotted.empty()) lo = 1e6, hi = 1e9;
-  // Headroom above the fastest point for the crossover labels.
-  const double y_lo = std::log10(step_below(lo)), y_hi = std::log10(step_above(1.3 * hi));
-  const auto y_of = [&](double v) {
-    return kTop + kPlotH * (1.0 - (std::log10(v) - y_lo) / (y_hi - y_lo));
-  };
+  return plotted;
+}
 
-  std::string svg;
-  svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(kWidth) + "\" height=\"" +
-         num(kHeight) + "\" viewBox=\"0 0 " + num(kWidth) + " " + num(kHeight) +
-         "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
-  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += text(kLeft, 28, "One rotation applied to N vectors: throughput (" + label + " build)",
-              "font-size=\"17\" font-weight=\"bold\"");
-  svg += text(kLeft, 48,
-              context(run, "cpu_model") + ", " + context(run, "num_cpus") + " CPUs (" +
-                  context(run, "host_name") + "), " + context(run, "date") + "; median of " +
-                  std::to_string(run.repetitions) +
-                  (run.repetitions == 1 ? " repetition" : " repetitions") +
-                  "; load average at start " + context(run, "load_avg"),
-              "font-size=\"11\" fill=\"#555\"");
-  svg += text(kLeft, 63, "flags: " + context(run, "transforms_cxx_flags") + "; higher is better",
-              "font-size=\"11\" fill=\"#555\"");
+// The y axis: log10 of items per second over the 1-2-5 steps around every
+// plotted value, with headroom above the fastest point for the crossover tags.
+class YScale {
+ public:
+  explicit YScale(const std::vector<Plotted>& plotted) {
+    double lo = 1e300, hi = 0;
+    for (const Plotted& p : plotted) {
+      for (const auto& [n, v] : p.series.points) {
+        static_cast<void>(n);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    if (plotted.empty()) lo = 1e6, hi = 1e9;
+    lo_ = std::log10(step_below(lo));
+    hi_ = std::log10(step_above(1.3 * hi));
+  }
+  double operator()(double v) const {
+    return kTop + kPlotH * (1.0 - (std::log10(v) - lo_) / (hi_ - lo_));
+  }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
 
-  // Grid and ticks. x: every power of two, labelled every second one.
+ private:
+  double lo_ = 0.0, hi_ = 1.0;
+};
+
+// The title and the two lines saying where and how the run was measured.
+void draw_heading(svg::Document& svg, const BenchmarkRun& run, const std::string& label) {
+  svg.text(Point{kLeft, 28}, "One rotation applied to N vectors: throughput (" + label + " build)",
+           "font-size=\"17\" font-weight=\"bold\"");
+  svg.text(Point{kLeft, 48},
+           context(run, "cpu_model") + ", " + context(run, "num_cpus") + " CPUs (" +
+               context(run, "host_name") + "), " + context(run, "date") + "; median of " +
+               std::to_string(run.repetitions) +
+               (run.repetitions == 1 ? " repetition" : " repetitions") +
+               "; load average at start " + context(run, "load_avg"),
+           "font-size=\"11\" fill=\"#555\"");
+  svg.text(Point{kLeft, 63},
+           "flags: " + context(run, "transforms_cxx_flags") + "; higher is better",
+           "font-size=\"11\" fill=\"#555\"");
+}
+
+// Grid, ticks, the plot's frame and the axis titles. x: every power of two,
+// labelled every second one; y: 1, 2, 5 per decade, within the range.
+void draw_axes(svg::Document& svg, const YScale& y_of) {
   for (int k = 0; k <= kMaxLog2N; ++k) {
     const double x = x_of(std::int64_t{1} << k);
-    svg += line(x, kTop, x, kTop + kPlotH, k % 2 == 0 ? "stroke=\"#ddd\"" : "stroke=\"#f0f0f0\"");
+    svg.line(Point{x, kTop}, Point{x, kTop + kPlotH},
+             k % 2 == 0 ? "stroke=\"#ddd\"" : "stroke=\"#f0f0f0\"");
     if (k % 2 == 0) {
-      svg += text(x, kTop + kPlotH + 18, std::to_string(std::int64_t{1} << k),
-                  "text-anchor=\"middle\"");
+      svg.text(Point{x, kTop + kPlotH + 18}, std::to_string(std::int64_t{1} << k),
+               "text-anchor=\"middle\"");
     }
   }
-  // y: 1, 2, 5 per decade, within the range.
-  for (double d = std::floor(y_lo); d <= y_hi; d += 1) {
+  // (The 1e-9 keeps a step that lies on the range's end up to rounding.)
+  for (double d = std::floor(y_of.lo()); d <= y_of.hi(); d += 1) {
     for (double m : {1.0, 2.0, 5.0}) {
       const double v = m * std::pow(10.0, d);
-      if (std::log10(v) < y_lo - 1e-9) continue;
-      if (std::log10(v) > y_hi + 1e-9) break;
+      if (std::log10(v) < y_of.lo() - 1e-9) continue;
+      if (std::log10(v) > y_of.hi() + 1e-9) break;
       const double y = y_of(v);
-      svg += line(kLeft, y, kLeft + kPlotW, y, m == 1.0 ? "stroke=\"#ccc\"" : "stroke=\"#eee\"");
-      svg += text(kLeft - 6, y + 4, rate_label(v), "text-anchor=\"end\"");
+      svg.line(Point{kLeft, y}, Point{kLeft + kPlotW, y},
+               m == 1.0 ? "stroke=\"#ccc\"" : "stroke=\"#eee\"");
+      svg.text(Point{kLeft - 6, y + 4}, rate_label(v), "text-anchor=\"end\"");
     }
   }
-  svg += "<rect x=\"" + num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(kPlotW) +
-         "\" height=\"" + num(kPlotH) + "\" fill=\"none\" stroke=\"#333\"/>\n";
-  svg += text(kLeft + kPlotW / 2, kHeight - 22, "N, vectors rotated by one quaternion (log scale)",
-              "text-anchor=\"middle\" font-size=\"13\"");
-  svg += "<text transform=\"translate(20," + num(kTop + kPlotH / 2) +
-         ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13\">throughput, vectors per second "
-         "(log scale)</text>\n";
+  svg.rect(Point{kLeft, kTop}, kPlotW, kPlotH, "fill=\"none\" stroke=\"#333\"");
+  svg.text(Point{kLeft + kPlotW / 2, kHeight - 22},
+           "N, vectors rotated by one quaternion (log scale)",
+           "text-anchor=\"middle\" font-size=\"13\"");
+  svg.raw("<text transform=\"translate(20," + svg.number(kTop + kPlotH / 2) +
+          ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13\">throughput, vectors per second "
+          "(log scale)</text>\n");
+}
 
-  // N = 256, where the goals are stated.
-  svg += line(x_of(256), kTop, x_of(256), kTop + kPlotH,
-              "stroke=\"#bbb\" stroke-width=\"6\" opacity=\"0.35\"");
-  svg +=
-      text(x_of(256) + 5, kTop + kPlotH - 6, "N = 256 (goals)", "font-size=\"10\" fill=\"#777\"");
+// N = 256, where the goals are stated: a wide pale band.
+void draw_goal_band(svg::Document& svg) {
+  svg.line(Point{x_of(256), kTop}, Point{x_of(256), kTop + kPlotH},
+           "stroke=\"#bbb\" stroke-width=\"6\" opacity=\"0.35\"");
+  svg.text(Point{x_of(256) + 5, kTop + kPlotH - 6}, "N = 256 (goals)",
+           "font-size=\"10\" fill=\"#777\"");
+}
 
-  // Crossovers.
-  struct Marker {
-    const char* sandwich;
-    const char* matrix;
-    const char* what;
-    const char* color;
-  };
-  const Marker markers[] = {
-      {"BM_RotateVectorPerVector", "BM_QuatToMatrixOnceThenRotate", "matrix once ≥ rotate_vector",
-       "#d62728"},
-      {"BM_RotateVectorFastPerVector", "BM_QuatToMatrixOnceThenRotate",
-       "matrix once ≥ rotate_vector_fast", "#ff7f0e"},
-      {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix", "batch: kMatrix ≥ kSandwich",
-       "#1f77b4"},
-  };
-  // In the plot, a dashed line and a short tag "N = 12" at its top (drawn over
-  // the series, with a white halo, so that no line crosses the text); the
-  // sentence goes in the legend panel, where nothing is drawn.
-  std::string marker_tags;
-  std::vector<std::pair<const Marker*, std::optional<std::int64_t>>> found;
-  constexpr const char* kHalo = "stroke=\"white\" stroke-width=\"4\" paint-order=\"stroke\" ";
-  int marker_row = 0;
-  for (const Marker& m : markers) {
+// A crossover the plot marks: where the matrix path catches up.
+struct Marker {
+  const char* sandwich;
+  const char* matrix;
+  const char* what;
+  const char* color;
+};
+
+constexpr Marker kMarkers[] = {
+    {"BM_RotateVectorPerVector", "BM_QuatToMatrixOnceThenRotate", "matrix once ≥ rotate_vector",
+     "#d62728"},
+    {"BM_RotateVectorFastPerVector", "BM_QuatToMatrixOnceThenRotate",
+     "matrix once ≥ rotate_vector_fast", "#ff7f0e"},
+    {"BM_RotateVectorsSoaSandwich", "BM_RotateVectorsSoaMatrix", "batch: kMatrix ≥ kSandwich",
+     "#1f77b4"},
+};
+
+// A marker whose two series the run measured, and its crossover (if any).
+struct Crossing {
+  const Marker* marker;
+  std::optional<std::int64_t> n;
+};
+
+std::vector<Crossing> crossings(const BenchmarkRun& run) {
+  std::vector<Crossing> found;
+  for (const Marker& m : kMarkers) {
     const Series s = series(run, m.sandwich), mat = series(run, m.matrix);
     if (s.points.empty() || mat.points.empty()) continue;
-    const auto n = crossover(s, mat);
-    found.emplace_back(&m, n);
-    if (!n) continue;
-    const double x = x_of(*n);
-    svg += line(
-        x, kTop, x, kTop + kPlotH,
-        (std::string("stroke=\"") + m.color + "\" stroke-width=\"1.5\" stroke-dasharray=\"5 4\"")
-            .c_str());
-    marker_tags +=
-        text(x + 4, kTop + 14 + 14 * marker_row++, "N = " + std::to_string(*n),
-             (std::string(kHalo) + "font-size=\"11\" font-weight=\"bold\" fill=\"" + m.color + "\"")
-                 .c_str());
+    found.push_back(Crossing{&m, crossover(s, mat)});
   }
+  return found;
+}
 
-  // The series.
-  for (const auto& [style, s] : plotted) {
-    std::string points;
-    for (const auto& [n, v] : s.points) points += num(x_of(n)) + "," + num(y_of(v)) + " ";
-    svg += std::string("<polyline fill=\"none\" stroke=\"") + style->color + "\" stroke-width=\"" +
-           num(style->width) + "\"" +
-           (style->dash[0] ? std::string(" stroke-dasharray=\"") + style->dash + "\""
-                           : std::string()) +
-           " points=\"" + points + "\"/>\n";
-    for (const auto& [n, v] : s.points) {
-      svg += "<circle cx=\"" + num(x_of(n)) + "\" cy=\"" + num(y_of(v)) + "\" r=\"2.2\" fill=\"" +
-             style->color + "\"/>\n";
+// In the plot, a dashed line at each crossover (drawn under the series) ...
+void draw_crossover_lines(svg::Document& svg, const std::vector<Crossing>& found) {
+  for (const Crossing& c : found) {
+    if (!c.n) continue;
+    const double x = x_of(*c.n);
+    svg.line(Point{x, kTop}, Point{x, kTop + kPlotH},
+             std::string("stroke=\"") + c.marker->color +
+                 "\" stroke-width=\"1.5\" stroke-dasharray=\"5 4\"");
+  }
+}
+
+// ... and a short tag "N = 12" at its top, drawn over the series with a white
+// halo, so that no line crosses the text; the sentence goes in the legend.
+void draw_crossover_tags(svg::Document& svg, const std::vector<Crossing>& found) {
+  constexpr const char* kHalo = "stroke=\"white\" stroke-width=\"4\" paint-order=\"stroke\" ";
+  int row = 0;
+  for (const Crossing& c : found) {
+    if (!c.n) continue;
+    svg.text(Point{x_of(*c.n) + 4, kTop + 14 + 14 * row++}, "N = " + std::to_string(*c.n),
+             std::string(kHalo) + "font-size=\"11\" font-weight=\"bold\" fill=\"" +
+                 c.marker->color + "\"");
+  }
+}
+
+// A series' stroke: colour, width and dashes.
+std::string series_stroke(const Style& style) {
+  return std::string("stroke=\"") + style.color + "\" stroke-width=\"" +
+         svg::fixed(style.width, kDecimals) + "\"" +
+         (style.dash[0] ? std::string(" stroke-dasharray=\"") + style.dash + "\"" : std::string());
+}
+
+void draw_series(svg::Document& svg, const std::vector<Plotted>& plotted, const YScale& y_of) {
+  for (const Plotted& p : plotted) {
+    std::vector<Point> points;
+    for (const auto& [n, v] : p.series.points) points.push_back(Point{x_of(n), y_of(v)});
+    svg.polyline(points, "fill=\"none\" " + series_stroke(*p.style));
+    for (const Point& point : points) {
+      svg.circle(point, 2.2, std::string("fill=\"") + p.style->color + "\"");
     }
   }
+}
 
-  svg += marker_tags;
-
-  // Legend, in the order of the speed at N = 256 (fastest first), so it reads
-  // like the plot's right-hand side.
+// The legend panel: the paths in the order of their speed at N = 256
+// (fastest first), so it reads like the plot's right-hand side, then the
+// crossovers in words.
+void draw_legend(svg::Document& svg, const std::vector<Plotted>& plotted,
+                 const std::vector<Crossing>& found) {
   std::vector<std::pair<double, const Style*>> order;
-  for (const auto& [style, s] : plotted) order.emplace_back(s.at(256).value_or(0.0), style);
+  for (const Plotted& p : plotted) order.emplace_back(p.series.at(256).value_or(0.0), p.style);
   std::sort(order.begin(), order.end(),
             [](const auto& a, const auto& b) { return a.first > b.first; });
   const double lx = kLeft + kPlotW + 18;
   double ly = kTop + 8;
-  svg += text(lx, ly, "path (at N = 256)", "font-weight=\"bold\"");
+  svg.text(Point{lx, ly}, "path (at N = 256)", "font-weight=\"bold\"");
   for (const auto& [v, style] : order) {
     ly += 22;
-    svg += std::string("<line x1=\"") + num(lx) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" +
-           num(lx + 28) + "\" y2=\"" + num(ly - 4) + "\" stroke=\"" + style->color +
-           "\" stroke-width=\"" + num(style->width) + "\"" +
-           (style->dash[0] ? std::string(" stroke-dasharray=\"") + style->dash + "\""
-                           : std::string()) +
-           "/>\n";
-    svg += text(lx + 34, ly, style->label);
-    svg += text(lx + 34, ly + 12, v > 0 ? rate_label(v, 3) + " vectors/s" : "",
-                "font-size=\"10\" fill=\"#666\"");
+    svg.line(Point{lx, ly - 4}, Point{lx + 28, ly - 4}, series_stroke(*style));
+    svg.text(Point{lx + 34, ly}, style->label, "");
+    svg.text(Point{lx + 34, ly + 12}, v > 0 ? rate_label(v, 3) + " vectors/s" : "",
+             "font-size=\"10\" fill=\"#666\"");
     ly += 8;
   }
-  // The crossovers, in words.
   ly += 30;
-  svg += text(lx, ly, "crossover (dashed lines)", "font-weight=\"bold\"");
-  for (const auto& [m, n] : found) {
+  svg.text(Point{lx, ly}, "crossover (dashed lines)", "font-weight=\"bold\"");
+  for (const Crossing& c : found) {
     ly += 17;
-    svg +=
-        text(lx, ly,
-             std::string(m->what) + (n ? " from N = " + std::to_string(*n) : ": never in 1..65536"),
-             (std::string("font-size=\"11\" fill=\"") + m->color + "\"").c_str());
+    svg.text(Point{lx, ly},
+             std::string(c.marker->what) +
+                 (c.n ? " from N = " + std::to_string(*c.n) : ": never in 1..65536"),
+             std::string("font-size=\"11\" fill=\"") + c.marker->color + "\"");
   }
-  svg += text(lx, ly + 17, "(ahead at that N and the next two)", "font-size=\"10\" fill=\"#666\"");
-  svg += "</svg>\n";
-  return svg;
+  svg.text(Point{lx, ly + 17}, "(ahead at that N and the next two)",
+           "font-size=\"10\" fill=\"#666\"");
+}
+
+}  // namespace
+
+std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
+  const std::vector<Plotted> plotted = plotted_series(run);
+  const YScale y_of(plotted);
+  const std::vector<Crossing> found = crossings(run);
+
+  svg::Document svg(kDecimals);
+  svg.begin(svg.number(kWidth), svg.number(kHeight),
+            "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\"");
+  svg.background("white");
+  draw_heading(svg, run, label);
+  draw_axes(svg, y_of);
+  draw_goal_band(svg);
+  draw_crossover_lines(svg, found);
+  draw_series(svg, plotted, y_of);
+  draw_crossover_tags(svg, found);
+  draw_legend(svg, plotted, found);
+  svg.end();
+  return svg.str();
 }
 
 }  // namespace transforms::bench

@@ -2,12 +2,23 @@
 # See README.md in this folder.
 include(GNUInstallDirs)
 
+# The SVG writer: the picture's, shared with the benchmark plot (bench/report).
+# It lives here because the picture is its main user and differential/ is
+# configured before bench/; it needs nothing but the standard library.
+add_library(transforms_svg STATIC svg/svg.cc)
+add_library(transforms::svg ALIAS transforms_svg)
+target_include_directories(transforms_svg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/svg/include)
+target_compile_features(transforms_svg PUBLIC cxx_std_20)
+transforms_set_warnings(transforms_svg)
+transforms_add_unit_test(demo_svg_test svg/svg_test.cc LINK transforms::svg NO_MUTANTS)
+
 # Everything but the command line, so that tests can call it directly.
 add_library(transforms_demo_core STATIC
   src/metrics.cc src/output_files.cc src/picture.cc src/scene.cc)
 target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(transforms_demo_core PUBLIC
   transforms::transforms transforms::mujoco_adapter nlohmann_json::nlohmann_json)
+target_link_libraries(transforms_demo_core PRIVATE transforms::svg)
 transforms_set_warnings(transforms_demo_core)
 
 add_executable(transforms_demo src/main.cc src/options.cc)
