@@ -1,7 +1,7 @@
 #!/bin/sh
 # ci/bench.sh: measure the rotation benchmarks and write the report.
 #
-#   ci/bench.sh [--quick] [--builds "default native"] [--out DIR] [--update-readme]
+#   ci/bench.sh [--quick] [--builds "default native"] [--out DIR]
 #
 # For each build: configure it if it has no CMake cache yet, build
 # bench_rotation and bench_report, run the benchmark, then write to DIR
@@ -16,9 +16,8 @@
 #   --quick          one short repetition per benchmark: proves the pipeline
 #                    (about a minute); the numbers are not for quoting.
 #   --builds LIST    which builds, default "default native".
-#   --out DIR        where the results go, default bench/results.
-#   --update-readme  also copy each ratios-<build>.md into bench/README.md,
-#                    between <!-- bench:<build>:begin --> and <!-- bench:<build>:end -->.
+#   --out DIR        where the results go, default bench/results (bench/README.md
+#                    links the files there).
 # Environment: TRANSFORMS_BENCH_BUILD_ROOT (default: the repository root) holds
 # the build folders; TRANSFORMS_BENCH_ARGS adds Google Benchmark flags.
 #
@@ -33,14 +32,12 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 builds="default native"
 out="$root/bench/results"
 quick=0
-update_readme=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --builds) builds="$2"; shift ;;
     --out) out="$2"; shift ;;
-    --update-readme) update_readme=1 ;;
-    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
     *) echo "ci/bench.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -80,20 +77,4 @@ for build in $builds; do
   done
   echo "== $build: wrote $out/bench-$build.json, ratios-$build.md, throughput-$build.svg" >&2
 
-  if [ "$update_readme" -eq 1 ]; then
-    readme="$root/bench/README.md"
-    begin="<!-- bench:$build:begin -->"
-    end="<!-- bench:$build:end -->"
-    if ! grep -q "^$begin\$" "$readme" || ! grep -q "^$end\$" "$readme"; then
-      echo "ci/bench.sh: $readme has no $begin ... $end block" >&2
-      exit 1
-    fi
-    awk -v begin="$begin" -v end="$end" -v table="$out/ratios-$build.md" '
-      $0 == begin { print; while ((getline line < table) > 0) print line; skipping = 1; next }
-      $0 == end { skipping = 0 }
-      !skipping { print }
-    ' "$readme" >"$tmp/README.md"
-    cp "$tmp/README.md" "$readme.partial" && mv "$readme.partial" "$readme"
-    echo "== $build: updated $readme" >&2
-  fi
 done
