@@ -49,6 +49,7 @@ std::string frame_token(const Frame& f) { return Text<Frame>::token(f); }
 
 // ---- inverse --------------------------------------------------------------------------
 
+// Cannot catch compose and inverse wrong consistently.
 TRANSFORMS_PROPERTY(Frame, ComposeWithInverseIsIdentity, (const Frame& a_from_b)) {
   const Frame a_from_a = a_from_b.compose(a_from_b.inverse());
   const double scale = length(a_from_b.translation());
@@ -122,6 +123,7 @@ TRANSFORMS_PROPERTY(Frame, ComposeActsInOrder,
                  });
 }
 
+// Cannot catch a reversed compose (its inverse reverses too).
 TRANSFORMS_PROPERTY(Frame, InverseOfComposeIsReversedInverses,
                     (const Frame& a_from_b, const Frame& b_from_c)) {
   const Frame c_from_a = a_from_b.compose(b_from_c).inverse();

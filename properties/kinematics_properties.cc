@@ -45,6 +45,7 @@ constexpr double kHalfTurnTol = 8 * kEps;
 /// (~1 eps of |w| each), and the dot product with q cancels to ~2 eps of |w|.
 constexpr double kTangentTol = 2 * kEps;
 
+// Cannot catch the wrap for w < 0 (exp gives w >= 0; next law).
 TRANSFORMS_PROPERTY(QuatToVel, InvertsExp, (const RotationVector& r, const TimeStep& step)) {
   const Quaternion q = exp_of(r.r);
   const Vec3 vel = quat_to_vel(q, step.dt);
@@ -90,6 +91,7 @@ TRANSFORMS_PROPERTY(QuatIntegrate, MatchesExponential,
                  });
 }
 
+// Cannot catch a wrong factor (next law).
 TRANSFORMS_PROPERTY(DerivQuat, IsTangentToTheUnitSphere, (const Quaternion& q, const Vec3& w)) {
   // |q| = 1 for all time means d|q|^2/dt = 2 q . dq/dt = 0.
   const Quaternion dq = deriv_quat(q, w);

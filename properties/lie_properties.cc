@@ -38,6 +38,7 @@ constexpr double kInvarianceTol = 10 * kEps;
 
 // ---- exp and log ------------------------------------------------------------------
 
+// Cannot catch log and exp wrong consistently.
 TRANSFORMS_PROPERTY(QuatExp, LogInvertsExp, (const RotationVector& r)) {
   const Quaternion q = quat_exp(r.r);
   require_unit("exp(r)", q);
@@ -47,6 +48,7 @@ TRANSFORMS_PROPERTY(QuatExp, LogInvertsExp, (const RotationVector& r)) {
   });
 }
 
+// Cannot catch the long way round (exp of it is q again; next law).
 TRANSFORMS_PROPERTY(QuatLog, ExpInvertsLog, (const Quaternion& q)) {
   const Vec3 r = quat_log(q);
   const Quaternion back = quat_exp(r);
@@ -69,6 +71,7 @@ TRANSFORMS_PROPERTY(QuatLog, SameForAntipodes, (const Quaternion& q)) {
 
 // ---- slerp ----------------------------------------------------------------------------
 
+// Cannot catch a wrong path between the ends (next law).
 TRANSFORMS_PROPERTY(Slerp, HitsEndpoints, (const RotationPair& p)) {
   const Quaternion start = slerp(p.a, p.b, 0.0);
   const Quaternion end = slerp(p.a, p.b, 1.0);
@@ -78,6 +81,7 @@ TRANSFORMS_PROPERTY(Slerp, HitsEndpoints, (const RotationPair& p)) {
                  [&] { return "slerp(a, b, 1) = " + quaternion_token(end); });
 }
 
+// Cannot catch a constant-speed walk along the wrong great circle of the same length.
 TRANSFORMS_PROPERTY(Slerp, TurnsAtConstantSpeed,
                     (const RotationPair& p, const Fraction& s, const Fraction& t)) {
   // The angle walked between parameters s and t is |s - t| times the whole
@@ -106,6 +110,7 @@ TRANSFORMS_PROPERTY(AngularDistance, SameForAntipodes, (const RotationPair& p)) 
   });
 }
 
+// Cannot catch a distance that is invariant but wrongly scaled.
 TRANSFORMS_PROPERTY(AngularDistance, InvariantUnderCommonRotation,
                     (const RotationPair& p, const Quaternion& c)) {
   const Quaternion ca = quat_multiply(c, p.a);

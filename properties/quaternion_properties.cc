@@ -48,18 +48,21 @@ constexpr double kNormalizeTol = 6 * kEps;
 
 // ---- the Hamilton product -------------------------------------------------------------
 
+// Cannot catch a product that is unit but wrong (b a for a b).
 TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion& b)) {
   const Quaternion ab = quat_multiply(a, b);
   REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length4(ab) - 1.0), kProductNormTol,
                  [&] { return "a b = " + quaternion_token(ab); });
 }
 
+// Cannot catch a conjugate and product that are wrong together in a way that still cancels.
 TRANSFORMS_PROPERTY(QuatMultiply, TimesConjugateIsIdentity, (const Quaternion& q)) {
   const Quaternion product = quat_multiply(q, quat_conjugate(q));
   REQUIRE_WITHIN("max |q q* - identity|", max_abs_diff(product, Quaternion::identity()),
                  kInverseTol, [&] { return "q q* = " + quaternion_token(product); });
 }
 
+// Cannot catch an associative wrong product (b a for a b).
 TRANSFORMS_PROPERTY(QuatMultiply, IsAssociative,
                     (const Quaternion& a, const Quaternion& b, const Quaternion& c)) {
   const Quaternion left = quat_multiply(quat_multiply(a, b), c);
@@ -69,6 +72,7 @@ TRANSFORMS_PROPERTY(QuatMultiply, IsAssociative,
   });
 }
 
+// Cannot catch errors confined to products of two non-identity quaternions.
 TRANSFORMS_PROPERTY(QuatMultiply, IdentityIsNeutral, (const Quaternion& q)) {
   // Exact: every product with a 1 or a 0 is exact, and adding exact zeros
   // changes nothing (including q's subnormal components).
@@ -80,6 +84,7 @@ TRANSFORMS_PROPERTY(QuatMultiply, IdentityIsNeutral, (const Quaternion& q)) {
                  [&] { return "q 1 = " + quaternion_token(right); });
 }
 
+// Cannot say which non-commutative product is right.
 TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Quaternion& b)) {
   // Claim (false): a b == b a for all rotations. The smallest refutation
   // shrinking finds reads like "90 deg about +x, 90 deg about +y".
@@ -94,6 +99,8 @@ TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Qua
 
 // ---- the conjugate ------------------------------------------------------------------------
 
+// Cannot catch a conjugate off by the sign of all four components (mutant conjugate-flips-w passes:
+// -q* rotates like q*).
 TRANSFORMS_PROPERTY(QuatConjugate, UndoesRotation, (const Quaternion& q, const Vec3& v)) {
   const Vec3 there = rotate_vector(q, v);
   const Vec3 back = rotate_vector(quat_conjugate(q), there);
@@ -104,6 +111,7 @@ TRANSFORMS_PROPERTY(QuatConjugate, UndoesRotation, (const Quaternion& q, const V
 
 // ---- normalization ----------------------------------------------------------------------
 
+// Cannot catch a normalize that returns its input unchanged (idempotent too; the next law does).
 TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
   const Quaternion once = normalize(input.q);
   const Quaternion twice = normalize(once);
@@ -114,6 +122,7 @@ TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
                  });
 }
 
+// Cannot catch anything above 1e150, where the generators stop (kUsableNormMax).
 TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& input)) {
   const Quaternion got = normalize(input.q);
   const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
@@ -123,6 +132,7 @@ TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& i
   });
 }
 
+// Cannot probe the threshold itself (1e-15, where rounding may decide).
 TRANSFORMS_PROPERTY(Normalize, TinyBecomesIdentity, (const TinyQuaternion& input)) {
   // Documented (mju_normalize4's rule): below kMinNorm there is no direction
   // to keep, and the answer is exactly the identity.
@@ -130,6 +140,7 @@ TRANSFORMS_PROPERTY(Normalize, TinyBecomesIdentity, (const TinyQuaternion& input
   require(got == Quaternion::identity(), [&] { return "normalize(q) = " + quaternion_token(got); });
 }
 
+// Cannot check the message's wording beyond its prefix.
 TRANSFORMS_PROPERTY(NormalizeChecked, RejectsZeroAndNonFinite, (const BadQuaternion& input)) {
   const Result<Quaternion> got = normalize_checked(input.q);
   require(!got.ok(), [&] { return "accepted, returning " + quaternion_token(got.value()); });
@@ -153,6 +164,7 @@ TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuatern
 
 // ---- the canonical sign ------------------------------------------------------------------
 
+// Cannot catch a canonical that picks the wrong one of the two consistently (the next law does).
 TRANSFORMS_PROPERTY(Canonical, SameForAntipodes, (const Quaternion& q)) {
   // Exact: canonical only negates, and negation is exact.
   const Quaternion from_q = canonical(q);

@@ -72,12 +72,14 @@ constexpr Vec3 kZ{0.0, 0.0, 1.0};
 
 // ---- quaternion to matrix ---------------------------------------------------------
 
+// Cannot catch a reflection (next law) or the wrong rotation.
 TRANSFORMS_PROPERTY(QuatToMatrix, IsOrthonormal, (const Quaternion& q)) {
   const Mat3 r = quat_to_matrix(q);
   const Mat3 rrt = product(r, transposed(r));
   REQUIRE_WITHIN("max |R R^T - I|", max_abs_diff(rrt, Mat3::identity()), kOrthonormalTol);
 }
 
+// Cannot catch a proper rotation that is the wrong one.
 TRANSFORMS_PROPERTY(QuatToMatrix, HasDeterminantOne, (const Quaternion& q)) {
   // An orthonormal matrix with determinant -1 is a reflection, not a rotation.
   const double det = determinant(quat_to_matrix(q));
@@ -85,6 +87,7 @@ TRANSFORMS_PROPERTY(QuatToMatrix, HasDeterminantOne, (const Quaternion& q)) {
                  [&] { return "det R = " + number_token(det); });
 }
 
+// Cannot catch a matrix and product that are wrong consistently (e.g. both reversed).
 TRANSFORMS_PROPERTY(QuatToMatrix, IsMultiplicative, (const Quaternion& a, const Quaternion& b)) {
   const Quaternion ab = quat_multiply(a, b);
   require_unit("a b", ab);
@@ -104,12 +107,15 @@ TRANSFORMS_PROPERTY(QuatToMatrix, SameForAntipodes, (const Quaternion& q)) {
 
 // ---- matrix to quaternion -----------------------------------------------------------
 
+// Cannot catch a missing normalization (exact rotation matrices are orthonormal to rounding; next
+// law).
 TRANSFORMS_PROPERTY(MatrixToQuat, InvertsQuatToMatrix, (const Quaternion& q)) {
   const Quaternion back = matrix_to_quat(quat_to_matrix(q));
   REQUIRE_WITHIN("max |matrix_to_quat(R(q)) -+ q|", rotation_diff(back, q), kMatrixToQuatTol,
                  [&] { return "matrix_to_quat(R(q)) = " + quaternion_token(back); });
 }
 
+// Cannot say whether the quaternion is the nearest one.
 TRANSFORMS_PROPERTY(MatrixToQuat, ReturnsAUnitQuaternion, (const NearRotationMatrix& m)) {
   // Documented: a nearly orthonormal matrix still gives a unit quaternion
   // (normalized at the end, as mju_mat2Quat does).
@@ -128,12 +134,14 @@ TRANSFORMS_PROPERTY(RotateVector, SameForAntipodes, (const Quaternion& q, const 
   REQUIRE_WITHIN("max |rotate(-q, v) - rotate(q, v)|", max_abs_diff(by_minus_q, by_q), kExact);
 }
 
+// Cannot catch any other rotation, or a reflection.
 TRANSFORMS_PROPERTY(RotateVector, PreservesLength, (const Quaternion& q, const Vec3& v)) {
   const Vec3 rv = rotate_vector(q, v);
   REQUIRE_WITHIN("| |R v| - |v| |", std::fabs(length(rv) - length(v)), kLengthTol * length(v),
                  [&] { return "R v = " + vector_token(rv); });
 }
 
+// Cannot catch a reflection or the wrong rotation.
 TRANSFORMS_PROPERTY(RotateVector, PreservesDotProduct,
                     (const Quaternion& q, const Vec3& v, const Vec3& w)) {
   const double before = dot(v, w);
@@ -143,6 +151,7 @@ TRANSFORMS_PROPERTY(RotateVector, PreservesDotProduct,
       [&] { return "v . w = " + number_token(before) + ", R v . R w = " + number_token(after); });
 }
 
+// Cannot catch the wrong rotation.
 TRANSFORMS_PROPERTY(RotateVector, PreservesCrossProduct,
                     (const Quaternion& q, const Vec3& v, const Vec3& w)) {
   // Handedness: a reflection would give R (v x w) = -(R v x R w).
@@ -155,6 +164,7 @@ TRANSFORMS_PROPERTY(RotateVector, PreservesCrossProduct,
                  });
 }
 
+// Cannot catch both paths wrong alike.
 TRANSFORMS_PROPERTY(RotateVector, AgreesWithMatrix, (const Quaternion& q, const Vec3& v)) {
   const Vec3 by_sandwich = rotate_vector(q, v);
   const Vec3 by_matrix = rotate_by_matrix(quat_to_matrix(q), v);
@@ -165,6 +175,7 @@ TRANSFORMS_PROPERTY(RotateVector, AgreesWithMatrix, (const Quaternion& q, const 
                  });
 }
 
+// Cannot catch both wrong alike (the differential suite against MuJoCo can).
 TRANSFORMS_PROPERTY(RotateVectorFast, AgreesWithSandwich, (const Quaternion& q, const Vec3& v)) {
   const Vec3 fast = rotate_vector_fast(q, v);
   const Vec3 sandwich = rotate_vector(q, v);
@@ -183,6 +194,7 @@ TRANSFORMS_PROPERTY(RotateByMatrix, MatchesOurMatrixProduct, (const Quaternion& 
                  [&] { return "rotate_by_matrix(R, v) = " + vector_token(got); });
 }
 
+// Cannot catch both transposed alike.
 TRANSFORMS_PROPERTY(RotateByMatrixTranspose, UndoesRotateByMatrix,
                     (const Quaternion& q, const Vec3& v)) {
   const Mat3 r = quat_to_matrix(q);
@@ -193,6 +205,7 @@ TRANSFORMS_PROPERTY(RotateByMatrixTranspose, UndoesRotateByMatrix,
 
 // ---- building rotations from angles -----------------------------------------------------
 
+// Cannot catch both wrong alike.
 TRANSFORMS_PROPERTY(YawQuaternion, MatchesAxisAngleAboutZ, (const Yaw& yaw)) {
   // Exact: both take cos and sin of the same half angle; multiplying by the
   // axis components 0 and 1 is exact.
@@ -205,6 +218,8 @@ TRANSFORMS_PROPERTY(YawQuaternion, MatchesAxisAngleAboutZ, (const Yaw& yaw)) {
                  });
 }
 
+// Cannot catch a wrong but group-like map (full angle, swapped axis components: both pass;
+// YawQuaternion and QuatIntegrate catch them).
 TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis,
                     (const Axis& axis, const Yaw& a, const Yaw& b)) {
   // Turns about one axis form a one-parameter group: q(a) q(b) = q(a + b).
@@ -219,6 +234,7 @@ TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis,
                  });
 }
 
+// Cannot check that the turn is the shortest one.
 TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input)) {
   const Quaternion q = quat_z_to_vec(input.v);
   require_unit("quat_z_to_vec(v)", q);

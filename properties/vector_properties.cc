@@ -18,6 +18,7 @@ constexpr double kNormalizeTol = 6 * kEps;
 /// three-term sums, ~3 eps if summed in another order.
 constexpr double kMatrixProductTol = 4 * kEps;
 
+// Cannot catch an error in both.
 TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns,
                     (const NearRotationMatrix& a, const NearRotationMatrix& b)) {
   // The inputs are nearly orthonormal matrices built in our own arithmetic, so
@@ -33,6 +34,7 @@ TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatri
                  max_abs_diff(transpose(m.matrix()), transposed(m.matrix())), kExact);
 }
 
+// Cannot catch lengths above 1e150, where the generators stop (kUsableNormMax).
 TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)) {
   const Vec3 got = normalize3(input.v);
   const Vec3 expected = (1.0 / safe_norm(components(input.v))) * input.v;
