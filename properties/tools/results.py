@@ -45,6 +45,8 @@ def cell(text):
 
 def run_unit(build, unit):
     binary = build / "properties" / f"properties_{unit}"
+    if not binary.exists():
+        sys.exit(f"results.py: {binary} is missing: build the property targets first")
     done = subprocess.run([str(binary)], capture_output=True, text=True, env=os.environ)
     if done.returncode != 0:
         sys.exit(f"results.py: {binary} failed (exit {done.returncode}); run it to see why")
