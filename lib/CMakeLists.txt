@@ -1,14 +1,19 @@
 # The toolkit: depends on nothing but the C++ standard library.
 set(TRANSFORMS_LIB_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/assert.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/average.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/batch.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/euler.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/format.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/frame.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinematics.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lie.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nearest_rotation.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/quaternion.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/result.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/rotation.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/se3.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/symmetric_eigen.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/vector.cc
   CACHE INTERNAL "The library's sources, also compiled into each mutant variant")
 
@@ -40,7 +45,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 
 # --- first tests of every function (label unit) ----------------------------------
 if(TRANSFORMS_BUILD_HARNESS)
-  foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch)
+  foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
+                    euler nearest_rotation se3 average symmetric_eigen)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
 endif()

@@ -76,6 +76,12 @@ Frame Frame::inverse() const {
   return Frame(inverse_rotation, -rotate_vector_fast(inverse_rotation, translation_));
 }
 
+Frame Frame::between(const Frame& other) const {
+  const Quaternion a_from_world = quat_conjugate(rotation_);
+  return Frame(quat_multiply(a_from_world, other.rotation_),
+               rotate_vector_fast(a_from_world, other.translation_ - translation_));
+}
+
 Frame Frame::normalized() const { return Frame(normalize(rotation_), translation_); }
 
 }  // namespace transforms

@@ -7,6 +7,13 @@ std::string_view to_string(ErrorCode code) {
     case ErrorCode::kZeroNorm: return "zero_norm";
     case ErrorCode::kNonFinite: return "non_finite";
     case ErrorCode::kNotUnit: return "not_unit";
+    case ErrorCode::kNotOrthonormal: return "not_orthonormal";
+    case ErrorCode::kReflection: return "reflection";
+    case ErrorCode::kBadSequence: return "bad_sequence";
+    case ErrorCode::kEmpty: return "empty";
+    case ErrorCode::kBadWeight: return "bad_weight";
+    case ErrorCode::kSizeMismatch: return "size_mismatch";
+    case ErrorCode::kNotUnique: return "not_unique";
   }
   return "unknown";
 }

@@ -67,6 +67,13 @@ class Frame {
   /// (rotated into b, not merely negated).
   Frame inverse() const;
 
+  /// this = world_from_a, other = world_from_b -> a_from_b = this^-1 * other:
+  /// the relative transform, b seen from a (Sophus' and GTSAM's between). The
+  /// outer names must match (both world_from_...); the result cancels them.
+  /// Computed directly (rotation a* b, translation R_a^T (t_b - t_a)), not as
+  /// inverse().compose(other), saving one rotation's rounding.
+  Frame between(const Frame& other) const;
+
   /// The same transform with its rotation renormalized (normalize's rules).
   Frame normalized() const;
 

@@ -16,9 +16,16 @@ namespace transforms {
 
 /// What was wrong with an input handed to a checked function.
 enum class ErrorCode {
-  kZeroNorm,   ///< a quaternion or vector too close to zero to normalize
-  kNonFinite,  ///< a NaN or infinite component
-  kNotUnit,    ///< a quaternion whose norm is not 1 where a unit one is required
+  kZeroNorm,        ///< a quaternion or vector too close to zero to normalize
+  kNonFinite,       ///< a NaN or infinite component
+  kNotUnit,         ///< a quaternion whose norm is not 1 where a unit one is required
+  kNotOrthonormal,  ///< a matrix whose R^T R is not I within kOrthonormalTolerance
+  kReflection,      ///< an orthonormal matrix with determinant -1 (a reflection, not a rotation)
+  kBadSequence,     ///< an Euler axis sequence that is not one of the 12 (e.g. "XXY", "xyZ")
+  kEmpty,           ///< no input where at least one is needed (the mean of nothing)
+  kBadWeight,       ///< a weight that is negative or non-finite, or weights that sum to zero
+  kSizeMismatch,    ///< two spans that must have equal length do not
+  kNotUnique,       ///< the answer is not unique (e.g. the mean of two opposite half turns)
 };
 
 /// Short stable name of an error code, e.g. "zero_norm".

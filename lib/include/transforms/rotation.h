@@ -21,7 +21,8 @@ Mat3 quat_to_matrix(const Quaternion& q);
 /// result is normalized, as mju_mat2Quat does; its sign is not canonical
 /// (q and -q are the same rotation). Precondition: R is a rotation matrix
 /// (orthonormal, det +1); a nearly orthonormal R gives the nearest-ish unit
-/// quaternion, an arbitrary matrix a meaningless one.
+/// quaternion, an arbitrary matrix a meaningless one: matrix_to_quat_checked
+/// (nearest_rotation.h) rejects those, nearest_rotation_quat repairs them.
 Quaternion matrix_to_quat(const Mat3& rotation);
 
 /// Rotates v by a unit quaternion, as the chapter writes it: the sandwich

@@ -15,4 +15,21 @@ inline constexpr double kMinNorm = 1e-15;
 /// 1e-9 admits both and still rejects anything that is not meant to be unit.
 inline constexpr double kUnitNormTolerance = 1e-9;
 
+/// How far R^T R may stray from I (largest entry of |R^T R - I|) before
+/// matrix_to_quat_checked rejects R as not a rotation. A product of a few
+/// rotation matrices, or quat_to_matrix of a unit quaternion, is orthonormal
+/// to ~1e-15; a matrix that is off by 1e-6 is a sensor reading or a drifted
+/// integration, and belongs to nearest_rotation, not to a conversion that
+/// would silently absorb the error. 1e-9 is kUnitNormTolerance's choice again:
+/// far above rounding, far below any real drift.
+inline constexpr double kOrthonormalTolerance = 1e-9;
+
+/// Within this angle (radians) of an Euler sequence's singular middle angle
+/// (0 or pi for proper sequences, +-pi/2 for Tait-Bryan) quat_to_euler reports
+/// gimbal lock and sets one outer angle to 0. Below it the split between the
+/// two outer angles is ill-conditioned: a 1e-16 change in q moves each of them
+/// by ~1e-16 / (angle / 2), more than 1e-9 rad. It is scipy 1.10's threshold
+/// (1e-7 rad), so that both choose the same representation on the same input.
+inline constexpr double kGimbalLockAngle = 1e-7;
+
 }  // namespace transforms

@@ -1,0 +1,42 @@
+// The mean of many rotations (scipy's Rotation.mean): the unit quaternion q
+// maximising sum_i w_i (q . q_i)^2, i.e. the eigenvector of the largest
+// eigenvalue of the 4x4 matrix A = sum_i w_i q_i q_i^T (Markley et al. 2007).
+// It minimises sum_i w_i |R(q) - R(q_i)|_F^2, the chordal distance, so it is
+// the rotation nearest to the weighted average of the matrices. Each q_i
+// enters only through q_i q_i^T: q_i and -q_i are the same input. For
+// rotations within a few degrees of each other it agrees with the geodesic
+// (Karcher) mean to second order in their spread; for widely spread
+// rotations it is its own, well-defined answer.
+#pragma once
+
+#include <span>
+
+#include "transforms/quaternion.h"
+#include "transforms/result.h"
+
+namespace transforms {
+
+/// The weighted mean rotation of unit quaternions (see above), with w >= 0.
+/// `weights` empty means all 1; otherwise it has one non-negative weight per
+/// quaternion. Precondition: unit quaternions (a non-unit q_i counts as
+/// weight |q_i|^2 on its rotation), weights as said; checked by
+/// quat_mean_checked, not here. No quaternions (or all weights 0) gives the
+/// identity. If the top eigenvalue of A is not simple (e.g. two rotations a
+/// half turn apart, equally weighted) the mean is not unique and one of the
+/// candidates is returned, deterministically.
+Quaternion quat_mean(std::span<const Quaternion> rotations, std::span<const double> weights = {});
+
+/// Below this relative gap between A's two largest eigenvalues (divided by
+/// the total weight) quat_mean_checked reports kNotUnique: the mean is then
+/// determined only to ~eps / gap = 2e-8 or worse.
+inline constexpr double kMeanMinGap = 1e-8;
+
+/// quat_mean, or an Error: kEmpty (no quaternions), kSizeMismatch (weights
+/// given, of another length), kNonFinite, kNotUnit (a |q_i| off 1 by more than
+/// kUnitNormTolerance), kBadWeight (a negative or non-finite weight, or all
+/// zero), kNotUnique (relative eigenvalue gap below kMeanMinGap). The message
+/// names the offending index.
+Result<Quaternion> quat_mean_checked(std::span<const Quaternion> rotations,
+                                     std::span<const double> weights = {});
+
+}  // namespace transforms

@@ -1,0 +1,64 @@
+#include "transforms/average.h"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using std::numbers::pi;
+using testing::expect_near;
+using testing::kUnitTol;
+
+// An eigenvector of a sum of a few outer products, normalized: a few ulps.
+constexpr double kMeanTol = 16 * kUnitTol;
+
+TEST(QuatMeanTest, OfIdenticalIsThatRotation) {
+  const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
+  const std::vector<Quaternion> same(5, q);
+  expect_near(quat_mean(same), canonical(q), kMeanTol);
+}
+
+TEST(QuatMeanTest, SignInsensitive) {
+  const std::vector<Quaternion> a{yaw_quaternion(0.2), yaw_quaternion(0.6)};
+  const std::vector<Quaternion> b{quat_negate(yaw_quaternion(0.2)), yaw_quaternion(0.6)};
+  expect_near(quat_mean(a), quat_mean(b), kMeanTol);
+  expect_near(quat_mean(a), yaw_quaternion(0.4), kMeanTol);
+}
+
+TEST(QuatMeanTest, WeightsPull) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
+  const std::vector<double> w{3.0, 1.0};
+  // For two rotations about one axis the chordal mean maximises
+  // 3 cos^2(t/2) + cos^2((1 - t)/2): tan(t) = sin(1) / (3 + cos(1)).
+  const double t = std::atan2(std::sin(1.0), 3.0 + std::cos(1.0));
+  expect_near(quat_mean(q, w), yaw_quaternion(t), kMeanTol);
+}
+
+TEST(QuatMeanTest, EmptyIsIdentity) { EXPECT_EQ(quat_mean({}), Quaternion::identity()); }
+
+TEST(QuatMeanCheckedTest, NamesTheProblem) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
+  EXPECT_EQ(quat_mean_checked({}).error().code, ErrorCode::kEmpty);
+  const std::vector<double> one{1.0};
+  EXPECT_EQ(quat_mean_checked(q, one).error().code, ErrorCode::kSizeMismatch);
+  const std::vector<double> negative{1.0, -1.0};
+  EXPECT_EQ(quat_mean_checked(q, negative).error().code, ErrorCode::kBadWeight);
+  const std::vector<double> zero{0.0, 0.0};
+  EXPECT_EQ(quat_mean_checked(q, zero).error().code, ErrorCode::kBadWeight);
+  const std::vector<Quaternion> not_unit{Quaternion{2, 0, 0, 0}};
+  EXPECT_EQ(quat_mean_checked(not_unit).error().code, ErrorCode::kNotUnit);
+  const std::vector<Quaternion> nan{Quaternion{NAN, 0, 0, 0}};
+  EXPECT_EQ(quat_mean_checked(nan).error().code, ErrorCode::kNonFinite);
+  // Identity and the half turn about z, equally weighted: every rotation about
+  // z by an angle t has the same score cos^2(t/2) + sin^2(t/2).
+  const std::vector<Quaternion> tie{Quaternion::identity(), yaw_quaternion(pi)};
+  EXPECT_EQ(quat_mean_checked(tie).error().code, ErrorCode::kNotUnique);
+  EXPECT_TRUE(quat_mean_checked(q).ok());
+}
+
+}  // namespace
+}  // namespace transforms

@@ -1,0 +1,127 @@
+#include "transforms/euler.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using std::numbers::pi;
+using testing::expect_near;
+using testing::kUnitTol;
+
+// Two Hamilton products of turns from sin/cos: a few ulps per component.
+constexpr double kComposeTol = 4 * kUnitTol;
+// Angles recovered by atan2 away from gimbal lock: a few ulps of pi.
+constexpr double kAngleTol = 8 * kUnitTol * pi;
+// Just outside gimbal lock the outer angles are ill-conditioned: ~eps / (b/2).
+constexpr double kNearLockAngleTol = 1e-7;
+
+Quaternion turn(Vec3 axis, double angle) { return axis_angle_to_quat(axis, angle); }
+const Vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
+
+double angle_between(const Quaternion& a, const Quaternion& b) {
+  return 2.0 * std::atan2(norm(quat_multiply(quat_conjugate(a), b).vec()),
+                          std::fabs(quat_multiply(quat_conjugate(a), b).w));
+}
+
+TEST(EulerToQuatTest, IntrinsicZyxIsProductOfBodyTurns) {
+  const Quaternion expected =
+      quat_multiply(quat_multiply(turn(kZ, 0.3), turn(kY, -0.7)), turn(kX, 1.2));
+  expect_near(euler_to_quat("ZYX", {0.3, -0.7, 1.2}), expected, kComposeTol);
+}
+
+TEST(EulerToQuatTest, ExtrinsicIsIntrinsicReversed) {
+  // "xyz" (a, b, c) and "ZYX" (c, b, a) are the same rotation (scipy's rule).
+  for (const EulerSequence s : all_euler_sequences()) {
+    if (!s.intrinsic()) continue;
+    const std::string_view n = s.name();
+    const char reversed[4] = {static_cast<char>(n[2] - 'X' + 'x'),
+                              static_cast<char>(n[1] - 'X' + 'x'),
+                              static_cast<char>(n[0] - 'X' + 'x'), 0};
+    const EulerSequence extrinsic = EulerSequence::parse(reversed).value();
+    expect_near(euler_to_quat(extrinsic, {0.4, 1.1, -2.5}), euler_to_quat(s, {-2.5, 1.1, 0.4}),
+                kComposeTol);
+  }
+}
+
+TEST(QuatToEulerTest, RoundTripEverySequence) {
+  for (const EulerSequence s : all_euler_sequences()) {
+    const EulerAngles angles{0.4, s.proper() ? 1.1 : -0.6, -2.5};
+    const EulerDecomposition back = quat_to_euler(euler_to_quat(s, angles), s);
+    EXPECT_FALSE(back.gimbal_lock) << s.name();
+    EXPECT_NEAR(back.angles.first, angles.first, kAngleTol) << s.name();
+    EXPECT_NEAR(back.angles.second, angles.second, kAngleTol) << s.name();
+    EXPECT_NEAR(back.angles.third, angles.third, kAngleTol) << s.name();
+  }
+}
+
+TEST(QuatToEulerTest, AntipodeGivesSameAngles) {
+  const Quaternion q = euler_to_quat("YXZ", {2.9, 0.3, -3.0});
+  const EulerDecomposition a = quat_to_euler(q, "YXZ"), b = quat_to_euler(quat_negate(q), "YXZ");
+  EXPECT_NEAR(a.angles.first, b.angles.first, kAngleTol);
+  EXPECT_NEAR(a.angles.second, b.angles.second, kAngleTol);
+  EXPECT_NEAR(a.angles.third, b.angles.third, kAngleTol);
+}
+
+TEST(QuatToEulerTest, GimbalLockSetsThirdToZero) {
+  for (const EulerSequence s : all_euler_sequences()) {
+    for (const double offset : {0.0, 1e-8, -1e-8}) {
+      for (const double lock : {0.0, pi}) {  // proper: 0 or pi; Tait-Bryan: -pi/2 or pi/2
+        double middle = s.proper() ? lock + offset : lock - 0.5 * pi + offset;
+        if (s.proper() && middle < 0.0) middle = -middle;
+        if (s.proper() && middle > pi) middle = 2 * pi - middle;
+        const Quaternion q = euler_to_quat(s, {0.3, middle, 0.5});
+        const EulerDecomposition e = quat_to_euler(q, s);
+        EXPECT_TRUE(e.gimbal_lock) << s.name() << " middle " << middle;
+        EXPECT_EQ(e.angles.third, 0.0) << s.name();
+        // The angles given back rebuild the rotation to within the offset.
+        EXPECT_LT(angle_between(euler_to_quat(s, e.angles), q), 2e-8) << s.name();
+      }
+    }
+  }
+}
+
+TEST(QuatToEulerTest, JustOutsideGimbalLockKeepsAllThree) {
+  const EulerAngles angles{0.3, 0.5 * pi - 1e-6, 0.5};
+  const EulerDecomposition e = quat_to_euler(euler_to_quat("ZYX", angles), "ZYX");
+  EXPECT_FALSE(e.gimbal_lock);
+  EXPECT_NEAR(e.angles.first, 0.3, kNearLockAngleTol);
+  EXPECT_NEAR(e.angles.third, 0.5, kNearLockAngleTol);
+}
+
+TEST(EulerSequenceTest, ParseRejectsBadNames) {
+  EXPECT_TRUE(EulerSequence::parse("ZYX").ok());
+  EXPECT_TRUE(EulerSequence::parse("xzx").ok());
+  for (const char* bad : {"ZZX", "XYY", "xYz", "XY", "XYZW", "abc", ""}) {
+    const Result<EulerSequence> r = EulerSequence::parse(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error().code, ErrorCode::kBadSequence);
+  }
+  EXPECT_EQ(all_euler_sequences().size(), 24u);
+}
+
+TEST(EulerCheckedTest, RejectsBadInput) {
+  EXPECT_EQ(euler_to_quat_checked("XYZ", {NAN, 0, 0}).error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(quat_to_euler_checked(Quaternion{2, 0, 0, 0}, "XYZ").error().code, ErrorCode::kNotUnit);
+  EXPECT_EQ(quat_to_euler_checked(Quaternion{NAN, 0, 0, 0}, "XYZ").error().code,
+            ErrorCode::kNonFinite);
+}
+
+TEST(RollPitchYawTest, IsDrakesRzRyRx) {
+  const RollPitchYaw rpy{0.2, -0.4, 1.3};
+  const Mat3 expected = quat_to_matrix(turn(kZ, 1.3)) * quat_to_matrix(turn(kY, -0.4)) *
+                        quat_to_matrix(turn(kX, 0.2));
+  expect_near(quat_to_matrix(rpy_to_quat(rpy)), expected, 8 * kUnitTol);
+  bool lock = true;
+  const RollPitchYaw back = quat_to_rpy(rpy_to_quat(rpy), &lock);
+  EXPECT_FALSE(lock);
+  EXPECT_NEAR(back.roll, 0.2, kAngleTol);
+  EXPECT_NEAR(back.pitch, -0.4, kAngleTol);
+  EXPECT_NEAR(back.yaw, 1.3, kAngleTol);
+}
+
+}  // namespace
+}  // namespace transforms

@@ -1,0 +1,82 @@
+#include "transforms/nearest_rotation.h"
+
+#include <cmath>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using testing::expect_near;
+using testing::kUnitTol;
+
+// Jacobi's eigenvector and a normalization: a few ulps per component.
+constexpr double kEigenTol = 8 * kUnitTol;
+
+Mat3 scaled_columns(const Mat3& m, double a, double b, double c) {
+  Mat3 r = m;
+  for (int row = 0; row < 3; ++row) {
+    r(row, 0) *= a;
+    r(row, 1) *= b;
+    r(row, 2) *= c;
+  }
+  return r;
+}
+
+TEST(NearestRotationTest, RotationIsItsOwnNearest) {
+  const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
+  expect_near(nearest_rotation_quat(quat_to_matrix(q)), canonical(q), kEigenTol);
+  EXPECT_EQ(nearest_rotation_quat(Mat3::identity()), Quaternion::identity());
+}
+
+TEST(NearestRotationTest, PolarFactorOfRotationTimesSymmetric) {
+  // M = R S with S symmetric positive definite (here diagonal): the nearest
+  // rotation is R, whatever the stretch.
+  const Quaternion q = normalize(Quaternion{0.9, 0.1, -0.3, 0.2});
+  const Mat3 m = scaled_columns(quat_to_matrix(q), 2.0, 0.5, 7.0);
+  expect_near(nearest_rotation_quat(m), canonical(q), kEigenTol);
+}
+
+TEST(NearestRotationTest, NoisyMatrixComesBackOrthonormal) {
+  const Quaternion q = normalize(Quaternion{0.2, 0.8, -0.1, 0.5});
+  Mat3 m = quat_to_matrix(q);
+  m(0, 1) += 1e-3;
+  m(2, 0) -= 2e-3;
+  const Mat3 r = nearest_rotation(m);
+  expect_near(transpose(r) * r, Mat3::identity(), kEigenTol);
+  EXPECT_NEAR(determinant(r), 1.0, kEigenTol);
+  EXPECT_LT(angular_distance(matrix_to_quat(r), q), 3e-3);
+}
+
+TEST(NearestRotationCheckedTest, RejectsNonFiniteAndNonUnique) {
+  Mat3 bad = Mat3::identity();
+  bad(1, 2) = NAN;
+  EXPECT_EQ(nearest_rotation_checked(bad).error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(nearest_rotation_checked(Mat3{{0, 0, 0, 0, 0, 0, 0, 0, 0}}).error().code,
+            ErrorCode::kNotUnique);
+  // Rank one: every rotation about x's image direction is equally near.
+  EXPECT_EQ(nearest_rotation_checked(Mat3{{1, 0, 0, 0, 0, 0, 0, 0, 0}}).error().code,
+            ErrorCode::kNotUnique);
+  EXPECT_TRUE(nearest_rotation_checked(Mat3::identity()).ok());
+}
+
+TEST(MatrixToQuatCheckedTest, AcceptsRotationsRejectsTheRest) {
+  const Quaternion q = normalize(Quaternion{0.2, 0.8, -0.1, 0.5});
+  expect_near(matrix_to_quat_checked(quat_to_matrix(q)).value(), matrix_to_quat(quat_to_matrix(q)),
+              0.0);
+  Mat3 drifted = quat_to_matrix(q);
+  drifted(0, 0) += 1e-6;
+  EXPECT_EQ(matrix_to_quat_checked(drifted).error().code, ErrorCode::kNotOrthonormal);
+  EXPECT_EQ(matrix_to_quat_checked(Mat3{{-1, 0, 0, 0, 1, 0, 0, 0, 1}}).error().code,
+            ErrorCode::kReflection);
+  Mat3 nan = Mat3::identity();
+  nan(2, 2) = INFINITY;
+  EXPECT_EQ(matrix_to_quat_checked(nan).error().code, ErrorCode::kNonFinite);
+  // Within the tolerance: accepted.
+  Mat3 rounded = Mat3::identity();
+  rounded(0, 0) += 1e-12;
+  EXPECT_TRUE(matrix_to_quat_checked(rounded).ok());
+}
+
+}  // namespace
+}  // namespace transforms

@@ -1,0 +1,81 @@
+#include "transforms/se3.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "expect.h"
+
+namespace transforms {
+namespace {
+
+using std::numbers::pi;
+using testing::expect_near;
+using testing::kUnitTol;
+
+// exp or log of a unit-scale twist: sin/cos, a cross product or two and a sum,
+// each a few ulps of |upsilon| <= ~3.
+constexpr double kTwistTol = 16 * kUnitTol;
+
+void expect_frame_near(const Frame& a, const Frame& b, double tol) {
+  expect_near(canonical(a.rotation()), canonical(b.rotation()), tol);
+  expect_near(a.translation(), b.translation(), tol);
+}
+
+TEST(FrameExpTest, PureTranslationAndPureRotation) {
+  const Frame moved = frame_exp(Twist{{0, 0, 0}, {1, -2, 3}});
+  EXPECT_EQ(moved.rotation(), Quaternion::identity());
+  EXPECT_EQ(moved.translation(), (Vec3{1, -2, 3}));
+  const Frame turned = frame_exp(Twist{{0, 0, 0.7}, {0, 0, 0}});
+  expect_near(turned.rotation(), yaw_quaternion(0.7), kUnitTol);
+  EXPECT_EQ(turned.translation(), (Vec3{0, 0, 0}));
+}
+
+TEST(FrameExpTest, QuarterTurnScrew) {
+  // Rotate at pi/2 rad/s about +z while the body moves at (1, 0, 0) in its
+  // own (turning) x direction for 1 s: the origin sweeps a quarter circle of
+  // radius 2/pi, ending at (2/pi, 2/pi, 0); a speed along z adds a pitch.
+  const Frame x = frame_exp(Twist{{0, 0, 0.5 * pi}, {1, 0, 0.25}});
+  expect_near(x.rotation(), yaw_quaternion(0.5 * pi), kUnitTol);
+  expect_near(x.translation(), (Vec3{2 / pi, 2 / pi, 0.25}), kTwistTol);
+}
+
+TEST(FrameLogTest, InvertsExpIncludingTinyAndNearPi) {
+  for (const Twist xi : {Twist{{0.3, -1.1, 2.0}, {0.5, 0.2, -1.0}},
+                         Twist{{1e-9, 2e-9, 0}, {1, 2, 3}}, Twist{{0, 0, 0}, {1, 2, 3}},
+                         Twist{{0, 0, pi - 1e-6}, {1, 2, 3}}, Twist{{2e-5, 0, 0}, {0, 1, 0}}}) {
+    const Twist back = frame_log(frame_exp(xi));
+    expect_near(back.rotation, xi.rotation, kTwistTol);
+    // Near pi, V^-1 is large-ish (|D| -> 1/pi^2) and the quaternion's w is
+    // tiny: a few more ulps.
+    expect_near(back.translation, xi.translation, 4 * kTwistTol);
+  }
+}
+
+TEST(FrameBetweenTest, IsInverseCompose) {
+  const Frame world_from_a(normalize(Quaternion{0.9, 0.1, -0.3, 0.2}), Vec3{1, 2, 3});
+  const Frame world_from_b(normalize(Quaternion{0.1, 0.7, 0.3, -0.2}), Vec3{-2, 0.5, 4});
+  const Frame a_from_b = world_from_a.between(world_from_b);
+  expect_frame_near(a_from_b, world_from_a.inverse().compose(world_from_b), kTwistTol);
+  expect_frame_near(world_from_a.compose(a_from_b), world_from_b, kTwistTol);
+}
+
+TEST(InterpolateTest, EndPointsAndMidpoint) {
+  const Frame a(yaw_quaternion(0.2), Vec3{1, 0, 0});
+  const Frame b(yaw_quaternion(1.4), Vec3{0, 2, 1});
+  expect_frame_near(interpolate(a, b, 0.0), a, kTwistTol);
+  expect_frame_near(interpolate(a, b, 1.0), b, kTwistTol);
+  // Halfway: the same half step twice reaches b.
+  const Frame half = interpolate(a, b, 0.5);
+  expect_frame_near(half.compose(a.between(half)), b, kTwistTol);
+  expect_near(canonical(half.rotation()), yaw_quaternion(0.8), kTwistTol);
+}
+
+TEST(FrameExpCheckedTest, RejectsNonFinite) {
+  EXPECT_EQ(frame_exp_checked(Twist{{0, NAN, 0}, {0, 0, 0}}).error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(frame_exp_checked(Twist{{0, 0, 0}, {INFINITY, 0, 0}}).error().code,
+            ErrorCode::kNonFinite);
+  EXPECT_TRUE(frame_exp_checked(Twist{{0, 0, 1}, {0, 0, 0}}).ok());
+}
+
+}  // namespace
+}  // namespace transforms
