@@ -1,5 +1,8 @@
 # The differential harness: every toolkit function with a twin, against MuJoCo
 # 2.2 (and Eigen as a second oracle). See differential/README.md.
+# ceres' rotation.h is used header-only (glog, which it includes, is found at
+# the top level with the other packages).
+find_path(TRANSFORMS_CERES_INCLUDE_DIR ceres/rotation.h REQUIRED DOC "ceres-solver's headers (libceres-dev)")
 
 # The adapter: MuJoCo's conventions stated once (header-only).
 add_library(transforms_mujoco_adapter INTERFACE)
@@ -17,6 +20,14 @@ add_library(transforms::eigen_adapter ALIAS transforms_eigen_adapter)
 target_include_directories(transforms_eigen_adapter INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/eigen_adapter/include ${PROJECT_SOURCE_DIR}/lib/include)
 target_link_libraries(transforms_eigen_adapter INTERFACE Eigen3::Eigen)
+
+# The ceres adapter: ceres' conventions stated once (header-only, like the others).
+add_library(transforms_ceres_adapter INTERFACE)
+add_library(transforms::ceres_adapter ALIAS transforms_ceres_adapter)
+target_include_directories(transforms_ceres_adapter INTERFACE
+  ${CMAKE_CURRENT_SOURCE_DIR}/ceres_adapter/include ${PROJECT_SOURCE_DIR}/lib/include)
+target_include_directories(transforms_ceres_adapter SYSTEM INTERFACE ${TRANSFORMS_CERES_INCLUDE_DIR})
+target_link_libraries(transforms_ceres_adapter INTERFACE glog::glog)
 
 # The harness's own code: input generation, error metrics, bounds, reports.
 # It uses the toolkit's types but calls none of its functions (so a mutant
@@ -38,8 +49,10 @@ transforms_set_warnings(transforms_differential_support)
 # against the toolkit under test (so the mutation suite relinks it against each
 # mutant toolkit).
 set(_diff ${CMAKE_CURRENT_SOURCE_DIR})
-set(_diff_link transforms::mujoco_adapter transforms::eigen_adapter transforms::differential_support)
-set(_diff_suites mujoco_quaternion mujoco_rotation mujoco_kinematics mujoco_frame eigen_oracle)
+set(_diff_link transforms::mujoco_adapter transforms::eigen_adapter transforms::ceres_adapter
+  transforms::differential_support)
+set(_diff_suites mujoco_quaternion mujoco_rotation mujoco_kinematics mujoco_frame eigen_oracle
+  ceres_oracle)
 
 foreach(suite IN LISTS _diff_suites)
   transforms_add_differential_test(differential_${suite}_test

@@ -32,4 +32,8 @@ std::vector<Comparison> mujoco_frame_comparisons();
 /// The second oracle: Eigen's Quaternion, AngleAxis, Matrix3d and Isometry3d.
 std::vector<Comparison> eigen_comparisons();
 
+/// A third oracle: ceres' rotation.h (angle-axis, quaternion product, rotating
+/// a point, matrix conversions, its one Euler convention).
+std::vector<Comparison> ceres_comparisons();
+
 }  // namespace transforms::diff

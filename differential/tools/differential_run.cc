@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--samples", samples, "random samples per comparison (fixed cases are added)");
   app.add_option("--seed", seed_text, "seed: a non-negative integer, or 'random'");
   app.add_option("--set", set, "which oracle's comparisons")
-      ->check(CLI::IsMember({"mujoco", "eigen", "all"}));
+      ->check(CLI::IsMember({"mujoco", "eigen", "ceres", "all"}));
   app.add_option("--report", report,
                  "JSON report (default <executable dir>/reports/differential_run.json)");
   app.add_option("--jobs", jobs, "comparisons run at once")->check(CLI::Range(1u, 64u));
@@ -62,13 +62,14 @@ int main(int argc, char** argv) {
   const auto append = [&all](std::vector<diff::Comparison> more) {
     for (auto& c : more) all.push_back(std::move(c));
   };
-  if (set != "eigen") {
+  if (set == "all" || set == "mujoco") {
     append(diff::mujoco_quaternion_comparisons());
     append(diff::mujoco_rotation_comparisons());
     append(diff::mujoco_kinematics_comparisons());
     append(diff::mujoco_frame_comparisons());
   }
-  if (set != "mujoco") append(diff::eigen_comparisons());
+  if (set == "all" || set == "eigen") append(diff::eigen_comparisons());
+  if (set == "all" || set == "ceres") append(diff::ceres_comparisons());
   std::erase_if(
       all, [&only](const diff::Comparison& c) { return c.name().find(only) == std::string::npos; });
   if (all.empty()) {

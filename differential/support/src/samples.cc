@@ -25,6 +25,7 @@ std::string_view to_string(Family family) {
     case Family::kTinyMagnitude: return "tiny_magnitude";
     case Family::kLargeMagnitude: return "large_magnitude";
     case Family::kFixed: return "fixed";
+    case Family::kGimbalLock: return "gimbal_lock";
   }
   return "unknown";
 }
@@ -130,7 +131,8 @@ Quaternion Sampler::rotation_of(Family family) {
     case Family::kUniform:
     case Family::kTinyMagnitude:
     case Family::kLargeMagnitude:
-    case Family::kFixed: break;
+    case Family::kFixed:
+    case Family::kGimbalLock: break;
   }
   return uniform_rotation();
 }
@@ -158,7 +160,8 @@ std::pair<Quaternion, Quaternion> Sampler::rotation_pair() {
     case Family::kUniform:
     case Family::kTinyMagnitude:
     case Family::kLargeMagnitude:
-    case Family::kFixed: break;
+    case Family::kFixed:
+    case Family::kGimbalLock: break;
   }
   return {qa, uniform_rotation()};
 }
@@ -211,7 +214,8 @@ Vec3 Sampler::vector_of(Family family) {
     case Family::kTinyAngle:
     case Family::kNearPi:
     case Family::kAntipodal:
-    case Family::kFixed: break;
+    case Family::kFixed:
+    case Family::kGimbalLock: break;
   }
   return in_ball(10.0);
 }
@@ -233,7 +237,8 @@ double Sampler::angle() {
     case Family::kAxisAligned: return static_cast<double>(rng_.below(16)) * (pi / 4.0) - 2.0 * pi;
     case Family::kLargeMagnitude: return sign() * log_uniform(10.0, 1e6);
     case Family::kUniform:
-    case Family::kFixed: break;
+    case Family::kFixed:
+    case Family::kGimbalLock: break;
   }
   return uniform(-2.0 * pi, 2.0 * pi);
 }

@@ -43,9 +43,12 @@ enum class Family : std::uint8_t {
   kTinyMagnitude,
   kLargeMagnitude,
   kFixed,  ///< a MuJoCo-test-style fixed case, not a random draw
+  /// An Euler middle angle at, or within 1e-8 .. 1e-3 of, its singular value.
+  /// Never chosen by Sampler; the Euler comparisons relabel their draws with it.
+  kGimbalLock,
 };
 
-inline constexpr int kFamilyCount = 9;
+inline constexpr int kFamilyCount = 10;
 
 /// "uniform", "identity", "tiny_angle", ... (the names used in reports).
 std::string_view to_string(Family family);
