@@ -2,11 +2,15 @@
 # Installs the Debian 12 packages this project builds and tests with, and
 # nothing else. Idempotent: a package already installed is skipped, and when
 # everything is present it touches neither apt's lists nor the network.
+# This is the one list: anything the build, the tests or CI need goes here.
+# `ci/install-deps.sh --list` prints it.
 set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
   libmujoco-dev libqhull-dev   # MuJoCo 2.2; its CMake config needs qhull's headers
+  libgl-dev libopengl-dev libglx-dev  # ... and find_dependency(OpenGL)
+  libfmt-dev                   # the differential suite's messages
   librapidcheck-dev            # property tests
   libgtest-dev libgmock-dev    # every test
   libeigen3-dev                # second oracle, benchmarks
@@ -15,6 +19,11 @@ packages=(
   libceres-dev libgoogle-glog-dev  # third oracle: ceres/rotation.h, header-only (+ glog, which it includes)
   python3-scipy python3-numpy      # fourth oracle: scipy 1.10's Rotation, run at test time
 )
+
+if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for package in "${packages[@]}"; do
@@ -30,6 +39,13 @@ fi
 
 sudo=()
 if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+# Bounded: an unreachable mirror fails here within minutes, saying so, instead
+# of hanging (apt's own default is to wait 120 s per connection, retrying).
+apt=(timeout 1200 apt-get -q -o Acquire::http::Timeout=30 -o Acquire::Retries=2)
 echo "install-deps: installing ${missing[*]}"
-"${sudo[@]}" apt-get update -q
-DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+if ! "${sudo[@]}" "${apt[@]}" update ||
+  ! DEBIAN_FRONTEND=noninteractive "${sudo[@]}" "${apt[@]}" install -y --no-install-recommends "${missing[@]}"; then
+  echo "install-deps: apt-get failed or timed out: is the mirror in /etc/apt/sources.list*" \
+    "reachable, and does Debian 12 have every package above?" >&2
+  exit 1
+fi

@@ -24,9 +24,8 @@ Vec3 normalize3(const Vec3& v) {
 }
 
 Result<Vec3> normalize3_checked(const Vec3& v) {
-#if !defined( \
-    TRANSFORMS_MUTANT_NORMALIZE3_CHECKED_SKIPS_FINITE)  // mutant normalize3-checked-skips-finite
-                                                        // drops this check
+  // mutant normalize3-checked-skips-finite drops this check
+#if !defined(TRANSFORMS_MUTANT_NORMALIZE3_CHECKED_SKIPS_FINITE)
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
     return Error{ErrorCode::kNonFinite, "normalize3_checked: vector " + detail::format_xyz(v) +
                                             " has a non-finite component"};

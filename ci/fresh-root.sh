@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# ci/fresh-root.sh '<command>': runs <command> (bash, from the top of a copy of
+# this clone) as root inside a freshly made minimal Debian 12 root, i.e. on a
+# machine that has nothing of ours installed. Needs root on a Debian host.
+#
+# The pristine base (`debootstrap --variant=minbase bookworm`, nothing else)
+# is cached in $TRANSFORMS_CI_CACHE (default /var/cache/transforms-ci) as
+# bookworm-base; made when missing (debootstrap into a temporary folder, then
+# renamed, so a half-made base is never used), from the Debian mirror that this
+# machine's apt sources name, read now. Every run works in a new copy of it
+# (cp -a) with /proc, /sys, /dev, /dev/pts and a private /dev/shm mounted, and
+# always unmounts and deletes the copy when it ends, failed or not.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+command="${1:?usage: ci/fresh-root.sh '<command>'}"
+cache="${TRANSFORMS_CI_CACHE:-/var/cache/transforms-ci}"
+base="$cache/bookworm-base"
+say() { echo "fresh-root: $*" >&2; }
+die() { say "$*"; exit 1; }
+
+[ "$(id -u)" -eq 0 ] || die "needs root (debootstrap, mount, chroot)"
+
+# The mirror this machine's apt uses for bookworm: deb822 sources (URIs:) or
+# the classic one-line format.
+mirror() {
+  local f
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] || continue
+    # A stanza is a paragraph; take the URIs of the first one whose Suites has
+    # plain "bookworm" (not bookworm-security or -updates).
+    awk 'BEGIN { RS = ""; FS = "\n" }
+      {
+        uri = ""; suite = 0
+        for (i = 1; i <= NF; i++) {
+          if ($i ~ /^URIs:/) { split($i, w, /[ \t]+/); uri = w[2] }
+          if ($i ~ /^Suites:/ && $i ~ /[ \t]bookworm([ \t]|$)/) suite = 1
+        }
+        if (uri != "" && suite) { print uri; exit }
+      }' "$f"
+  done
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [ -f "$f" ] || continue
+    awk '$1 == "deb" { i = 2; if ($2 ~ /^\[/) while ($i !~ /\]$/) i++; if ($2 ~ /^\[/) i++;
+                       if ($(i + 1) == "bookworm") { print $i; exit } }' "$f"
+  done
+}
+
+make_base() {
+  if ! command -v debootstrap >/dev/null; then
+    say "installing debootstrap on the host"
+    timeout 600 apt-get -q -o Acquire::http::Timeout=30 update >&2 &&
+      DEBIAN_FRONTEND=noninteractive timeout 600 apt-get -q -o Acquire::http::Timeout=30 \
+        install -y --no-install-recommends debootstrap >&2 ||
+      die "could not install debootstrap on the host (apt-get failed or timed out)"
+  fi
+  local url
+  url="$(mirror | head -n 1)"
+  [ -n "$url" ] || die "no bookworm mirror in /etc/apt/sources.list or /etc/apt/sources.list.d/"
+  say "mirror $url (from this machine's apt sources)"
+  timeout 60 wget -q -T 20 -t 2 -O /dev/null "$url/dists/bookworm/Release" ||
+    die "mirror $url is unreachable (no dists/bookworm/Release within 60 s)"
+  local tmp="$cache/bookworm-base.tmp.$$"
+  rm -rf "$tmp"
+  say "making $base (debootstrap --variant=minbase bookworm, a few minutes)"
+  if ! timeout 1200 debootstrap --variant=minbase bookworm "$tmp" "$url" >"$cache/debootstrap.log" 2>&1; then
+    tail -n 20 "$cache/debootstrap.log" >&2
+    rm -rf "$tmp"
+    die "debootstrap from $url failed or timed out after 20 min; log $cache/debootstrap.log"
+  fi
+  mv "$tmp" "$base"
+}
+
+mkdir -p "$cache"
+exec 9>"$cache/lock"
+flock 9 # one maker of the base at a time; runs copy it concurrently afterwards
+[ -d "$base" ] || make_base
+flock -u 9
+
+run="$(mktemp -d "$cache/run.XXXXXX")"
+mounts=()
+cleanup() {
+  local i
+  for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
+    umount "${mounts[i]}" 2>/dev/null || umount -l "${mounts[i]}" || say "could not unmount ${mounts[i]}"
+  done
+  # Only delete the copy when nothing is mounted in it any more.
+  if ! grep -q " $run/" /proc/mounts; then rm -rf "$run"; else say "left $run: still mounted"; fi
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+mnt() { # mnt <target> <mount args...>
+  mount "${@:2}" "$run/$1"
+  mounts+=("$run/$1")
+}
+
+say "copying $base to $run"
+cp -a "$base/." "$run/"
+mnt proc -t proc proc
+mnt sys -t sysfs -o ro sysfs
+mnt dev --bind /dev
+mnt dev/pts --bind /dev/pts
+mnt dev/shm -t tmpfs -o mode=1777,size=1g shm
+cp /etc/resolv.conf "$run/etc/resolv.conf"
+
+# The clone, without its build folders (a fresh clone has none).
+mkdir "$run/src"
+tar -C "$root" --exclude='./build' --exclude='./build-*' -cf - . | tar -C "$run/src" -xf -
+
+say "running in the fresh root: $command"
+chroot "$run" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+  LANG=C.UTF-8 CI="${CI:-true}" TRANSFORMS_JOBS="${TRANSFORMS_JOBS:-}" \
+  bash -c "cd /src && $command"
