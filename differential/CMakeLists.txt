@@ -4,6 +4,10 @@
 # the top level with the other packages).
 find_path(TRANSFORMS_CERES_INCLUDE_DIR ceres/rotation.h REQUIRED DOC "ceres-solver's headers (libceres-dev)")
 
+# The harness's own arithmetic, sampler, hard cases and scene (also used by
+# properties/, mutants/ and the demo); see reference/README.md.
+add_subdirectory(reference)
+
 # The adapter: MuJoCo's conventions stated once (header-only).
 add_library(transforms_mujoco_adapter INTERFACE)
 add_library(transforms::mujoco_adapter ALIAS transforms_mujoco_adapter)
@@ -72,7 +76,7 @@ transforms_add_differential_test(differential_support_test test/support_test.cc
 # transforms::diff:: in its archive.
 add_test(NAME differential_support_link_check
   COMMAND ${CMAKE_COMMAND} -DARCHIVE=$<TARGET_FILE:transforms_differential_support> -DNM=${CMAKE_NM}
-          -P ${_diff}/support/link_check.cmake)
+          -DALLOWED=transforms::diff:: -P ${_diff}/reference/link_check.cmake)
 set_tests_properties(differential_support_link_check PROPERTIES LABELS differential)
 
 # The whole set in one process, timed: the million-sample measurement (a tool,
@@ -83,8 +87,6 @@ list(TRANSFORM _diff_comparisons APPEND .cc)
 add_executable(differential_run tools/differential_run.cc ${_diff_comparisons})
 target_include_directories(differential_run PRIVATE ${_diff}/comparisons)
 target_link_libraries(differential_run PRIVATE transforms::transforms ${_diff_link} CLI11::CLI11 Threads::Threads)
-target_compile_definitions(differential_run PRIVATE
-  TRANSFORMS_DIFF_BUILD_TYPE="$<IF:$<CONFIG:>,none,$<CONFIG>>")
 transforms_set_warnings(differential_run)
 add_test(NAME differential_run_smoke
   COMMAND differential_run --samples 2000 --jobs 2 --report ${CMAKE_CURRENT_BINARY_DIR}/reports/differential_run_smoke.json)

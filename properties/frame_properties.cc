@@ -13,10 +13,11 @@
 #include <iostream>
 #include <string>
 
-#include "generators/text.h"
+#include "generators/all.h"
 #include "transforms/frame.h"
 #include "transforms/quaternion.h"
 #include "transforms/rotation.h"
+#include "transforms_reference/scene.h"
 
 namespace transforms::properties {
 namespace {
@@ -176,13 +177,14 @@ TRANSFORMS_WITNESS(Frame, NotCommutativeEvenForYaws, (const YawFrame& a, const Y
 }
 
 TEST(FrameChapterCase, ComposeOrderMovesOnlyTheTranslation) {
-  // The chapter's numbers: the tee at yaw 0.9 rad, (0.12, -0.05, 0); the
-  // pusher at (0.20, 0.10, 0) in the world, read in the tee frame; a pusher
-  // frame at yaw 0.7 there. Composing in the wrong order keeps the rotation
-  // and moves the translation by the chapter's 0.091 m.
-  const Frame world_from_tee(yaw_quaternion(0.9), Vec3{0.12, -0.05, 0.0});
-  const Vec3 pusher_in_tee = world_from_tee.inverse().transform_point(Vec3{0.20, 0.10, 0.0});
-  const Frame tee_from_pusher(yaw_quaternion(0.7), pusher_in_tee);
+  // The chapter's scene (reference/scene.h): the tee at yaw 0.9 rad,
+  // (0.12, -0.05, 0); the pusher at (0.20, 0.10, 0) in the world, read in the
+  // tee frame; a pusher frame at yaw 0.7 there. Composing in the wrong order
+  // keeps the rotation and moves the translation by the chapter's 0.091 m.
+  const reference::ChapterScene scene = reference::chapter_scene();
+  const Frame world_from_tee(scene.world_from_tee, scene.tee_origin_world);
+  const Vec3 pusher_in_tee = world_from_tee.inverse().transform_point(scene.pusher_world);
+  const Frame tee_from_pusher(scene.tee_from_pusher, pusher_in_tee);
   const Frame correct = world_from_tee.compose(tee_from_pusher);
   const Frame swapped = tee_from_pusher.compose(world_from_tee);
   EXPECT_EQ(correct.rotation(), swapped.rotation()) << "the two yaws must commute bit for bit";
@@ -215,7 +217,7 @@ TRANSFORMS_PROPERTY(Frame, MakeCheckedAcceptsUsableInput, (const UsableFrameInpu
   require(got.ok(), [&] { return "rejected: " + got.error().message; });
   require(got.value().translation() == input.translation,
           [&] { return "translation changed to " + vector_token(got.value().translation()); });
-  const Quaternion expected = scaled(input.rotation, 1.0 / safe_norm(components(input.rotation)));
+  const Quaternion expected = scaled(input.rotation, 1.0 / safe_length(input.rotation));
   REQUIRE_WITHIN("max |rotation - q / |q||", max_abs_diff(got.value().rotation(), expected),
                  kNormalizeTol,
                  [&] { return "rotation = " + quaternion_token(got.value().rotation()); });

@@ -15,10 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "generators/all.h"
 #include "generators/numbers.h"
-#include "generators/rotations.h"
-#include "generators/text.h"
-#include "generators/vectors.h"
 
 namespace transforms::properties {
 namespace {
@@ -75,14 +73,14 @@ TEST(HardAngles, CosIsOneAngleIsWhereTheCosineStopsRoundingToOne) {
 
 TEST(HardAngles, HalfCosIsOneAngleHasWExactlyOne) {
   EXPECT_LT(std::cos(kHalfCosIsOneAngle), 1.0);
-  EXPECT_EQ(turn_radians(Vec3{1.0, 0.0, 0.0}, kHalfCosIsOneAngle).w, 1.0);
+  EXPECT_EQ(turn(Vec3{1.0, 0.0, 0.0}, kHalfCosIsOneAngle).w, 1.0);
 }
 
 // ---- rotations: unit, uniform, and the hard cases ------------------------------------------
 
 TEST(UnitQuaternions, AreUnitToAFewUlps) {
   for (const Quaternion& q : draw(unit_quaternions(), 50000)) {
-    ASSERT_LE(std::fabs(length4(q) - 1.0), 4 * kEps) << quaternion_token(q);
+    ASSERT_LE(std::fabs(length(q) - 1.0), 4 * kEps) << quaternion_token(q);
   }
 }
 
@@ -177,10 +175,10 @@ TEST(Vectors, SpanEveryScaleFromMicroToMega) {
 
 TEST(BadInputs, AreBadAndUsableInputsAreUsable) {
   for (const BadQuaternion& b : draw(bad_quaternions(), 5000))
-    ASSERT_TRUE(BadDomain{}(b.q)) << quaternion_token(b.q);
+    ASSERT_TRUE(is_bad_input(b.q)) << quaternion_token(b.q);
   for (const UsableQuaternion& u : draw(usable_quaternions(), 5000))
-    ASSERT_TRUE(UsableDomain{}(u.q));
-  for (const TinyQuaternion& t : draw(tiny_quaternions(), 5000)) ASSERT_TRUE(TinyDomain{}(t.q));
+    ASSERT_TRUE(is_usable_input(u.q));
+  for (const TinyQuaternion& t : draw(tiny_quaternions(), 5000)) ASSERT_TRUE(is_tiny_input(t.q));
   int non_finite = 0;
   for (const BadVec3& b : draw(bad_vectors(), 5000)) non_finite += !all_finite(b.v);
   EXPECT_NEAR(non_finite / 5000.0, 0.6, 0.05);

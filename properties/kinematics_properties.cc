@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "generators/text.h"
+#include "generators/all.h"
 #include "transforms/kinematics.h"
 #include "transforms/quaternion.h"
 
@@ -103,7 +103,7 @@ TRANSFORMS_PROPERTY(DerivQuat, IsTangentToTheUnitSphere, (const Quaternion& q, c
 TRANSFORMS_PROPERTY(DerivQuat, NormIsHalfTheAngularSpeed, (const Quaternion& q, const Vec3& w)) {
   // dq/dt = 1/2 q (0, w), and |q| = 1: its length is |w| / 2.
   const Quaternion dq = deriv_quat(q, w);
-  REQUIRE_WITHIN("| |dq/dt| - |w| / 2 |", std::fabs(length4(dq) - 0.5 * length(w)),
+  REQUIRE_WITHIN("| |dq/dt| - |w| / 2 |", std::fabs(length(dq) - 0.5 * length(w)),
                  kSpeedTol * length(w), [&] { return "dq/dt = " + quaternion_token(dq); });
 }
 

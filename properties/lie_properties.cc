@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "generators/text.h"
+#include "generators/all.h"
 #include "transforms/lie.h"
 #include "transforms/quaternion.h"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "generators/text.h"
+#include "generators/all.h"
 #include "harness/property.h"
 #include "transforms/quaternion.h"
 #include "transforms/rotation.h"
@@ -51,7 +51,7 @@ constexpr double kNormalizeTol = 6 * kEps;
 // Cannot catch a product that is unit but wrong (b a for a b).
 TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion& b)) {
   const Quaternion ab = quat_multiply(a, b);
-  REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length4(ab) - 1.0), kProductNormTol,
+  REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length(ab) - 1.0), kProductNormTol,
                  [&] { return "a b = " + quaternion_token(ab); });
 }
 
@@ -125,7 +125,7 @@ TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
 // Cannot catch anything above 1e150, where the generators stop (kUsableNormMax).
 TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& input)) {
   const Quaternion got = normalize(input.q);
-  const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
+  const Quaternion expected = scaled(input.q, 1.0 / safe_length(input.q));
   REQUIRE_WITHIN("max |normalize(q) - q / |q||", max_abs_diff(got, expected), kNormalizeTol, [&] {
     return "normalize(q) = " + quaternion_token(got) +
            "\nq / |q|      = " + quaternion_token(expected);
@@ -156,7 +156,7 @@ TRANSFORMS_PROPERTY(NormalizeChecked, RejectsZeroAndNonFinite, (const BadQuatern
 TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuaternion& input)) {
   const Result<Quaternion> got = normalize_checked(input.q);
   require(got.ok(), [&] { return "rejected: " + got.error().message; });
-  const Quaternion expected = scaled(input.q, 1.0 / safe_norm(components(input.q)));
+  const Quaternion expected = scaled(input.q, 1.0 / safe_length(input.q));
   REQUIRE_WITHIN("max |normalize_checked(q) - q / |q||", max_abs_diff(got.value(), expected),
                  kNormalizeTol,
                  [&] { return "normalize_checked(q) = " + quaternion_token(got.value()); });

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "generators/text.h"
+#include "generators/all.h"
 #include "transforms/quaternion.h"
 #include "transforms/rotation.h"
 #include "transforms/vector.h"
@@ -120,7 +120,7 @@ TRANSFORMS_PROPERTY(MatrixToQuat, ReturnsAUnitQuaternion, (const NearRotationMat
   // Documented: a nearly orthonormal matrix still gives a unit quaternion
   // (normalized at the end, as mju_mat2Quat does).
   const Quaternion q = matrix_to_quat(m.matrix());
-  REQUIRE_WITHIN("| |matrix_to_quat(M)| - 1 |", std::fabs(length4(q) - 1.0), kMatrixToQuatNormTol,
+  REQUIRE_WITHIN("| |matrix_to_quat(M)| - 1 |", std::fabs(length(q) - 1.0), kMatrixToQuatNormTol,
                  [&] { return "matrix_to_quat(M) = " + quaternion_token(q); });
 }
 
@@ -239,7 +239,7 @@ TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input
   const Quaternion q = quat_z_to_vec(input.v);
   require_unit("quat_z_to_vec(v)", q);
   const Vec3 turned = rotate_vector(q, kZ);
-  const Vec3 direction = unit_from(input.v);
+  const Vec3 direction = unit(input.v);
   REQUIRE_WITHIN("max |rotate(quat_z_to_vec(v), +z) - v / |v||", max_abs_diff(turned, direction),
                  kZToVecTol, [&] {
                    return "quat_z_to_vec(v) = " + quaternion_token(q) +

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "generators/text.h"
+#include "generators/all.h"
 #include "transforms/vector.h"
 
 namespace transforms::properties {
@@ -37,7 +37,7 @@ TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatri
 // Cannot catch lengths above 1e150, where the generators stop (kUsableNormMax).
 TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)) {
   const Vec3 got = normalize3(input.v);
-  const Vec3 expected = (1.0 / safe_norm(components(input.v))) * input.v;
+  const Vec3 expected = (1.0 / safe_length(input.v)) * input.v;
   REQUIRE_WITHIN("max |normalize3(v) - v / |v||", max_abs_diff(got, expected), kNormalizeTol, [&] {
     return "normalize3(v) = " + vector_token(got) + "\nv / |v|       = " + vector_token(expected);
   });
@@ -58,7 +58,7 @@ TRANSFORMS_PROPERTY(Normalize3Checked, RejectsZeroAndNonFinite, (const BadVec3& 
 TRANSFORMS_PROPERTY(Normalize3Checked, AcceptsFiniteNonzero, (const UsableVec3& input)) {
   const Result<Vec3> got = normalize3_checked(input.v);
   require(got.ok(), [&] { return "rejected: " + got.error().message; });
-  const Vec3 expected = (1.0 / safe_norm(components(input.v))) * input.v;
+  const Vec3 expected = (1.0 / safe_length(input.v)) * input.v;
   REQUIRE_WITHIN("max |normalize3_checked(v) - v / |v||", max_abs_diff(got.value(), expected),
                  kNormalizeTol,
                  [&] { return "normalize3_checked(v) = " + vector_token(got.value()); });

@@ -127,6 +127,18 @@ std::vector<double> plainer_numbers(double v, Keep keep) {
   return out;
 }
 
+/// A generator of T that draws with `draw(Bits&)` (one Bits per value) and
+/// shrinks through `plainer(value)`, a list of plainer values, plainest first.
+template <class T, class Draw, class Plainer>
+rc::Gen<T> drawn_and_shrunk(Draw draw, Plainer plainer) {
+  return rc::Gen<T>([draw, plainer](const rc::Random& random, int /*size*/) {
+    Bits bits(random);
+    return rc::shrinkable::shrinkRecur(static_cast<T>(draw(bits)), [plainer](const T& v) {
+      return rc::seq::fromContainer(plainer(v));
+    });
+  });
+}
+
 /// A generator of doubles that draws with `draw(Bits&)` and shrinks to plainer
 /// numbers that satisfy `keep`.
 template <class Draw, class Keep>
@@ -136,6 +148,25 @@ rc::Gen<double> plain_shrinking_doubles(Draw draw, Keep keep) {
     return rc::shrinkable::shrinkRecur(
         draw(bits), [keep](double v) { return rc::seq::fromContainer(plainer_numbers(v, keep)); });
   });
+}
+
+/// A small enum-like index drawn with the given shares, shrinking towards 0.
+template <std::size_t N>
+rc::Gen<int> weighted_index(const std::array<int, N>& percent) {
+  return rc::Gen<int>([percent](const rc::Random& random, int /*size*/) {
+    Bits bits(random);
+    return rc::shrinkable::shrinkRecur(static_cast<int>(bits.weighted(percent)), [](int v) {
+      std::vector<int> smaller;
+      for (int i = 0; i < v; ++i) smaller.push_back(i);
+      return rc::seq::fromContainer(smaller);
+    });
+  });
+}
+
+/// Doubles drawn with `draw(Bits&)`, shrinking to plainer numbers in [lo, hi].
+template <class Draw>
+rc::Gen<double> doubles_in(Draw draw, double lo, double hi) {
+  return plain_shrinking_doubles(draw, [lo, hi](double v) { return v >= lo && v <= hi; });
 }
 
 }  // namespace transforms::properties

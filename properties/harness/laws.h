@@ -1,6 +1,7 @@
 // What a law body uses: failing a case with a reason, comparing within a
-// named tolerance, distances in our own arithmetic, and the guard that keeps
-// a broken toolkit from aborting a Debug build.
+// named tolerance, distances in our own arithmetic (the reference layer,
+// differential/reference), and the guard that keeps a broken toolkit from
+// aborting a Debug build.
 #pragma once
 
 #include <rapidcheck.h>
@@ -12,8 +13,9 @@
 #include <string>
 #include <string_view>
 
-#include "../generators/text.h"
+#include "codec.h"
 #include "transforms/tolerances.h"
+#include "transforms_reference/arithmetic.h"
 
 namespace transforms::properties {
 
@@ -90,48 +92,22 @@ void require(bool ok, Why why) {
   if (!ok) fail(why());
 }
 
-// ---- distances, in our own arithmetic ------------------------------------------------
+// ---- distances and algebra, in our own arithmetic (the reference layer's) -----------
 
-inline double max_abs_diff(const Quaternion& a, const Quaternion& b) {
-  return std::max(
-      {std::fabs(a.w - b.w), std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
-}
-inline double max_abs_diff(const Vec3& a, const Vec3& b) {
-  return std::max({std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
-}
-inline double max_abs_diff(const Mat3& a, const Mat3& b) {
-  double d = 0.0;
-  for (std::size_t i = 0; i < 9; ++i) d = std::max(d, std::fabs(a.m[i] - b.m[i]));
-  return d;
-}
-/// Distance between two quaternions as rotations: q and -q are the same one.
-inline double rotation_diff(const Quaternion& a, const Quaternion& b) {
-  return std::min(max_abs_diff(a, b), max_abs_diff(a, negated(b)));
-}
-inline Quaternion conjugated(const Quaternion& q) { return {q.w, -q.x, -q.y, -q.z}; }
-inline Mat3 product(const Mat3& a, const Mat3& b) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
-  }
-  return r;
-}
-inline Mat3 transposed(const Mat3& a) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r(i, j) = a(j, i);
-  }
-  return r;
-}
-inline Vec3 times(const Mat3& a, const Vec3& v) {
-  return {dot(a.row(0), v), dot(a.row(1), v), dot(a.row(2), v)};
-}
+using reference::conjugated;
+using reference::length;
+using reference::max_abs_diff;
+using reference::negated;
+using reference::product;
+using reference::rotation_diff;
+using reference::times;
+using reference::transposed;
 
 /// Before a law hands a quaternion the toolkit computed (a product, a
 /// conversion) to a function that requires a unit one: a broken toolkit must
 /// fail the law here, with a counterexample, rather than abort a Debug build.
 inline void require_unit(std::string_view what, const Quaternion& q) {
-  const double n = length4(q);
+  const double n = length(q);
   if (!(std::fabs(n - 1.0) <= kUnitNormTolerance)) {
     fail(std::string(what) + " = " + quaternion_token(q) + " is not unit (norm " + number_token(n) +
          "), though the toolkit computed it from unit input");

@@ -3,7 +3,7 @@
 //
 //   TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion&
 //   b)) {
-//     REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length4(quat_multiply(a, b)) - 1.0),
+//     REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length(quat_multiply(a, b)) - 1.0),
 //     kProductNormTol);
 //   }
 //
@@ -53,7 +53,7 @@
 #include <utility>
 #include <vector>
 
-#include "../generators/text.h"
+#include "codec.h"
 #include "laws.h"
 
 namespace transforms::properties {

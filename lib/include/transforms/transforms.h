@@ -1,5 +1,5 @@
 // The whole toolkit. Convention: quaternions are [w, x, y, z], scalar first
-// (see quaternion.h); matrices are row-major (see vector.h).
+// (see quaternion.h); matrices are row-major (see mat3.h).
 #pragma once
 
 #include "transforms/average.h"
@@ -8,6 +8,7 @@
 #include "transforms/frame.h"
 #include "transforms/kinematics.h"
 #include "transforms/lie.h"
+#include "transforms/mat3.h"
 #include "transforms/nearest_rotation.h"
 #include "transforms/quaternion.h"
 #include "transforms/random.h"
