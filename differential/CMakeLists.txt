@@ -87,6 +87,8 @@ list(TRANSFORM _diff_comparisons APPEND .cc)
 add_executable(differential_run tools/differential_run.cc ${_diff_comparisons})
 target_include_directories(differential_run PRIVATE ${_diff}/comparisons)
 target_link_libraries(differential_run PRIVATE transforms::transforms ${_diff_link} CLI11::CLI11 Threads::Threads)
+target_compile_definitions(differential_run PRIVATE
+  TRANSFORMS_DIFF_BUILD_TYPE="$<IF:$<CONFIG:>,none,$<CONFIG>>")
 transforms_set_warnings(differential_run)
 add_test(NAME differential_run_smoke
   COMMAND differential_run --samples 2000 --jobs 2 --report ${CMAKE_CURRENT_BINARY_DIR}/reports/differential_run_smoke.json)

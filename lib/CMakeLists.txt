@@ -23,7 +23,12 @@ target_include_directories(transforms PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(transforms PUBLIC cxx_std_20)
-set_target_properties(transforms PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME transforms)
+# DEBUG_POSTFIX: a Debug build is libtransformsd.a, so that a Release and a
+# Debug build install side by side into one prefix, each with its own
+# transformsTargets-<config>.cmake, and find_package picks the one matching
+# the consumer's build type (see cmake/transformsConfig.cmake.in).
+set_target_properties(transforms PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME transforms
+  DEBUG_POSTFIX d)
 transforms_set_warnings(transforms)
 
 # --- install, with an exported package: find_package(transforms) ----------------
@@ -46,7 +51,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 # --- first tests of every function (label unit) ----------------------------------
 if(TRANSFORMS_BUILD_HARNESS)
   foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
-                    euler nearest_rotation se3 average symmetric_eigen)
+                    euler nearest_rotation se3 average symmetric_eigen full_range)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
+endif()
+
+# --- libFuzzer targets (TRANSFORMS_FUZZ, clang; ci/fuzz.sh) ----------------------
+if(TRANSFORMS_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()

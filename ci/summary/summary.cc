@@ -98,11 +98,10 @@ struct Comparison {
   json closest_case;               // the input that came closest to its bound
 };
 
-bool print_differential(const fs::path& dir) {
-  if (!fs::is_directory(dir)) {
-    std::cerr << "summary: no differential reports in " << dir << "\n";
-    return false;
-  }
+// Every comparison in the reports of `dir`, merged across suites by (name,
+// library): passed only if it passed everywhere, its samples summed, and the
+// case that came closest to its bound kept.
+std::vector<Comparison> read_comparisons(const fs::path& dir) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() == ".json") files.push_back(entry.path());
@@ -133,11 +132,12 @@ bool print_differential(const fs::path& dir) {
       }
     }
   }
-  if (rows.empty()) {
-    std::cerr << "summary: no comparisons found in " << dir << "\n";
-    return false;
-  }
-  std::cout << "Differential (every function against an independent implementation)\n";
+  return rows;
+}
+
+// Per oracle library: how many comparisons, samples and failures, and the one
+// comparison closest to its bound, with the input that took it there.
+void print_per_library(const std::vector<Comparison>& rows) {
   for (const char* library : {"mujoco", "eigen"}) {
     const Comparison* closest = nullptr;
     long samples = 0;
@@ -163,6 +163,11 @@ bool print_differential(const fs::path& dir) {
     }
     std::cout << "\n";
   }
+}
+
+// One line per MuJoCo twin: its closest case's error and what the bound
+// allows at that input's scale.
+void print_mujoco_twins(const std::vector<Comparison>& rows) {
   std::cout << "  MuJoCo twins (bound: 1e-14 absolute up to length 10, relative above; see "
                "differential/README.md)\n";
   std::cout << "    (at each function's closest case: its error, what the bound allows at that "
@@ -179,6 +184,21 @@ bool print_differential(const fs::path& dir) {
                 sci(error).c_str(), sci(allowed).c_str(), 100.0 * row.fraction_of_bound,
                 row.passed ? "" : "FAILED");
   }
+}
+
+bool print_differential(const fs::path& dir) {
+  if (!fs::is_directory(dir)) {
+    std::cerr << "summary: no differential reports in " << dir << "\n";
+    return false;
+  }
+  const std::vector<Comparison> rows = read_comparisons(dir);
+  if (rows.empty()) {
+    std::cerr << "summary: no comparisons found in " << dir << "\n";
+    return false;
+  }
+  std::cout << "Differential (every function against an independent implementation)\n";
+  print_per_library(rows);
+  print_mujoco_twins(rows);
   return true;
 }
 

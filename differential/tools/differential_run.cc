@@ -8,6 +8,7 @@
 //   differential_run --samples 20000 --set mujoco --jobs 2 --seed random
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <cstdint>
 #include <filesystem>
@@ -26,38 +27,36 @@
 
 namespace diff = transforms::diff;
 
-int main(int argc, char** argv) {
-  CLI::App app{"Runs every differential comparison (ours against MuJoCo and Eigen) and times it."};
+namespace {
+
+// What the command line asks for.
+struct Request {
   std::uint64_t samples = 1'000'000;
   std::string seed_text = "0";
   std::string set = "all";
   std::string report;
-  unsigned jobs = 1;
-  app.add_option("--samples", samples, "random samples per comparison (fixed cases are added)");
-  app.add_option("--seed", seed_text, "seed: a non-negative integer, or 'random'");
-  app.add_option("--set", set, "which oracle's comparisons")
-      ->check(CLI::IsMember({"mujoco", "eigen", "ceres", "all"}));
-  app.add_option("--report", report,
-                 "JSON report (default <executable dir>/reports/differential_run.json)");
-  app.add_option("--jobs", jobs, "comparisons run at once")->check(CLI::Range(1u, 64u));
   std::string markdown;
-  app.add_option("--markdown", markdown,
-                 "also write the worst-case table as Markdown to this file");
   std::string only;
-  app.add_option("--only", only, "run only the comparisons whose name contains this");
-  CLI11_PARSE(app, argc, argv);
+  unsigned jobs = 1;
+};
 
-  diff::RunConfig config;
-  config.samples = samples;
-  if (!diff::parse_seed(seed_text, config.seed)) {
-    std::cerr << "differential_run: --seed expects a non-negative integer or 'random', got '"
-              << seed_text << "'\n";
-    return 2;
-  }
-  const std::filesystem::path report_path =
-      report.empty() ? diff::executable_directory(argc, argv) / "reports" / "differential_run.json"
-                     : std::filesystem::path(report);
+void add_options(CLI::App& app, Request& request) {
+  app.add_option("--samples", request.samples,
+                 "random samples per comparison (fixed cases are added)");
+  app.add_option("--seed", request.seed_text, "seed: a non-negative integer, or 'random'");
+  app.add_option("--set", request.set, "which oracle's comparisons")
+      ->check(CLI::IsMember({"mujoco", "eigen", "ceres", "all"}));
+  app.add_option("--report", request.report,
+                 "JSON report (default <executable dir>/reports/differential_run.json)");
+  app.add_option("--jobs", request.jobs, "comparisons run at once")->check(CLI::Range(1u, 64u));
+  app.add_option("--markdown", request.markdown,
+                 "also write the worst-case table as a Markdown results page to this file "
+                 "(differential/results/worst-cases.md)");
+  app.add_option("--only", request.only, "run only the comparisons whose name contains this");
+}
 
+// The comparisons of the chosen set whose name contains `only`.
+std::vector<diff::Comparison> select_comparisons(const std::string& set, const std::string& only) {
   std::vector<diff::Comparison> all;
   const auto append = [&all](std::vector<diff::Comparison> more) {
     for (auto& c : more) all.push_back(std::move(c));
@@ -72,20 +71,21 @@ int main(int argc, char** argv) {
   if (set == "all" || set == "ceres") append(diff::ceres_comparisons());
   std::erase_if(
       all, [&only](const diff::Comparison& c) { return c.name().find(only) == std::string::npos; });
-  if (all.empty()) {
-    std::cerr << "differential_run: no comparison matches --only '" << only << "'\n";
-    return 2;
-  }
+  return all;
+}
 
-  const std::string command =
-      fmt::format("differential_run --samples {} --seed {} --set {} --jobs {}{}", samples,
-                  config.seed, set, jobs, only.empty() ? "" : " --only " + only);
-  std::cout << fmt::format(
-      "differential_run: seed {}, {} random samples per comparison, {} comparisons, {} job(s)\n"
-      "  replay: {}\n",
-      config.seed, samples, all.size(), jobs, command);
+// The run's cost, and how many samples went over their bound.
+struct Totals {
+  double wall = 0.0;  // seconds
+  double cpu = 0.0;   // seconds, all threads
+  double busy = 0.0;  // seconds summed over the comparisons' own clocks
+  std::uint64_t samples = 0;
+  std::uint64_t failures = 0;
+};
 
-  // Each comparison is independent; jobs threads take them in turn.
+// Each comparison is independent; `jobs` threads take them in turn.
+std::vector<diff::Summary> run_all(const std::vector<diff::Comparison>& all,
+                                   const diff::RunConfig& config, unsigned jobs, Totals& totals) {
   std::vector<diff::Summary> summaries(all.size());
   std::atomic<std::size_t> next{0};
   const auto start = std::chrono::steady_clock::now();
@@ -98,41 +98,101 @@ int main(int argc, char** argv) {
       });
     }
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  totals.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // CPU time too: on a shared machine the wall time says more about the
   // neighbours than about us.
-  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-
-  diff::print_table(std::cout, summaries);
-  std::uint64_t total = 0, failures = 0;
-  double busy = 0.0;
+  totals.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   for (const diff::Summary& s : summaries) {
-    total += s.samples();
-    failures += s.failures;
-    busy += s.seconds;
+    totals.samples += s.samples();
+    totals.failures += s.failures;
+    totals.busy += s.seconds;
   }
-  std::cout << fmt::format(
-      "\n{} comparisons, {} samples in {:.2f} s wall, {:.2f} s CPU ({:.0f} ns CPU per sample; "
-      "{:.2f} s summed "
-      "over the comparisons' own clocks), {} over the bound\n",
-      summaries.size(), total, wall, cpu, 1e9 * cpu / static_cast<double>(total), busy, failures);
+  return summaries;
+}
 
-  const diff::RunInfo info{
-      .suite = "differential_run", .command = command, .seed = config.seed, .samples = samples};
+std::string describe(const Totals& totals, std::size_t comparisons, unsigned jobs) {
+  return fmt::format(
+      "{} comparisons, {} samples in {:.2f} s wall ({} job(s)), {:.2f} s CPU ({:.0f} ns CPU per "
+      "sample; {:.2f} s summed over the comparisons' own clocks), {} over the bound",
+      comparisons, totals.samples, totals.wall, jobs, totals.cpu,
+      1e9 * totals.cpu / static_cast<double>(totals.samples), totals.busy, totals.failures);
+}
+
+// Written to a temporary file and renamed, so the page is never half written.
+bool write_markdown(const std::filesystem::path& path, const diff::RunInfo& info,
+                    const std::vector<diff::Summary>& summaries, const std::string& footer) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream md(temporary);
+    diff::print_markdown_results(md, info, TRANSFORMS_DIFF_BUILD_TYPE, summaries, footer);
+    if (!md) return false;
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  return !error;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Runs every differential comparison (ours against MuJoCo and Eigen) and times it."};
+  Request request;
+  add_options(app, request);
+  CLI11_PARSE(app, argc, argv);
+
+  diff::RunConfig config;
+  config.samples = request.samples;
+  if (!diff::parse_seed(request.seed_text, config.seed)) {
+    std::cerr << "differential_run: --seed expects a non-negative integer or 'random', got '"
+              << request.seed_text << "'\n";
+    return 2;
+  }
+  const std::filesystem::path report_path =
+      request.report.empty()
+          ? diff::executable_directory(argc, argv) / "reports" / "differential_run.json"
+          : std::filesystem::path(request.report);
+
+  const std::vector<diff::Comparison> all = select_comparisons(request.set, request.only);
+  if (all.empty()) {
+    std::cerr << "differential_run: no comparison matches --only '" << request.only << "'\n";
+    return 2;
+  }
+
+  const std::string command = fmt::format(
+      "differential_run --samples {} --seed {} --set {} --jobs {}{}", request.samples, config.seed,
+      request.set, request.jobs, request.only.empty() ? "" : " --only " + request.only);
+  std::cout << fmt::format(
+      "differential_run: seed {}, {} random samples per comparison, {} comparisons, {} job(s)\n"
+      "  replay: {}\n",
+      config.seed, request.samples, all.size(), request.jobs, command);
+
+  // The machine's load when the run starts: on a shared machine it explains the wall time.
+  double load[1] = {0.0};
+  const bool has_load = getloadavg(load, 1) == 1;
+  Totals totals;
+  const std::vector<diff::Summary> summaries = run_all(all, config, request.jobs, totals);
+  diff::print_table(std::cout, summaries);
+  const std::string cost = describe(totals, summaries.size(), request.jobs);
+  std::cout << "\n" << cost << "\n";
+
+  const diff::RunInfo info{.suite = "differential_run",
+                           .command = command,
+                           .seed = config.seed,
+                           .samples = request.samples};
   if (const auto error =
           diff::write_json_atomically(report_path, diff::report_json(info, summaries))) {
     std::cerr << "differential_run: could not write the report: " << *error << '\n';
     return 1;
   }
   std::cout << "report: " << std::filesystem::absolute(report_path).string() << '\n';
-  if (!markdown.empty()) {
-    std::ofstream md(markdown);
-    diff::print_markdown_table(md, summaries);
-    if (!md) {
-      std::cerr << "differential_run: could not write " << markdown << '\n';
-      return 1;
-    }
+  if (!request.markdown.empty() &&
+      !write_markdown(request.markdown, info, summaries,
+                      "This run" +
+                          (has_load ? fmt::format(" (load average {:.2f} at its start)", load[0])
+                                    : std::string()) +
+                          ": " + cost + ".")) {
+    std::cerr << "differential_run: could not write " << request.markdown << '\n';
+    return 1;
   }
-  return failures == 0 ? 0 : 1;
+  return totals.failures == 0 ? 0 : 1;
 }

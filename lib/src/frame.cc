@@ -31,18 +31,26 @@ Result<Frame> Frame::make_checked(const Quaternion& rotation, const Vec3& transl
   return Frame(unit.value(), translation);
 }
 
-Mat3 Frame::rotation_matrix() const { return quat_to_matrix(rotation_); }
+Mat3 Frame::rotation_matrix() const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::rotation_matrix");
+  return quat_to_matrix(rotation_);
+}
 
 Vec3 Frame::transform_point(const Vec3& p_b) const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::transform_point");
 #if defined(TRANSFORMS_MUTANT_TRANSLATE_BEFORE_ROTATE)  // mutant translate-before-rotate: R (p + t)
   return rotate_vector_fast(rotation_, p_b + translation_);
 #endif
   return rotate_vector_fast(rotation_, p_b) + translation_;
 }
 
-Vec3 Frame::transform_vector(const Vec3& v_b) const { return rotate_vector_fast(rotation_, v_b); }
+Vec3 Frame::transform_vector(const Vec3& v_b) const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::transform_vector");
+  return rotate_vector_fast(rotation_, v_b);
+}
 
 Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::inverse_transform_point");
 #if defined(TRANSFORMS_MUTANT_POINT_VS_FRAME)  // mutant point-vs-frame: the frame applied forward,
                                                // not inverted
   return transform_point(p_a);
@@ -55,17 +63,20 @@ Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
 }
 
 Frame Frame::compose(const Frame& b_from_c) const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::compose");
+  TRANSFORMS_ASSERT_UNIT_IN(b_from_c.rotation_, "Frame::compose");
   // a_from_c: R_ac = R_ab R_bc, and c's origin (t_bc, in b) sent through a_from_b.
 #if defined(TRANSFORMS_MUTANT_COMPOSE_ORDER)  // mutant compose-order: b_from_c.compose(*this), the
                                               // reversed order
-  return Frame(quat_multiply(b_from_c.rotation_, rotation_),
-               b_from_c.transform_point(translation_));
+  return Frame(quat_multiply(b_from_c.rotation_, rotation_), b_from_c.transform_point(translation_),
+               Unchecked{});
 #endif
-  return Frame(quat_multiply(rotation_, b_from_c.rotation_),
-               transform_point(b_from_c.translation_));
+  return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_),
+               Unchecked{});
 }
 
 Frame Frame::inverse() const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::inverse");
   // b_from_a: R_ba = R_ab^T (the conjugate), and a's origin seen from b is
   // -R_ab^T t_ab: the translation rotated into b, then negated.
   const Quaternion inverse_rotation = quat_conjugate(rotation_);

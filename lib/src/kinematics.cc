@@ -5,6 +5,7 @@
 
 #include "transforms/detail/assert.h"
 #include "transforms/rotation.h"
+#include "vector_internal.h"
 
 namespace transforms {
 
@@ -12,13 +13,19 @@ Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis) {
   return quat_multiply(q, Quaternion{0.0, axis.x, axis.y, axis.z});
 }
 
-Vec3 quat_to_vel(const Quaternion& q, double dt) {
-  TRANSFORMS_ASSERT_UNIT(q);
+namespace {
+
+// quat_to_vel without its door check: sub_quat calls it on qb* qa, whose norm
+// is |qa| |qb|, so two inputs each within kUnitNormTolerance of unit may give
+// a product just beyond it. Only the public functions' inputs are checked.
+Vec3 vel_of(const Quaternion& q, double dt) {
   const Vec3 u = q.vec();
   const double sin_half = norm(u);
-  // For u = 0 (the identity, or -identity) the axis is arbitrary; normalize3
-  // picks +x and the angle is 0 (or 2 pi, wrapped to 0), so the result is 0.
-  const Vec3 axis = normalize3(u);
+  // The axis is u / |u| for every nonzero u, however short (mju_quat2Vel
+  // takes +x below 1e-15; see kinematics.h). For u = 0 (the identity, or
+  // -identity) the axis is arbitrary (+x) and the angle is 0 (or 2 pi,
+  // wrapped to 0), so the result is 0.
+  const Vec3 axis = detail::direction(u, sin_half);
   double angle = 2.0 * std::atan2(sin_half, q.w);  // in [0, 2 pi]
   // q and -q are the same rotation; an angle past pi is the short way round
   // the other direction.
@@ -29,13 +36,22 @@ Vec3 quat_to_vel(const Quaternion& q, double dt) {
   return (angle / dt) * axis;
 }
 
+}  // namespace
+
+Vec3 quat_to_vel(const Quaternion& q, double dt) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  return vel_of(q, dt);
+}
+
 Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb) {
+  TRANSFORMS_ASSERT_UNIT(qa);
+  TRANSFORMS_ASSERT_UNIT(qb);
   // qb * d = qa  =>  d = qb* qa, the difference in qb's local frame.
 #if defined(TRANSFORMS_MUTANT_SUB_QUAT_WORLD_FRAME)  // mutant sub-quat-world-frame: qa qb*, the
                                                      // world-frame difference
   return quat_to_vel(quat_multiply(qa, quat_conjugate(qb)), 1.0);
 #endif
-  return quat_to_vel(quat_multiply(quat_conjugate(qb), qa), 1.0);
+  return vel_of(quat_multiply(quat_conjugate(qb), qa), 1.0);
 }
 
 Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
@@ -49,11 +65,21 @@ Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
 
 Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale) {
   const double speed = norm(vel);
-  const Vec3 axis = normalize3(vel);  // +x when vel ~ 0; the angle is then ~0
+  // No rotation, whatever the scale (also an infinite one: 0 * inf is NaN).
+  if (speed == 0.0) return normalize(q);
+  // vel / |vel| for any nonzero vel, however short (mju_quatIntegrate takes
+  // +x below 1e-15; see kinematics.h).
+  const Vec3 axis = detail::direction(vel, speed);
+  // A q of components beyond 2^500 is normalized first, so that the product
+  // cannot overflow (normalize would undo its scale anyway); only there.
+  const Quaternion base = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)),
+                                    std::fmax(std::fabs(q.y), std::fabs(q.z))) > 0x1p500
+                              ? normalize(q)
+                              : q;
   // Normalize the product, not q, as mju_quatIntegrate 2.2.2 does (bit for
   // bit): a q below kMinNorm then gives the identity, as in MuJoCo, rather
   // than the bare rotation.
-  return normalize(quat_multiply(q, axis_angle_to_quat(axis, scale * speed)));
+  return normalize(quat_multiply(base, axis_angle_to_quat(axis, scale * speed)));
 }
 
 }  // namespace transforms

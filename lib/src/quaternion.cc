@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "format.h"
+#include "norm.h"
 #include "transforms/tolerances.h"
 
 namespace transforms {
@@ -40,23 +41,19 @@ double quat_dot(const Quaternion& a, const Quaternion& b) {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-double quat_norm(const Quaternion& q) { return std::sqrt(quat_dot(q, q)); }
+double quat_norm(const Quaternion& q) { return detail::stable_norm(to_wxyz(q)); }
 
 Quaternion normalize(const Quaternion& q) {
   const double n = quat_norm(q);
   // No direction to keep: the identity is the only rotation that is not a
   // guess, and it is what mju_normalize4 returns for the same input.
   if (n < kMinNorm) return Quaternion::identity();
-  // The sum of squares overflows for |q| above ~1.3e154 although q itself is
-  // finite; dividing by that infinity would give [0, 0, 0, 0]. Scale by the
-  // largest component first (the ratios survive, to rounding); only on this
-  // path, so ordinary input rounds exactly as mju_normalize4's does.
-  if (std::isinf(n) && std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
-      std::isfinite(q.z)) {
-    const double m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)),
-                               std::fmax(std::fabs(q.y), std::fabs(q.z)));
-    return normalize(Quaternion{q.w / m, q.x / m, q.y / m, q.z / m});
-  }
+  // Above detail::kPlainNormMax (2^500) 1/n would lose digits (or be 0 for
+  // an n above DBL_MAX): the shared rare path divides exactly rescaled
+  // components instead (norm.h). Only there, so ordinary input rounds
+  // exactly as mju_normalize4's does.
+  if (n > detail::kPlainNormMax) [[unlikely]]
+    return from_wxyz(detail::divided_by_norm(to_wxyz(q), n));
 #if defined(TRANSFORMS_MUTANT_NORMALIZE_SQUARED_NORM)  // mutant normalize-squared-norm: divides by
                                                        // |q|^2
   return Quaternion{q.w / (n * n), q.x / (n * n), q.y / (n * n), q.z / (n * n)};

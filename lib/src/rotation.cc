@@ -144,7 +144,9 @@ Quaternion yaw_quaternion(double yaw) {
 Quaternion quat_z_to_vec(const Vec3& v) {
   const double length = norm(v);
   if (length < kMinNorm) return Quaternion::identity();  // no direction to turn to
-  const Vec3 direction = (1.0 / length) * v;
+  // normalize3 is (1 / length) v here, bit for bit, except where |v| is
+  // beyond 2^500 (or DBL_MAX), where it divides rescaled components instead.
+  const Vec3 direction = normalize3(v);
   // axis = z x direction; its length is sin(angle), the dot with z is cos(angle).
   const Vec3 axis{-direction.y, direction.x, 0.0};
   const double sin_angle = norm(axis);

@@ -3,24 +3,29 @@
 #include <cmath>
 
 #include "format.h"
+#include "norm.h"
 #include "transforms/tolerances.h"
+#include "vector_internal.h"
 
 namespace transforms {
 
-double norm(const Vec3& v) { return std::sqrt(dot(v, v)); }
+double norm(const Vec3& v) { return detail::stable_norm(v.to_array()); }
+
+namespace detail {
+
+Vec3 direction(const Vec3& v, double n) {
+  if (n == 0.0) return Vec3{1.0, 0.0, 0.0};
+  return Vec3::from_array(divided_by_norm(v.to_array(), n));
+}
+
+}  // namespace detail
 
 Vec3 normalize3(const Vec3& v) {
   const double n = norm(v);
   // Too short to have a direction: fall back to +x, as mju_normalize3 does, so
   // callers that normalize a possibly-zero axis get a valid unit vector.
   if (n < kMinNorm) return Vec3{1.0, 0.0, 0.0};
-  // |v|^2 overflows above ~1.3e154 while v is finite: scale by the largest
-  // component first, on this path only (see normalize in quaternion.cc).
-  if (std::isinf(n) && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) {
-    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-    return normalize3((1.0 / m) * v);
-  }
-  return (1.0 / n) * v;
+  return detail::direction(v, n);
 }
 
 Result<Vec3> normalize3_checked(const Vec3& v) {

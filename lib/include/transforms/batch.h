@@ -39,8 +39,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <new>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "transforms/quaternion.h"
@@ -126,6 +129,26 @@ constexpr std::size_t staggered_stride(std::size_t n) {
   return lines % 256 == 0 ? lines + 8 : lines;
 }
 
+/// staggered_stride(n) for a buffer of `arrays` such arrays, checked before
+/// any arithmetic: std::length_error (naming `type` and n) if arrays * stride
+/// doubles could not be one object (PTRDIFF_MAX bytes). A size that passes
+/// may still be more than the machine has: the allocation then throws
+/// std::bad_alloc.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_too_many(const char* type, std::size_t n,
+                                                                  std::size_t max_n) {
+  throw std::length_error(std::string("transforms::") + type + "(" + std::to_string(n) +
+                          "): more elements than one buffer can hold (at most " +
+                          std::to_string(max_n) + ")");
+}
+
+inline std::size_t checked_staggered_stride(std::size_t n, std::size_t arrays, const char* type) {
+  // The stride is n rounded up to 8, plus at most 8 more: 16 of headroom.
+  constexpr std::size_t kMaxDoubles = static_cast<std::size_t>(PTRDIFF_MAX) / sizeof(double);
+  const std::size_t max_n = kMaxDoubles / arrays - 16;
+  if (n > max_n) throw_too_many(type, n, max_n);
+  return staggered_stride(n);
+}
+
 }  // namespace detail
 
 /// n 3-vectors stored as three arrays (struct of arrays), owning. The three
@@ -134,9 +157,10 @@ constexpr std::size_t staggered_stride(std::size_t n) {
 class Vec3Arrays {
  public:
   Vec3Arrays() = default;
-  /// n zero vectors.
+  /// n zero vectors. Throws std::length_error if n vectors cannot be one
+  /// buffer, std::bad_alloc if there is not the memory.
   explicit Vec3Arrays(std::size_t n)
-      : n_(n), stride_(detail::staggered_stride(n)), data_(3 * stride_) {}
+      : n_(n), stride_(detail::checked_staggered_stride(n, 3, "Vec3Arrays")), data_(3 * stride_) {}
   /// A copy of an array of Vec3 in this layout.
   static Vec3Arrays from_vec3s(std::span<const Vec3> vectors);
   /// A copy as an array of Vec3.
@@ -175,9 +199,12 @@ class Vec3Arrays {
 class QuaternionArrays {
  public:
   QuaternionArrays() = default;
-  /// n identity quaternions.
+  /// n identity quaternions. Throws std::length_error if n quaternions cannot
+  /// be one buffer, std::bad_alloc if there is not the memory.
   explicit QuaternionArrays(std::size_t n)
-      : n_(n), stride_(detail::staggered_stride(n)), data_(4 * stride_) {
+      : n_(n),
+        stride_(detail::checked_staggered_stride(n, 4, "QuaternionArrays")),
+        data_(4 * stride_) {
     for (std::size_t i = 0; i < n; ++i) data_[i] = 1.0;
   }
   /// A copy of an array of Quaternion in this layout.

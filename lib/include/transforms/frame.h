@@ -19,9 +19,12 @@
 namespace transforms {
 
 /// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in
-/// debug builds when a Frame is constructed or used). compose() does not
-/// renormalize, so a long chain drifts by ~1 ulp per step; call normalized()
-/// where that matters.
+/// debug builds when a Frame is constructed, and by each method below on its
+/// own frames, naming the method). compose() does not renormalize and does not
+/// check its result: a long chain drifts by ~1 ulp per step, and composing
+/// frames that are each just within kUnitNormTolerance may give one just
+/// beyond it, which the next method that uses it rejects in Debug; call
+/// normalized() where that matters.
 class Frame {
  public:
   /// The identity transform.
@@ -80,6 +83,12 @@ class Frame {
   friend bool operator==(const Frame&, const Frame&) = default;
 
  private:
+  struct Unchecked {};
+  // compose's result: its rotation is a product of two checked ones, and is
+  // not checked again (see detail/assert.h).
+  Frame(const Quaternion& rotation, const Vec3& translation, Unchecked)
+      : rotation_(rotation), translation_(translation) {}
+
   Quaternion rotation_;
   Vec3 translation_;
 };

@@ -12,13 +12,15 @@ namespace transforms {
 
 /// The unit quaternion of rotation vector r: [cos(|r|/2), sin(|r|/2) r/|r|].
 /// Exact and smooth at r = 0 (a Taylor series is used below a small angle).
-/// Any finite r; the result is unit to rounding.
+/// Any finite r, subnormal to DBL_MAX components (|r| may exceed DBL_MAX);
+/// the result is unit to rounding.
 Quaternion quat_exp(const Vec3& rotation_vector);
 
 /// The rotation vector of a unit quaternion, with angle in [0, pi]: q and -q
 /// give the same answer. Inverse of quat_exp for angles below pi. At exactly
-/// pi the axis sign is that of q's vector part. Precondition: q unit (checked
-/// in debug builds).
+/// pi the axis sign is that of q's vector part. Accurate for tiny rotations
+/// too (a vector part of 1e-300 is not rounded to zero). Precondition: q unit
+/// (checked in debug builds).
 Vec3 quat_log(const Quaternion& q);
 
 /// Spherical linear interpolation from a (t = 0) to b (t = 1) along the shorter

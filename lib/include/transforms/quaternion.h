@@ -65,7 +65,8 @@ Quaternion quat_conjugate(const Quaternion& q);
 /// cover); as a quaternion, the antipode. Not the same as the conjugate.
 Quaternion quat_negate(const Quaternion& q);
 
-/// Euclidean norm sqrt(w^2 + x^2 + y^2 + z^2).
+/// Euclidean norm sqrt(w^2 + x^2 + y^2 + z^2), accurate for any finite q (no
+/// overflow or underflow of the squares; see norm in vector.h). NaN in, NaN out.
 double quat_norm(const Quaternion& q);
 
 /// Four-term dot product; for unit quaternions, cos(half the angle between them)

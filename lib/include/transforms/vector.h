@@ -41,12 +41,16 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-/// Euclidean length.
+/// Euclidean length, accurate for any finite v, subnormal to DBL_MAX
+/// components: it is infinite only when |v| itself exceeds DBL_MAX. (The
+/// plain sqrt(x^2 + y^2 + z^2), bit for bit mju_norm3's, for |v| in
+/// [2^-500, 2^500]; exactly rescaled outside.) NaN in, NaN out.
 double norm(const Vec3& v);
 
 /// v / |v|, with MuJoCo's mju_normalize3 rule for tiny input: a vector shorter
-/// than kMinNorm becomes (1, 0, 0). Non-finite input propagates (NaN in, NaN
-/// out); use normalize3_checked to reject it.
+/// than kMinNorm becomes (1, 0, 0). Any other finite v gives its direction,
+/// even beyond |v| = DBL_MAX. Non-finite input propagates (NaN in, NaN out);
+/// use normalize3_checked to reject it.
 Vec3 normalize3(const Vec3& v);
 
 /// v / |v|, or an Error (kZeroNorm, kNonFinite) naming the input.

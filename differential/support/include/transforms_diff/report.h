@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,10 +31,16 @@ struct RunInfo {
 /// The worst-case table: one row per comparison.
 void print_table(std::ostream& os, const std::vector<Summary>& summaries);
 
-/// The same table in Markdown (for differential/README.md): one row per
-/// comparison, the worst-absolute-error case named by family and sample
-/// number (its full input is in the JSON).
+/// The same table in Markdown: one row per comparison, the worst-absolute-
+/// error case named by family and sample number (its full input is in the
+/// JSON).
 void print_markdown_table(std::ostream& os, const std::vector<Summary>& summaries);
+
+/// A results page (differential/results/worst-cases.md): a title, how it was
+/// produced (`info.command`, `build`), the Markdown table, what its columns
+/// mean, and `footer` (e.g. the run's timing) as its last paragraph.
+void print_markdown_results(std::ostream& os, const RunInfo& info, std::string_view build,
+                            const std::vector<Summary>& summaries, std::string_view footer);
 
 /// The whole report as JSON.
 nlohmann::json report_json(const RunInfo& info, const std::vector<Summary>& summaries);
