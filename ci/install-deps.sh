@@ -18,6 +18,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev  # the demo and the harness tools
   libceres-dev libgoogle-glog-dev  # third oracle: ceres/rotation.h, header-only (+ glog, which it includes)
   python3-scipy python3-numpy      # fourth oracle: scipy 1.10's Rotation, run at test time
+  emscripten                   # the live figure: the toolkit compiled to WebAssembly
+  chromium chromium-driver python3-selenium  # the browser tests (label browser)
 )
 
 if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)

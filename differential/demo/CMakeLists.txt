@@ -14,7 +14,7 @@ transforms_add_unit_test(demo_svg_test svg/svg_test.cc LINK transforms::svg NO_M
 
 # Everything but the command line, so that tests can call it directly.
 add_library(transforms_demo_core STATIC
-  src/metrics.cc src/output_files.cc src/picture.cc src/scene.cc)
+  src/metrics.cc src/output_files.cc src/picture.cc src/scene.cc src/scene_toolkit.cc)
 target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(transforms_demo_core PUBLIC
   transforms::transforms transforms::mujoco_adapter nlohmann_json::nlohmann_json)
@@ -57,3 +57,4 @@ foreach(group IN ITEMS SmokeRun Metrics Stdout Breaks Chapter/BreakMode Chapter/
   set_tests_properties(demo_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 transforms_add_demo_test(demo_core COMMAND demo_core_test)
+add_subdirectory(web)

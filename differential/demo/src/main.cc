@@ -1,7 +1,8 @@
 // transforms_demo: the chapter's transforms.py demo, as a command.
 //
 //   transforms_demo [--seed N] [--samples N | --smoke] [--out DIR]
-//                   [--break none|quat-convention|compose-order|point-vs-frame] [--no-svg]
+//                   [--break none|quat-convention|compose-order|point-vs-frame]
+//                   [--tee-pose X,Y,DEG] [--pusher X,Y] [--no-svg]
 //
 // Order of work: parse and validate every flag, check that --out can be
 // created, compute everything, stage the files under temporary names, and only
@@ -72,7 +73,7 @@ int run(const Options& options) {
   std::fflush(stdout);
 
   // --- compute (the chapter's Demo section) ---------------------------------
-  const Scene scene = chapter_scene();
+  const Scene scene = scene_of(options);
   const PusherReadout pusher = read_pusher(scene);
   const BreakOutcome outcome = measure_break(scene, pusher, options.break_mode);
   std::mt19937_64 generator(options.seed);  // the only source of randomness

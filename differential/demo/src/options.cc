@@ -1,7 +1,10 @@
 #include "options.h"
 
 #include <charconv>
+#include <cmath>
+#include <numbers>
 #include <optional>
+#include <vector>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -14,7 +17,8 @@ namespace {
 
 constexpr std::string_view kProgram = "transforms_demo";
 constexpr std::string_view kFlags =
-    "flags: --seed N, --samples N, --smoke, --out DIR, --break MODE, --no-svg, --help";
+    "flags: --seed N, --samples N, --smoke, --out DIR, --break MODE, --tee-pose X,Y,DEG, "
+    "--pusher X,Y, --no-svg, --help";
 
 std::string break_mode_list() {
   std::string list;
@@ -36,6 +40,28 @@ std::optional<std::uint64_t> parse_decimal(std::string_view text) {
   return value;
 }
 
+// Exactly `count` comma-separated finite decimal numbers, or nothing.
+std::optional<std::vector<double>> parse_numbers(std::string_view text, std::size_t count) {
+  std::vector<double> values;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string_view field = text.substr(
+        begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (field.empty() || ec != std::errc{} || end != field.data() + field.size() ||
+        !std::isfinite(value)) {
+      return std::nullopt;
+    }
+    values.push_back(value);
+    if (comma == std::string_view::npos) break;
+    begin = comma + 1;
+  }
+  if (values.size() != count) return std::nullopt;
+  return values;
+}
+
 ParseExit fail(std::ostream& err, const std::string& what) {
   err << kProgram << ": error: " << what << '\n';
   return ParseExit{kExitBadInput};
@@ -55,6 +81,8 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
   std::string samples_text = std::to_string(kSmokeSamples);
   std::string break_text = "none";
   std::string out_text = "outputs/ch0.3-transforms";
+  std::string tee_pose_text;
+  std::string pusher_text;
   bool smoke = false;
   bool no_svg = false;
 
@@ -85,6 +113,17 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
                  "instead of its inverse).")
       ->type_name("MODE")
       ->default_str("none");
+  CLI::Option* tee_pose_option =
+      app.add_option("--tee-pose", tee_pose_text,
+                     "The tee's pose on the table: X,Y in metres and its yaw about +z in "
+                     "degrees, e.g. 0.100,-0.040,26 (the chapter's 'See it work' caption). "
+                     "Default: the chapter code's pose, 0.12,-0.05 and 0.9 rad.")
+          ->type_name("X,Y,DEG");
+  CLI::Option* pusher_option =
+      app.add_option("--pusher", pusher_text,
+                     "The pusher's position in world, X,Y in metres, e.g. 0.220,0.120. "
+                     "Default: 0.20,0.10.")
+          ->type_name("X,Y");
   app.add_flag("--no-svg,--no-rerun", no_svg,
                "Skip the picture (transforms.svg). --no-rerun, the chapter's spelling, is the "
                "same flag.");
@@ -141,7 +180,48 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
   }
   options.out = out_text;
   options.write_svg = !no_svg;
+
+  if (tee_pose_option->count() > 0) {
+    const auto pose = parse_numbers(tee_pose_text, 3);
+    if (!pose) {
+      return fail(err,
+                  "--tee-pose: expected three finite decimal numbers X,Y,DEG (metres, "
+                  "metres, degrees), e.g. 0.100,-0.040,26, got '" +
+                      tee_pose_text + "'");
+    }
+    options.tee_pose = std::array<double, 3>{(*pose)[0], (*pose)[1], (*pose)[2]};
+  }
+  if (pusher_option->count() > 0) {
+    const auto pusher = parse_numbers(pusher_text, 2);
+    if (!pusher) {
+      return fail(err,
+                  "--pusher: expected two finite decimal numbers X,Y (metres), e.g. "
+                  "0.220,0.120, got '" +
+                      pusher_text + "'");
+    }
+    options.pusher = std::array<double, 2>{(*pusher)[0], (*pusher)[1]};
+  }
   return options;
+}
+
+Scene scene_of(const Options& options) {
+  const Scene chapter = chapter_scene();
+  TablePlacement placement{.tee_x = chapter.world_from_tee.translation().x,
+                           .tee_y = chapter.world_from_tee.translation().y,
+                           .tee_yaw = chapter.tee_yaw,
+                           .pusher_x = chapter.pusher_world.x,
+                           .pusher_y = chapter.pusher_world.y};
+  if (!options.tee_pose && !options.pusher) return chapter;
+  if (options.tee_pose) {
+    placement.tee_x = (*options.tee_pose)[0];
+    placement.tee_y = (*options.tee_pose)[1];
+    placement.tee_yaw = (*options.tee_pose)[2] * std::numbers::pi / 180.0;
+  }
+  if (options.pusher) {
+    placement.pusher_x = (*options.pusher)[0];
+    placement.pusher_y = (*options.pusher)[1];
+  }
+  return placed(chapter, placement);
 }
 
 }  // namespace transforms::demo

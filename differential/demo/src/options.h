@@ -1,9 +1,11 @@
 // The command line of transforms_demo (CLI11), and what each bad input gets.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <variant>
 
 #include "scene.h"
@@ -21,7 +23,16 @@ struct Options {
   std::filesystem::path out = "outputs/ch0.3-transforms";
   BreakMode break_mode = BreakMode::kNone;
   bool write_svg = true;
+  /// --tee-pose X,Y,DEG: the tee at (X, Y, 0) m turned DEG degrees about +z;
+  /// unset: the chapter code's pose (0.12, -0.05), 0.9 rad.
+  std::optional<std::array<double, 3>> tee_pose;
+  /// --pusher X,Y: the pusher at (X, Y, 0) m in world; unset: (0.20, 0.10).
+  std::optional<std::array<double, 2>> pusher;
 };
+
+/// The scene a run computes on: the chapter's, with --tee-pose and --pusher
+/// applied (yaw converted from degrees).
+Scene scene_of(const Options& options);
 
 /// Exit status of the command, documented in --help.
 enum ExitStatus : int {
@@ -40,7 +51,9 @@ struct ParseExit {
 /// as one line on `err`, "transforms_demo: error: <what>; <allowed values>".
 /// Numbers are read strictly (decimal digits only: no sign, no hex, no
 /// exponent, no empty string), because CLI11 2.1 would read "-1" as a huge
-/// unsigned number and "0x10" as 16.
+/// unsigned number and "0x10" as 16. --tee-pose and --pusher take
+/// comma-separated finite decimal numbers (std::from_chars: a leading '-',
+/// digits, an optional fraction and exponent; no '+', no hex, no inf/nan).
 std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv, std::ostream& out,
                                                std::ostream& err);
 

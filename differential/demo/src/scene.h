@@ -3,6 +3,10 @@
 //
 // Everything here is the behaviour of the chapter's transforms.py (its Demo
 // section), ported; main.cc only prints and writes it. All lengths in metres.
+//
+// Two files: scene_toolkit.cc needs nothing but the toolkit, and is also
+// compiled to WebAssembly for the live figure (web/); scene.cc holds what
+// needs MuJoCo (the answer key and the MuJoCo ground truth of measure_break).
 #pragma once
 
 #include <array>
@@ -39,8 +43,25 @@ struct Scene {
   double arc_step_yaw;         ///< the extra yaw of each "watch compositions" step
 };
 
-/// The scene exactly as the chapter sets it up.
+/// The scene exactly as the chapter's code sets it up.
 Scene chapter_scene();
+
+/// Where the tee and the pusher stand on the table (metres; yaw in radians
+/// about +z): what transforms_demo's --tee-pose and --pusher set and what the
+/// live figure's input moves.
+struct TablePlacement {
+  double tee_x = 0.0, tee_y = 0.0, tee_yaw = 0.0;
+  double pusher_x = 0.0, pusher_y = 0.0;
+};
+
+/// `scene` with the tee at (tee_x, tee_y, 0) turned tee_yaw about +z and the
+/// pusher at (pusher_x, pusher_y, 0); everything else (the long axis, the
+/// compose-order frame's yaw, the arc step) as in `scene`.
+Scene placed(Scene scene, const TablePlacement& placement);
+
+/// The pose of the chapter's "See it work" caption: translation (0.100,
+/// -0.040) m, yaw 26 degrees, pusher fixed at (0.220, 0.120) m in world.
+TablePlacement caption_placement();
 
 /// The worst disagreement (max |component|) of each from-scratch operation
 /// with its mju_* counterpart over a run of random samples.
@@ -76,11 +97,24 @@ struct BreakOutcome {
   /// For kNone both are the correct long-axis tip.
   Vec3 correct_world;
   Vec3 buggy_world;
+  /// The same quantity in the coordinates it is read in, correct and buggy:
+  /// the long axis in world (quat-convention), the composed translation in
+  /// world (compose-order), the pusher in the tee's frame (point-vs-frame).
+  /// max_error is max |component| of their difference. For kNone both are the
+  /// correct long axis in world.
+  Vec3 correct_value;
+  Vec3 buggy_value;
 };
 
 /// Measures `mode` exactly as the chapter's Break-it code does; the ground
 /// truth for the long axis is mju_rotVecQuat.
 BreakOutcome measure_break(const Scene& scene, const PusherReadout& pusher, BreakMode mode);
+
+/// The same measurement with the long axis's ground truth in world given
+/// (measure_break passes MuJoCo's; the live figure, which has no MuJoCo,
+/// passes the toolkit's rotate_vector). Needs only the toolkit.
+BreakOutcome measure_break_against(const Scene& scene, const PusherReadout& pusher, BreakMode mode,
+                                   const Vec3& long_axis_world_truth);
 
 /// The rotation the picture draws the tee's arrows with: the tee's, or under
 /// quat-convention the same four numbers reindexed [w,x,y,z] -> [x,y,z,w] and

@@ -197,6 +197,19 @@ TEST(Metrics, PusherMatchesPlanarTrigonometry) {
   EXPECT_EQ(recovered[2], 0.0);
 }
 
+// --tee-pose and --pusher move the scene: the chapter's caption pose (yaw in
+// degrees), read back against planar trigonometry.
+TEST(Metrics, TeePoseAndPusherPlaceTheScene) {
+  const DemoRun run({"--tee-pose=0.100,-0.040,26", "--pusher=0.220,0.120", "--no-svg"});
+  ASSERT_EQ(run.done.status, 0) << run.done.err;
+  const double yaw = 26.0 * std::numbers::pi / 180.0;
+  const planar::P expected = planar::rot(-yaw, planar::sub({0.220, 0.120}, {0.100, -0.040}));
+  EXPECT_NEAR(run.metrics["pusher_in_tee"][0].get<double>(), expected[0], kRoundedTolerance);
+  EXPECT_NEAR(run.metrics["pusher_in_tee"][1].get<double>(), expected[1], kRoundedTolerance);
+  EXPECT_NEAR(run.metrics["pusher_recovered"][0].get<double>(), 0.220, kRoundedTolerance);
+  EXPECT_NEAR(run.metrics["pusher_recovered"][1].get<double>(), 0.120, kRoundedTolerance);
+}
+
 TEST(Metrics, SameSeedReplaysAndAnotherSeedRecordsIt) {
   const DemoRun a({"--seed", "99", "--samples", "100"});
   const DemoRun b({"--seed", "99", "--samples", "100"});
@@ -513,8 +526,9 @@ TEST_P(BadInputTest, ExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(read_file(scratch.path() / "file"), "keep me\n");
 }
 
-const std::vector<std::string> kAllFlags{"--seed",  "--samples", "--smoke", "--out",
-                                         "--break", "--no-svg",  "--help"};
+const std::vector<std::string> kAllFlags{"--seed", "--samples",  "--smoke",
+                                         "--out",  "--break",    "--no-svg",
+                                         "--help", "--tee-pose", "--pusher"};
 const std::vector<std::string> kAllModes{"none", "quat-convention", "compose-order",
                                          "point-vs-frame"};
 
@@ -566,7 +580,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"OutIsARegularFile",
                  {"--out", "@FILE"},
                  {"--out", "file' exists and is not a directory"}},
-        BadInput{"OutEmpty", {"--out", ""}, {"--out", "empty"}}),
+        BadInput{"OutEmpty", {"--out", ""}, {"--out", "empty"}},
+        BadInput{"TeePoseTwoNumbers",
+                 {"--tee-pose", "0.1,0.2", "--out", "@OUT"},
+                 {"--tee-pose", "'0.1,0.2'", "X,Y,DEG"}},
+        BadInput{"TeePoseNotANumber",
+                 {"--tee-pose", "0.1,y,26", "--out", "@OUT"},
+                 {"--tee-pose", "'0.1,y,26'"}},
+        BadInput{"TeePoseInfinite",
+                 {"--tee-pose=0.1,-0.04,inf", "--out", "@OUT"},
+                 {"--tee-pose", "finite"}},
+        BadInput{"TeePoseEmptyField",
+                 {"--tee-pose", "0.1,,26", "--out", "@OUT"},
+                 {"--tee-pose", "'0.1,,26'"}},
+        BadInput{"PusherThreeNumbers",
+                 {"--pusher", "0.2,0.1,0", "--out", "@OUT"},
+                 {"--pusher", "'0.2,0.1,0'", "X,Y"}}),
     [](const auto& param_info) { return param_info.param.name; });
 
 // The default --out, outputs/ch0.3-transforms, under a regular file "outputs".
@@ -584,8 +613,8 @@ TEST(BadInputDefaults, HelpDocumentsEveryFlagAndExitsZero) {
   ScratchDirectory scratch;
   const Completed done = run_command(kDemo, {"--help"}, scratch.path());
   EXPECT_EQ(done.status, 0);
-  for (const char* flag :
-       {"--seed", "--samples", "--smoke", "--out", "--break", "--no-svg", "--no-rerun", "--help"}) {
+  for (const char* flag : {"--seed", "--samples", "--smoke", "--out", "--break", "--no-svg",
+                           "--no-rerun", "--help", "--tee-pose", "--pusher"}) {
     EXPECT_NE(done.out.find(flag), std::string::npos) << flag;
   }
   for (const std::string& mode : kAllModes)

@@ -1,0 +1,216 @@
+// The live figure's C API: the whole of its transform math, compiled with the
+// toolkit and the demo's scene code (src/scene_toolkit.cc) to one WebAssembly
+// module. The page's JavaScript only calls these functions, draws what
+// live_readout() returns and turns input into calls; it does no quaternion or
+// frame arithmetic of its own.
+//
+// State: one Scene (the demo's), starting at the chapter's "See it work"
+// caption. Every input changes its world_from_tee by composing a Frame:
+//   live_move(dx, dy)   world_from_tee <- Frame(1, (dx, dy, 0)) . world_from_tee
+//                       (a step along the world's axes; the rotation is kept)
+//   live_turn(degrees)  world_from_tee <- world_from_tee . Frame(yaw(deg), 0)
+//                       (a turn about the tee's own z, its origin stays put)
+//   live_drag_*         the translation follows the pointer from where it was grabbed
+// The pusher never moves (it is fixed in the world); only live_place moves it.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "live_steps.h"
+#include "scene.h"
+#include "transforms/transforms.h"
+
+namespace {
+
+using transforms::Frame;
+using transforms::Quaternion;
+using transforms::Vec3;
+namespace demo = transforms::demo;
+
+using transforms::demo::live::kMoveStepMetres;
+using transforms::demo::live::kTurnStepDegrees;
+
+// The frames' arrows are 0.1 m long, as in the demo's picture.
+constexpr double kArrowLength = 0.1;
+
+constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+
+demo::Scene g_scene = demo::placed(demo::chapter_scene(), demo::caption_placement());
+Vec3 g_drag_pointer_start;
+Vec3 g_drag_translation_start;
+std::string g_readout;
+
+void append_number(std::string& out, double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x + 0.0);  // + 0.0: no "-0"
+  out += buffer;
+}
+
+void append_vec(std::string& out, const Vec3& v) {
+  out += '[';
+  append_number(out, v.x);
+  out += ',';
+  append_number(out, v.y);
+  out += ',';
+  append_number(out, v.z);
+  out += ']';
+}
+
+void append_key(std::string& out, const char* key) {
+  if (out.back() != '{') out += ',';
+  out += '"';
+  out += key;
+  out += "\":";
+}
+
+// The tips of the arrows that draw a frame with `rotation` at `origin`: the
+// points kArrowLength along its x, y and z, in world.
+void append_arrow_tips(std::string& out, const Quaternion& rotation, const Vec3& origin) {
+  const Frame frame(rotation, origin);
+  out += '[';
+  append_vec(out, frame.transform_point(Vec3{kArrowLength, 0.0, 0.0}));
+  out += ',';
+  append_vec(out, frame.transform_point(Vec3{0.0, kArrowLength, 0.0}));
+  out += ',';
+  append_vec(out, frame.transform_point(Vec3{0.0, 0.0, kArrowLength}));
+  out += ']';
+}
+
+// The tee's yaw in degrees, in (-180, 180]: the z of the rotation vector (the
+// rotation stays a pure yaw: every input composes yaws).
+double yaw_degrees(const Quaternion& rotation) {
+  return transforms::quat_log(rotation).z / kRadiansPerDegree;
+}
+
+}  // namespace
+
+extern "C" {
+
+/// Puts the tee at (x, y, 0) turned yaw_degrees about +z, and the pusher at
+/// (pusher_x, pusher_y, 0). Returns 0, or 1 (and changes nothing) if a value
+/// is not finite.
+int live_place(double x, double y, double yaw_deg, double pusher_x, double pusher_y) {
+  for (const double value : {x, y, yaw_deg, pusher_x, pusher_y}) {
+    if (!std::isfinite(value)) return 1;
+  }
+  g_scene = demo::placed(demo::chapter_scene(),
+                         demo::TablePlacement{.tee_x = x,
+                                              .tee_y = y,
+                                              .tee_yaw = yaw_deg * kRadiansPerDegree,
+                                              .pusher_x = pusher_x,
+                                              .pusher_y = pusher_y});
+  return 0;
+}
+
+/// Back to the chapter's caption.
+void live_reset() { g_scene = demo::placed(demo::chapter_scene(), demo::caption_placement()); }
+
+/// Moves the tee by (steps_x, steps_y) arrow-key steps along the world's axes.
+void live_move(int steps_x, int steps_y) {
+  const Frame step(Quaternion{}, Vec3{steps_x * kMoveStepMetres, steps_y * kMoveStepMetres, 0.0});
+  g_scene.world_from_tee = step.compose(g_scene.world_from_tee);
+}
+
+/// Turns the tee about its own z by `steps` turn steps (positive: counter-clockwise).
+void live_turn(int steps) {
+  const Frame turn(transforms::yaw_quaternion(steps * kTurnStepDegrees * kRadiansPerDegree),
+                   Vec3{});
+  g_scene.world_from_tee = g_scene.world_from_tee.compose(turn);
+}
+
+/// A drag starts with the pointer at (x, y) in world metres.
+void live_drag_start(double x, double y) {
+  g_drag_pointer_start = Vec3{x, y, 0.0};
+  g_drag_translation_start = g_scene.world_from_tee.translation();
+}
+
+/// The pointer is now at (x, y): the tee's origin moves by as much as the
+/// pointer has since the drag started; the rotation is kept.
+void live_drag_to(double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
+  const Vec3 moved = Vec3{x, y, 0.0} - g_drag_pointer_start;
+  g_scene.world_from_tee =
+      Frame(g_scene.world_from_tee.rotation(), g_drag_translation_start + moved);
+}
+
+/// Everything the page shows, as one JSON object (numbers in full precision,
+/// lengths in metres, angles in degrees). The text stays valid until the next
+/// call.
+const char* live_readout() {
+  const demo::Scene& scene = g_scene;
+  const Frame& world_from_tee = scene.world_from_tee;
+  const demo::PusherReadout pusher = demo::read_pusher(scene);
+  // No MuJoCo in the browser: the long axis's ground truth is our own
+  // rotate_vector (which the demo's answer key checks against mju_rotVecQuat).
+  const Vec3 long_axis_world =
+      transforms::rotate_vector(world_from_tee.rotation(), scene.tee_long_axis_tee);
+
+  std::string& out = g_readout;
+  out = "{";
+  append_key(out, "steps");
+  out += "{";
+  append_key(out, "move_metres");
+  append_number(out, kMoveStepMetres);
+  append_key(out, "turn_degrees");
+  append_number(out, kTurnStepDegrees);
+  out += "}";
+  append_key(out, "tee");
+  out += "{";
+  append_key(out, "translation");
+  append_vec(out, world_from_tee.translation());
+  append_key(out, "yaw_degrees");
+  append_number(out, yaw_degrees(world_from_tee.rotation()));
+  const Quaternion& q = world_from_tee.rotation();
+  append_key(out, "quaternion_wxyz");
+  out += '[';
+  append_number(out, q.w);
+  out += ',';
+  append_number(out, q.x);
+  out += ',';
+  append_number(out, q.y);
+  out += ',';
+  append_number(out, q.z);
+  out += ']';
+  append_key(out, "arrow_tips");
+  append_arrow_tips(out, q, world_from_tee.translation());
+  append_key(out, "long_axis_tip");
+  append_vec(out, long_axis_world + world_from_tee.translation());
+  out += "}";
+  append_key(out, "pusher_world");
+  append_vec(out, scene.pusher_world);
+  append_key(out, "pusher_tee");
+  append_vec(out, pusher.pusher_tee);
+  append_key(out, "pusher_recovered_world");
+  append_vec(out, pusher.pusher_recovered_world);
+
+  // The three bugs, measured by the demo's own --break code on this scene.
+  append_key(out, "bugs");
+  out += "{";
+  for (const demo::BreakMode mode : demo::kBreakModes) {
+    if (mode == demo::BreakMode::kNone) continue;
+    const demo::BreakOutcome outcome =
+        demo::measure_break_against(scene, pusher, mode, long_axis_world);
+    const std::string name(demo::to_string(mode));
+    append_key(out, name.c_str());
+    out += "{";
+    append_key(out, "error");
+    append_number(out, outcome.max_error);
+    append_key(out, "correct");
+    append_vec(out, outcome.correct_value);
+    append_key(out, "buggy");
+    append_vec(out, outcome.buggy_value);
+    append_key(out, "correct_world");
+    append_vec(out, outcome.correct_world);
+    append_key(out, "buggy_world");
+    append_vec(out, outcome.buggy_world);
+    // The tee's arrows as this bug draws them (only quat-convention differs).
+    append_key(out, "arrow_tips");
+    append_arrow_tips(out, demo::shown_tee_rotation(scene, mode), world_from_tee.translation());
+    out += "}";
+  }
+  out += "}}";
+  return out.c_str();
+}
+
+}  // extern "C"
