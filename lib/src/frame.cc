@@ -79,12 +79,24 @@ Frame Frame::inverse() const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::inverse");
   // b_from_a: R_ba = R_ab^T (the conjugate), and a's origin seen from b is
   // -R_ab^T t_ab: the translation rotated into b, then negated.
-  const Quaternion inverse_rotation = quat_conjugate(rotation_);
+  // quat_conjugate written out (no call).
+  const Quaternion inverse_rotation{rotation_.w, -rotation_.x, -rotation_.y, -rotation_.z};
 #if defined(TRANSFORMS_MUTANT_INVERSE_NEGATES_TRANSLATION)  // mutant inverse-negates-translation:
                                                             // -t, not -R^T t
   return Frame(inverse_rotation, -translation_);
 #endif
-  return Frame(inverse_rotation, -rotate_vector_fast(inverse_rotation, translation_));
+  // -R^T t: rotate_vector_fast's expression for the conjugate, written out
+  // (called, its Vec3 result reloaded through memory, measured 0.3x
+  // mju_negPose; bench/README.md). Bit for bit the value of the call.
+  const double w = inverse_rotation.w, x = inverse_rotation.x, y = inverse_rotation.y,
+               z = inverse_rotation.z;
+  const Vec3& t = translation_;
+  const double cx = w * t.x + y * t.z - z * t.y;
+  const double cy = w * t.y + z * t.x - x * t.z;
+  const double cz = w * t.z + x * t.y - y * t.x;
+  return Frame(inverse_rotation, Vec3{-(t.x + 2.0 * (y * cz - z * cy)),  //
+                                      -(t.y + 2.0 * (z * cx - x * cz)),  //
+                                      -(t.z + 2.0 * (x * cy - y * cx))});
 }
 
 Frame Frame::between(const Frame& other) const {

@@ -9,8 +9,14 @@
 
 namespace transforms {
 
+// q (0, a): quat_multiply's terms with the zero scalar's dropped, written out
+// here rather than called (the call, passing quaternions through memory, ran
+// at 0.2x mju_mulQuatAxis; bench/README.md).
 Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis) {
-  return quat_multiply(q, Quaternion{0.0, axis.x, axis.y, axis.z});
+  return Quaternion{-q.x * axis.x - q.y * axis.y - q.z * axis.z,  //
+                    q.w * axis.x + q.y * axis.z - q.z * axis.y,   //
+                    q.w * axis.y - q.x * axis.z + q.z * axis.x,   //
+                    q.w * axis.z + q.x * axis.y - q.y * axis.x};
 }
 
 namespace {
@@ -55,7 +61,11 @@ Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb) {
 }
 
 Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
-  const Quaternion product = mul_quat_axis(q, vel);
+  // q (0, vel), as mul_quat_axis, written out (no call).
+  const Quaternion product{-q.x * vel.x - q.y * vel.y - q.z * vel.z,  //
+                           q.w * vel.x + q.y * vel.z - q.z * vel.y,   //
+                           q.w * vel.y - q.x * vel.z + q.z * vel.x,   //
+                           q.w * vel.z + q.x * vel.y - q.y * vel.x};
 #if defined(TRANSFORMS_MUTANT_DERIV_QUAT_NO_HALF)  // mutant deriv-quat-no-half: q (0, vel), the 1/2
                                                    // lost
   return product;

@@ -79,9 +79,22 @@ Quaternion matrix_to_quat(const Mat3& r) {
 
 Vec3 rotate_vector(const Quaternion& q, const Vec3& v) {
   TRANSFORMS_ASSERT_UNIT(q);
-  const Quaternion pure{0.0, v.x, v.y, v.z};  // v as a quaternion with zero scalar part
-  const Quaternion rotated = quat_multiply(quat_multiply(q, pure), quat_conjugate(q));
-  return rotated.vec();  // the scalar part is ~0; the vector part is the answer
+  // The sandwich q (0, v) q*, its two Hamilton products expanded by hand and
+  // collected with |q| = 1 (u = (x, y, z)):
+  //   q (0, v) = (-u.v, t), t = w v + u x v;
+  //   (-u.v, t) q* has vector part w t + (u.v) u + u x t = v + 2 u x t.
+  // One body, no calls, nothing through memory. Written as the literal
+  // products (three out-of-line calls passing quaternions) it ran at 0.10x
+  // mju_rotVecQuat; the products expanded without using |q| = 1 (22-24
+  // multiplies, exact |q|^2 R v for any q) at 0.72-0.82x; this form (15
+  // multiplies, MuJoCo's) at 1.1x (bench/README.md).
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  const double tx = w * v.x + y * v.z - z * v.y;
+  const double ty = w * v.y + z * v.x - x * v.z;
+  const double tz = w * v.z + x * v.y - y * v.x;
+  return Vec3{v.x + 2.0 * (y * tz - z * ty),  //
+              v.y + 2.0 * (z * tx - x * tz),  //
+              v.z + 2.0 * (x * ty - y * tx)};
 }
 
 Vec3 rotate_vector_fast(const Quaternion& q, const Vec3& v) {

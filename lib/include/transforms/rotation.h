@@ -27,13 +27,20 @@ Quaternion matrix_to_quat(const Mat3& rotation);
 
 /// Rotates v by a unit quaternion, as the chapter writes it: the sandwich
 /// q (0, v) q*, two Hamilton products, vector part kept.
-/// Precondition: q is unit (checked in debug builds); for a non-unit q the
-/// result is scaled by |q|^2.
+/// Precondition: q is unit (checked in debug builds). The products are
+/// evaluated expanded, with |q| = 1 used to collect terms (15 multiplies, as
+/// fast as mju_rotVecQuat); so for a non-unit q the result is not the literal
+/// products' |q|^2 R v but v + 2 u x (u x v + w v), u = (x, y, z), which is
+/// no rotation.
 Vec3 rotate_vector(const Quaternion& q, const Vec3& v);
 
-/// The same rotation as rotate_vector with fewer operations (15 multiplies
-/// against 32): v + 2 u x (u x v + w v), u = (x, y, z). Agrees with
-/// rotate_vector to rounding. Precondition: q is unit (checked in debug builds).
+/// The same rotation in MuJoCo's formula and evaluation order,
+/// v + 2 u x (u x v + w v), u = (x, y, z): bit for bit mju_rotVecQuat's
+/// result where the compiler does not contract to FMA, which is what Frame,
+/// the batch kernels (kSandwich) and the bit-exact comparisons with MuJoCo
+/// rely on. rotate_vector promises the sandwich to rounding only (today it
+/// evaluates the same expression). Precondition: q is unit (checked in debug
+/// builds).
 Vec3 rotate_vector_fast(const Quaternion& q, const Vec3& v);
 
 /// R v (mju_rotVecMat).
