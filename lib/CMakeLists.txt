@@ -3,6 +3,9 @@ set(TRANSFORMS_LIB_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/assert.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/average.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/batch.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/batch_avx2.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/batch_avx512.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/batch_sse2.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/euler.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/format.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/frame.cc
@@ -53,6 +56,15 @@ if(TRANSFORMS_BUILD_HARNESS)
   foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
                     euler nearest_rotation se3 average symmetric_eigen full_range)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
+  endforeach()
+  # TRANSFORMS_BATCH_KERNEL chooses the batch kernel; a value naming none (or
+  # one the CPU cannot run) is an error naming it. unit_batch_test itself
+  # forces each kernel in turn.
+  foreach(kernel IN ITEMS auto sse2 avx2 avx512 no-such-kernel)
+    add_test(NAME unit_batch_kernel_env_${kernel}
+      COMMAND unit_batch_test --gtest_filter=BatchKernelEnvTest.*)
+    set_tests_properties(unit_batch_kernel_env_${kernel} PROPERTIES
+      LABELS unit TIMEOUT 60 ENVIRONMENT TRANSFORMS_BATCH_KERNEL=${kernel})
   endforeach()
 endif()
 

@@ -1,10 +1,15 @@
 #include "transforms/batch.h"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
+#include "batch_kernels.h"
 #include "transforms/detail/assert.h"
 
 namespace transforms {
@@ -90,148 +95,99 @@ bool check_arrays(const char* function, const std::array<Extent, kInputs + kOutp
   return in_place;
 }
 
-// --- kernels -------------------------------------------------------------------
-// Plain loops over restrict-qualified arrays, written so that the compiler
-// vectorizes them (GCC and Clang at -O2/-O3 do). Each is kept out of line
-// (noinline): inlined into its caller, GCC 12 loses the restrict promise and
-// either versions the loop for aliasing or, for the pairs, does not vectorize
-// it at all (measured: half the speed of the same loop out of line). One call
-// per batch costs nothing next to the loop. The in-place kernels read a
-// vector completely before writing it. The expressions keep the evaluation
-// order of rotate_vector_fast and rotate_by_matrix, so that without FMA
-// contraction the results are bit-identical to theirs.
+// --- the kernels, chosen at run time -----------------------------------------------
+// batch_kernels.h: one table of loops per instruction set. The table in use is
+// resolved once (TRANSFORMS_BATCH_KERNEL, else the widest the CPU supports)
+// and can be replaced by set_batch_kernel; one atomic load per call.
 
-// One rotation, its sandwich coefficients broadcast: t = w v + u x v,
-// out = v + 2 u x t.
-struct Sandwich {
-  double w, ux, uy, uz;
+using detail::BatchKernelTable;
 
-  explicit Sandwich(const Quaternion& q) : w(q.w), ux(q.x), uy(q.y), uz(q.z) {}
-
-  void apply(double vx, double vy, double vz, double& ox, double& oy, double& oz) const {
-    const double tx = w * vx + uy * vz - uz * vy;
-    const double ty = w * vy + uz * vx - ux * vz;
-    const double tz = w * vz + ux * vy - uy * vx;
-    ox = vx + 2.0 * (uy * tz - uz * ty);
-    oy = vy + 2.0 * (uz * tx - ux * tz);
-    oz = vz + 2.0 * (ux * ty - uy * tx);
+bool cpu_supports(BatchKernel kernel) {
+  switch (kernel) {
+    case BatchKernel::kAuto:
+    case BatchKernel::kSse2: return true;
+    case BatchKernel::kAvx2:
+#if TRANSFORMS_BATCH_X86
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+      return false;
+#endif
+    case BatchKernel::kAvx512:
+#if TRANSFORMS_BATCH_X86
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+             __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+      return false;
+#endif
   }
-};
-
-// One rotation matrix, its entries held in locals.
-struct Matrix {
-  double r00, r01, r02, r10, r11, r12, r20, r21, r22;
-
-  // quat_to_matrix's entries, computed here instead of calling it: the call
-  // and its 72-byte result passed through memory cost about as much as
-  // rotating several vectors, which moved the crossover up (measured, see
-  // bench/README.md). Same expressions in the same order, so without FMA
-  // contraction the entries are bit-identical to quat_to_matrix's
-  // (batch_test checks the results against it).
-  explicit Matrix(const Quaternion& q) {
-    const double w = q.w, x = q.x, y = q.y, z = q.z;
-    r00 = 1.0 - 2.0 * (y * y + z * z);
-    r01 = 2.0 * (x * y - w * z);
-    r02 = 2.0 * (x * z + w * y);
-    r10 = 2.0 * (x * y + w * z);
-    r11 = 1.0 - 2.0 * (x * x + z * z);
-    r12 = 2.0 * (y * z - w * x);
-    r20 = 2.0 * (x * z - w * y);
-    r21 = 2.0 * (y * z + w * x);
-    r22 = 1.0 - 2.0 * (x * x + y * y);
-  }
-
-  void apply(double vx, double vy, double vz, double& ox, double& oy, double& oz) const {
-    ox = r00 * vx + r01 * vy + r02 * vz;
-    oy = r10 * vx + r11 * vy + r12 * vz;
-    oz = r20 * vx + r21 * vy + r22 * vz;
-  }
-};
-
-// The one-rotation kernels take the quaternion as four doubles (passed in
-// registers) and build the operator inside: passed as a struct, by value, it
-// went through memory, and under -march=native its vectorized store followed
-// by scalar reloads cost more than the whole matrix (measured: N = 1 at 20 ns
-// against 8).
-template <class Op>
-[[gnu::noinline]] void soa_kernel(double qw, double qx, double qy, double qz, std::size_t n,
-                                  const double* __restrict vx, const double* __restrict vy,
-                                  const double* __restrict vz, double* __restrict ox,
-                                  double* __restrict oy, double* __restrict oz) {
-  const Op op(Quaternion{qw, qx, qy, qz});
-  for (std::size_t i = 0; i < n; ++i) op.apply(vx[i], vy[i], vz[i], ox[i], oy[i], oz[i]);
+  return false;
 }
 
-template <class Op>
-[[gnu::noinline]] void soa_kernel_in_place(double qw, double qx, double qy, double qz,
-                                           std::size_t n, double* __restrict x,
-                                           double* __restrict y, double* __restrict z) {
-  const Op op(Quaternion{qw, qx, qy, qz});
-  for (std::size_t i = 0; i < n; ++i) {
-    const double vx = x[i], vy = y[i], vz = z[i];
-    op.apply(vx, vy, vz, x[i], y[i], z[i]);
+BatchKernel widest_supported() {
+  if (cpu_supports(BatchKernel::kAvx512)) return BatchKernel::kAvx512;
+  if (cpu_supports(BatchKernel::kAvx2)) return BatchKernel::kAvx2;
+  return BatchKernel::kSse2;
+}
+
+const BatchKernelTable& table_of(BatchKernel kernel) {
+  switch (kernel) {
+#if TRANSFORMS_BATCH_X86
+    case BatchKernel::kAvx512: return detail::kBatchKernelsAvx512;
+    case BatchKernel::kAvx2: return detail::kBatchKernelsAvx2;
+#endif
+    default: return detail::kBatchKernelsBaseline;
   }
 }
 
-template <class Op>
-[[gnu::noinline]] void aos_kernel(double qw, double qx, double qy, double qz, std::size_t n,
-                                  const Vec3* __restrict v, Vec3* __restrict out) {
-  const Op op(Quaternion{qw, qx, qy, qz});
-  for (std::size_t i = 0; i < n; ++i)
-    op.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
+constexpr BatchKernel kConcreteKernels[] = {BatchKernel::kSse2, BatchKernel::kAvx2,
+                                            BatchKernel::kAvx512};
+
+std::string supported_list() {
+  std::string list;
+  for (BatchKernel k : kConcreteKernels) {
+    if (!cpu_supports(k)) continue;
+    if (!list.empty()) list += ", ";
+    list += batch_kernel_name(k);
+  }
+  return list;
 }
 
-template <class Op>
-[[gnu::noinline]] void aos_kernel_in_place(double qw, double qx, double qy, double qz,
-                                           std::size_t n, Vec3* __restrict v) {
-  const Op op(Quaternion{qw, qx, qy, qz});
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 in = v[i];
-    op.apply(in.x, in.y, in.z, v[i].x, v[i].y, v[i].z);
+// The default choice: TRANSFORMS_BATCH_KERNEL if set (and valid), else the
+// widest supported. Throws std::invalid_argument naming the variable and its
+// value if it names no kernel or one this CPU cannot run.
+BatchKernel default_kernel() {
+  const char* value = std::getenv("TRANSFORMS_BATCH_KERNEL");
+  if (value == nullptr || *value == '\0') return widest_supported();
+  const std::string_view v(value);
+  std::optional<BatchKernel> named;
+  for (BatchKernel k :
+       {BatchKernel::kAuto, BatchKernel::kSse2, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+    if (v == batch_kernel_name(k)) named = k;
   }
+  const std::string prefix = std::string("transforms: TRANSFORMS_BATCH_KERNEL=") + value + ": ";
+  if (!named) {
+    throw std::invalid_argument(prefix + "no such batch kernel (auto, sse2, avx2 or avx512)");
+  }
+  if (*named == BatchKernel::kAuto) return widest_supported();
+  if (!cpu_supports(*named)) {
+    throw std::invalid_argument(prefix + "this CPU cannot run it (it can: " + supported_list() +
+                                ")");
+  }
+  return *named;
 }
 
-// Many pairs: quaternion i on vector i (the sandwich, coefficients per element).
-[[gnu::noinline]] void pairs_soa_kernel(std::size_t n, const double* __restrict qw,
-                                        const double* __restrict qx, const double* __restrict qy,
-                                        const double* __restrict qz, const double* __restrict vx,
-                                        const double* __restrict vy, const double* __restrict vz,
-                                        double* __restrict ox, double* __restrict oy,
-                                        double* __restrict oz) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s(Quaternion{qw[i], qx[i], qy[i], qz[i]});
-    s.apply(vx[i], vy[i], vz[i], ox[i], oy[i], oz[i]);
-  }
+// nullptr: not forced, use default_kernel().
+std::atomic<const BatchKernel*> forced_kernel{nullptr};
+
+BatchKernel active_kernel() {
+  if (const BatchKernel* forced = forced_kernel.load(std::memory_order_acquire)) return *forced;
+  static const BatchKernel resolved = default_kernel();  // retried while it throws
+  return resolved;
 }
 
-[[gnu::noinline]] void pairs_soa_kernel_in_place(std::size_t n, const double* __restrict qw,
-                                                 const double* __restrict qx,
-                                                 const double* __restrict qy,
-                                                 const double* __restrict qz, double* __restrict x,
-                                                 double* __restrict y, double* __restrict z) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s(Quaternion{qw[i], qx[i], qy[i], qz[i]});
-    const double vx = x[i], vy = y[i], vz = z[i];
-    s.apply(vx, vy, vz, x[i], y[i], z[i]);
-  }
-}
-
-[[gnu::noinline]] void pairs_aos_kernel(std::size_t n, const Quaternion* __restrict q,
-                                        const Vec3* __restrict v, Vec3* __restrict out) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s(q[i]);
-    s.apply(v[i].x, v[i].y, v[i].z, out[i].x, out[i].y, out[i].z);
-  }
-}
-
-[[gnu::noinline]] void pairs_aos_kernel_in_place(std::size_t n, const Quaternion* __restrict q,
-                                                 Vec3* __restrict v) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Sandwich s(q[i]);
-    const Vec3 in = v[i];
-    s.apply(in.x, in.y, in.z, v[i].x, v[i].y, v[i].z);
-  }
-}
+const BatchKernelTable& kernels() { return table_of(active_kernel()); }
 
 bool use_matrix(BatchMethod method, std::size_t n) {
   switch (method) {
@@ -242,28 +198,36 @@ bool use_matrix(BatchMethod method, std::size_t n) {
   return n >= kMatrixCrossover;
 }
 
-template <class Op>
-void rotate_soa(const Quaternion& q, bool in_place, Vec3ArraysConstView v_b, Vec3ArraysView v_a) {
-  const std::size_t n = v_b.x.size();
-  if (in_place) {
-    soa_kernel_in_place<Op>(q.w, q.x, q.y, q.z, n, v_a.x.data(), v_a.y.data(), v_a.z.data());
-  } else {
-    soa_kernel<Op>(q.w, q.x, q.y, q.z, n, v_b.x.data(), v_b.y.data(), v_b.z.data(), v_a.x.data(),
-                   v_a.y.data(), v_a.z.data());
-  }
-}
-
-template <class Op>
-void rotate_aos(const Quaternion& q, bool in_place, std::span<const Vec3> v_b,
-                std::span<Vec3> v_a) {
-  if (in_place) {
-    aos_kernel_in_place<Op>(q.w, q.x, q.y, q.z, v_a.size(), v_a.data());
-  } else {
-    aos_kernel<Op>(q.w, q.x, q.y, q.z, v_b.size(), v_b.data(), v_a.data());
-  }
-}
-
 }  // namespace
+
+const char* batch_kernel_name(BatchKernel kernel) {
+  switch (kernel) {
+    case BatchKernel::kAuto: return "auto";
+    case BatchKernel::kSse2: return "sse2";
+    case BatchKernel::kAvx2: return "avx2";
+    case BatchKernel::kAvx512: return "avx512";
+  }
+  return "?";
+}
+
+bool batch_kernel_supported(BatchKernel kernel) { return cpu_supports(kernel); }
+
+BatchKernel batch_kernel() { return active_kernel(); }
+
+void set_batch_kernel(BatchKernel kernel) {
+  // One static object per kernel: the atomic holds a pointer to one of them.
+  static constexpr BatchKernel kChoices[] = {BatchKernel::kAuto, BatchKernel::kSse2,
+                                             BatchKernel::kAvx2, BatchKernel::kAvx512};
+  if (kernel == BatchKernel::kAuto) {
+    forced_kernel.store(nullptr, std::memory_order_release);
+    return;
+  }
+  if (!cpu_supports(kernel)) {
+    throw std::invalid_argument(std::string("transforms::set_batch_kernel: this CPU cannot run ") +
+                                batch_kernel_name(kernel) + " (it can: " + supported_list() + ")");
+  }
+  forced_kernel.store(&kChoices[static_cast<int>(kernel)], std::memory_order_release);
+}
 
 Vec3Arrays Vec3Arrays::from_vec3s(std::span<const Vec3> vectors) {
   Vec3Arrays result(vectors.size());
@@ -290,10 +254,14 @@ void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView
       "rotate_vectors",
       {extent(v_b.x), extent(v_b.y), extent(v_b.z), extent(v_a.x), extent(v_a.y), extent(v_a.z)},
       {0, 1, 2}, {"v_b.x", "v_b.y", "v_b.z", "v_a.x", "v_a.y", "v_a.z"});
-  if (use_matrix(method, v_b.x.size())) {
-    rotate_soa<Matrix>(q, in_place, v_b, v_a);
+  const int m = use_matrix(method, v_b.x.size()) ? 1 : 0;
+  const BatchKernelTable& k = kernels();
+  const std::size_t n = v_b.x.size();
+  if (in_place) {
+    k.soa_in_place[m](q.w, q.x, q.y, q.z, n, v_a.x.data(), v_a.y.data(), v_a.z.data());
   } else {
-    rotate_soa<Sandwich>(q, in_place, v_b, v_a);
+    k.soa[m](q.w, q.x, q.y, q.z, n, v_b.x.data(), v_b.y.data(), v_b.z.data(), v_a.x.data(),
+             v_a.y.data(), v_a.z.data());
   }
 }
 
@@ -302,10 +270,12 @@ void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Ve
   TRANSFORMS_ASSERT_UNIT(q);
   const bool in_place =
       check_arrays<1, 1>("rotate_vectors", {extent(v_b), extent(v_a)}, {0}, {"v_b", "v_a"});
-  if (use_matrix(method, v_b.size())) {
-    rotate_aos<Matrix>(q, in_place, v_b, v_a);
+  const int m = use_matrix(method, v_b.size()) ? 1 : 0;
+  const BatchKernelTable& k = kernels();
+  if (in_place) {
+    k.aos_in_place[m](q.w, q.x, q.y, q.z, v_a.size(), v_a.data());
   } else {
-    rotate_aos<Sandwich>(q, in_place, v_b, v_a);
+    k.aos[m](q.w, q.x, q.y, q.z, v_b.size(), v_b.data(), v_a.data());
   }
 }
 
@@ -321,21 +291,16 @@ void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3Arrays
   for (std::size_t i = 0; i < n; ++i)
     TRANSFORMS_ASSERT_UNIT((Quaternion{q.w[i], q.x[i], q.y[i], q.z[i]}));
 #endif
-  if (method == BatchMethod::kMatrix) {
-    // Asked for explicitly: one matrix per pair (slower; for measurement).
-    for (std::size_t i = 0; i < n; ++i) {
-      const Matrix r(Quaternion{q.w[i], q.x[i], q.y[i], q.z[i]});
-      const double x = v.x[i], y = v.y[i], z = v.z[i];
-      r.apply(x, y, z, out.x[i], out.y[i], out.z[i]);
-    }
-    return;
-  }
+  // kMatrix only if asked for explicitly: one matrix per pair (slower; for
+  // measurement).
+  const int m = method == BatchMethod::kMatrix ? 1 : 0;
+  const BatchKernelTable& k = kernels();
   if (in_place) {
-    pairs_soa_kernel_in_place(n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), out.x.data(),
-                              out.y.data(), out.z.data());
+    k.pairs_soa_in_place[m](n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), out.x.data(),
+                            out.y.data(), out.z.data());
   } else {
-    pairs_soa_kernel(n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), v.x.data(), v.y.data(),
-                     v.z.data(), out.x.data(), out.y.data(), out.z.data());
+    k.pairs_soa[m](n, q.w.data(), q.x.data(), q.y.data(), q.z.data(), v.x.data(), v.y.data(),
+                   v.z.data(), out.x.data(), out.y.data(), out.z.data());
   }
 }
 
@@ -346,18 +311,12 @@ void rotate_pairs(std::span<const Quaternion> q, std::span<const Vec3> v, std::s
 #ifndef NDEBUG
   for (const Quaternion& qi : q) TRANSFORMS_ASSERT_UNIT(qi);
 #endif
-  if (method == BatchMethod::kMatrix) {
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const Matrix r(q[i]);
-      const Vec3 in = v[i];
-      r.apply(in.x, in.y, in.z, out[i].x, out[i].y, out[i].z);
-    }
-    return;
-  }
+  const int m = method == BatchMethod::kMatrix ? 1 : 0;
+  const BatchKernelTable& k = kernels();
   if (in_place) {
-    pairs_aos_kernel_in_place(q.size(), q.data(), out.data());
+    k.pairs_aos_in_place[m](q.size(), q.data(), out.data());
   } else {
-    pairs_aos_kernel(q.size(), q.data(), v.data(), out.data());
+    k.pairs_aos[m](q.size(), q.data(), v.data(), out.data());
   }
 }
 

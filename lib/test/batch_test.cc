@@ -3,8 +3,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <ostream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -13,6 +16,10 @@
 #include "expect.h"
 
 namespace transforms {
+
+// Test parameters print by name.
+void PrintTo(BatchKernel kernel, std::ostream* os) { *os << batch_kernel_name(kernel); }
+
 namespace {
 
 using std::numbers::pi;
@@ -31,20 +38,24 @@ constexpr double kAgreementTol = 16 * kEps;
 
 // Without hardware FMA in the target the compiler cannot contract a * b + c,
 // so the batch kernels, which keep the formulas and evaluation order of
-// rotate_vector_fast and rotate_by_matrix, must reproduce them bit for bit.
-// With FMA available (e.g. -DTRANSFORMS_NATIVE=ON, i.e. -march=native) GCC
-// contracts by default, possibly differently in a vectorized loop than in the
-// scalar function, and only agreement to rounding is required.
+// rotate_vector_fast and rotate_by_matrix, must reproduce them bit for bit:
+// the sse2 kernel of a build without FMA (the default build). The avx2 and
+// avx512 kernels have FMA, and so does every kernel of a build with it (e.g.
+// -DTRANSFORMS_NATIVE=ON, i.e. -march=native): GCC contracts by default,
+// possibly differently in a vectorized loop than in the scalar function, and
+// only agreement to rounding (kAgreementTol) is required.
 #if defined(__FP_FAST_FMA)
-constexpr bool kMayContract = true;
+constexpr bool kBuildMayContract = true;
 #else
-constexpr bool kMayContract = false;
+constexpr bool kBuildMayContract = false;
 #endif
+
+bool may_contract() { return kBuildMayContract || batch_kernel() != BatchKernel::kSse2; }
 
 // Same result as the scalar function: bit for bit where contraction is
 // impossible, to rounding otherwise.
 void expect_same_bits_unless_contracted(const Vec3& actual, const Vec3& expected, double scale) {
-  if (kMayContract) {
+  if (may_contract()) {
     expect_near(actual, expected, kAgreementTol * scale);
   } else {
     EXPECT_EQ(actual, expected);
@@ -108,9 +119,132 @@ std::string method_name(BatchMethod m) {
   return "?";
 }
 
+// The chapter's sandwich literally, two Hamilton products: a formula no batch
+// kernel shares (rotate_vector itself now evaluates the kernels' expansion).
+Vec3 literal_sandwich(const Quaternion& q, const Vec3& v) {
+  return quat_multiply(quat_multiply(q, Quaternion{0.0, v.x, v.y, v.z}), quat_conjugate(q)).vec();
+}
+
+// The message must name the problem; the output must be untouched.
+template <class F>
+void expect_invalid_argument(F&& f, const std::string& fragment) {
+  try {
+    f();
+    ADD_FAILURE() << "expected std::invalid_argument mentioning \"" << fragment << "\"";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+// --- every kernel ------------------------------------------------------------------
+// Each batch test runs once per kernel (sse2, avx2, avx512), forced with
+// set_batch_kernel; a kernel this CPU cannot run is reported as skipped.
+
+constexpr BatchKernel kAllKernels[] = {BatchKernel::kSse2, BatchKernel::kAvx2,
+                                       BatchKernel::kAvx512};
+
+class EveryKernel : public ::testing::TestWithParam<BatchKernel> {
+ protected:
+  void SetUp() override {
+    if (!batch_kernel_supported(GetParam())) {
+      GTEST_SKIP() << "this CPU cannot run " << batch_kernel_name(GetParam());
+    }
+    set_batch_kernel(GetParam());
+    ASSERT_EQ(batch_kernel(), GetParam());
+  }
+  void TearDown() override { set_batch_kernel(BatchKernel::kAuto); }
+};
+
+std::string kernel_name(const ::testing::TestParamInfo<BatchKernel>& info) {
+  return batch_kernel_name(info.param);
+}
+
+class RotateVectorsTest : public EveryKernel {};
+class RotatePairsTest : public EveryKernel {};
+INSTANTIATE_TEST_SUITE_P(Kernel, RotateVectorsTest, ::testing::ValuesIn(kAllKernels), kernel_name);
+INSTANTIATE_TEST_SUITE_P(Kernel, RotatePairsTest, ::testing::ValuesIn(kAllKernels), kernel_name);
+
+TEST(BatchKernelTest, NamesAndTheAlwaysAvailable) {
+  EXPECT_STREQ(batch_kernel_name(BatchKernel::kAuto), "auto");
+  EXPECT_STREQ(batch_kernel_name(BatchKernel::kSse2), "sse2");
+  EXPECT_STREQ(batch_kernel_name(BatchKernel::kAvx2), "avx2");
+  EXPECT_STREQ(batch_kernel_name(BatchKernel::kAvx512), "avx512");
+  EXPECT_TRUE(batch_kernel_supported(BatchKernel::kAuto));
+  EXPECT_TRUE(batch_kernel_supported(BatchKernel::kSse2));
+  EXPECT_NE(batch_kernel(), BatchKernel::kAuto);
+  // The wider kernels need the narrower one's features too.
+  if (batch_kernel_supported(BatchKernel::kAvx512)) {
+    EXPECT_TRUE(batch_kernel_supported(BatchKernel::kAvx2));
+  }
+}
+
+TEST(BatchKernelTest, DefaultIsTheWidestSupported) {
+  if (std::getenv("TRANSFORMS_BATCH_KERNEL") != nullptr) {
+    GTEST_SKIP() << "TRANSFORMS_BATCH_KERNEL is set (BatchKernelEnvTest checks it)";
+  }
+  set_batch_kernel(BatchKernel::kAuto);
+  BatchKernel widest = BatchKernel::kSse2;
+  for (BatchKernel k : kAllKernels) {
+    if (batch_kernel_supported(k)) widest = k;
+  }
+  EXPECT_EQ(batch_kernel(), widest) << "chose " << batch_kernel_name(batch_kernel());
+  std::printf("batch_test: default kernel %s\n", batch_kernel_name(batch_kernel()));
+}
+
+TEST(BatchKernelTest, ForcingAnUnsupportedKernelThrowsAndChangesNothing) {
+  set_batch_kernel(BatchKernel::kSse2);
+  int unsupported = 0;
+  for (BatchKernel k : kAllKernels) {
+    if (batch_kernel_supported(k)) continue;
+    ++unsupported;
+    try {
+      set_batch_kernel(k);
+      ADD_FAILURE() << "set_batch_kernel(" << batch_kernel_name(k) << ") did not throw";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(batch_kernel_name(k)), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(batch_kernel(), BatchKernel::kSse2);
+  }
+  set_batch_kernel(BatchKernel::kAuto);
+  if (unsupported == 0) GTEST_SKIP() << "this CPU runs every kernel";
+}
+
+// Run by CTest with TRANSFORMS_BATCH_KERNEL set (unit_batch_kernel_env_*): the
+// variable chooses the kernel, or, naming none this CPU can run, makes
+// batch_kernel() and every batch call throw naming the variable and its value.
+TEST(BatchKernelEnvTest, TheVariableChoosesTheKernel) {
+  const char* value = std::getenv("TRANSFORMS_BATCH_KERNEL");
+  if (value == nullptr) GTEST_SKIP() << "TRANSFORMS_BATCH_KERNEL is not set";
+  const std::string wanted(value);
+  std::printf("batch_test: TRANSFORMS_BATCH_KERNEL=%s\n", value);
+  set_batch_kernel(BatchKernel::kAuto);  // the default choice, which reads it
+  std::optional<BatchKernel> named;
+  for (BatchKernel k :
+       {BatchKernel::kAuto, BatchKernel::kSse2, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+    if (wanted == batch_kernel_name(k)) named = k;
+  }
+  if (named && batch_kernel_supported(*named)) {
+    if (*named == BatchKernel::kAuto) {
+      EXPECT_NE(batch_kernel(), BatchKernel::kAuto);
+    } else {
+      EXPECT_EQ(batch_kernel(), *named) << "chose " << batch_kernel_name(batch_kernel());
+    }
+    return;
+  }
+  const std::string fragment = "TRANSFORMS_BATCH_KERNEL=" + wanted;
+  expect_invalid_argument([] { batch_kernel(); }, fragment);
+  std::vector<Vec3> v(1), out(1);
+  expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), v, out); }, fragment);
+  // Forcing a kernel still works, and is what a program that cannot fix its
+  // environment does.
+  set_batch_kernel(BatchKernel::kSse2);
+  EXPECT_EQ(batch_kernel(), BatchKernel::kSse2);
+  set_batch_kernel(BatchKernel::kAuto);
+}
+
 // --- one rotation, many vectors ---------------------------------------------------
 
-TEST(RotateVectorsTest, YawQuarterTurnEveryMethodAndLayout) {
+TEST_P(RotateVectorsTest, YawQuarterTurnEveryMethodAndLayout) {
   // +90 degrees about z: x -> y, y -> -x, z fixed. Every method, both layouts.
   const Quaternion q = yaw_quaternion(pi / 2);
   const std::vector<Vec3> in = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 2}};
@@ -129,9 +263,9 @@ TEST(RotateVectorsTest, YawQuarterTurnEveryMethodAndLayout) {
   }
 }
 
-TEST(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
-  // The reference is rotate_vector, two Hamilton products: a formula the
-  // batch does not share, so a bug common to both batch methods still shows.
+TEST_P(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
+  // The reference is the literal sandwich, two Hamilton products: a formula
+  // the batch does not share, so a bug common to both batch methods still shows.
   const Cases c = make_cases(200);
   for (const Quaternion& q : c.rotations) {
     for (BatchMethod m : kAllMethods) {
@@ -141,7 +275,7 @@ TEST(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
       std::vector<Vec3> out_aos(c.vectors.size());
       rotate_vectors(q, c.vectors, out_aos, m);
       for (std::size_t i = 0; i < c.vectors.size(); ++i) {
-        const Vec3 expected = rotate_vector(q, c.vectors[i]);
+        const Vec3 expected = literal_sandwich(q, c.vectors[i]);
         const double tol = kAgreementTol * norm(c.vectors[i]);
         expect_near(out.get(i), expected, tol);
         expect_near(out_aos[i], expected, tol);
@@ -150,7 +284,7 @@ TEST(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
   }
 }
 
-TEST(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
+TEST_P(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
   const Cases c = make_cases(200);
   const Vec3Arrays in = Vec3Arrays::from_vec3s(c.vectors);
   for (const Quaternion& q : c.rotations) {
@@ -173,7 +307,7 @@ TEST(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
   }
 }
 
-TEST(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
+TEST_P(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
   // kAuto must give exactly the forced method's bits (same kernel) for each n.
   // That can only fail if the two methods differ, so the batch is made of
   // vectors on which they do (about half do, in the last bit).
@@ -209,7 +343,7 @@ TEST(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
   }
 }
 
-TEST(RotateVectorsTest, InPlaceEqualsOutOfPlace) {
+TEST_P(RotateVectorsTest, InPlaceEqualsOutOfPlace) {
   const Cases c = make_cases(100);
   const Quaternion q = c.rotations.back();
   for (BatchMethod m : kAllMethods) {
@@ -228,7 +362,7 @@ TEST(RotateVectorsTest, InPlaceEqualsOutOfPlace) {
   }
 }
 
-TEST(RotateVectorsTest, EmptyBatchIsANoOp) {
+TEST_P(RotateVectorsTest, EmptyBatchIsANoOp) {
   Vec3Arrays none;
   rotate_vectors(Quaternion::identity(), none.view(), none.view());
   std::vector<Vec3> none_aos;
@@ -236,7 +370,7 @@ TEST(RotateVectorsTest, EmptyBatchIsANoOp) {
   EXPECT_EQ(none.size(), 0u);
 }
 
-TEST(RotateVectorsTest, NanPropagates) {
+TEST_P(RotateVectorsTest, NanPropagates) {
   const std::vector<Vec3> in = {Vec3{std::nan(""), 0, 0}, Vec3{1, 0, 0}};
   std::vector<Vec3> out(2);
   for (BatchMethod m : kAllMethods) {
@@ -246,18 +380,7 @@ TEST(RotateVectorsTest, NanPropagates) {
   }
 }
 
-// The message must name the problem; the output must be untouched.
-template <class F>
-void expect_invalid_argument(F&& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "expected std::invalid_argument mentioning \"" << fragment << "\"";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
-
-TEST(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
+TEST_P(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
   const Vec3 sentinel{7, 7, 7};
   Vec3Arrays in(4);
   std::vector<double> short_y(3, 0.0);
@@ -277,7 +400,7 @@ TEST(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
   for (const Vec3& v : out_aos) EXPECT_EQ(v, sentinel);
 }
 
-TEST(RotateVectorsTest, PartialOverlapThrows) {
+TEST_P(RotateVectorsTest, PartialOverlapThrows) {
   // One buffer of 8 doubles holding both input and output arrays, staggered.
   std::vector<double> buffer(8, 1.0);
   std::vector<double> y(4, 0.0), z(4, 0.0), oy(4, 0.0), oz(4, 0.0);
@@ -306,7 +429,7 @@ TEST(RotateVectorsTest, PartialOverlapThrows) {
 
 // --- many pairs -----------------------------------------------------------------
 
-TEST(RotatePairsTest, EachPairIsRotateVectorFast) {
+TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
   const Cases c = make_cases(300);
   const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
   const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
@@ -321,11 +444,11 @@ TEST(RotatePairsTest, EachPairIsRotateVectorFast) {
     expect_same_bits_unless_contracted(out_aos[i], rotate_vector_fast(c.rotations[i], c.vectors[i]),
                                        scale);
     // And against the chapter's sandwich, a formula not shared.
-    expect_near(out.get(i), rotate_vector(c.rotations[i], c.vectors[i]), kAgreementTol * scale);
+    expect_near(out.get(i), literal_sandwich(c.rotations[i], c.vectors[i]), kAgreementTol * scale);
   }
 }
 
-TEST(RotatePairsTest, MatrixMethodAgreesToRounding) {
+TEST_P(RotatePairsTest, MatrixMethodAgreesToRounding) {
   const Cases c = make_cases(300);
   const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
   const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
@@ -340,7 +463,7 @@ TEST(RotatePairsTest, MatrixMethodAgreesToRounding) {
   }
 }
 
-TEST(RotatePairsTest, InPlaceEqualsOutOfPlace) {
+TEST_P(RotatePairsTest, InPlaceEqualsOutOfPlace) {
   const Cases c = make_cases(100);
   const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
   const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
@@ -356,7 +479,7 @@ TEST(RotatePairsTest, InPlaceEqualsOutOfPlace) {
   }
 }
 
-TEST(RotatePairsTest, BadArgumentsThrow) {
+TEST_P(RotatePairsTest, BadArgumentsThrow) {
   QuaternionArrays q(4);
   Vec3Arrays v(4), out(4);
   Vec3Arrays short_out(3);

@@ -25,11 +25,16 @@
 // ROUNDING. Both methods are exact rotations up to rounding (a few ulps of |v|)
 // and are not bit-identical to each other, so the result for a given vector may
 // change in its last bits with n under kAuto. Pass kSandwich or kMatrix to fix
-// the method. Without hardware FMA in the target, kSandwich gives exactly
-// rotate_vector_fast (and so mju_rotVecQuat) and kMatrix exactly
-// rotate_by_matrix(quat_to_matrix(q), v). A build that may contract a * b + c
-// into one FMA (GCC does so by default under -march=native) agrees with them
-// to rounding only.
+// the method. With a kernel without FMA (BatchKernel::kSse2 in a build without
+// FMA, such as the default one), kSandwich gives exactly rotate_vector_fast
+// (and so mju_rotVecQuat) and kMatrix exactly rotate_by_matrix(quat_to_matrix
+// (q), v). The kernels with FMA (kAvx2, kAvx512, or any under -march=native)
+// contract a * b + c and agree with them to rounding only: within 16 eps |v|
+// (lib/test/batch_test.cc, kAgreementTol). So results may differ in their last
+// bits between machines; force BatchKernel::kSse2 where bits must repeat.
+//
+// KERNELS. The loops are compiled for several instruction sets and the widest
+// the CPU supports is used (see BatchKernel).
 //
 // BAD INPUT. Arrays of unequal length, or an output that overlaps an input
 // other than exactly (in place), throw std::invalid_argument naming the
@@ -57,6 +62,38 @@ enum class BatchMethod {
   kSandwich,  ///< per vector: v + 2 u x (u x v + w v), as rotate_vector_fast
   kMatrix,    ///< R = quat_to_matrix(q) once, then R v per vector
 };
+
+/// The instruction set of the loops behind rotate_vectors and rotate_pairs.
+/// The library carries one set of loops per kernel and picks at run time:
+/// the widest this CPU supports, unless the environment variable
+/// TRANSFORMS_BATCH_KERNEL (auto, sse2, avx2, avx512) or set_batch_kernel says
+/// otherwise. Every kernel computes the same formulas in the same order; those
+/// with FMA round differently (see ROUNDING above).
+enum class BatchKernel {
+  kAuto,    ///< the default choice: TRANSFORMS_BATCH_KERNEL, else the widest supported
+  kSse2,    ///< the build's own target: SSE2 in the default x86-64 build; always available
+  kAvx2,    ///< AVX2 + FMA, four doubles per register
+  kAvx512,  ///< AVX-512F/VL + FMA, eight doubles per register
+};
+
+/// "auto", "sse2", "avx2" or "avx512": also the values TRANSFORMS_BATCH_KERNEL takes.
+const char* batch_kernel_name(BatchKernel kernel);
+
+/// True if this CPU (and OS) can run the kernel; kAuto and kSse2 always.
+/// kAvx2 and kAvx512 exist on x86 only.
+bool batch_kernel_supported(BatchKernel kernel);
+
+/// The kernel the batch functions use now (never kAuto). The default choice is
+/// made at the first call: throws std::invalid_argument naming the variable and
+/// its value if TRANSFORMS_BATCH_KERNEL names no kernel, or one this CPU cannot
+/// run (as then does every batch function, until the choice is forced).
+BatchKernel batch_kernel();
+
+/// Forces `kernel` for every later batch call in the process, from any thread;
+/// kAuto goes back to the default choice. Throws std::invalid_argument, and
+/// changes nothing, if this CPU cannot run it. For tests and measurement: the
+/// default choice is the fastest.
+void set_batch_kernel(BatchKernel kernel);
 
 /// From this many vectors on, kAuto builds the matrix for one rotation.
 /// Measured (bench/README.md, BM_RotateVectorsSoaSandwich against
@@ -239,7 +276,8 @@ class QuaternionArrays {
 /// (struct of arrays; the fast layout). Precondition: q is unit (checked in debug
 /// builds). Throws std::invalid_argument if the six arrays are not all of one
 /// length, or if an output array overlaps an input array other than exactly
-/// (out.x == in.x etc. for all three, in place, is allowed); nothing is written
+/// (out.x == in.x etc. for all three, in place, is allowed), or if
+/// TRANSFORMS_BATCH_KERNEL is bad (see batch_kernel); nothing is written
 /// then. `method` as BatchMethod.
 void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView v_a,
                     BatchMethod method = BatchMethod::kAuto);
