@@ -2,8 +2,12 @@
 # and our batch API. Measured by ci/bench.sh (JSON, ratio table, SVG plot);
 # CTest runs the benchmark once, briefly, only to prove it runs (label bench).
 transforms_add_bench(bench_rotation
-  bench_main.cc pairs_bench.cc one_rotation_bench.cc
+  bench_main.cc pairs_bench.cc one_rotation_bench.cc twins_bench.cc plain_native.cc
   LINK mujoco::mujoco Eigen3::Eigen)
+# The reference plain loops' native twins (plain_loops.h): -march=native in
+# every build, so the default build's run-time dispatched batch is measured
+# against the best loop this machine runs.
+set_source_files_properties(plain_native.cc PROPERTIES COMPILE_OPTIONS -march=native)
 # What the JSON context reports about this build, so a reader knows which
 # numbers came from -march=native.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_config)

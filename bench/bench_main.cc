@@ -42,6 +42,11 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("fma_available", "no");
 #endif
   benchmark::AddCustomContext("compiler", __VERSION__);
+  // The batch kernel the run-time dispatch chose (TRANSFORMS_BATCH_KERNEL, else
+  // the widest this CPU runs): the one behind every BM_RotateVectors* and
+  // BM_RotatePairs* without a _<kernel> suffix.
+  benchmark::AddCustomContext("batch_kernel",
+                              transforms::batch_kernel_name(transforms::batch_kernel()));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

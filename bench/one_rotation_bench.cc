@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "bench_data.h"
@@ -204,6 +205,26 @@ void BM_PlainSoaLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_PlainSoaLoop)->Apply(sweep);
 
+// The same loop compiled with -march=native (plain_native.cc), in every build:
+// the "plain native SoA loop".
+void BM_PlainSoaLoopNative(benchmark::State& state) {
+  const std::size_t n = vectors_of(state);
+  const Vec3Arrays v = vectors_soa(n);
+  Vec3Arrays out(n);
+  const auto in = v.view();
+  const auto o = out.view();
+  Quaternion q = the_rotation();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    plain_matrix_loop<kNative>(quat_to_matrix(q), n, in.x.data(), in.y.data(), in.z.data(),
+                               o.x.data(), o.y.data(), o.z.data());
+    benchmark::DoNotOptimize(o.x.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_PlainSoaLoopNative)->Apply(sweep);
+
 // --- our batch API -----------------------------------------------------------------
 
 template <BatchMethod kMethod>
@@ -258,6 +279,28 @@ BENCHMARK(BM_RotateVectorsSoaMatrix)->Apply(sweep);
 BENCHMARK(BM_RotateVectorsAos)->Apply(sweep);
 BENCHMARK(BM_RotateVectorsAosSandwich)->Apply(sweep);
 BENCHMARK(BM_RotateVectorsAosMatrix)->Apply(sweep);
+
+// kAuto with each batch kernel this CPU runs, forced (BM_RotateVectorsSoa_<kernel>):
+// what the run-time dispatch chose between. The dispatched one is in the JSON
+// context ("batch_kernel").
+void rotate_vectors_soa_with(benchmark::State& state, BatchKernel kernel) {
+  set_batch_kernel(kernel);
+  rotate_vectors_soa<BatchMethod::kAuto>(state);
+  set_batch_kernel(BatchKernel::kAuto);
+}
+
+const bool kPerKernelRegistered = [] {
+  for (BatchKernel k : {BatchKernel::kSse2, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+    if (!batch_kernel_supported(k)) continue;
+    benchmark::RegisterBenchmark(
+        (std::string("BM_RotateVectorsSoa_") + batch_kernel_name(k)).c_str(),
+        rotate_vectors_soa_with, k)
+        ->Arg(16)
+        ->Arg(256)
+        ->Arg(4096);
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace transforms::bench

@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "bench_data.h"
@@ -230,6 +231,44 @@ void BM_PlainPairsLoopSoa(benchmark::State& state) {
   finish(state);
 }
 BENCHMARK(BM_PlainPairsLoopSoa)->Apply(stream_lengths);
+
+// The same loop compiled with -march=native (plain_native.cc), in every build.
+void BM_PlainPairsLoopSoaNative(benchmark::State& state) {
+  const std::size_t n = pairs_of(state);
+  const QuaternionArrays q =
+      QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
+  const Vec3Arrays v = vectors_soa(n);
+  Vec3Arrays out(n);
+  const auto qv = q.view();
+  const auto vv = v.view();
+  const auto ov = out.view();
+  for (auto _ : state) {
+    plain_pairs_loop<kNative>(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(),
+                              vv.y.data(), vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
+    benchmark::DoNotOptimize(ov.x.data());
+    benchmark::ClobberMemory();
+  }
+  finish(state);
+}
+BENCHMARK(BM_PlainPairsLoopSoaNative)->Apply(stream_lengths);
+
+// rotate_pairs with each batch kernel this CPU runs, forced
+// (BM_RotatePairsSoa_<kernel>); BM_RotatePairsSoa is the dispatched one.
+void rotate_pairs_soa_with(benchmark::State& state, BatchKernel kernel) {
+  set_batch_kernel(kernel);
+  BM_RotatePairsSoa(state);
+  set_batch_kernel(BatchKernel::kAuto);
+}
+
+const bool kPerKernelRegistered = [] {
+  for (BatchKernel k : {BatchKernel::kSse2, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
+    if (!batch_kernel_supported(k)) continue;
+    benchmark::RegisterBenchmark((std::string("BM_RotatePairsSoa_") + batch_kernel_name(k)).c_str(),
+                                 rotate_pairs_soa_with, k)
+        ->Apply(stream_lengths);
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace transforms::bench

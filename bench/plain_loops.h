@@ -10,6 +10,12 @@
 // loop for aliasing or gives up vectorizing it (the pairs loop under
 // -march=native ran at ~0.65 G pairs/s inlined against ~1.1 out of line), and
 // the reference is meant to be the best plain loop, not the unluckiest.
+//
+// Two builds of each: <kWithBenchFlags> (instantiated where called, with the
+// benchmark's flags) and <kNative>, instantiated only in plain_native.cc,
+// which is compiled with -march=native in every build: the "plain native
+// loop" the default build's batch, dispatched at run time, is measured
+// against.
 #pragma once
 
 #include <cstddef>
@@ -18,12 +24,15 @@
 
 namespace transforms::bench {
 
+inline constexpr int kWithBenchFlags = 0;
+inline constexpr int kNative = 1;
+
 /// out = R v for n vectors in three arrays each.
-[[gnu::noinline]] inline void plain_matrix_loop(const Mat3& r, std::size_t n,
-                                                const double* __restrict x,
-                                                const double* __restrict y,
-                                                const double* __restrict z, double* __restrict ox,
-                                                double* __restrict oy, double* __restrict oz) {
+template <int kBuild = kWithBenchFlags>
+[[gnu::noinline]] void plain_matrix_loop(const Mat3& r, std::size_t n, const double* __restrict x,
+                                         const double* __restrict y, const double* __restrict z,
+                                         double* __restrict ox, double* __restrict oy,
+                                         double* __restrict oz) {
   const double r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
   const double r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
   const double r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
@@ -35,11 +44,13 @@ namespace transforms::bench {
 }
 
 /// out[i] = q[i] v[i] (v + 2 u x (u x v + w v)) for n pairs in arrays.
-[[gnu::noinline]] inline void plain_pairs_loop(
-    std::size_t n, const double* __restrict qw, const double* __restrict qx,
-    const double* __restrict qy, const double* __restrict qz, const double* __restrict x,
-    const double* __restrict y, const double* __restrict z, double* __restrict ox,
-    double* __restrict oy, double* __restrict oz) {
+template <int kBuild = kWithBenchFlags>
+[[gnu::noinline]] void plain_pairs_loop(std::size_t n, const double* __restrict qw,
+                                        const double* __restrict qx, const double* __restrict qy,
+                                        const double* __restrict qz, const double* __restrict x,
+                                        const double* __restrict y, const double* __restrict z,
+                                        double* __restrict ox, double* __restrict oy,
+                                        double* __restrict oz) {
   for (std::size_t i = 0; i < n; ++i) {
     const double w = qw[i], ux = qx[i], uy = qy[i], uz = qz[i];
     const double tx = w * x[i] + uy * z[i] - uz * y[i];
@@ -50,5 +61,14 @@ namespace transforms::bench {
     oz[i] = z[i] + 2.0 * (ux * ty - uy * tx);
   }
 }
+
+// Defined in plain_native.cc only (compiled with -march=native).
+extern template void plain_matrix_loop<kNative>(const Mat3&, std::size_t, const double*,
+                                                const double*, const double*, double*, double*,
+                                                double*);
+extern template void plain_pairs_loop<kNative>(std::size_t, const double*, const double*,
+                                               const double*, const double*, const double*,
+                                               const double*, const double*, double*, double*,
+                                               double*);
 
 }  // namespace transforms::bench

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <initializer_list>
+#include <map>
 #include <stdexcept>
 #include <string_view>
 
@@ -88,6 +89,7 @@ constexpr Described kPairRows[] = {
     {"BM_RotatePairsSoa", "`rotate_pairs`, struct of arrays (ours, batch)"},
     {"BM_RotatePairsAos", "`rotate_pairs`, arrays of Quaternion/Vec3 (ours, batch)"},
     {"BM_PlainPairsLoopSoa", "plain SoA loop (reference)"},
+    {"BM_PlainPairsLoopSoaNative", "plain SoA loop, `-march=native` (reference)"},
 };
 
 constexpr Described kSweepRows[] = {
@@ -99,6 +101,7 @@ constexpr Described kSweepRows[] = {
     {"BM_EigenMatrixProduct", "Eigen `R * V` (3×N product)"},
     {"BM_EigenLazyProduct", "Eigen `R.lazyProduct(V)`"},
     {"BM_PlainSoaLoop", "plain SoA loop (reference)"},
+    {"BM_PlainSoaLoopNative", "plain SoA loop, `-march=native` (reference)"},
     {"BM_RotateVectorsSoa", "`rotate_vectors` SoA, kAuto (ours)"},
     {"BM_RotateVectorsSoaSandwich", "`rotate_vectors` SoA, kSandwich"},
     {"BM_RotateVectorsSoaMatrix", "`rotate_vectors` SoA, kMatrix"},
@@ -238,9 +241,9 @@ std::vector<Goal> goals(const BenchmarkRun& run) {
                                               std::end(kOneRotationCandidates));
 
   for (const char* stream : {"/256", "/4096"}) {
-    Goal g{std::string("fastest per-pair path ≥ 2× `mju_rotVecQuat`, ") + (stream + 1) + " pairs",
+    Goal g{std::string("fastest per-pair path ≥ 4× `mju_rotVecQuat`, ") + (stream + 1) + " pairs",
            fastest(run, per_pair, stream).value_or("(none)"),
-           std::string("BM_MjuRotVecQuat") + stream, 2.0, std::nullopt};
+           std::string("BM_MjuRotVecQuat") + stream, 4.0, std::nullopt};
     g.ratio = ratio(run, g.ours, g.reference);
     result.push_back(g);
   }
@@ -251,11 +254,53 @@ std::vector<Goal> goals(const BenchmarkRun& run) {
   g2.ratio = ratio(run, g2.ours, g2.reference);
   result.push_back(g2);
 
-  Goal g3{"one-rotation path ≥ 80% of the plain SoA loop at N = 256", ours256,
-          "BM_PlainSoaLoop/256", 0.8, std::nullopt};
+  Goal g3{"one-rotation path ≥ 80% of the plain SoA loop built with `-march=native`, N = 256",
+          ours256, "BM_PlainSoaLoopNative/256", 0.8, std::nullopt};
   g3.ratio = ratio(run, g3.ours, g3.reference);
   result.push_back(g3);
   return result;
+}
+
+// --- the scalar twins ------------------------------------------------------------------
+
+std::vector<Twin> twins(const BenchmarkRun& run) {
+  constexpr std::string_view kPrefix = "BM_Twin_";
+  std::map<std::string, Twin> by_name;
+  for (const auto& [name, value] : run.items_per_second) {
+    if (name.rfind(kPrefix, 0) != 0) continue;
+    const std::string rest = name.substr(kPrefix.size());
+    for (const std::string_view side : {std::string_view("_ours"), std::string_view("_mju")}) {
+      if (rest.size() <= side.size() || rest.compare(rest.size() - side.size(), side.size(), side) != 0)
+        continue;
+      const std::string function = rest.substr(0, rest.size() - side.size());
+      Twin& t = by_name[function];
+      t.function = function;
+      (side == "_ours" ? t.ours : t.mujoco) = value;
+    }
+  }
+  std::vector<Twin> result;
+  for (auto& [name, t] : by_name) result.push_back(t);
+  return result;
+}
+
+std::string twins_table(const BenchmarkRun& run) {
+  const std::vector<Twin> all = twins(run);
+  std::string md;
+  md += "| function (ours) | M calls/s | cv | MuJoCo's twin, M calls/s | cv | ours ÷ MuJoCo | ≥ 1.0 |\n";
+  md += "|---|--:|--:|--:|--:|--:|---|\n";
+  int misses = 0;
+  for (const Twin& t : all) {
+    const auto r = t.ratio();
+    const bool miss = r && *r < 1.0;
+    misses += miss ? 1 : 0;
+    add(md, {"| `", t.function, "` | ", mega(t.ours), " | ",
+             cv_of(run, "BM_Twin_" + t.function + "_ours"), " | ", mega(t.mujoco), " | ",
+             cv_of(run, "BM_Twin_" + t.function + "_mju"), " | ", times(r), " | ",
+             r ? (miss ? "**no**" : "yes") : "n/a", " |\n"});
+  }
+  md += "\n" + std::to_string(all.size()) + " functions, " + std::to_string(misses) +
+        (misses == 1 ? " below 1.0×.\n" : " below 1.0×.\n");
+  return md;
 }
 
 // --- the Markdown table --------------------------------------------------------------
@@ -273,6 +318,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
         (run.repetitions == 1 ? " repetition" : " repetitions") +
         " (medians; cv = spread across them), seed " + context_line(run, "seed") + "\n\n";
 
+  if (!twins(run).empty()) {
+    md += "#### Every scalar function with an `mju_*` twin, per call\n\n";
+    md += "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
+          "library, MuJoCo's from `libmujoco`.\n\n";
+    md += twins_table(run) + "\n";
+  }
   md += "#### One quaternion per vector: a stream of different (rotation, vector) pairs\n\n";
   md += "256 pairs stay in L1, 4096 in L2.\n\n";
   md +=
@@ -339,7 +390,24 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
            " | | |\n| 4096 pairs | `rotate_pairs`: ",
            times(ratio(run, "BM_RotatePairsSoa/4096", "BM_RotatePairsAos/4096")), " | | |\n"});
 
-  md += "\n#### Goals (issue 6), ratios from this run\n\n";
+  md += "\n#### Batch kernels, each forced (`set_batch_kernel`), same run\n\n";
+  md += "| kernel | `rotate_pairs` SoA, 256: M pairs/s | × `mju_rotVecQuat` | 4096: × "
+        "`mju_rotVecQuat` | `rotate_vectors` SoA, N = 256: G vectors/s | × Eigen `R * V` | × "
+        "plain loop, `-march=native` |\n|---|--:|--:|--:|--:|--:|--:|\n";
+  for (const char* kernel : {"sse2", "avx2", "avx512"}) {
+    const std::string pairs = std::string("BM_RotatePairsSoa_") + kernel;
+    const std::string one = std::string("BM_RotateVectorsSoa_") + kernel + "/256";
+    if (!lookup(run, pairs + "/256") && !lookup(run, one)) continue;
+    const bool chosen = context_line(run, "batch_kernel") == kernel;
+    add(md, {"| ", kernel, chosen ? " (dispatched)" : "", " | ", mega(lookup(run, pairs + "/256")),
+             " | ", times(ratio(run, pairs + "/256", "BM_MjuRotVecQuat/256")), " | ",
+             times(ratio(run, pairs + "/4096", "BM_MjuRotVecQuat/4096")), " | ",
+             giga(lookup(run, one)), " | ", times(ratio(run, one, "BM_EigenMatrixProduct/256")),
+             " | ", times(ratio(run, one, "BM_PlainSoaLoopNative/256")), " |\n"});
+  }
+
+  md += "\n#### Goals (issue 13), ratios from this run\n\n";
+  md += "Batch kernel chosen at run time: " + context_line(run, "batch_kernel") + ".\n\n";
   md += "| goal | ours (fastest) | reference | ratio | verdict |\n|---|---|---|--:|---|\n";
   for (const Goal& g : goals(run)) {
     std::string verdict = "n/a";

@@ -67,10 +67,30 @@ struct Goal {
   bool met() const { return ratio && *ratio >= target; }
 };
 
-/// The issue's goals, evaluated on one run: the per-pair goal for each stream
-/// length (256, 4096 pairs), then the two one-rotation goals at N = 256. "Ours"
-/// is the fastest of our candidates for each goal; its name is recorded.
+/// The goals (issue 13), evaluated on one run: the per-pair goal (>= 4x
+/// mju_rotVecQuat) for each stream length (256, 4096 pairs), then the two
+/// one-rotation goals at N = 256 (>= 2x Eigen's R * V, >= 80% of the plain
+/// struct-of-arrays loop compiled with -march=native). "Ours" is the fastest of
+/// our candidates for each goal; its name is recorded.
 std::vector<Goal> goals(const BenchmarkRun& run);
+
+/// One scalar function against its mju_* twin (bench/twins_bench.cc:
+/// BM_Twin_<function>_ours and BM_Twin_<function>_mju), calls per second.
+struct Twin {
+  std::string function;
+  std::optional<double> ours, mujoco;
+  std::optional<double> ratio() const {
+    if (!ours || !mujoco || *mujoco <= 0.0) return std::nullopt;
+    return *ours / *mujoco;
+  }
+};
+
+/// Every twin pair of the run, by function name (alphabetical).
+std::vector<Twin> twins(const BenchmarkRun& run);
+
+/// The Markdown table of twins(run): ours, MuJoCo's, ratio, and whether ours is
+/// at least as fast; a summary line counts the misses.
+std::string twins_table(const BenchmarkRun& run);
 
 /// The Markdown ratio table for one run: per-pair throughputs and ratios,
 /// one-rotation throughputs at N = 256, the crossovers, layouts, goals, and the

@@ -133,19 +133,20 @@ TEST(GoalsTest, FastestCandidateAgainstEachReference) {
   const BenchmarkRun run =
       run_with({{"BM_MjuRotVecQuat/256", 100},
                 {"BM_RotateVectorFast/256", 150},
-                {"BM_RotatePairsSoa/256", 250},  // the fastest of ours: 2.5x, met
+                {"BM_RotatePairsSoa/256", 450},  // the fastest of ours: 4.5x, met
                 {"BM_MjuRotVecQuat/4096", 100},
-                {"BM_RotatePairsSoa/4096", 199},  // 1.99x: missed, if only just
+                {"BM_RotatePairsSoa/4096", 399},  // 3.99x: missed, if only just
                 {"BM_EigenMatrixProduct/256", 100},
-                {"BM_PlainSoaLoop/256", 300},
+                {"BM_PlainSoaLoop/256", 200},  // not the reference: the native loop is
+                {"BM_PlainSoaLoopNative/256", 300},
                 {"BM_RotateVectorsAos/256", 120},
                 {"BM_RotateVectorsSoa/256", 180}});  // 1.8x Eigen, 60% of plain: missed
   const auto g = goals(run);
   ASSERT_EQ(g.size(), 4u);
   EXPECT_EQ(g[0].ours, "BM_RotatePairsSoa/256");
-  EXPECT_DOUBLE_EQ(*g[0].ratio, 2.5);
+  EXPECT_DOUBLE_EQ(*g[0].ratio, 4.5);
   EXPECT_TRUE(g[0].met());
-  EXPECT_DOUBLE_EQ(*g[1].ratio, 1.99);
+  EXPECT_DOUBLE_EQ(*g[1].ratio, 3.99);
   EXPECT_FALSE(g[1].met());
   EXPECT_EQ(g[2].ours, "BM_RotateVectorsSoa/256");
   EXPECT_DOUBLE_EQ(*g[2].ratio, 1.8);
@@ -156,6 +157,28 @@ TEST(GoalsTest, FastestCandidateAgainstEachReference) {
   EXPECT_NE(table.find("| met |"), std::string::npos) << table;
   EXPECT_NE(table.find("missed by 10%"), std::string::npos) << table;  // 1.8 of a 2.0 target
   EXPECT_NE(table.find("missed by 25%"), std::string::npos) << table;  // 0.6 of a 0.8 target
+}
+
+TEST(TwinsTest, PairsOursWithMujocoAndCountsTheMisses) {
+  const BenchmarkRun run = run_with({{"BM_Twin_rotate_vector_ours", 330},
+                                     {"BM_Twin_rotate_vector_mju", 300},  // 1.1x
+                                     {"BM_Twin_frame_inverse_ours", 90},
+                                     {"BM_Twin_frame_inverse_mju", 100},  // 0.9x: a miss
+                                     {"BM_Twin_quat_norm_ours", 50},      // no twin measured
+                                     {"BM_RotateVector/256", 1}});
+  const auto t = twins(run);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].function, "frame_inverse");
+  EXPECT_DOUBLE_EQ(*t[0].ratio(), 0.9);
+  EXPECT_EQ(t[1].function, "quat_norm");
+  EXPECT_FALSE(t[1].ratio().has_value());
+  EXPECT_EQ(t[2].function, "rotate_vector");
+  EXPECT_DOUBLE_EQ(*t[2].ratio(), 1.1);
+  const std::string table = twins_table(run);
+  EXPECT_NE(table.find("| `frame_inverse` | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 0.90× | **no** |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 1.10× | yes |"), std::string::npos) << table;
+  EXPECT_NE(table.find("3 functions, 1 below 1.0×"), std::string::npos) << table;
 }
 
 TEST(GoalsTest, MissingBenchmarkIsNotEvaluated) {

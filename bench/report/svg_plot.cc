@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "report.h"
@@ -38,6 +39,7 @@ constexpr Style kStyles[] = {
     {"BM_EigenMatrixProduct", "Eigen R * V (3×N product)", "#9467bd", "", 1.8},
     {"BM_EigenLazyProduct", "Eigen R.lazyProduct(V)", "#e377c2", "2 3", 1.8},
     {"BM_PlainSoaLoop", "plain SoA loop (reference)", "#111111", "1 3", 2.6},
+    {"BM_PlainSoaLoopNative", "plain SoA loop, -march=native", "#bcbd22", "1 3", 2.6},
     {"BM_RotateVectorsAos", "rotate_vectors, Vec3 array (ours)", "#2ca02c", "", 2.2},
     {"BM_RotateVectorsSoa", "rotate_vectors, SoA (ours, batch)", "#1f77b4", "", 3.0},
 };
@@ -137,7 +139,9 @@ void draw_heading(svg::Document& svg, const BenchmarkRun& run, const std::string
                "; load average at start " + context(run, "load_avg"),
            "font-size=\"11\" fill=\"#555\"");
   svg.text(Point{kLeft, 63},
-           "flags: " + context(run, "transforms_cxx_flags") + "; higher is better",
+           "flags: " + context(run, "transforms_cxx_flags") +
+               "; batch kernel (chosen at run time): " + context(run, "batch_kernel") +
+               "; higher is better",
            "font-size=\"11\" fill=\"#555\"");
 }
 
@@ -261,7 +265,7 @@ void draw_series(svg::Document& svg, const std::vector<Plotted>& plotted, const 
 // (fastest first), so it reads like the plot's right-hand side, then the
 // crossovers in words.
 void draw_legend(svg::Document& svg, const std::vector<Plotted>& plotted,
-                 const std::vector<Crossing>& found) {
+                 const std::vector<Crossing>& found, const std::string& kernel) {
   std::vector<std::pair<double, const Style*>> order;
   for (const Plotted& p : plotted) order.emplace_back(p.series.at(256).value_or(0.0), p.style);
   std::sort(order.begin(), order.end(),
@@ -272,7 +276,12 @@ void draw_legend(svg::Document& svg, const std::vector<Plotted>& plotted,
   for (const auto& [v, style] : order) {
     ly += 22;
     svg.line(Point{lx, ly - 4}, Point{lx + 28, ly - 4}, series_stroke(*style));
-    svg.text(Point{lx + 34, ly}, style->label, "");
+    // Our batch paths name the kernel the run-time dispatch chose.
+    const bool batch = std::string_view(style->name).rfind("BM_RotateVectors", 0) == 0;
+    svg.text(
+        Point{lx + 34, ly},
+        batch ? std::string(style->label) + " [" + kernel + " kernel]" : std::string(style->label),
+        "");
     svg.text(Point{lx + 34, ly + 12}, v > 0 ? rate_label(v, 3) + " vectors/s" : "",
              "font-size=\"10\" fill=\"#666\"");
     ly += 8;
@@ -307,7 +316,7 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
   draw_crossover_lines(svg, found);
   draw_series(svg, plotted, y_of);
   draw_crossover_tags(svg, found);
-  draw_legend(svg, plotted, found);
+  draw_legend(svg, plotted, found, context(run, "batch_kernel"));
   svg.end();
   return svg.str();
 }
