@@ -29,10 +29,24 @@ std::string cpu_model() {
   return "unknown";
 }
 
+// The CPUs this process may run on (Cpus_allowed_list in /proc/self/status):
+// shows whether the run was pinned (ci/bench.sh TRANSFORMS_BENCH_CPU).
+std::string cpus_allowed() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("Cpus_allowed_list:", 0) == 0) {
+      return line.substr(line.find_first_not_of(" \t", line.find(':') + 1));
+    }
+  }
+  return "unknown";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::AddCustomContext("cpu_model", cpu_model());
+  benchmark::AddCustomContext("cpus_allowed", cpus_allowed());
   benchmark::AddCustomContext("seed", std::to_string(transforms::bench::kSeed));
   benchmark::AddCustomContext("transforms_build", TRANSFORMS_BENCH_BUILD);
   benchmark::AddCustomContext("transforms_cxx_flags", TRANSFORMS_BENCH_FLAGS);

@@ -7,7 +7,7 @@
 # bench_rotation and bench_report, run the benchmark, then write to DIR
 # (default bench/results):
 #   bench-<build>.json       Google Benchmark's JSON (every repetition and the aggregates)
-#   ratios-<build>.md        the ratio table: per-pair, N = 256, crossovers, layouts, goals, sweep
+#   ratios-<build>.md        the tables: scalar twins, per pair, N = 256, crossovers, kernels, goals, sweep
 #   throughput-<build>.svg   throughput against N (log-log), the crossovers marked
 # Builds: "default" (build-bench, Release -O3) and "native" (build-bench-native,
 # Release -O3 -DTRANSFORMS_NATIVE=ON, i.e. -march=native).
@@ -19,7 +19,9 @@
 #   --out DIR        where the results go, default bench/results (bench/README.md
 #                    links the files there).
 # Environment: TRANSFORMS_BENCH_BUILD_ROOT (default: the repository root) holds
-# the build folders; TRANSFORMS_BENCH_ARGS adds Google Benchmark flags.
+# the build folders; TRANSFORMS_BENCH_ARGS adds Google Benchmark flags;
+# TRANSFORMS_BENCH_CPU pins the benchmark to that CPU (taskset -c), on a shared
+# machine (its affinity is in the JSON context, "cpus_allowed").
 #
 # Every ratio is taken within one run (one JSON file). Repetitions are
 # interleaved at random (--benchmark_enable_random_interleaving), so a change
@@ -37,7 +39,7 @@ while [ $# -gt 0 ]; do
     --quick) quick=1 ;;
     --builds) builds="$2"; shift ;;
     --out) out="$2"; shift ;;
-    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
     *) echo "ci/bench.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -66,8 +68,10 @@ for build in $builds; do
   cmake --build "$dir" -j2 --target bench_rotation bench_report >/dev/null
 
   echo "== $build: $(uptime)" >&2
+  pin=""
+  if [ -n "${TRANSFORMS_BENCH_CPU:-}" ]; then pin="taskset -c $TRANSFORMS_BENCH_CPU"; fi
   # shellcheck disable=SC2086  # the argument lists are meant to split
-  "$dir/bench/bench_rotation" $run_args --benchmark_display_aggregates_only=true \
+  $pin "$dir/bench/bench_rotation" $run_args --benchmark_display_aggregates_only=true \
     --benchmark_out="$tmp/bench-$build.json" --benchmark_out_format=json \
     ${TRANSFORMS_BENCH_ARGS:-} >"$tmp/console-$build.txt"
   "$dir/bench/bench_report" "$tmp/bench-$build.json" --label "$build" \

@@ -298,8 +298,8 @@ std::string twins_table(const BenchmarkRun& run) {
              cv_of(run, "BM_Twin_" + t.function + "_mju"), " | ", times(r), " | ",
              r ? (miss ? "**no**" : "yes") : "n/a", " |\n"});
   }
-  md += "\n" + std::to_string(all.size()) + " functions, " + std::to_string(misses) +
-        (misses == 1 ? " below 1.0×.\n" : " below 1.0×.\n");
+  add(md, {"\n", std::to_string(all.size()), " functions, ", std::to_string(misses),
+           " below 1.0×.\n"});
   return md;
 }
 
