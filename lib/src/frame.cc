@@ -85,7 +85,7 @@ Frame Frame::inverse() const {
                                                             // -t, not -R^T t
   return Frame(inverse_rotation, -translation_);
 #endif
-  // -R^T t: rotate_vector_fast's expression for the conjugate, written out
+  // R^T t: rotate_vector_fast's expression for the conjugate, written out
   // (called, its Vec3 result reloaded through memory, measured 0.3x
   // mju_negPose; bench/README.md). Bit for bit the value of the call.
   const double w = inverse_rotation.w, x = inverse_rotation.x, y = inverse_rotation.y,
@@ -94,9 +94,10 @@ Frame Frame::inverse() const {
   const double cx = w * t.x + y * t.z - z * t.y;
   const double cy = w * t.y + z * t.x - x * t.z;
   const double cz = w * t.z + x * t.y - y * t.x;
-  return Frame(inverse_rotation, Vec3{-(t.x + 2.0 * (y * cz - z * cy)),  //
-                                      -(t.y + 2.0 * (z * cx - x * cz)),  //
-                                      -(t.z + 2.0 * (x * cy - y * cx))});
+  const Vec3 rotated{t.x + 2.0 * (y * cz - z * cy),  //
+                     t.y + 2.0 * (z * cx - x * cz),  //
+                     t.z + 2.0 * (x * cy - y * cx)};
+  return Frame(inverse_rotation, -rotated);
 }
 
 Frame Frame::between(const Frame& other) const {
