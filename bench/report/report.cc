@@ -270,7 +270,8 @@ std::vector<Twin> twins(const BenchmarkRun& run) {
     if (name.rfind(kPrefix, 0) != 0) continue;
     const std::string rest = name.substr(kPrefix.size());
     for (const std::string_view side : {std::string_view("_ours"), std::string_view("_mju")}) {
-      if (rest.size() <= side.size() || rest.compare(rest.size() - side.size(), side.size(), side) != 0)
+      if (rest.size() <= side.size() ||
+          rest.compare(rest.size() - side.size(), side.size(), side) != 0)
         continue;
       const std::string function = rest.substr(0, rest.size() - side.size());
       Twin& t = by_name[function];
@@ -286,7 +287,9 @@ std::vector<Twin> twins(const BenchmarkRun& run) {
 std::string twins_table(const BenchmarkRun& run) {
   const std::vector<Twin> all = twins(run);
   std::string md;
-  md += "| function (ours) | M calls/s | cv | MuJoCo's twin, M calls/s | cv | ours ÷ MuJoCo | ≥ 1.0 |\n";
+  md +=
+      "| function (ours) | M calls/s | cv | MuJoCo's twin, M calls/s | cv | ours ÷ MuJoCo | ≥ 1.0 "
+      "|\n";
   md += "|---|--:|--:|--:|--:|--:|---|\n";
   int misses = 0;
   for (const Twin& t : all) {
@@ -298,8 +301,53 @@ std::string twins_table(const BenchmarkRun& run) {
              cv_of(run, "BM_Twin_" + t.function + "_mju"), " | ", times(r), " | ",
              r ? (miss ? "**no**" : "yes") : "n/a", " |\n"});
   }
-  add(md, {"\n", std::to_string(all.size()), " functions, ", std::to_string(misses),
-           " below 1.0×.\n"});
+  add(md,
+      {"\n", std::to_string(all.size()), " functions, ", std::to_string(misses), " below 1.0×.\n"});
+  return md;
+}
+
+// --- the answers ------------------------------------------------------------------------
+
+std::string answers_table(const BenchmarkRun& run) {
+  std::string md = "#### The answers, from this run\n\n| question | answer |\n|---|--:|\n";
+  const auto row = [&md](const std::string& question, const std::string& answer) {
+    add(md, {"| ", question, " | ", answer, " |\n"});
+  };
+  const auto n_or_never = [](std::optional<std::int64_t> n) {
+    return n ? std::to_string(*n) : std::string("never");
+  };
+  for (const CrossoverRow& c : kCrossovers) {
+    const Series s = series(run, c.sandwich), m = series(run, c.matrix);
+    if (s.points.empty() || m.points.empty()) continue;
+    row(std::string("crossover N: ") + c.what, n_or_never(crossover(s, m)));
+  }
+  for (const Goal& g : goals(run)) {
+    std::string verdict = "n/a";
+    if (g.ratio) verdict = times(g.ratio) + (g.met() ? " (met)" : " (**missed**)");
+    row("goal: " + g.description, verdict);
+  }
+  const std::vector<Twin> all = twins(run);
+  if (!all.empty()) {
+    std::string misses;
+    int at_least = 0, measured = 0;
+    for (const Twin& t : all) {
+      const auto r = t.ratio();
+      if (r) ++measured;
+      if (r && *r >= 1.0) ++at_least;
+      if (r && *r < 1.0)
+        misses += (misses.empty() ? "" : ", ") + ("`" + t.function + "` " + times(r));
+    }
+    row("scalar functions at least as fast as their `mju_*` twin",
+        std::to_string(at_least) + " of " + std::to_string(measured) +
+            (misses.empty() ? std::string() : "; below: " + misses));
+  }
+  row("batch kernel chosen at run time", context_line(run, "batch_kernel"));
+  row("`rotate_vectors` SoA, N = 256, G vectors/s", giga(lookup(run, "BM_RotateVectorsSoa/256")));
+  row("`rotate_pairs` SoA, 256 pairs, M pairs/s", mega(lookup(run, "BM_RotatePairsSoa/256")));
+  row("`mju_rotVecQuat`, 256 pairs, M pairs/s", mega(lookup(run, "BM_MjuRotVecQuat/256")));
+  row("Eigen `R * V`, N = 256, G vectors/s", giga(lookup(run, "BM_EigenMatrixProduct/256")));
+  row("plain SoA loop built with `-march=native`, N = 256, G vectors/s",
+      giga(lookup(run, "BM_PlainSoaLoopNative/256")));
   return md;
 }
 
@@ -318,10 +366,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
         (run.repetitions == 1 ? " repetition" : " repetitions") +
         " (medians; cv = spread across them), seed " + context_line(run, "seed") + "\n\n";
 
+  md += answers_table(run) + "\n";
   if (!twins(run).empty()) {
     md += "#### Every scalar function with an `mju_*` twin, per call\n\n";
-    md += "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
-          "library, MuJoCo's from `libmujoco`.\n\n";
+    md +=
+        "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
+        "library, MuJoCo's from `libmujoco`.\n\n";
     md += twins_table(run) + "\n";
   }
   md += "#### One quaternion per vector: a stream of different (rotation, vector) pairs\n\n";
@@ -391,9 +441,10 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
            times(ratio(run, "BM_RotatePairsSoa/4096", "BM_RotatePairsAos/4096")), " | | |\n"});
 
   md += "\n#### Batch kernels, each forced (`set_batch_kernel`), same run\n\n";
-  md += "| kernel | `rotate_pairs` SoA, 256: M pairs/s | × `mju_rotVecQuat` | 4096: × "
-        "`mju_rotVecQuat` | `rotate_vectors` SoA, N = 256: G vectors/s | × Eigen `R * V` | × "
-        "plain loop, `-march=native` |\n|---|--:|--:|--:|--:|--:|--:|\n";
+  md +=
+      "| kernel | `rotate_pairs` SoA, 256: M pairs/s | × `mju_rotVecQuat` | 4096: × "
+      "`mju_rotVecQuat` | `rotate_vectors` SoA, N = 256: G vectors/s | × Eigen `R * V` | × "
+      "plain loop, `-march=native` |\n|---|--:|--:|--:|--:|--:|--:|\n";
   for (const char* kernel : {"sse2", "avx2", "avx512"}) {
     const std::string pairs = std::string("BM_RotatePairsSoa_") + kernel;
     const std::string one = std::string("BM_RotateVectorsSoa_") + kernel + "/256";

@@ -92,6 +92,10 @@ std::vector<Twin> twins(const BenchmarkRun& run);
 /// at least as fast; a summary line counts the misses.
 std::string twins_table(const BenchmarkRun& run);
 
+/// The answers in one table (crossovers, goals, the twins' verdict, the batch
+/// kernel chosen, the headline throughputs), all from this run.
+std::string answers_table(const BenchmarkRun& run);
+
 /// The Markdown ratio table for one run: per-pair throughputs and ratios,
 /// one-rotation throughputs at N = 256, the crossovers, layouts, goals, and the
 /// whole sweep. `label` names the build ("default", "native").

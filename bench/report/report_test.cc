@@ -179,6 +179,8 @@ TEST(TwinsTest, PairsOursWithMujocoAndCountsTheMisses) {
   EXPECT_NE(table.find("| 0.90× | **no** |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 1.10× | yes |"), std::string::npos) << table;
   EXPECT_NE(table.find("3 functions, 1 below 1.0×"), std::string::npos) << table;
+  const std::string answers = answers_table(run);
+  EXPECT_NE(answers.find("| 1 of 2; below: `frame_inverse` 0.90× |"), std::string::npos) << answers;
 }
 
 TEST(GoalsTest, MissingBenchmarkIsNotEvaluated) {
