@@ -79,7 +79,7 @@ struct Described {
 // --- the rows of the tables --------------------------------------------------------
 
 constexpr Described kPairRows[] = {
-    {"BM_RotateVector", "`rotate_vector` (chapter sandwich, 2 Hamilton products)"},
+    {"BM_RotateVector", "`rotate_vector` (the chapter's sandwich, expanded)"},
     {"BM_RotateVectorFast", "`rotate_vector_fast` (two cross products)"},
     {"BM_QuatToMatrixThenRotate", "`quat_to_matrix` + `rotate_by_matrix`"},
     {"BM_MjuRotVecQuat", "`mju_rotVecQuat`"},
