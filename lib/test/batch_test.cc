@@ -62,6 +62,11 @@ void expect_same_bits_unless_contracted(const Vec3& actual, const Vec3& expected
   }
 }
 
+// Stopping at the first failure: the loops over vectors return after one. A wrong
+// formula is wrong for nearly every vector, and thousands of messages per test
+// (26 MB for one test, measured in issue 6) cost the mutation suite, which runs
+// this suite once per mutant and kernel, seconds and its output limit.
+
 // Replayable random cases: the seed is printed, and is fixed.
 constexpr std::uint64_t kSeed = 0x6261746368;  // "batch"
 
@@ -275,6 +280,7 @@ TEST_P(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
       std::vector<Vec3> out_aos(c.vectors.size());
       rotate_vectors(q, c.vectors, out_aos, m);
       for (std::size_t i = 0; i < c.vectors.size(); ++i) {
+        if (HasFailure()) return;  // stop at the first failure (see above)
         const Vec3 expected = literal_sandwich(q, c.vectors[i]);
         const double tol = kAgreementTol * norm(c.vectors[i]);
         expect_near(out.get(i), expected, tol);
@@ -296,6 +302,7 @@ TEST_P(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
     rotate_vectors(q, c.vectors, matrix_aos, BatchMethod::kMatrix);
     const Mat3 r = quat_to_matrix(q);
     for (std::size_t i = 0; i < in.size(); ++i) {
+      if (HasFailure()) return;  // stop at the first failure (see above)
       const double scale = norm(c.vectors[i]);
       expect_same_bits_unless_contracted(sandwich.get(i), rotate_vector_fast(q, c.vectors[i]),
                                          scale);
@@ -337,6 +344,7 @@ TEST_P(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
     rotate_vectors(q, in_aos, forced_aos,
                    n >= kMatrixCrossover ? BatchMethod::kMatrix : BatchMethod::kSandwich);
     for (std::size_t i = 0; i < n; ++i) {
+      if (HasFailure()) return;  // stop at the first failure (see above)
       EXPECT_EQ(automatic.get(i), forced.get(i));
       EXPECT_EQ(automatic_aos[i], forced_aos[i]);
     }
@@ -356,6 +364,7 @@ TEST_P(RotateVectorsTest, InPlaceEqualsOutOfPlace) {
     std::vector<Vec3> data_aos = c.vectors;
     rotate_vectors(q, data_aos, data_aos, m);
     for (std::size_t i = 0; i < in.size(); ++i) {
+      if (HasFailure()) return;  // stop at the first failure (see above)
       expect_same_bits_unless_contracted(data.get(i), out.get(i), norm(c.vectors[i]));
       expect_same_bits_unless_contracted(data_aos[i], out.get(i), norm(c.vectors[i]));
     }
@@ -438,6 +447,7 @@ TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
   rotate_pairs(q.view(), v.view(), out.view());
   rotate_pairs(c.rotations, c.vectors, out_aos);
   for (std::size_t i = 0; i < v.size(); ++i) {
+    if (HasFailure()) return;  // stop at the first failure (see above)
     const double scale = norm(c.vectors[i]);
     expect_same_bits_unless_contracted(out.get(i), rotate_vector_fast(c.rotations[i], c.vectors[i]),
                                        scale);
@@ -457,6 +467,7 @@ TEST_P(RotatePairsTest, MatrixMethodAgreesToRounding) {
   rotate_pairs(q.view(), v.view(), out.view(), BatchMethod::kMatrix);
   rotate_pairs(c.rotations, c.vectors, out_aos, BatchMethod::kMatrix);
   for (std::size_t i = 0; i < v.size(); ++i) {
+    if (HasFailure()) return;  // stop at the first failure (see above)
     const Vec3 expected = rotate_by_matrix(quat_to_matrix(c.rotations[i]), c.vectors[i]);
     expect_same_bits_unless_contracted(out.get(i), expected, norm(c.vectors[i]));
     expect_same_bits_unless_contracted(out_aos[i], expected, norm(c.vectors[i]));
@@ -474,6 +485,7 @@ TEST_P(RotatePairsTest, InPlaceEqualsOutOfPlace) {
   std::vector<Vec3> data_aos = c.vectors;
   rotate_pairs(c.rotations, data_aos, data_aos);
   for (std::size_t i = 0; i < v.size(); ++i) {
+    if (HasFailure()) return;  // stop at the first failure (see above)
     expect_same_bits_unless_contracted(data.get(i), out.get(i), norm(c.vectors[i]));
     expect_same_bits_unless_contracted(data_aos[i], out.get(i), norm(c.vectors[i]));
   }
