@@ -364,7 +364,8 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   md += "- run: " + context_line(run, "date") + ", load average at start " +
         context_line(run, "load_avg") + ", " + std::to_string(run.repetitions) +
         (run.repetitions == 1 ? " repetition" : " repetitions") +
-        " (medians; cv = spread across them), seed " + context_line(run, "seed") + "\n\n";
+        " (medians; cv = spread across them), seed " + context_line(run, "seed") +
+        ", CPU affinity " + context_line(run, "cpus_allowed") + "\n\n";
 
   md += answers_table(run) + "\n";
   if (!twins(run).empty()) {
