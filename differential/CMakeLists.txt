@@ -45,7 +45,8 @@ add_library(transforms::differential_support ALIAS transforms_differential_suppo
 target_include_directories(transforms_differential_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/support/include ${PROJECT_SOURCE_DIR}/lib/include)
 target_compile_features(transforms_differential_support PUBLIC cxx_std_20)
-target_link_libraries(transforms_differential_support PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(transforms_differential_support PUBLIC
+  transforms::reference fmt::fmt nlohmann_json::nlohmann_json)
 transforms_set_warnings(transforms_differential_support)
 
 # --- the suites ---------------------------------------------------------------------
@@ -73,10 +74,10 @@ transforms_add_differential_test(differential_support_test test/support_test.cc
 
 # The support library must not call the toolkit (a mutant would bend the
 # inputs it is tested on): no undefined transforms:: symbol outside
-# transforms::diff:: in its archive.
+# transforms::diff:: or transforms::reference:: in its archive.
 add_test(NAME differential_support_link_check
   COMMAND ${CMAKE_COMMAND} -DARCHIVE=$<TARGET_FILE:transforms_differential_support> -DNM=${CMAKE_NM}
-          -DALLOWED=transforms::diff:: -P ${_diff}/reference/link_check.cmake)
+          -DALLOWED=transforms::diff::,transforms::reference:: -P ${_diff}/reference/link_check.cmake)
 set_tests_properties(differential_support_link_check PROPERTIES LABELS differential)
 
 # The whole set in one process, timed: the million-sample measurement (a tool,

@@ -48,8 +48,10 @@ check_linker_flag(CXX "-fuse-ld=gold" TRANSFORMS_LINKER_HAS_GOLD)
 if(TRANSFORMS_LINKER_HAS_GOLD)
   set(TRANSFORMS_MUTANT_LINK_OPTIONS -fuse-ld=gold)
 endif()
-transforms_add_mutation_test(mutation_signature_test signature_test.cc LINK transforms::mujoco_adapter)
-transforms_add_mutation_program(mutation_scene scene.cc LINK transforms::mujoco_adapter nlohmann_json::nlohmann_json)
+transforms_add_mutation_test(mutation_signature_test signature_test.cc
+  LINK transforms::mujoco_adapter transforms::reference)
+transforms_add_mutation_program(mutation_scene scene.cc
+  LINK transforms::mujoco_adapter transforms::reference nlohmann_json::nlohmann_json)
 
 set(defines)
 foreach(i RANGE ${last_mutant})

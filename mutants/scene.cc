@@ -14,7 +14,6 @@
 // three are ~0; against a chapter mutant, its own figure is the signature the
 // mutation suite checks (signatures.json, "magnitude").
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <iostream>
 
@@ -22,6 +21,8 @@
 
 #include "transforms/transforms.h"
 #include "transforms_mujoco/mujoco_adapter.h"
+#include "transforms_reference/arithmetic.h"
+#include "transforms_reference/scene.h"
 
 namespace {
 
@@ -29,10 +30,7 @@ using transforms::Frame;
 using transforms::Quaternion;
 using transforms::Vec3;
 namespace mj = transforms::mujoco;
-
-double max_abs_difference(const Vec3& a, const Vec3& b) {
-  return std::fmax(std::fabs(a.x - b.x), std::fmax(std::fabs(a.y - b.y), std::fabs(a.z - b.z)));
-}
+namespace reference = transforms::reference;
 
 bool bit_identical(const Quaternion& a, const Quaternion& b) {
   return std::bit_cast<std::uint64_t>(a.w) == std::bit_cast<std::uint64_t>(b.w) &&
@@ -46,11 +44,13 @@ nlohmann::ordered_json to_json(const Vec3& v) { return {v.x, v.y, v.z}; }
 }  // namespace
 
 int main() {
-  // The chapter's scene: the tee turned 0.9 rad at (0.12, -0.05, 0), its long
-  // bar (0.06, 0, 0) in its own frame, the pusher at (0.20, 0.10, 0) in world.
-  const Frame world_from_tee(transforms::yaw_quaternion(0.9), Vec3{0.12, -0.05, 0.0});
-  const Vec3 tee_long_axis{0.06, 0.0, 0.0};
-  const Vec3 pusher_world{0.20, 0.10, 0.0};
+  // The chapter's scene (reference/scene.h): the tee turned 0.9 rad at
+  // (0.12, -0.05, 0), its long bar (0.06, 0, 0) in its own frame, the pusher
+  // at (0.20, 0.10, 0) in world.
+  const reference::ChapterScene scene = reference::chapter_scene();
+  const Frame world_from_tee(scene.world_from_tee, scene.tee_origin_world);
+  const Vec3& tee_long_axis = scene.tee_long_axis_tee;
+  const Vec3& pusher_world = scene.pusher_world;
 
   // Ground truth, all from MuJoCo.
   const Vec3 axis_world_truth = mj::rot_vec_quat(world_from_tee.rotation(), tee_long_axis);
@@ -58,7 +58,7 @@ int main() {
   const Vec3 pusher_tee_truth =
       mj::trn_vec_pose(Frame(tee_from_world_truth.quat, tee_from_world_truth.pos), pusher_world);
   // #2's second frame: yawed 0.7 rad, at the pusher's (true) tee-frame position.
-  const Frame tee_from_pusher(transforms::yaw_quaternion(0.7), pusher_tee_truth);
+  const Frame tee_from_pusher(scene.tee_from_pusher, pusher_tee_truth);
   const mj::Pose world_from_pusher_truth = mj::mul_pose(world_from_tee, tee_from_pusher);
 
   // Our toolkit (the real one or a mutant), one operation per bug.
@@ -67,10 +67,10 @@ int main() {
   const Vec3 pusher_tee = world_from_tee.inverse_transform_point(pusher_world);
 
   nlohmann::ordered_json out;
-  out["quat_convention"] = max_abs_difference(axis_world, axis_world_truth);
+  out["quat_convention"] = reference::max_abs_diff(axis_world, axis_world_truth);
   out["compose_order"] =
-      max_abs_difference(world_from_pusher.translation(), world_from_pusher_truth.pos);
-  out["point_vs_frame"] = max_abs_difference(pusher_tee, pusher_tee_truth);
+      reference::max_abs_diff(world_from_pusher.translation(), world_from_pusher_truth.pos);
+  out["point_vs_frame"] = reference::max_abs_diff(pusher_tee, pusher_tee_truth);
   // The compose-order bug's alibi: two yaws commute, so the composed rotation
   // is bit for bit the one mju_mulQuat gives, in either order.
   out["compose_rotation_bit_identical"] =

@@ -15,15 +15,18 @@
 
 #include "transforms/transforms.h"
 #include "transforms_mujoco/mujoco_adapter.h"
+#include "transforms_reference/arithmetic.h"
+#include "transforms_reference/scene.h"
 
 namespace transforms {
 namespace {
 
 namespace mj = transforms::mujoco;
 
-// The chapter's scene.
-const Frame kWorldFromTee(yaw_quaternion(0.9), Vec3{0.12, -0.05, 0.0});
-constexpr Vec3 kPusherWorld{0.20, 0.10, 0.0};
+// The chapter's scene (reference/scene.h).
+const reference::ChapterScene kScene = reference::chapter_scene();
+const Frame kWorldFromTee(kScene.world_from_tee, kScene.tee_origin_world);
+const Vec3 kPusherWorld = kScene.pusher_world;
 
 // Orthonormality of the images of the three basis vectors: each is a sandwich
 // (two Hamilton products) or the fast form of one, ~10 roundings of unit-scale
@@ -45,12 +48,12 @@ std::vector<Quaternion> hard_and_random_rotations() {
   const double s = std::sqrt(0.5);
   std::vector<Quaternion> cases = {
       Quaternion::identity(),
-      yaw_quaternion(0.9),                       // the chapter's tee
-      Quaternion{0, 1, 0, 0},                    // half turn about x
-      normalize(Quaternion{1e-9, s, -s, 1e-9}),  // just short of a half turn
-      yaw_quaternion(1e-12),                     // tiny angle
-      Quaternion{0.5, 0.5, 0.5, 0.5},            // third of a turn about the diagonal
-      quat_negate(yaw_quaternion(0.9)),          // the antipode of the tee's rotation
+      kScene.world_from_tee,                      // the chapter's tee
+      Quaternion{0, 1, 0, 0},                     // half turn about x
+      normalize(Quaternion{1e-9, s, -s, 1e-9}),   // just short of a half turn
+      yaw_quaternion(1e-12),                      // tiny angle
+      Quaternion{0.5, 0.5, 0.5, 0.5},             // third of a turn about the diagonal
+      reference::negated(kScene.world_from_tee),  // the antipode of the tee's rotation
   };
   constexpr std::uint64_t kSeed = 20260503;  // fixed: the suite is deterministic
   std::mt19937_64 generator(kSeed);
@@ -85,7 +88,7 @@ TEST(QuatConventionSignature, FramesStillMovePointsByAProperRotation) {
 // bit the one mju_mulQuat gives -- in the right order and in the reversed one.
 // Only the translation moves. Cannot catch: a wrong order for yaws (by design).
 TEST(ComposeOrderSignature, TwoYawsComposeToTheBitIdenticalRotation) {
-  const Frame tee_from_pusher(yaw_quaternion(0.7),
+  const Frame tee_from_pusher(kScene.tee_from_pusher,
                               kWorldFromTee.inverse_transform_point(kPusherWorld));
   const Quaternion truth = mj::mul_quat(kWorldFromTee.rotation(), tee_from_pusher.rotation());
   EXPECT_TRUE(bit_identical(kWorldFromTee.compose(tee_from_pusher).rotation(), truth));

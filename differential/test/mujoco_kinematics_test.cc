@@ -80,10 +80,10 @@ TEST(TinyAxisRegion, QuatToVelKeepsTheAxisMujocoTakesX) {
   constexpr double kDt = 1e-12;
   for (const Vec3& axis : kTinyAxes) {
     for (const double angle : {2e-16, 1e-200}) {
-      const Quaternion q = own::about_axis(axis, angle);
+      const Quaternion q = own::turn(axis, angle);
       expect_relatively_near(quat_to_vel(q, kDt), own::scaled(axis, angle / kDt));
     }
-    const Quaternion q = own::about_axis(axis, 2e-16);
+    const Quaternion q = own::turn(axis, 2e-16);
     expect_relatively_near(mj::quat_to_vel(q, kDt), Vec3{2e-16 / kDt, 0.0, 0.0});
   }
 }
@@ -91,7 +91,7 @@ TEST(TinyAxisRegion, QuatToVelKeepsTheAxisMujocoTakesX) {
 TEST(TinyAxisRegion, SubQuatKeepsTheAxisMujocoTakesX) {
   for (const Vec3& axis : kTinyAxes) {
     const Quaternion qb = own::unit(Quaternion{0.9, 0.1, -0.3, 0.2});
-    const Quaternion qa = own::hamilton(qb, own::about_axis(axis, 4e-16));
+    const Quaternion qa = own::hamilton(qb, own::turn(axis, 4e-16));
     // qb* qa is 4e-16 about axis, to rounding of qb's product (a few ulps of
     // 1 in each component, so only the direction of a 4e-16 turn is pinned
     // loosely here: what matters is that it is not +x).
@@ -113,10 +113,10 @@ TEST(TinyAxisRegion, SubQuatKeepsTheAxisMujocoTakesX) {
 TEST(TinyAxisRegion, QuatIntegrateKeepsTheAxisMujocoTakesX) {
   for (const Vec3& axis : kTinyAxes) {
     const Quaternion ours = quat_integrate(Quaternion::identity(), own::scaled(axis, 1e-16), 1e16);
-    EXPECT_LE(max_abs_difference(ours, own::about_axis(axis, 1.0)), kProductRounding);
+    EXPECT_LE(max_abs_difference(ours, own::turn(axis, 1.0)), kProductRounding);
     const Quaternion theirs =
         mj::quat_integrate(Quaternion::identity(), own::scaled(axis, 1e-16), 1e16);
-    EXPECT_LE(max_abs_difference(theirs, own::about_axis(Vec3{1.0, 0.0, 0.0}, 1.0)),
+    EXPECT_LE(max_abs_difference(theirs, own::turn(Vec3{1.0, 0.0, 0.0}, 1.0)),
               kProductRounding);
   }
 }

@@ -55,15 +55,15 @@ double angle_of(const Quaternion& q) {
 constexpr double kDrawUnitRounding = 4 * kEps;
 
 TEST(Sampler, EveryFamilyIsDrawnAboutAsOftenAsPlanned) {
-  std::array<int, kFamilyCount> count{};
+  std::array<int, reference::kHardCaseCount> count{};
   constexpr int kDraws = 140000;
   for (int i = 0; i < kDraws; ++i)
     ++count[static_cast<std::size_t>(Sampler(0, 1, static_cast<std::uint64_t>(i)).family())];
   // Planned: uniform 1/2, each of the seven hard families 1/14. The standard
   // deviation of a 1/14 count out of 140000 is ~96; allow 6 of them.
   EXPECT_NEAR(count[static_cast<std::size_t>(Family::kUniform)], kDraws / 2, 600);
-  for (int f = 1; f <= 7; ++f)
-    EXPECT_NEAR(count[static_cast<std::size_t>(f)], kDraws / 14, 600) << "family " << f;
+  for (const Family f : kHardFamilies)
+    EXPECT_NEAR(count[static_cast<std::size_t>(f)], kDraws / 14, 600) << "family " << to_string(f);
   EXPECT_EQ(count[static_cast<std::size_t>(Family::kFixed)], 0);
 }
 

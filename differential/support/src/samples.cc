@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "transforms_diff/own_math.h"
+#include "transforms_reference/sampling.h"
 
 namespace transforms::diff {
 namespace {
@@ -14,27 +15,11 @@ constexpr double kDegree = pi / 180.0;
 
 }  // namespace
 
-std::string_view to_string(Family family) {
-  switch (family) {
-    case Family::kUniform: return "uniform";
-    case Family::kIdentity: return "identity";
-    case Family::kTinyAngle: return "tiny_angle";
-    case Family::kNearPi: return "near_pi";
-    case Family::kAntipodal: return "antipodal";
-    case Family::kAxisAligned: return "axis_aligned";
-    case Family::kTinyMagnitude: return "tiny_magnitude";
-    case Family::kLargeMagnitude: return "large_magnitude";
-    case Family::kFixed: return "fixed";
-    case Family::kGimbalLock: return "gimbal_lock";
-  }
-  return "unknown";
-}
-
 Sampler::Sampler(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
     : rng_(seed, stream, index), family_(Family::kUniform) {
   // Half uniform; the other half split evenly over the seven hard families.
   const std::uint64_t pick = rng_.below(14);
-  if (pick >= 7) family_ = static_cast<Family>(pick - 6);
+  if (pick >= 7) family_ = kHardFamilies[pick - 7];
 }
 
 double Sampler::uniform(double lo, double hi) { return lo + (hi - lo) * rng_.uniform01(); }
@@ -62,19 +47,10 @@ Vec3 Sampler::unit_vector() {
 Vec3 Sampler::in_ball(double radius) { return own::scaled(unit_vector(), uniform(0.0, radius)); }
 
 Quaternion Sampler::uniform_rotation() {
-  // Two points uniform in the unit disk, (a, b) with s1 and (c, d) with s2,
-  // give (a, b, c k, d k), k = sqrt((1 - s1) / s2), uniform on the 3-sphere.
-  for (;;) {
-    const double a = uniform(-1.0, 1.0), b = uniform(-1.0, 1.0);
-    const double s1 = a * a + b * b;
-    if (s1 >= 1.0) continue;
-    const double c = uniform(-1.0, 1.0), d = uniform(-1.0, 1.0);
-    const double s2 = c * c + d * d;
-    if (s2 >= 1.0 || s2 == 0.0) continue;
-    const double k = std::sqrt((1.0 - s1) / s2);
-    // Uniform on the sphere, so every component has the same distribution.
-    return Quaternion{a, b, c * k, d * k};
-  }
+  const double mix = rng_.uniform01();
+  const double angle_a = rng_.uniform01();
+  const double angle_b = rng_.uniform01();
+  return reference::uniform_rotation(mix, angle_a, angle_b);
 }
 
 Vec3 Sampler::coordinate_axis() {
@@ -105,20 +81,19 @@ Quaternion Sampler::rotation_of(Family family) {
     }
     case Family::kTinyAngle: {
       const double angle = chance(0.125) ? 1e-8 : log_uniform(1e-18, 1e-3);
-      return own::about_axis(axis(), sign() * angle);
+      return own::turn(axis(), sign() * angle);
     }
     case Family::kNearPi: {
       const Vec3 a = chance(0.25) ? coordinate_axis() : unit_vector();
       switch (rng_.below(8)) {
         case 0: return Quaternion{0.0, a.x, a.y, a.z};  // exactly a half turn
-        case 1:
-          return own::about_axis(a, sign() * (2.0 * pi - log_uniform(1e-15, 1e-2)));  // w ~ -1
-        default: return own::about_axis(a, sign() * (pi + sign() * log_uniform(1e-15, 1e-2)));
+        case 1: return own::turn(a, sign() * (2.0 * pi - log_uniform(1e-15, 1e-2)));  // w ~ -1
+        default: return own::turn(a, sign() * (pi + sign() * log_uniform(1e-15, 1e-2)));
       }
     }
     case Family::kAntipodal: {
       if (chance(0.25)) {  // near -identity
-        return own::negated(own::about_axis(unit_vector(), log_uniform(1e-18, 1e-3)));
+        return own::negated(own::turn(unit_vector(), log_uniform(1e-18, 1e-3)));
       }
       const Quaternion q = uniform_rotation();
       return q.w > 0.0 ? own::negated(q) : q;
@@ -126,13 +101,13 @@ Quaternion Sampler::rotation_of(Family family) {
     case Family::kAxisAligned: {
       const double angle = chance(0.75) ? static_cast<double>(rng_.below(8)) * (pi / 4.0)
                                         : uniform(-2.0 * pi, 2.0 * pi);
-      return own::about_axis(coordinate_axis(), angle);
+      return own::turn(coordinate_axis(), angle);
     }
     case Family::kUniform:
     case Family::kTinyMagnitude:
     case Family::kLargeMagnitude:
     case Family::kFixed:
-    case Family::kGimbalLock: break;
+    default: break;  // the properties' own families are not drawn here
   }
   return uniform_rotation();
 }
@@ -161,7 +136,7 @@ std::pair<Quaternion, Quaternion> Sampler::rotation_pair() {
     case Family::kTinyMagnitude:
     case Family::kLargeMagnitude:
     case Family::kFixed:
-    case Family::kGimbalLock: break;
+    default: break;  // the properties' own families are not drawn here
   }
   return {qa, uniform_rotation()};
 }
@@ -215,7 +190,7 @@ Vec3 Sampler::vector_of(Family family) {
     case Family::kNearPi:
     case Family::kAntipodal:
     case Family::kFixed:
-    case Family::kGimbalLock: break;
+    default: break;  // the properties' own families are not drawn here
   }
   return in_ball(10.0);
 }
@@ -238,7 +213,7 @@ double Sampler::angle() {
     case Family::kLargeMagnitude: return sign() * log_uniform(10.0, 1e6);
     case Family::kUniform:
     case Family::kFixed:
-    case Family::kGimbalLock: break;
+    default: break;  // the properties' own families are not drawn here
   }
   return uniform(-2.0 * pi, 2.0 * pi);
 }
@@ -306,7 +281,7 @@ const std::vector<Quaternion>& FixedCases::rotations() {
     for (const Vec3& a : axes()) {
       for (const double angle :
            {1e-8, 1e-8 * kDegree, 31 * kDegree, 47 * kDegree, 181 * kDegree, 271 * kDegree}) {
-        result.push_back(own::about_axis(a, angle));
+        result.push_back(own::turn(a, angle));
       }
     }
     return result;

@@ -3,7 +3,8 @@
 // use.
 //
 // A law that only ever sees random unit quaternions sees almost nothing
-// interesting, so half of all random samples come from a hard family:
+// interesting, so half of all random samples come from a hard family (the
+// reference layer's hard cases, kHardFamilies):
 //   identity        exact identity, -identity, identity with signed zeros;
 //                   zero vectors (MuJoCo's exact fast paths)
 //   tiny_angle      rotations by 1e-18 .. 1e-3 rad; pairs that close together
@@ -22,6 +23,7 @@
 // Every sample is regenerated from (seed, comparison name, index) alone: see rng.h.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <utility>
@@ -30,28 +32,20 @@
 #include "transforms/quaternion.h"
 #include "transforms/vector.h"
 #include "transforms_diff/rng.h"
+#include "transforms_reference/hard_cases.h"
 
 namespace transforms::diff {
 
-enum class Family : std::uint8_t {
-  kUniform,
-  kIdentity,
-  kTinyAngle,
-  kNearPi,
-  kAntipodal,
-  kAxisAligned,
-  kTinyMagnitude,
-  kLargeMagnitude,
-  kFixed,  ///< a MuJoCo-test-style fixed case, not a random draw
-  /// An Euler middle angle at, or within 1e-8 .. 1e-3 of, its singular value.
-  /// Never chosen by Sampler; the Euler comparisons relabel their draws with it.
-  kGimbalLock,
-};
+/// The input families: the reference layer's hard cases (reference/hard_cases.h
+/// says what each holds; to_string gives the names used in reports).
+using Family = reference::HardCase;
+using reference::to_string;
 
-inline constexpr int kFamilyCount = 10;
-
-/// "uniform", "identity", "tiny_angle", ... (the names used in reports).
-std::string_view to_string(Family family);
+/// The seven hard families a random sample is drawn from when it is not
+/// uniform, each with probability 1/14.
+inline constexpr std::array<Family, 7> kHardFamilies = {
+    Family::kIdentity,    Family::kTinyAngle,     Family::kNearPi,        Family::kAntipodal,
+    Family::kAxisAligned, Family::kTinyMagnitude, Family::kLargeMagnitude};
 
 /// One input to a comparison. Each comparison uses the fields it needs (and
 /// names them in its reports); the rest stay at their defaults.
@@ -85,7 +79,7 @@ class Sampler {
   /// Uniform direction, length uniform on [0, radius] (not volume-uniform:
   /// short vectors are as common as long ones).
   Vec3 in_ball(double radius);
-  /// Uniform over rotations (Marsaglia's method on the 3-sphere).
+  /// Uniform over rotations (reference::uniform_rotation: Shoemake's, from three uniforms).
   Quaternion uniform_rotation();
   /// One of +-x, +-y, +-z.
   Vec3 coordinate_axis();
