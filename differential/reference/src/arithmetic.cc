@@ -87,11 +87,8 @@ Mat3 product(const Mat3& a, const Mat3& b) {
 }
 
 Mat3 transposed(const Mat3& a) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r(i, j) = a(j, i);
-  }
-  return r;
+  const auto& m = a.m;
+  return Mat3{{m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]}};
 }
 
 Vec3 times(const Mat3& a, const Vec3& v) {
