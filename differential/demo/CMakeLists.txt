@@ -44,6 +44,13 @@ target_compile_definitions(demo_cli_test PRIVATE
 add_dependencies(demo_cli_test transforms_demo)
 transforms_set_warnings(demo_cli_test)
 
+add_executable(demo_output_test test/demo_output_test.cc)
+target_link_libraries(demo_output_test PRIVATE
+  transforms_demo_test_support GTest::gtest GTest::gtest_main)
+target_compile_definitions(demo_output_test PRIVATE TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>")
+add_dependencies(demo_output_test transforms_demo)
+transforms_set_warnings(demo_output_test)
+
 add_executable(demo_core_test test/demo_core_test.cc)
 target_link_libraries(demo_core_test PRIVATE
   transforms_demo_core transforms_demo_test_support GTest::gtest GTest::gtest_main)
@@ -57,4 +64,14 @@ foreach(group IN ITEMS SmokeRun Metrics Stdout Breaks Chapter/BreakMode Chapter/
   set_tests_properties(demo_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 transforms_add_demo_test(demo_core COMMAND demo_core_test)
+# Output failures (issue 15): full disk, file size limit, unwritable names,
+# stdout errors, concurrent runs. Prints which full-disk variant ran.
+transforms_add_demo_test(demo_Output COMMAND demo_output_test)
+
+# The option parser as a libFuzzer target (TRANSFORMS_FUZZ, clang; ci/fuzz.sh).
+if(TRANSFORMS_FUZZ)
+  add_executable(fuzz_options test/fuzz/fuzz_options.cc src/options.cc)
+  target_link_libraries(fuzz_options PRIVATE transforms_demo_core CLI11::CLI11)
+  target_link_options(fuzz_options PRIVATE -fsanitize=fuzzer)
+endif()
 add_subdirectory(web)

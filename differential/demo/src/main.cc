@@ -4,12 +4,23 @@
 //                   [--break none|quat-convention|compose-order|point-vs-frame]
 //                   [--tee-pose X,Y,DEG] [--pusher X,Y] [--no-svg]
 //
-// Order of work: parse and validate every flag, check that --out can be
-// created, compute everything, stage the files under temporary names, and only
-// then create the directory and rename the files into place; stdout reports
-// the run once the outputs exist. See README.md next to this folder.
+// Order of work: check that stdout is open, parse and validate every flag,
+// check that --out can be created and its files replaced, compute everything
+// (the report is collected, not printed), create the directory, stage the
+// files under temporary names, rename them into place together, and only then
+// print the report. If the report cannot be written (stdout full, closed, a
+// broken pipe), the old files are put back and the exit is 2: a run either
+// leaves its outputs and its report, or neither. See README.md next to this
+// folder.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -58,19 +69,57 @@ int report_io_error(const IoError& error) {
   return kExitBadInput;
 }
 
+// The report, collected while the run computes and printed only once the
+// outputs are in place.
+class Report {
+ public:
+  [[gnu::format(printf, 2, 3)]] void add(const char* format, ...) {
+    va_list args;
+    va_start(args, format);
+    va_list again;
+    va_copy(again, args);
+    const int n = std::vsnprintf(nullptr, 0, format, args);
+    va_end(args);
+    if (n > 0) {
+      const std::size_t old_size = text_.size();
+      text_.resize(old_size + static_cast<std::size_t>(n) + 1);
+      std::vsnprintf(text_.data() + old_size, static_cast<std::size_t>(n) + 1, format, again);
+      text_.resize(old_size + static_cast<std::size_t>(n));  // drop the terminating 0
+    }
+    va_end(again);
+  }
+  /// Writes everything to stdout and flushes; the error if any byte was lost.
+  std::optional<IoError> print() const {
+    errno = 0;
+    const std::size_t written = std::fwrite(text_.data(), 1, text_.size(), stdout);
+    const bool flushed = std::fflush(stdout) == 0;
+    if (written == text_.size() && flushed && !std::ferror(stdout)) return std::nullopt;
+    const int saved = errno;
+    return IoError{std::string("cannot write the report to stdout: ") +
+                   (saved != 0 ? std::strerror(saved) : "write error") +
+                   "; the previous outputs were restored"};
+  }
+
+ private:
+  std::string text_;
+};
+
 int run(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   if (auto error = check_creatable_directory(options.out)) return report_io_error(*error);
+  std::vector<std::string> names{"metrics.json"};
+  if (options.write_svg) names.emplace_back("transforms.svg");
+  if (auto error = check_replaceable_files(options.out, names)) return report_io_error(*error);
+  Report report;
 
 #ifdef NDEBUG
   constexpr const char* kAsserts = "toolkit asserts off";
 #else
   constexpr const char* kAsserts = "toolkit asserts on";
 #endif
-  std::printf("transforms_demo (ch0.3-transforms) | build %s, %s | seed %llu | %llu samples%s\n",
-              TRANSFORMS_DEMO_BUILD_TYPE, kAsserts, static_cast<unsigned long long>(options.seed),
-              static_cast<unsigned long long>(options.samples), options.smoke ? " (smoke)" : "");
-  std::fflush(stdout);
+  report.add("transforms_demo (ch0.3-transforms) | build %s, %s | seed %llu | %llu samples%s\n",
+             TRANSFORMS_DEMO_BUILD_TYPE, kAsserts, static_cast<unsigned long long>(options.seed),
+             static_cast<unsigned long long>(options.samples), options.smoke ? " (smoke)" : "");
 
   // --- compute (the chapter's Demo section) ---------------------------------
   const Scene scene = scene_of(options);
@@ -102,28 +151,24 @@ int run(const Options& options) {
     files.emplace_back("transforms.svg", render_svg(picture));
   }
 
-  // --- write: everything staged first, then renamed into place --------------
+  // --- write: everything staged first, then renamed into place together ----
   CreatedDirectories created;
   if (auto error = created.create(options.out)) return report_io_error(*error);
-  {
-    std::vector<StagedFile> staged;
-    for (const auto& [name, contents] : files) {
-      auto result = StagedFile::stage(options.out, name, contents);
-      if (auto* error = std::get_if<IoError>(&result)) {
-        staged.clear();  // removes the temporary files before their directory
-        created.remove_all();
-        return report_io_error(*error);
-      }
-      staged.push_back(std::move(std::get<StagedFile>(result)));
+  std::vector<StagedFile> staged;
+  for (const auto& [name, contents] : files) {
+    auto result = StagedFile::stage(options.out, name, contents);
+    if (auto* error = std::get_if<IoError>(&result)) {
+      staged.clear();  // removes the temporary files before their directory
+      created.remove_all();
+      return report_io_error(*error);
     }
-    for (StagedFile& file : staged) {
-      if (auto error = file.commit()) {
-        // Both files are complete; one may already be in place. Rare enough
-        // (a rename within one directory) to report rather than undo.
-        std::cerr << "transforms_demo: error: " << error->message << '\n';
-        return kExitDisagreement;
-      }
-    }
+    staged.push_back(std::move(std::get<StagedFile>(result)));
+  }
+  auto committed = CommittedFiles::commit_all(staged);
+  staged.clear();
+  if (auto* error = std::get_if<IoError>(&committed)) {
+    created.remove_all();
+    return report_io_error(*error);
   }
 
   // --- report (the chapter's print lines) -----------------------------------
@@ -131,38 +176,43 @@ int run(const Options& options) {
                       agreement.quat_to_matrix <= kAgreementTolerance &&
                       agreement.rotate_vector <= kAgreementTolerance &&
                       agreement.frame_roundtrip <= kAgreementTolerance;
-  std::printf("checked %llu random quats/points against mju_* \u2014 worst disagreement:\n",
-              static_cast<unsigned long long>(options.samples));
-  std::printf("  quat_multiply %.2e   quat_to_matrix %.2e   rotate_vector %.2e\n",
-              agreement.quat_multiply, agreement.quat_to_matrix, agreement.rotate_vector);
+  report.add("checked %llu random quats/points against mju_* \u2014 worst disagreement:\n",
+             static_cast<unsigned long long>(options.samples));
+  report.add("  quat_multiply %.2e   quat_to_matrix %.2e   rotate_vector %.2e\n",
+             agreement.quat_multiply, agreement.quat_to_matrix, agreement.rotate_vector);
   if (agrees) {
-    std::printf(
+    report.add(
         "  frame round-trip %.2e  (all ~machine epsilon => the from-scratch math is correct)\n",
         agreement.frame_roundtrip);
   } else {
-    std::printf(
+    report.add(
         "  frame round-trip %.2e  (DISAGREEMENT above %.0e: the from-scratch math is wrong)\n",
         agreement.frame_roundtrip, kAgreementTolerance);
   }
-  std::printf("pusher in the tee's frame: %s  (recovered world: %s)\n",
-              rounded4(pusher.pusher_tee).c_str(), rounded4(pusher.pusher_recovered_world).c_str());
+  report.add("pusher in the tee's frame: %s  (recovered world: %s)\n",
+             rounded4(pusher.pusher_tee).c_str(), rounded4(pusher.pusher_recovered_world).c_str());
   if (options.break_mode == BreakMode::kNone) {
-    std::printf("break: none \u2014 the convention check agrees with MuJoCo to %.2e\n",
-                outcome.max_error);
+    report.add("break: none \u2014 the convention check agrees with MuJoCo to %.2e\n",
+               outcome.max_error);
   } else {
-    std::printf(
-        "break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
-        std::string(to_string(options.break_mode)).c_str(), outcome.max_error);
+    report.add("break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
+               std::string(to_string(options.break_mode)).c_str(), outcome.max_error);
   }
-  std::printf("metrics: %s\n", (options.out / "metrics.json").string().c_str());
+  report.add("metrics: %s\n", (options.out / "metrics.json").string().c_str());
   if (options.write_svg) {
-    std::printf("picture: %s \u2014 open it in a browser\n",
-                (options.out / "transforms.svg").string().c_str());
+    report.add("picture: %s \u2014 open it in a browser\n",
+               (options.out / "transforms.svg").string().c_str());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("wall-clock: %.3f s (build %s; printed here, never in metrics.json)\n", seconds,
-              TRANSFORMS_DEMO_BUILD_TYPE);
+  report.add("wall-clock: %.3f s (build %s; printed here, never in metrics.json)\n", seconds,
+             TRANSFORMS_DEMO_BUILD_TYPE);
+  if (auto error = report.print()) {
+    std::get<CommittedFiles>(committed).rollback();
+    created.remove_all();
+    return report_io_error(*error);
+  }
+  std::get<CommittedFiles>(committed).finish();
   return agrees ? kExitOk : kExitDisagreement;
 }
 
@@ -171,6 +221,17 @@ int run(const Options& options) {
 
 int main(int argc, char** argv) {
   using namespace transforms::demo;
+  // A file size limit (ulimit -f) must fail the write, not kill the run
+  // halfway: with SIGXFSZ ignored, write(2) returns EFBIG and the run cleans up.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // Likewise a closed pipe on stdout: EPIPE, the outputs put back, exit 2.
+  std::signal(SIGPIPE, SIG_IGN);
+  // A closed stdout (>&-) is refused before any file is opened: the first one
+  // would otherwise get descriptor 1, and the report would go into it.
+  if (::fcntl(STDOUT_FILENO, F_GETFD) < 0) {
+    std::fprintf(stderr, "transforms_demo: error: stdout is closed; nothing written\n");
+    return kExitBadInput;
+  }
   try {
     auto parsed = parse_options(argc, argv, std::cout, std::cerr);
     if (const auto* exit = std::get_if<ParseExit>(&parsed)) return exit->status;

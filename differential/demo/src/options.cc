@@ -135,6 +135,21 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
       "written) or an internal error; 2 bad flags or an unusable --out, with a one-line message "
       "on stderr and nothing written.");
 
+  // CLI11 takes the next argument as --out's value even when it is a flag:
+  // "--out --no-svg" would write into a folder named "--no-svg". A value that
+  // starts with '-' must be attached, --out=-dir, to say that it is meant.
+  // (--seed, --samples and --break reject such values anyway: not a number,
+  // not a mode.)
+  for (int i = 1; i + 1 < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") break;
+    if (arg == "--out" && argv[i + 1][0] == '-') {
+      return fail(err, std::string(arg) + ": the value '" + argv[i + 1] +
+                           "' looks like a flag; give a value, or write " + std::string(arg) + "=" +
+                           argv[i + 1] + " if that is the value you mean");
+    }
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

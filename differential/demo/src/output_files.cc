@@ -50,6 +50,11 @@ std::variant<MissingParts, IoError> find_missing_parts(const fs::path& requested
     std::error_code ec;
     const fs::file_status status = fs::status(p, ec);
     if (status.type() == fs::file_type::not_found) {
+      std::error_code link_ec;
+      if (fs::symlink_status(p, link_ec).type() == fs::file_type::symlink) {
+        return IoError{"--out " + quoted(requested) + ": " + quoted(p) +
+                       " is a dangling symlink; give a directory path"};
+      }
       parts.missing.push_back(p);       // deepest first; reversed below
       if (p == p.parent_path()) break;  // a root that does not exist
       continue;
@@ -87,18 +92,39 @@ std::optional<IoError> check_creatable_directory(const fs::path& dir) {
   return std::nullopt;
 }
 
+std::optional<IoError> check_replaceable_files(const fs::path& dir,
+                                               const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    const fs::path path = dir / name;
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(path, ec);
+    if (status.type() == fs::file_type::not_found || status.type() == fs::file_type::regular)
+      continue;
+    if (ec) {
+      return IoError{"--out " + quoted(dir) + ": cannot inspect " + quoted(path) + ": " +
+                     ec.message()};
+    }
+    return IoError{"--out " + quoted(dir) + ": " + quoted(path) +
+                   " exists and is not a regular file; remove it or choose another --out"};
+  }
+  return std::nullopt;
+}
+
 std::optional<IoError> CreatedDirectories::create(const fs::path& dir) {
   auto parts = find_missing_parts(dir);
   if (auto* error = std::get_if<IoError>(&parts)) return *error;
   for (const fs::path& p : std::get<MissingParts>(parts).missing) {
     std::error_code ec;
-    if (!fs::create_directory(p, ec)) {
-      const std::string reason = ec ? ec.message() : "it appeared while this run was creating it";
-      remove_all();
-      return IoError{"--out " + quoted(dir) + ": cannot create directory " + quoted(p) + ": " +
-                     reason};
+    if (fs::create_directory(p, ec)) {
+      created_.push_back(p);
+      continue;
     }
-    created_.push_back(p);
+    // Not created, and no error: it exists as a directory (another run made
+    // it meanwhile). Accepted, as mkdir -p does; not ours to remove.
+    if (!ec) continue;
+    remove_all();
+    return IoError{"--out " + quoted(dir) + ": cannot create directory " + quoted(p) + ": " +
+                   ec.message()};
   }
   return std::nullopt;
 }
@@ -173,6 +199,54 @@ std::optional<IoError> StagedFile::commit() {
     ::close(dir_fd);
   }
   return std::nullopt;
+}
+
+std::variant<CommittedFiles, IoError> CommittedFiles::commit_all(std::vector<StagedFile>& staged) {
+  CommittedFiles done;
+  for (StagedFile& file : staged) {
+    Entry entry{file.final_path(), fs::path()};
+    // Keep the old file under a hidden name next to the temporary one (its
+    // name is unique: mkstemp made it). A hard link: the old file stays in
+    // place until the rename replaces it.
+    const fs::path backup = file.temp_path().string() + ".old";
+    if (::link(entry.final_path.c_str(), backup.c_str()) == 0) {
+      entry.backup = backup;
+    } else if (errno != ENOENT && errno != EPERM && errno != EOPNOTSUPP) {
+      // ENOENT: no old file. EPERM / EOPNOTSUPP: a file system without hard
+      // links (FAT); the replacement then cannot be undone.
+      const std::string reason = errno_message();
+      done.rollback();
+      return IoError{"cannot keep the old " + quoted(entry.final_path) +
+                     " while replacing it: " + reason};
+    }
+    if (auto error = file.commit()) {
+      if (!entry.backup.empty()) ::unlink(entry.backup.c_str());
+      done.rollback();
+      return *error;
+    }
+    done.entries_.push_back(std::move(entry));
+  }
+  return done;
+}
+
+CommittedFiles::~CommittedFiles() { finish(); }
+
+void CommittedFiles::rollback() noexcept {
+  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+    if (it->backup.empty()) {
+      ::unlink(it->final_path.c_str());
+    } else {
+      ::rename(it->backup.c_str(), it->final_path.c_str());
+    }
+  }
+  entries_.clear();
+}
+
+void CommittedFiles::finish() noexcept {
+  for (const Entry& entry : entries_) {
+    if (!entry.backup.empty()) ::unlink(entry.backup.c_str());
+  }
+  entries_.clear();
 }
 
 }  // namespace transforms::demo

@@ -10,6 +10,10 @@
 //   old file or the new one, never a prefix. A crash between the write and the
 //   rename can leave a hidden ".<name>.tmp-XXXXXX" file; never a partial
 //   <name>.
+// - The files of one run are replaced together or not at all: before the
+//   renames each old file gets a hard link under a hidden name, and if a
+//   rename fails (or the caller rolls back, e.g. because stdout failed) the
+//   old files are renamed back and the new ones removed.
 #pragma once
 
 #include <filesystem>
@@ -32,10 +36,18 @@ struct IoError {
 /// system may change in between.)
 std::optional<IoError> check_creatable_directory(const std::filesystem::path& dir);
 
+/// Why one of `names` in `dir` could not be replaced by a file: it exists as
+/// something other than a regular file (a directory, a socket, a dangling
+/// symlink...). Nothing if each is absent or a regular file.
+std::optional<IoError> check_replaceable_files(const std::filesystem::path& dir,
+                                               const std::vector<std::string>& names);
+
 /// The directories one run created, deepest last.
 class CreatedDirectories {
  public:
-  /// Creates `dir` and its missing parents, remembering each one created.
+  /// Creates `dir` and its missing parents, remembering each one created. A
+  /// directory that another process creates meanwhile is accepted, as
+  /// `mkdir -p` does (and not remembered: it is not this run's).
   /// On failure, removes what it created and returns the error.
   std::optional<IoError> create(const std::filesystem::path& dir);
 
@@ -65,6 +77,7 @@ class StagedFile {
   std::optional<IoError> commit();
 
   const std::filesystem::path& final_path() const { return final_path_; }
+  const std::filesystem::path& temp_path() const { return temp_path_; }
 
  private:
   StagedFile(std::filesystem::path temp_path, std::filesystem::path final_path)
@@ -72,6 +85,36 @@ class StagedFile {
 
   std::filesystem::path temp_path_;  // empty once committed or moved from
   std::filesystem::path final_path_;
+};
+
+/// The files of one run, renamed into place together, with the old ones kept
+/// (hard links under hidden names) until finish() or rollback().
+class CommittedFiles {
+ public:
+  /// Renames every staged file into place. If one rename fails, those already
+  /// renamed are undone (old files back, new ones removed) and the error is
+  /// returned: the files are replaced together or not at all.
+  static std::variant<CommittedFiles, IoError> commit_all(std::vector<StagedFile>& staged);
+
+  CommittedFiles(CommittedFiles&&) noexcept = default;
+  CommittedFiles& operator=(CommittedFiles&&) = delete;
+  CommittedFiles(const CommittedFiles&) = delete;
+  CommittedFiles& operator=(const CommittedFiles&) = delete;
+  /// Finishes (the backups are dropped) unless rolled back.
+  ~CommittedFiles();
+
+  /// Puts the old files back (removes the new ones that had none).
+  void rollback() noexcept;
+  /// Keeps the new files and drops the backups.
+  void finish() noexcept;
+
+ private:
+  struct Entry {
+    std::filesystem::path final_path;
+    std::filesystem::path backup;  // empty: there was no old file
+  };
+  CommittedFiles() = default;
+  std::vector<Entry> entries_;
 };
 
 }  // namespace transforms::demo

@@ -595,7 +595,11 @@ INSTANTIATE_TEST_SUITE_P(
                  {"--tee-pose", "'0.1,,26'"}},
         BadInput{"PusherThreeNumbers",
                  {"--pusher", "0.2,0.1,0", "--out", "@OUT"},
-                 {"--pusher", "'0.2,0.1,0'", "X,Y"}}),
+                 {"--pusher", "'0.2,0.1,0'", "X,Y"}},
+        // Issue 15: "--out --no-svg" made a folder named --no-svg.
+        BadInput{"OutValueLooksLikeAFlag",
+                 {"--out", "--no-svg"},
+                 {"--out", "'--no-svg' looks like a flag", "--out=--no-svg"}}),
     [](const auto& param_info) { return param_info.param.name; });
 
 // The default --out, outputs/ch0.3-transforms, under a regular file "outputs".

@@ -168,5 +168,58 @@ TEST(StagedFile, StagingInAMissingDirectoryIsAnError) {
   EXPECT_NE(std::get<IoError>(staged).message.find("missing"), std::string::npos);
 }
 
+// Issue 15 C3: the second rename fails (its name is a directory), so the
+// first file, already renamed, is put back: together or not at all.
+TEST(CommittedFiles, ASecondFailedRenameUndoesTheFirst) {
+  ScratchDirectory scratch;
+  { std::ofstream(scratch.path() / "metrics.json") << "old\n"; }
+  fs::create_directory(scratch.path() / "transforms.svg");
+  std::vector<StagedFile> staged;
+  for (const char* name : {"metrics.json", "transforms.svg"}) {
+    auto one = StagedFile::stage(scratch.path(), name, "new\n");
+    ASSERT_TRUE(std::holds_alternative<StagedFile>(one));
+    staged.push_back(std::move(std::get<StagedFile>(one)));
+  }
+  auto committed = CommittedFiles::commit_all(staged);
+  staged.clear();
+  ASSERT_TRUE(std::holds_alternative<IoError>(committed));
+  EXPECT_NE(std::get<IoError>(committed).message.find("transforms.svg"), std::string::npos);
+  EXPECT_EQ(read_file(scratch.path() / "metrics.json"), "old\n");
+  EXPECT_EQ(tree(scratch.path()), (std::set<std::string>{"metrics.json", "transforms.svg"}));
+}
+
+TEST(CommittedFiles, RollbackRestoresOldFilesAndRemovesNewOnes) {
+  ScratchDirectory scratch;
+  { std::ofstream(scratch.path() / "metrics.json") << "old\n"; }
+  std::vector<StagedFile> staged;
+  for (const char* name : {"metrics.json", "transforms.svg"}) {
+    auto one = StagedFile::stage(scratch.path(), name, "new\n");
+    ASSERT_TRUE(std::holds_alternative<StagedFile>(one));
+    staged.push_back(std::move(std::get<StagedFile>(one)));
+  }
+  auto committed = CommittedFiles::commit_all(staged);
+  ASSERT_TRUE(std::holds_alternative<CommittedFiles>(committed));
+  EXPECT_EQ(read_file(scratch.path() / "metrics.json"), "new\n");
+  std::get<CommittedFiles>(committed).rollback();
+  EXPECT_EQ(read_file(scratch.path() / "metrics.json"), "old\n");
+  EXPECT_EQ(tree(scratch.path()), std::set<std::string>{"metrics.json"});
+}
+
+TEST(CommittedFiles, FinishKeepsTheNewFilesAndNoBackups) {
+  ScratchDirectory scratch;
+  { std::ofstream(scratch.path() / "metrics.json") << "old\n"; }
+  std::vector<StagedFile> staged;
+  auto one = StagedFile::stage(scratch.path(), "metrics.json", "new\n");
+  ASSERT_TRUE(std::holds_alternative<StagedFile>(one));
+  staged.push_back(std::move(std::get<StagedFile>(one)));
+  {
+    auto committed = CommittedFiles::commit_all(staged);
+    ASSERT_TRUE(std::holds_alternative<CommittedFiles>(committed));
+    std::get<CommittedFiles>(committed).finish();
+  }
+  EXPECT_EQ(read_file(scratch.path() / "metrics.json"), "new\n");
+  EXPECT_EQ(tree(scratch.path()), std::set<std::string>{"metrics.json"});
+}
+
 }  // namespace
 }  // namespace transforms::demo
