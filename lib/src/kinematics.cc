@@ -1,8 +1,10 @@
 #include "transforms/kinematics.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "norm.h"
 #include "transforms/detail/assert.h"
 #include "transforms/rotation.h"
 #include "vector_internal.h"
@@ -86,10 +88,23 @@ Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale) {
                                     std::fmax(std::fabs(q.y), std::fabs(q.z))) > 0x1p500
                               ? normalize(q)
                               : q;
+  // The angle scale |vel|. Outside the plain norm's range |vel| itself is
+  // rounded (to the subnormal grid, or to infinity beyond DBL_MAX) although
+  // the angle may be ordinary ({1e-320, 0, 0} for 1e319 s is not possible,
+  // but {1e-310, 0, 0} for 1e309 is not far off): take it as
+  // (scale 2^e) |vel 2^-e| there, both scalings exact.
+  double angle = scale * speed;
+  if (!(speed >= detail::kPlainNormMin && speed <= detail::kPlainNormMax)) [[unlikely]] {
+    const std::array<double, 3> c = vel.to_array();
+    if (detail::all_finite(c)) {
+      const int e = detail::scale_exponent(c);
+      angle = std::ldexp(scale, e) * std::sqrt(detail::sum_of_squares(detail::scaled_down(c, e)));
+    }
+  }
   // Normalize the product, not q, as mju_quatIntegrate 2.2.2 does (bit for
   // bit): a q below kMinNorm then gives the identity, as in MuJoCo, rather
   // than the bare rotation.
-  return normalize(quat_multiply(base, axis_angle_to_quat(axis, scale * speed)));
+  return normalize(quat_multiply(base, axis_angle_to_quat(axis, angle)));
 }
 
 }  // namespace transforms

@@ -83,6 +83,19 @@ TEST(FullRangeL1Test, QuatIntegrateHugeSpeedTinyTime) {
   expect_near(q, axis_angle_to_quat(Vec3{1.0, 0.0, 0.0}, 1.0), 2 * kUnitTol);
 }
 
+TEST(FullRangeL1Test, QuatIntegrateSubnormalSpeedKeepsTheAngle) {
+  // |vel| = sqrt(2) 2^-1040 is subnormal (34 significant bits), yet the angle
+  // scale |vel| = sqrt(2) 2^-17 (scale = 2^1023) is an ordinary number: the
+  // angle must not inherit the rounding of |vel| (found by fuzz_kinematics).
+  const double tiny = std::ldexp(1.0, -1040);
+  const double scale = std::ldexp(1.0, 1023);
+  const double angle = std::sqrt(2.0) * std::ldexp(1.0, -17);
+  const Quaternion q = quat_integrate(Quaternion::identity(), Vec3{tiny, tiny, 0.0}, scale);
+  const double expected = std::sin(0.5 * angle) / std::sqrt(2.0);
+  EXPECT_NEAR(q.x, expected, kNormRelTol * expected);
+  EXPECT_NEAR(q.y, expected, kNormRelTol * expected);
+}
+
 // --- L2: vel == 0 returns normalize(q), whatever the scale -------------------
 
 TEST(FullRangeL2Test, ZeroVelocityInfiniteScaleIsNormalizedQ) {
