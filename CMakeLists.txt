@@ -13,6 +13,7 @@ option(TRANSFORMS_BUILD_HARNESS "Build the properties, differential, mutant, dem
 option(TRANSFORMS_BUILD_MUTANTS "Build the mutant library variants and the mutation suite (needs the harness)" ON)
 option(TRANSFORMS_NATIVE "Generate code for this machine (-march=native); for benchmarking only" OFF)
 set(TRANSFORMS_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
+option(TRANSFORMS_FUZZ "Build the libFuzzer targets (clang only; ci/fuzz.sh builds and runs them)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TransformsWarnings)
@@ -20,6 +21,15 @@ include(TransformsWarnings)
 if(TRANSFORMS_SANITIZE)
   add_compile_options(-fsanitize=${TRANSFORMS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TRANSFORMS_SANITIZE})
+endif()
+if(TRANSFORMS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRANSFORMS_FUZZ needs clang's libFuzzer: configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 (see ci/fuzz.sh)")
+  endif()
+  # Coverage feedback from everything the targets reach (the library, the
+  # demo's option parsing); each target links libFuzzer's main itself.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(TRANSFORMS_NATIVE)
   add_compile_options(-march=native)

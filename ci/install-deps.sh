@@ -20,6 +20,7 @@ packages=(
   python3-scipy python3-numpy      # fourth oracle: scipy 1.10's Rotation, run at test time
   emscripten                   # the live figure: the toolkit compiled to WebAssembly
   chromium chromium-driver python3-selenium  # the browser tests (label browser)
+  clang-14 libclang-rt-14-dev  # ci/fuzz.sh: libFuzzer, ASan, UBSan
 )
 
 if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)

@@ -1,0 +1,64 @@
+// kinematics.h: quat_to_vel, sub_quat, quat_integrate over the whole double
+// range (issue 15: L1-L3), with unit inputs drifting within tolerance (L6).
+#include <numbers>
+
+#include "fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace transforms;
+  using namespace transforms::fuzz;
+  constexpr double kPi = std::numbers::pi;
+  // Integrating the difference back: the drifted inputs (9e-10 off unit)
+  // and a turn near pi (ill-conditioned axis) allow 1e-8, far below any
+  // real error (of order the angle).
+  constexpr double kRoundTrip = 1e-8;
+  Input in(data, size);
+
+  const Quaternion qa = in.unit_quaternion(), qb = in.unit_quaternion();
+  const Vec3 r = sub_quat(qa, qb);
+  FUZZ_CHECK(finite(r) && norm(r) <= kPi * (1 + 1e-9), "sub_quat is %.17g long", norm(r));
+  const Quaternion back = quat_integrate(qb, r, 1.0);
+  FUZZ_CHECK(rotation_diff(back, normalize(qa)) <= kRoundTrip,
+             "qb exp(sub_quat(qa, qb)) is off qa by %.3g", rotation_diff(back, normalize(qa)));
+
+  const double dt = in.real();
+  if (std::isfinite(dt) && std::fabs(dt) >= 1e-300) {
+    const Vec3 vel = quat_to_vel(qa, dt);
+    FUZZ_CHECK(finite(vel) && norm(vel) * std::fabs(dt) <= kPi * (1 + 1e-9),
+               "quat_to_vel |vel dt| = %.17g above pi", norm(vel) * std::fabs(dt));
+  }
+
+  // quat_integrate: any q, vel, scale. vel == 0 gives normalize(q) whatever
+  // the scale; otherwise a finite q >= kMinNorm, finite vel and a finite
+  // angle give a unit result that turns by the angle about vel / |vel|.
+  const Quaternion q = in.quaternion();
+  const Vec3 vel = in.vec3();
+  const double scale = in.real();
+  const Quaternion integrated = quat_integrate(q, vel, scale);
+  if (vel == Vec3{}) {
+    const Quaternion n = normalize(q);
+    FUZZ_CHECK(integrated == n || (!finite(q) && !finite(integrated)),
+               "quat_integrate with vel = 0 is not normalize(q)");
+  } else if (finite(q) && finite(vel) && std::isfinite(scale) && quat_norm(q) >= kMinNorm &&
+             std::isfinite(scale * norm(vel))) {
+    FUZZ_CHECK(finite(integrated) && std::fabs(quat_norm(integrated) - 1.0) <= 8 * kEps,
+               "quat_integrate is not unit");
+    // The turn itself, against exp of the rotation vector: both are
+    // rotations by angle |scale vel| about vel / |vel|.
+    const double angle = scale * norm(vel);
+    if (std::fabs(angle) < 3.0) {
+      const Vec3 axis = normalize3(vel);
+      const Quaternion turn = quat_integrate(Quaternion::identity(), vel, scale);
+      const bool tiny = norm(vel) < kMinNorm;  // normalize3's +x fallback: rebuild the axis
+      const Vec3 direction = tiny
+                                 ? normalize3(Vec3{std::ldexp(vel.x, 1000), std::ldexp(vel.y, 1000),
+                                                   std::ldexp(vel.z, 1000)})
+                                 : axis;
+      const Quaternion expected = quat_exp(angle * direction);
+      FUZZ_CHECK(rotation_diff(turn, expected) <= 64 * kEps,
+                 "quat_integrate(I, vel, scale) turns off by %.3g (|vel| = %.3g)",
+                 rotation_diff(turn, expected), norm(vel));
+    }
+  }
+  return 0;
+}
