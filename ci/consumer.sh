@@ -1,18 +1,47 @@
 #!/usr/bin/env bash
-# Proves the installed package works: `cmake --install` the Release build into
-# a scratch prefix, then configure, build and run ci/consumer/ against it with
-# find_package(transforms). Builds the Release tree first if it is missing.
+# Proves the installed package works: `cmake --install` the Release build and
+# a Debug build of the library into one scratch prefix, then configure, build
+# and run ci/consumer/ against it with find_package(transforms), once as a
+# Release and once as a Debug project. Each must link its own configuration:
+# the Debug consumer's library aborts on a non-unit quaternion (checks on),
+# the Release one's does not. Builds the Release tree first if it is missing;
+# the Debug library (no harness) is built in build/consumer-debug.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
+debug_dir="${TRANSFORMS_CONSUMER_DEBUG_DIR:-$root/build/consumer-debug}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   bash "$root/ci/build.sh" "$build_dir" Release
 fi
+bash "$root/ci/build.sh" "$debug_dir" Debug -DTRANSFORMS_BUILD_HARNESS=OFF >/dev/null
 cmake --install "$build_dir" --prefix "$scratch/prefix" >/dev/null
-cmake -S "$root/ci/consumer" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
-cmake --build "$scratch/build" >/dev/null
-"$scratch/build/consumer"
+cmake --install "$debug_dir" --prefix "$scratch/prefix" >/dev/null
+
+for config in Release Debug; do
+  cmake -S "$root/ci/consumer" -B "$scratch/build-$config" -G Ninja -DCMAKE_BUILD_TYPE=$config \
+    -DCMAKE_PREFIX_PATH="$scratch/prefix" >"$scratch/configure-$config.log" 2>&1
+  if grep -q "has no Debug configuration" "$scratch/configure-$config.log"; then
+    echo "consumer.sh: $config consumer did not find the installed Debug configuration" >&2
+    exit 1
+  fi
+  cmake --build "$scratch/build-$config" >/dev/null
+  "$scratch/build-$config/consumer"
+  status=0
+  "$scratch/build-$config/consumer" --non-unit >"$scratch/non-unit.out" 2>"$scratch/non-unit.err" || status=$?
+  if [ "$config" = Debug ]; then
+    if [ "$status" -eq 0 ] || ! grep -q "quat_to_matrix requires a unit quaternion" "$scratch/non-unit.err"; then
+      echo "consumer.sh: the Debug consumer linked a library without Debug checks" >&2
+      exit 1
+    fi
+    echo "consumer: Debug build linked the Debug library (checks on: $(head -c 60 "$scratch/non-unit.err")...)"
+  else
+    if [ "$status" -ne 0 ]; then
+      echo "consumer.sh: the Release consumer linked a library with Debug checks" >&2
+      exit 1
+    fi
+    echo "consumer: Release build linked the Release library (checks off)"
+  fi
+done

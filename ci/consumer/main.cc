@@ -3,10 +3,22 @@
 // not go through the library, and exits non-zero if they disagree.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include <transforms/transforms.h>
 
-int main() {
+// "consumer --non-unit": hands quat_to_matrix a quaternion of norm 2. The
+// Debug library aborts naming the function; the Release one computes with it
+// (documented). ci/consumer.sh runs it against each installed configuration
+// to prove the consumer linked the one matching its build type.
+int non_unit() {
+  const transforms::Mat3 m = transforms::quat_to_matrix(transforms::Quaternion{2.0, 0.0, 0.0, 0.0});
+  std::printf("consumer: quat_to_matrix took |q| = 2 without a check (m00 = %g)\n", m(0, 0));
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--non-unit") == 0) return non_unit();
   using transforms::Frame;
   using transforms::Vec3;
   const Frame world_from_tee(transforms::yaw_quaternion(0.9), Vec3{0.12, -0.05, 0.0});
