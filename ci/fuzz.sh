@@ -39,12 +39,15 @@ run() {  # run <binary> <checked-in corpus>
   mkdir -p "$work"
   if "$binary" -seed="$seed" -max_total_time="$seconds" -print_final_stats=1 \
        -artifact_prefix="$artifacts/$name-" "$work" "$corpus" >"$build_dir/$name.log" 2>&1; then
-    echo "fuzz: $name ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' \
-      "$build_dir/$name.log" | grep -o '[0-9]*$') runs)"
+    runs="$(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$build_dir/$name.log" |
+      grep -o '[0-9]*$' || true)"
+    echo "fuzz: $name ok (${runs:-?} runs)"
   else
     echo "fuzz: $name FOUND A FAILURE (seed $seed); log $build_dir/$name.log:"
     tail -n 30 "$build_dir/$name.log"
-    ls "$artifacts/$name-"* 2>/dev/null | sed "s|^|fuzz: replay: $binary |"
+    for artifact in "$artifacts/$name-"*; do
+      if [ -e "$artifact" ]; then echo "fuzz: replay: $binary $artifact"; fi
+    done
     failed+=("$name")
   fi
 }

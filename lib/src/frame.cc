@@ -101,9 +101,12 @@ Frame Frame::inverse() const {
 }
 
 Frame Frame::between(const Frame& other) const {
+  TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::between");
+  TRANSFORMS_ASSERT_UNIT_IN(other.rotation_, "Frame::between");
   const Quaternion a_from_world = quat_conjugate(rotation_);
+  // A product of two checked rotations: not checked again (see compose).
   return Frame(quat_multiply(a_from_world, other.rotation_),
-               rotate_vector_fast(a_from_world, other.translation_ - translation_));
+               rotate_vector_fast(a_from_world, other.translation_ - translation_), Unchecked{});
 }
 
 Frame Frame::normalized() const { return Frame(normalize(rotation_), translation_); }

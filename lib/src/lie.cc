@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lie_internal.h"
 #include "transforms/detail/assert.h"
 
 namespace transforms {
@@ -29,7 +30,7 @@ Quaternion quat_exp(const Vec3& r) {
                     sin_half_over_angle * r.z};
 }
 
-namespace {
+namespace detail {
 
 // quat_log without its door check: slerp calls it on a* b, whose norm is
 // |a| |b|, so two inputs each within kUnitNormTolerance of unit may give a
@@ -53,11 +54,11 @@ Vec3 log_of(const Quaternion& q) {
   return (angle / sin_half) * u;
 }
 
-}  // namespace
+}  // namespace detail
 
 Vec3 quat_log(const Quaternion& q) {
   TRANSFORMS_ASSERT_UNIT(q);
-  return log_of(q);
+  return detail::log_of(q);
 }
 
 Quaternion slerp(const Quaternion& a, const Quaternion& b, double t) {
@@ -68,7 +69,7 @@ Quaternion slerp(const Quaternion& a, const Quaternion& b, double t) {
   // constant angular speed. Unlike the sin-ratio formula, this has no 0/0 when
   // a and b are nearly equal.
   const Quaternion a_to_b = quat_multiply(quat_conjugate(a), b);
-  return quat_multiply(a, quat_exp(t * log_of(a_to_b)));
+  return quat_multiply(a, quat_exp(t * detail::log_of(a_to_b)));
 }
 
 double angular_distance(const Quaternion& a, const Quaternion& b) {

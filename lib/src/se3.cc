@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "format.h"
+#include "lie_internal.h"
+#include "transforms/detail/assert.h"
 #include "transforms/lie.h"
 
 namespace transforms {
@@ -55,9 +57,14 @@ Result<Frame> frame_exp_checked(const Twist& twist) {
   return frame_exp(twist);
 }
 
-Twist frame_log(const Frame& frame) {
+namespace {
+
+// frame_log without its Debug door check: interpolate takes the log of
+// a.between(b), whose rotation is a product of two checked ones (see
+// detail/assert.h: checks sit at the public door).
+Twist log_of_frame(const Frame& frame) {
   const Quaternion& q = frame.rotation();
-  const Vec3 omega = quat_log(q);
+  const Vec3 omega = detail::log_of(q);
   const Vec3& translation = frame.translation();
   // V^-1 = I - 1/2 [omega]x + D [omega]x^2, D = (1 - (t/2) cot(t/2)) / t^2.
   // cot(t/2) = |w| / |u| from the quaternion itself (the w >= 0 form, as
@@ -75,8 +82,17 @@ Twist frame_log(const Frame& frame) {
   return Twist{omega, scaled_add(translation, -0.5, w_cross_p, d, cross(omega, w_cross_p))};
 }
 
+}  // namespace
+
+Twist frame_log(const Frame& frame) {
+  TRANSFORMS_ASSERT_UNIT(frame.rotation());
+  return log_of_frame(frame);
+}
+
 Frame interpolate(const Frame& a, const Frame& b, double t) {
-  const Twist xi = frame_log(a.between(b));
+  TRANSFORMS_ASSERT_UNIT(a.rotation());
+  TRANSFORMS_ASSERT_UNIT(b.rotation());
+  const Twist xi = log_of_frame(a.between(b));
   return a.compose(frame_exp(Twist{t * xi.rotation, t * xi.translation}));
 }
 

@@ -12,6 +12,7 @@
 
 #include "expect.h"
 #include "transforms/batch.h"
+#include "transforms/se3.h"
 
 namespace transforms {
 namespace {
@@ -166,6 +167,21 @@ TEST(FullRangeL6Test, DriftWithinToleranceNeverAbortsInside) {
         std::exit(0);
       },
       ::testing::ExitedWithCode(0), "");
+}
+
+TEST(FullRangeL6Test, SE3OfDriftedFramesNeverAbortsInside) {
+  SKIP_WITHOUT_DEBUG_CHECKS();
+  const Frame a(drifted(kTilted), Vec3{1.0, 2.0, 3.0});
+  const Frame b(drifted(quat_conjugate(kTilted)), Vec3{-1.0, 0.5, 0.0});
+  EXPECT_EXIT(
+      {
+        static_cast<void>(a.between(b));
+        static_cast<void>(interpolate(a, b, 0.5));
+        std::exit(0);
+      },
+      ::testing::ExitedWithCode(0), "");
+  EXPECT_DEATH(static_cast<void>(interpolate(Frame(), a.compose(a), 0.5)),
+               "interpolate requires a unit quaternion");
 }
 
 TEST(FullRangeL6Test, DriftedFrameIsRejectedByThePublicMethod) {
