@@ -3,10 +3,12 @@
 // draws, and the write-then-rename files and directory rollback.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 #include <variant>
 
 #include "metrics.h"
@@ -166,6 +168,37 @@ TEST(StagedFile, StagingInAMissingDirectoryIsAnError) {
   auto staged = StagedFile::stage(scratch.path() / "missing", "metrics.json", "text");
   ASSERT_TRUE(std::holds_alternative<IoError>(staged));
   EXPECT_NE(std::get<IoError>(staged).message.find("missing"), std::string::npos);
+}
+
+// Issue 15 C2: runs creating the same new --out at once. Threads in one
+// process meet far more often than processes do (the old code lost this race
+// 21 and 28 times in two runs of 6400 creations; separate processes, which
+// compute for a while first, did not show it in 144 runs here): every create()
+// must succeed, as mkdir -p does.
+TEST(CreatedDirectories, ConcurrentCreatesOfOneNewPathAllSucceed) {
+  constexpr int kThreads = 32;
+  constexpr int kRounds = 200;
+  int failures = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    ScratchDirectory scratch;
+    const fs::path out = scratch.path() / "a" / "b" / "c" / "out";
+    std::atomic<bool> go{false};
+    std::atomic<int> failed{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < kThreads; ++i) {
+      threads.emplace_back([&] {
+        while (!go.load()) {
+        }
+        CreatedDirectories created;
+        if (created.create(out)) ++failed;
+      });
+    }
+    go = true;
+    for (std::thread& t : threads) t.join();
+    failures += failed.load();
+    EXPECT_TRUE(fs::is_directory(out));
+  }
+  EXPECT_EQ(failures, 0) << "of " << kThreads * kRounds << " concurrent creations";
 }
 
 // Issue 15 C3: the second rename fails (its name is a directory), so the
