@@ -122,7 +122,7 @@ TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
                  });
 }
 
-// Cannot catch anything above 1e300, where the generators stop (kUsableNormMax).
+// Cannot catch anything above 1e150, where the generators stop (kUsableNormMax).
 TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& input)) {
   const Quaternion got = normalize(input.q);
   const Quaternion expected = scaled(input.q, 1.0 / safe_length(input.q));

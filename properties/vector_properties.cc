@@ -34,8 +34,7 @@ TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatri
                  max_abs_diff(transpose(m.matrix()), transposed(m.matrix())), kExact);
 }
 
-// Cannot catch lengths above 1e300, where the generators stop (kUsableNormMax); FullRangeVec3
-// reaches the rest.
+// Cannot catch lengths above 1e150, where the generators stop (kUsableNormMax).
 TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)) {
   const Vec3 got = normalize3(input.v);
   const Vec3 expected = (1.0 / safe_length(input.v)) * input.v;
