@@ -19,6 +19,12 @@ fi
 bash "$root/ci/build.sh" "$debug_dir" Debug -DTRANSFORMS_BUILD_HARNESS=OFF >/dev/null
 cmake --install "$build_dir" --prefix "$scratch/prefix" >/dev/null
 cmake --install "$debug_dir" --prefix "$scratch/prefix" >/dev/null
+for config in release debug; do
+  if [ ! -f "$scratch/prefix/lib/cmake/transforms/transformsTargets-$config.cmake" ]; then
+    echo "consumer.sh: after installing both, transformsTargets-$config.cmake is missing" >&2
+    exit 1
+  fi
+done
 
 for config in Release Debug; do
   cmake -S "$root/ci/consumer" -B "$scratch/build-$config" -G Ninja -DCMAKE_BUILD_TYPE=$config \

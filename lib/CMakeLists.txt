@@ -20,6 +20,13 @@ set(TRANSFORMS_LIB_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/vector.cc
   CACHE INTERNAL "The library's sources, also compiled into each mutant variant")
 
+# Before the target: CMAKE_INSTALL_INCLUDEDIR must be set when the
+# INSTALL_INTERFACE below is read, in every build (with or without the
+# harness, which includes GNUInstallDirs earlier), or the exported
+# transformsTargets.cmake differs between a Release and a Debug build, and
+# installing the second into the same prefix deletes the first's
+# transformsTargets-<config>.cmake (seen by ci/consumer.sh).
+include(GNUInstallDirs)
 add_library(transforms ${TRANSFORMS_LIB_SOURCES})
 add_library(transforms::transforms ALIAS transforms)
 target_include_directories(transforms PUBLIC
