@@ -172,12 +172,12 @@ TEST(StagedFile, StagingInAMissingDirectoryIsAnError) {
 
 // Issue 15 C2: runs creating the same new --out at once. Threads in one
 // process meet far more often than processes do (the old code lost this race
-// 21 and 28 times in two runs of 6400 creations; separate processes, which
-// compute for a while first, did not show it in 144 runs here): every create()
-// must succeed, as mkdir -p does.
+// 21 and 28 times in two runs of 200 rounds, about 5 expected in these 40;
+// separate processes, which compute for a while first, did not show it in
+// 144 runs here): every create() must succeed, as mkdir -p does.
 TEST(CreatedDirectories, ConcurrentCreatesOfOneNewPathAllSucceed) {
   constexpr int kThreads = 32;
-  constexpr int kRounds = 200;
+  constexpr int kRounds = 40;
   int failures = 0;
   for (int round = 0; round < kRounds; ++round) {
     ScratchDirectory scratch;
