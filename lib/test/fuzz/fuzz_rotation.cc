@@ -49,8 +49,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                "rotate_vector, rotate_vector_fast and the matrix disagree: %.3g, %.3g (|p| %.3g)",
                max_abs_diff(a, b), max_abs_diff(a, c), length);
     const Vec3 undone = rotate_by_matrix_transpose(r, c);
-    FUZZ_CHECK(max_abs_diff(undone, p) <= allowed, "R^T R p is not p: %.3g",
-               max_abs_diff(undone, p));
+    // R of a drifted q is I + |q|^2 (R_unit - I): R^T R is off I by up to
+    // 4 ||q|^2 - 1| ~ 8 drift, times |p|.
+    const double allowed_undo = (kRotationRel + 8 * kUnitNormTolerance) * length + kSubnormalSlack;
+    FUZZ_CHECK(max_abs_diff(undone, p) <= allowed_undo, "R^T R p is not p: %.3g (|p| %.3g)",
+               max_abs_diff(undone, p), length);
   }
 
   // axis_angle_to_quat of a unit axis and a finite angle is unit.
