@@ -20,10 +20,12 @@ build_dir="$(cd "${1:?usage: ci/deps-check.sh <build-dir>}" && pwd)"
 say() { echo "deps-check: $*" >&2; }
 [ -f "$build_dir/build.ninja" ] || { say "$build_dir is not a configured Ninja build"; exit 2; }
 
-# Cache entries FindOpenGL fills in when it happens to find them, though
-# nothing here asks for them (MuJoCo's find_dependency(OpenGL) names no
-# component): a machine that has them is not evidence that one without needs them.
-optional='^(OPENGL_egl_LIBRARY|OPENGL_EGL_INCLUDE_DIR|OPENGL_glu_LIBRARY)$'
+# Cache entries that are found when present but never needed, so a machine
+# that has them is no evidence that one without them fails: FindOpenGL's
+# optional components (MuJoCo's find_dependency(OpenGL) names none), and
+# CMAKE_LINKER (a Ninja build links through the compiler driver; with clang-14
+# CMake records ld.lld-14 if lld-14 happens to be installed).
+optional='^(OPENGL_egl_LIBRARY|OPENGL_EGL_INCLUDE_DIR|OPENGL_glu_LIBRARY|CMAKE_LINKER)$'
 
 mapfile -t listed < <(bash "$root/ci/install-deps.sh" --list)
 for package in "${listed[@]}"; do
@@ -50,17 +52,20 @@ used() {
   printf 'cache CMAKE_COMMAND\t%s\n' "$(sed -n 's/^CMAKE_COMMAND:INTERNAL=//p' "$build_dir/CMakeCache.txt")"
 }
 
-declare -A origin=()
+# Each path as written (a -dev package's libfoo.so symlink) and with its
+# symlinks resolved (the runtime library; /usr/bin/c++ -> g++-12): a package
+# owning either one provides it.
+declare -A origin=() target=()
 while IFS=$'\t' read -r from path; do
   [ -e "$path" ] || continue
-  path="$(realpath "$path")"
+  path="$(realpath -s "$path")"
   case "$path/" in "$root"/* | "$build_dir"/*) continue ;; esac
-  [ -n "${origin[$path]:-}" ] || origin[$path]="$from"
+  [ -n "${origin[$path]:-}" ] && continue
+  origin[$path]="$from"
+  target[$path]="$(realpath "$path")"
 done < <(used | awk -F '\t' '!seen[$2]++')
 
-failed=0
-declare -A owned=()
-# Who owns each path: dpkg's file lists, /var/lib/dpkg/info/<pkg>[:arch].list,
+# Who owns what: dpkg's file lists, /var/lib/dpkg/info/<pkg>[:arch].list,
 # read in one pass ("<list file>:<path>" per hit), which is what dpkg -S does.
 declare -A owners=()
 while IFS= read -r line; do
@@ -68,21 +73,24 @@ while IFS= read -r line; do
   owner="${line%%.list:*}"
   owner="${owner##*/}"
   owners[$path]+="${owner%%:*} "
-done < <(printf '%s\n' "${!origin[@]}" | grep -F -x -H -f - /var/lib/dpkg/info/*.list)
-for path in "${!owners[@]}"; do
-  owned[$path]=1
+done < <(printf '%s\n' "${!origin[@]}" "${target[@]}" | sort -u |
+  grep -F -x -H -f - /var/lib/dpkg/info/*.list)
+
+failed=0
+for path in "${!origin[@]}"; do
+  candidates="${owners[$path]:-}"
+  [ "${target[$path]}" = "$path" ] || candidates+="${owners[${target[$path]}]:-}"
+  if [ -z "$candidates" ]; then
+    say "${origin[$path]} $path, which no Debian package owns (a hand install?)"
+    failed=1
+    continue
+  fi
   ok=0
-  for owner in ${owners[$path]}; do
+  for owner in $candidates; do
     [ -n "${provided[$owner]:-}" ] && ok=1
   done
   if [ "$ok" -eq 0 ]; then
-    say "${origin[$path]} $path, from ${owners[$path]% }: not in ci/install-deps.sh's list (nor pulled in by it)"
-    failed=1
-  fi
-done
-for path in "${!origin[@]}"; do
-  if [ -z "${owned[$path]:-}" ]; then
-    say "${origin[$path]} $path, which no Debian package owns (a hand install?)"
+    say "${origin[$path]} $path, from ${candidates% }: not in ci/install-deps.sh's list (nor pulled in by it)"
     failed=1
   fi
 done

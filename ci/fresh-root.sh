@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# ci/fresh-root.sh '<command>': runs <command> (bash, from the top of a copy of
-# this clone) as root inside a freshly made minimal Debian 12 root, i.e. on a
-# machine that has nothing of ours installed. Needs root on a Debian host.
+# ci/fresh-root.sh '<step>'...: runs each step (a bash command line, from the
+# top of a copy of this clone), in order, stopping at the first that fails, as
+# root inside a freshly made minimal Debian 12 root, i.e. on a machine that has
+# nothing of ours installed. Needs root on a Debian host.
 #
 # The pristine base (`debootstrap --variant=minbase bookworm`, nothing else)
 # is cached in $TRANSFORMS_CI_CACHE (default /var/cache/transforms-ci) as
@@ -12,7 +13,7 @@
 # always unmounts and deletes the copy when it ends, failed or not.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-command="${1:?usage: ci/fresh-root.sh '<command>'}"
+[ $# -gt 0 ] || { echo "usage: ci/fresh-root.sh '<step>'..." >&2; exit 2; }
 cache="${TRANSFORMS_CI_CACHE:-/var/cache/transforms-ci}"
 base="$cache/bookworm-base"
 say() { echo "fresh-root: $*" >&2; }
@@ -106,7 +107,14 @@ cp /etc/resolv.conf "$run/etc/resolv.conf"
 mkdir "$run/src"
 tar -C "$root" --exclude='./build' --exclude='./build-*' -cf - . | tar -C "$run/src" -xf -
 
-say "running in the fresh root: $command"
+say "running in the fresh root: $*"
+# shellcheck disable=SC2016  # expanded inside the chroot
 chroot "$run" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
   LANG=C.UTF-8 CI="${CI:-true}" TRANSFORMS_JOBS="${TRANSFORMS_JOBS:-}" \
-  bash -c "cd /src && $command"
+  bash -c 'cd /src
+    for step; do
+      echo "fresh-root: == $step"
+      start=$SECONDS
+      bash -c "$step" || { echo "fresh-root: FAILED: $step ($((SECONDS - start)) s)"; exit 1; }
+      echo "fresh-root: == passed in $((SECONDS - start)) s: $step"
+    done' steps "$@"

@@ -20,7 +20,8 @@ packages=(
   python3-scipy python3-numpy      # fourth oracle: scipy 1.10's Rotation, run at test time
   emscripten                   # the live figure: the toolkit compiled to WebAssembly
   chromium chromium-driver python3-selenium  # the browser tests (label browser)
-  clang-14 libclang-rt-14-dev  # ci/fuzz.sh: libFuzzer, ASan, UBSan
+  clang-14 libclang-rt-14-dev  # the second compiler (ci/sanitize.sh), libFuzzer (ci/fuzz.sh), their sanitizer runtimes
+  llvm-14                      # ... llvm-symbolizer for their reports, and the llvm-ar etc. CMake picks
 )
 
 if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)

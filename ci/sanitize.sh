@@ -1,16 +1,39 @@
 #!/usr/bin/env bash
-# Builds the project again in its own folder under AddressSanitizer and
-# UndefinedBehaviorSanitizer (Debug, so the library's invariant asserts are on
-# too) and runs the tests. Any sanitizer report aborts its test, which fails.
-# The mutation label is left out: it rebuilds the library a dozen times over
-# and tests the tests, not the code; the bench label runs but only proves the
-# benchmarks run.
+# The second compiler and the sanitizers, in one build: clang-14 (Debian's,
+# with libstdc++), the same warnings as errors as the GCC build, Debug (so the
+# library's invariant asserts are on too), AddressSanitizer and
+# UndefinedBehaviorSanitizer, in build/clang. Runs the unit, property,
+# differential, demo and bench labels there; any sanitizer report aborts its
+# test, which fails. The mutation label is left out: it rebuilds the library a
+# dozen times over and tests the tests, not the code; the bench label only
+# proves the benchmarks run.
+#
+# Then the demo's --smoke metrics.json of this build must be byte-identical to
+# the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release; built
+# first if missing).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build_dir="${TRANSFORMS_SANITIZE_BUILD_DIR:-$root/build/sanitize}"
+build_dir="${TRANSFORMS_SANITIZE_BUILD_DIR:-$root/build/clang}"
+gcc_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
+jobs="${TRANSFORMS_JOBS:-$(nproc)}"
 
 bash "$root/ci/install-deps.sh"
-bash "$root/ci/build.sh" "$build_dir" Debug -DTRANSFORMS_SANITIZE=address,undefined -DTRANSFORMS_BUILD_MUTANTS=OFF
+bash "$root/ci/build.sh" "$build_dir" Debug -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DTRANSFORMS_SANITIZE=address,undefined -DTRANSFORMS_BUILD_MUTANTS=OFF
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build_dir" --output-on-failure --parallel "${TRANSFORMS_JOBS:-$(nproc)}" -LE mutation
+ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
+
+if [ ! -x "$gcc_dir/differential/demo/transforms_demo" ]; then
+  bash "$root/ci/build.sh" "$gcc_dir" Release
+fi
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+"$gcc_dir/differential/demo/transforms_demo" --smoke --no-svg --out "$scratch/gcc" >/dev/null
+"$build_dir/differential/demo/transforms_demo" --smoke --no-svg --out "$scratch/clang" >/dev/null
+if ! cmp "$scratch/gcc/metrics.json" "$scratch/clang/metrics.json"; then
+  diff "$scratch/gcc/metrics.json" "$scratch/clang/metrics.json" >&2 || true
+  echo "sanitize: the demo's --smoke metrics.json differs between GCC ($gcc_dir) and clang ($build_dir)" >&2
+  exit 1
+fi
+echo "sanitize: the demo's --smoke metrics.json is byte-identical between GCC and clang-14"
