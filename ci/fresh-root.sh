@@ -78,21 +78,38 @@ flock 9 # one maker of the base at a time; runs copy it concurrently afterwards
 flock -u 9
 
 run="$(mktemp -d "$cache/run.XXXXXX")"
-mounts=()
+# Everything mounted under the copy, deepest first, read from /proc/mounts
+# (not from a list kept as we go: a signal between a mount and its record
+# would leave that mount behind).
+mounted() { awk -v run="$run/" 'index($2, run) == 1 { print $2 }' /proc/mounts | sort -r; }
+# Processes whose root is the copy (what we started in it, and anything that
+# outlived its step).
+inside() {
+  find /proc -mindepth 2 -maxdepth 2 -path '/proc/[0-9]*/root' -lname "$run" 2>/dev/null |
+    cut -d/ -f3
+}
 cleanup() {
-  local i
-  for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
-    umount "${mounts[i]}" 2>/dev/null || umount -l "${mounts[i]}" || say "could not unmount ${mounts[i]}"
+  set +e # every step of the cleanup runs, whatever fails
+  local m pids
+  pids="$(inside)"
+  if [ -n "$pids" ]; then
+    say "stopping what still runs inside: $(echo $pids)"
+    # shellcheck disable=SC2086  # one pid a word
+    kill -TERM $pids 2>/dev/null
+    sleep 2
+    pids="$(inside)"
+    # shellcheck disable=SC2086
+    [ -z "$pids" ] || kill -KILL $pids 2>/dev/null
+  fi
+  for m in $(mounted); do
+    umount "$m" 2>/dev/null || umount -l "$m" || say "could not unmount $m"
   done
   # Only delete the copy when nothing is mounted in it any more.
-  if ! grep -q " $run/" /proc/mounts; then rm -rf "$run"; else say "left $run: still mounted"; fi
+  if [ -z "$(mounted)" ]; then rm -rf "$run"; else say "left $run: still mounted"; fi
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
-mnt() { # mnt <target> <mount args...>
-  mount "${@:2}" "$run/$1"
-  mounts+=("$run/$1")
-}
+mnt() { mount "${@:2}" "$run/$1"; } # mnt <target in the copy> <mount args...>
 
 say "copying $base to $run"
 cp -a "$base/." "$run/"
@@ -117,4 +134,7 @@ chroot "$run" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/us
       start=$SECONDS
       bash -c "$step" || { echo "fresh-root: FAILED: $step ($((SECONDS - start)) s)"; exit 1; }
       echo "fresh-root: == passed in $((SECONDS - start)) s: $step"
-    done' steps "$@"
+    done' steps "$@" &
+# In the background and waited for, so that a signal to this script runs the
+# cleanup at once (it stops what runs inside) instead of after the steps end.
+wait $!
