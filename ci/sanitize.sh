@@ -9,8 +9,8 @@
 # proves the benchmarks run.
 #
 # Then the demo's --smoke metrics.json of this build must be byte-identical to
-# the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release; built
-# first if missing).
+# the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release, as
+# ci/test.sh leaves it; its demo is brought up to date first).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${TRANSFORMS_SANITIZE_BUILD_DIR:-$root/build/clang}"
@@ -24,7 +24,9 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
 
-if [ ! -x "$gcc_dir/differential/demo/transforms_demo" ]; then
+if [ -f "$gcc_dir/build.ninja" ]; then
+  cmake --build "$gcc_dir" --target transforms_demo >/dev/null
+else
   bash "$root/ci/build.sh" "$gcc_dir" Release
 fi
 scratch="$(mktemp -d)"
