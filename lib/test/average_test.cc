@@ -1,6 +1,7 @@
 #include "transforms/average.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -51,7 +52,7 @@ TEST(QuatMeanCheckedTest, NamesTheProblem) {
   EXPECT_EQ(quat_mean_checked(q, zero).error().code, ErrorCode::kBadWeight);
   const std::vector<Quaternion> not_unit{Quaternion{2, 0, 0, 0}};
   EXPECT_EQ(quat_mean_checked(not_unit).error().code, ErrorCode::kNotUnit);
-  const std::vector<Quaternion> nan{Quaternion{NAN, 0, 0, 0}};
+  const std::vector<Quaternion> nan{Quaternion{std::numeric_limits<double>::quiet_NaN(), 0, 0, 0}};
   EXPECT_EQ(quat_mean_checked(nan).error().code, ErrorCode::kNonFinite);
   // Identity and the half turn about z, equally weighted: every rotation about
   // z by an angle t has the same score cos^2(t/2) + sin^2(t/2).

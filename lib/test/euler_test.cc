@@ -1,6 +1,7 @@
 #include "transforms/euler.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "expect.h"
@@ -104,10 +105,15 @@ TEST(EulerSequenceTest, ParseRejectsBadNames) {
 }
 
 TEST(EulerCheckedTest, RejectsBadInput) {
-  EXPECT_EQ(euler_to_quat_checked("XYZ", {NAN, 0, 0}).error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(
+      euler_to_quat_checked("XYZ", {std::numeric_limits<double>::quiet_NaN(), 0, 0}).error().code,
+      ErrorCode::kNonFinite);
   EXPECT_EQ(quat_to_euler_checked(Quaternion{2, 0, 0, 0}, "XYZ").error().code, ErrorCode::kNotUnit);
-  EXPECT_EQ(quat_to_euler_checked(Quaternion{NAN, 0, 0, 0}, "XYZ").error().code,
-            ErrorCode::kNonFinite);
+  EXPECT_EQ(
+      quat_to_euler_checked(Quaternion{std::numeric_limits<double>::quiet_NaN(), 0, 0, 0}, "XYZ")
+          .error()
+          .code,
+      ErrorCode::kNonFinite);
 }
 
 TEST(RollPitchYawTest, IsDrakesRzRyRx) {

@@ -1,6 +1,7 @@
 #include "transforms/nearest_rotation.h"
 
 #include <cmath>
+#include <limits>
 
 #include "expect.h"
 
@@ -50,7 +51,7 @@ TEST(NearestRotationTest, NoisyMatrixComesBackOrthonormal) {
 
 TEST(NearestRotationCheckedTest, RejectsNonFiniteAndNonUnique) {
   Mat3 bad = Mat3::identity();
-  bad(1, 2) = NAN;
+  bad(1, 2) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(nearest_rotation_checked(bad).error().code, ErrorCode::kNonFinite);
   EXPECT_EQ(nearest_rotation_checked(Mat3{{0, 0, 0, 0, 0, 0, 0, 0, 0}}).error().code,
             ErrorCode::kNotUnique);
@@ -70,7 +71,7 @@ TEST(MatrixToQuatCheckedTest, AcceptsRotationsRejectsTheRest) {
   EXPECT_EQ(matrix_to_quat_checked(Mat3{{-1, 0, 0, 0, 1, 0, 0, 0, 1}}).error().code,
             ErrorCode::kReflection);
   Mat3 nan = Mat3::identity();
-  nan(2, 2) = INFINITY;
+  nan(2, 2) = std::numeric_limits<double>::infinity();
   EXPECT_EQ(matrix_to_quat_checked(nan).error().code, ErrorCode::kNonFinite);
   // Within the tolerance: accepted.
   Mat3 rounded = Mat3::identity();

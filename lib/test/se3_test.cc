@@ -1,6 +1,7 @@
 #include "transforms/se3.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "expect.h"
@@ -71,8 +72,13 @@ TEST(InterpolateTest, EndPointsAndMidpoint) {
 }
 
 TEST(FrameExpCheckedTest, RejectsNonFinite) {
-  EXPECT_EQ(frame_exp_checked(Twist{{0, NAN, 0}, {0, 0, 0}}).error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(frame_exp_checked(Twist{{0, 0, 0}, {INFINITY, 0, 0}}).error().code,
+  EXPECT_EQ(frame_exp_checked(Twist{{0, std::numeric_limits<double>::quiet_NaN(), 0}, {0, 0, 0}})
+                .error()
+                .code,
+            ErrorCode::kNonFinite);
+  EXPECT_EQ(frame_exp_checked(Twist{{0, 0, 0}, {std::numeric_limits<double>::infinity(), 0, 0}})
+                .error()
+                .code,
             ErrorCode::kNonFinite);
   EXPECT_TRUE(frame_exp_checked(Twist{{0, 0, 1}, {0, 0, 0}}).ok());
 }

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -43,7 +44,8 @@ TEST(RoundTo6Decimals, NegativeZeroBecomesZero) {
 
 TEST(RoundTo6Decimals, NonFiniteIsReturnedUnchanged) {
   EXPECT_TRUE(std::isnan(round_to_6_decimals(std::nan(""))));
-  EXPECT_EQ(round_to_6_decimals(INFINITY), INFINITY);
+  EXPECT_EQ(round_to_6_decimals(std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(MetricsJson, IsTheChaptersFormat) {
