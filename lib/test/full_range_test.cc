@@ -59,9 +59,11 @@ TEST(FullRangeNormTest, SubnormalIsExact) {
 }
 
 TEST(FullRangeNormTest, NonFinitePropagates) {
-  EXPECT_TRUE(std::isnan(norm(Vec3{NAN, 1e300, 0.0})));
-  EXPECT_EQ(norm(Vec3{INFINITY, 1e300, 0.0}), INFINITY);
-  EXPECT_TRUE(std::isnan(quat_norm(Quaternion{1e-300, NAN, 0.0, 0.0})));
+  EXPECT_TRUE(std::isnan(norm(Vec3{std::numeric_limits<double>::quiet_NaN(), 1e300, 0.0})));
+  EXPECT_EQ(norm(Vec3{std::numeric_limits<double>::infinity(), 1e300, 0.0}),
+            std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(
+      quat_norm(Quaternion{1e-300, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0})));
 }
 
 TEST(FullRangeL1Test, QuatExpOfHugeVectorIsItsRotation) {
@@ -101,7 +103,8 @@ TEST(FullRangeL1Test, QuatIntegrateSubnormalSpeedKeepsTheAngle) {
 
 TEST(FullRangeL2Test, ZeroVelocityInfiniteScaleIsNormalizedQ) {
   const Quaternion q{0.9, 0.1, -0.3, 0.2};
-  EXPECT_EQ(quat_integrate(q, Vec3{0.0, 0.0, 0.0}, INFINITY), normalize(q));
+  EXPECT_EQ(quat_integrate(q, Vec3{0.0, 0.0, 0.0}, std::numeric_limits<double>::infinity()),
+            normalize(q));
 }
 
 // --- L3: a tiny nonzero vector keeps its direction ---------------------------
