@@ -65,6 +65,28 @@ foreach(suite IN LISTS _diff_suites)
   target_include_directories(differential_${suite}_test PRIVATE ${_diff}/comparisons ${_diff}/test)
 endforeach()
 
+# The scipy oracle: its reference values are generated at test time, by the
+# fixture differential_scipy_reference, from a fixed seed into the build folder
+# (never checked in), and read by differential_scipy_oracle_test. Debian's
+# python3 (/usr/bin) is the one with python3-scipy; set TRANSFORMS_SCIPY_PYTHON
+# to use another. Kept out of the mutation suite (NO_MUTANTS): its input is a
+# file that only the fixture writes.
+find_program(TRANSFORMS_SCIPY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED
+  DOC "a python3 with scipy 1.10 and numpy (Debian: python3-scipy python3-numpy)")
+set(TRANSFORMS_SCIPY_SEED 16 CACHE STRING "seed of the scipy reference values")
+set(_scipy_reference ${CMAKE_CURRENT_BINARY_DIR}/scipy/scipy_reference.json)
+add_test(NAME differential_scipy_reference
+  COMMAND ${TRANSFORMS_SCIPY_PYTHON} ${_diff}/scipy/scipy_reference.py
+          --seed ${TRANSFORMS_SCIPY_SEED} --out ${_scipy_reference})
+set_tests_properties(differential_scipy_reference PROPERTIES
+  LABELS differential FIXTURES_SETUP scipy_reference TIMEOUT 600)
+transforms_add_differential_test(differential_scipy_oracle_test
+  comparisons/scipy_oracle.cc test/scipy_oracle_test.cc test/differential_main.cc
+  LINK ${_diff_link} NO_MUTANTS TIMEOUT 300)
+target_include_directories(differential_scipy_oracle_test PRIVATE ${_diff}/comparisons ${_diff}/test)
+set_tests_properties(differential_scipy_oracle_test PROPERTIES
+  FIXTURES_REQUIRED scipy_reference ENVIRONMENT TRANSFORMS_SCIPY_REFERENCE=${_scipy_reference})
+
 # The seams and the harness itself (not comparisons: nothing to relink against
 # mutants).
 transforms_add_differential_test(differential_eigen_adapter_test test/eigen_adapter_test.cc

@@ -22,7 +22,7 @@ function(properties_add suite source)
   set_tests_properties(${suite} PROPERTIES DISABLED TRUE)
 endfunction()
 
-foreach(unit IN ITEMS quaternion vector rotation lie kinematics frame)
+foreach(unit IN ITEMS quaternion vector rotation lie kinematics frame euler nearest_rotation se3 average)
   properties_add(properties_${unit} ${unit}_properties.cc)
 endforeach()
 

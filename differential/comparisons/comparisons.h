@@ -36,4 +36,11 @@ std::vector<Comparison> eigen_comparisons();
 /// a point, matrix conversions, its one Euler convention).
 std::vector<Comparison> ceres_comparisons();
 
+/// A fourth oracle: scipy 1.10's Rotation, through the reference file that
+/// differential/scipy/scipy_reference.py writes at test time (its path in
+/// TRANSFORMS_SCIPY_REFERENCE): Euler angles both ways for all 24 conventions,
+/// rotation vectors both ways, from_matrix on noisy matrices, numpy's SVD
+/// nearest rotation, mean, Slerp.
+std::vector<Comparison> scipy_comparisons();
+
 }  // namespace transforms::diff

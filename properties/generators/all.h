@@ -6,14 +6,18 @@
 #pragma once
 
 #include "axis.h"
+#include "euler_angles.h"
 #include "fraction.h"
 #include "frame.h"
 #include "frame_inputs.h"
 #include "near_rotation_matrix.h"
+#include "noisy_matrices.h"
 #include "quaternion_inputs.h"
 #include "rotation_pair.h"
+#include "rotation_sets.h"
 #include "rotation_vector.h"
 #include "time_step.h"
+#include "twists.h"
 #include "unit_quaternion.h"
 #include "vec3.h"
 #include "vec3_inputs.h"

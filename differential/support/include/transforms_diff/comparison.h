@@ -17,6 +17,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "transforms/quaternion.h"
@@ -198,6 +199,12 @@ class Comparison {
   Comparison(const Spec<N>& spec)  // NOLINT: implicit, so lists of Specs read naturally
       : name_(spec.name),
         run_([spec](const RunConfig& config) { return run_spec(spec, config); }) {}
+
+  /// A comparison that runs itself, e.g. over the cases of a reference file
+  /// instead of drawn samples (the scipy oracle); `run` returns the finished
+  /// Summary of an Accumulator, so reports look the same.
+  Comparison(std::string name, std::function<Summary(const RunConfig&)> run)
+      : name_(std::move(name)), run_(std::move(run)) {}
 
   const std::string& name() const { return name_; }
   Summary run(const RunConfig& config) const { return run_(config); }
