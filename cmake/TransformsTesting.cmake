@@ -8,7 +8,7 @@
 #   transforms_add_bench(<name> <sources>...)              label: bench
 #
 #   transforms_add_mutation_test(<name> <sources>...)      label: mutation
-#   transforms_add_mutant(<id> DEFINE <definition>)       (no test; see below)
+#   transforms_add_mutant(<id> FILE <src> SOURCE <copy>) (no test; see below)
 #
 # Keyword arguments shared by the gtest helpers (unit, property, differential):
 #   LIBRARY <target>   the toolkit target to link (default transforms::transforms).
@@ -22,8 +22,8 @@
 # also listed in the global property TRANSFORMS_MUTATION_SUITES, and
 # transforms_add_mutant (called from mutants/, which is added after every
 # suite) links the same objects again against each mutant toolkit. So a mutant
-# costs the compile of the library file(s) its definition guards, plus relinks;
-# no suite is ever recompiled for a mutant. Settings given to <name> after the
+# costs the compile of its one mutated library file, plus relinks; no suite is
+# ever recompiled for a mutant. Settings given to <name> after the
 # helper call (target_include_directories, target_compile_definitions,
 # target_compile_options, target_sources, target_link_libraries) are moved to
 # <name>_objects at the end of the calling directory, so they still reach the
@@ -131,56 +131,50 @@ function(transforms_add_bench name)
 endfunction()
 
 # --- mutants -------------------------------------------------------------------
-# transforms_add_mutant(<id> DEFINE <definition>)
+# transforms_add_mutant(<id> FILE <library source> SOURCE <its mutated copy>)
 #
-# A mutant is the toolkit compiled with one TRANSFORMS_MUTANT_* definition that
-# switches on a guarded block in lib/src/*.cc. Creates (all EXCLUDE_FROM_ALL):
-#   transforms_mutant_<id>   the mutant toolkit: the lib/src files that mention
-#                            the definition, recompiled with it, plus the shipped
+# A mutant is the toolkit with one library source replaced by a mutated copy
+# (mutants/ writes the copies from its catalog, mutants/catalog/*.json).
+# Creates (all EXCLUDE_FROM_ALL):
+#   transforms_mutant_<id>   the mutant toolkit: the copy, compiled exactly as
+#                            the shipped library compiles FILE, plus the shipped
 #                            library's own objects for every other file;
 #   <suite>__<id>            per suite in TRANSFORMS_MUTATION_SUITES: the suite's
 #                            objects linked against the mutant toolkit;
 #   <program>__<id>          per program in TRANSFORMS_MUTATION_PROGRAMS (see
 #                            transforms_add_mutation_program), likewise.
+# So a mutant costs one compile plus relinks; no suite is ever recompiled.
 # The mutant toolkit is linked whole-archive, so every toolkit symbol resolves
 # to it even if another library on the link line drags in the real toolkit.
-# Fails at configure time if no library source mentions the definition.
+# FILE must be one of TRANSFORMS_LIB_SOURCES (a header would need every suite
+# recompiled; see mutants/README.md).
 # The variable TRANSFORMS_MUTANT_LINK_OPTIONS, if set by the caller, is added
 # to every mutant executable's link (mutants/ uses it to pick a faster linker).
-# Sets, on target transforms_mutant_<id>: TRANSFORMS_MUTANT_DEFINE,
-# TRANSFORMS_MUTANT_SOURCES and TRANSFORMS_MUTANT_EXECUTABLES (suite=target
-# pairs), and appends <id> to the global property TRANSFORMS_MUTANTS.
+# Sets, on target transforms_mutant_<id>: TRANSFORMS_MUTANT_SOURCES (FILE) and
+# TRANSFORMS_MUTANT_EXECUTABLES (suite=target pairs), and appends <id> to the
+# global property TRANSFORMS_MUTANTS.
 function(transforms_add_mutant id)
-  cmake_parse_arguments(ARG "" "DEFINE" "" ${ARGN})
-  if(NOT ARG_DEFINE OR NOT ARG_DEFINE MATCHES "^TRANSFORMS_MUTANT_[A-Z0-9_]+$")
-    message(FATAL_ERROR "transforms_add_mutant(${id}): DEFINE TRANSFORMS_MUTANT_<NAME> is required")
+  cmake_parse_arguments(ARG "" "FILE;SOURCE" "" ${ARGN})
+  if(NOT ARG_FILE IN_LIST TRANSFORMS_LIB_SOURCES)
+    message(FATAL_ERROR "transforms_add_mutant(${id}): FILE ${ARG_FILE} is not one of "
+                        "TRANSFORMS_LIB_SOURCES")
   endif()
-  set(mutated)
-  set(shared_regex)
-  foreach(source IN LISTS TRANSFORMS_LIB_SOURCES)
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-    file(STRINGS ${source} hits REGEX "defined\\(${ARG_DEFINE}\\)")
-    if(hits)
-      list(APPEND mutated ${source})
-      get_filename_component(stem ${source} NAME)
-      string(REPLACE "." "\\." stem ${stem})
-      list(APPEND shared_regex "/${stem}\\.o$")
-    endif()
-  endforeach()
-  if(NOT mutated)
-    message(FATAL_ERROR "transforms_add_mutant(${id}): no file of TRANSFORMS_LIB_SOURCES has "
-                        "'#if defined(${ARG_DEFINE})'")
+  if(NOT ARG_SOURCE)
+    message(FATAL_ERROR "transforms_add_mutant(${id}): SOURCE <the mutated copy> is required")
   endif()
-  list(JOIN shared_regex "|" shared_regex)
+  get_filename_component(stem ${ARG_FILE} NAME)
+  string(REPLACE "." "\\." stem ${stem})
+  get_filename_component(file_dir ${ARG_FILE} DIRECTORY)
   string(MAKE_C_IDENTIFIER ${id} tag)
   set(library transforms_mutant_${tag})
-  add_library(${library} STATIC EXCLUDE_FROM_ALL ${mutated}
-    "$<FILTER:$<TARGET_OBJECTS:transforms>,EXCLUDE,${shared_regex}>")
-  # Compiled exactly as the shipped library, plus the one definition.
+  add_library(${library} STATIC EXCLUDE_FROM_ALL ${ARG_SOURCE}
+    "$<FILTER:$<TARGET_OBJECTS:transforms>,EXCLUDE,/${stem}\\.o$>")
+  # Compiled exactly as the shipped library; the copy's own folder holds no
+  # private header, so FILE's folder is searched for them.
   target_include_directories(${library}
     PUBLIC $<TARGET_PROPERTY:transforms,INTERFACE_INCLUDE_DIRECTORIES>
-    PRIVATE $<TARGET_PROPERTY:transforms,INCLUDE_DIRECTORIES>)
-  target_compile_definitions(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_DEFINITIONS> ${ARG_DEFINE})
+    PRIVATE ${file_dir} $<TARGET_PROPERTY:transforms,INCLUDE_DIRECTORIES>)
+  target_compile_definitions(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_DEFINITIONS>)
   target_compile_options(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_OPTIONS>)
   target_compile_features(${library} PUBLIC cxx_std_20)
   target_link_libraries(${library} PUBLIC $<TARGET_PROPERTY:transforms,INTERFACE_LINK_LIBRARIES>)
@@ -188,31 +182,37 @@ function(transforms_add_mutant id)
   set_target_properties(${library} PROPERTIES
     POSITION_INDEPENDENT_CODE "${pic}"
     ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${id}
-    TRANSFORMS_MUTANT_DEFINE ${ARG_DEFINE}
-    TRANSFORMS_MUTANT_SOURCES "${mutated}")
+    TRANSFORMS_MUTANT_SOURCES "${ARG_FILE}")
 
   get_property(suites GLOBAL PROPERTY TRANSFORMS_MUTATION_SUITES)
   get_property(programs GLOBAL PROPERTY TRANSFORMS_MUTATION_PROGRAMS)
   foreach(base IN LISTS suites programs)
-    set(exe ${base}__${tag})
-    add_executable(${exe} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:${base}_objects>)
-    get_target_property(libraries ${base} LINK_LIBRARIES)
-    list(REMOVE_ITEM libraries transforms::transforms transforms)
-    foreach(item IN LISTS libraries)
-      if(item MATCHES "::" AND NOT TARGET ${item})
-        message(FATAL_ERROR "transforms_add_mutant(${id}): ${base} links ${item}, an imported target not "
-                            "visible here; find_package() its package in ${CMAKE_CURRENT_LIST_FILE}")
-      endif()
-    endforeach()
-    target_link_libraries(${exe} PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,${library}> ${libraries})
-    if(TRANSFORMS_MUTANT_LINK_OPTIONS)
-      target_link_options(${exe} PRIVATE ${TRANSFORMS_MUTANT_LINK_OPTIONS})
-    endif()
-    set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${id}
-      OUTPUT_NAME ${base})
-    set_property(TARGET ${library} APPEND PROPERTY TRANSFORMS_MUTANT_EXECUTABLES "${base}=${exe}")
+    _transforms_link_mutant_executable(${id} ${base} ${library})
   endforeach()
   set_property(GLOBAL APPEND PROPERTY TRANSFORMS_MUTANTS ${id})
+endfunction()
+
+# <base>__<id>: the objects of suite or program <base> linked with the mutant
+# toolkit <library> in place of the real one.
+function(_transforms_link_mutant_executable id base library)
+  string(MAKE_C_IDENTIFIER ${id} tag)
+  set(exe ${base}__${tag})
+  add_executable(${exe} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:${base}_objects>)
+  get_target_property(libraries ${base} LINK_LIBRARIES)
+  list(REMOVE_ITEM libraries transforms::transforms transforms)
+  foreach(item IN LISTS libraries)
+    if(item MATCHES "::" AND NOT TARGET ${item})
+      message(FATAL_ERROR "transforms_add_mutant(${id}): ${base} links ${item}, an imported target not "
+                          "visible here; find_package() its package in ${CMAKE_CURRENT_LIST_FILE}")
+    endif()
+  endforeach()
+  target_link_libraries(${exe} PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,${library}> ${libraries})
+  if(TRANSFORMS_MUTANT_LINK_OPTIONS)
+    target_link_options(${exe} PRIVATE ${TRANSFORMS_MUTANT_LINK_OPTIONS})
+  endif()
+  set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${id}
+    OUTPUT_NAME ${base})
+  set_property(TARGET ${library} APPEND PROPERTY TRANSFORMS_MUTANT_EXECUTABLES "${base}=${exe}")
 endfunction()
 
 # transforms_add_mutation_program(<name> <sources>... [LINK <targets>...])

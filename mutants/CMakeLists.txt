@@ -2,14 +2,16 @@
 # the toolkit, every suite relinked against each, and the results checked
 # against each mutant's documented signature. See README.md.
 #
-# The mutants themselves are listed once, in signatures.json; each one's
-# definition guards a block in lib/src/*.cc. Everything built here is
-# EXCLUDE_FROM_ALL: the test mutation_build (a fixture of the others) builds it,
-# so `ctest -L mutation` is self-contained and a normal build pays nothing.
-option(TRANSFORMS_BUILD_MUTANTS "Build and register the mutation suite (label mutation)" ON)
-if(NOT TRANSFORMS_BUILD_MUTANTS)
-  return()
-endif()
+# The mutants are data: mutants/catalog/*.json. Each entry names one library
+# file, an exact text in it and its replacement; catalog.cmake writes the
+# mutated copy into this build folder (lib/src is never touched). Every file of
+# the catalog is checked at configure time; the entries of the set "mutation"
+# (catalog/mutation.json, which also holds their signatures) are built here,
+# the others are the seen-failing tools' (their copies are written for them).
+# Everything built here is EXCLUDE_FROM_ALL: the test mutation_build (a fixture
+# of the others) builds it, so `ctest -L mutation` is self-contained and a
+# normal build pays nothing. (Switched off with TRANSFORMS_BUILD_MUTANTS, which
+# the top-level CMakeLists.txt declares.)
 set(TRANSFORMS_MUTATION_JOBS 2 CACHE STRING "Parallel jobs for building and running the mutation suite")
 
 find_package(nlohmann_json REQUIRED)
@@ -21,23 +23,7 @@ find_package(rapidcheck QUIET)
 find_package(Eigen3 QUIET NO_MODULE)
 find_package(fmt QUIET)
 find_package(Threads QUIET)
-
-# --- the registry ---------------------------------------------------------------
-set(signatures_file ${CMAKE_CURRENT_SOURCE_DIR}/signatures.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${signatures_file})
-file(READ ${signatures_file} signatures)
-string(JSON mutant_count LENGTH "${signatures}" mutants)
-math(EXPR last_mutant "${mutant_count} - 1")
-
-# A guard belongs in a compiled library source: in a header it would be compiled
-# into every suite, which then could not be built once.
-file(GLOB_RECURSE headers ${PROJECT_SOURCE_DIR}/lib/include/*.h ${PROJECT_SOURCE_DIR}/lib/src/*.h)
-foreach(header IN LISTS headers)
-  file(STRINGS ${header} hits REGEX "TRANSFORMS_MUTANT_")
-  if(hits)
-    message(FATAL_ERROR "${header} mentions TRANSFORMS_MUTANT_: mutant blocks go in lib/src/*.cc only")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_SOURCE_DIR}/catalog.cmake)
 
 # --- built once, relinked per mutant ----------------------------------------------
 # A run relinks every suite once per mutant (hundreds of small links); gold does
@@ -53,24 +39,20 @@ transforms_add_mutation_test(mutation_signature_test signature_test.cc
 transforms_add_mutation_program(mutation_scene scene.cc
   LINK transforms::mujoco_adapter transforms::reference nlohmann_json::nlohmann_json)
 
-set(defines)
-foreach(i RANGE ${last_mutant})
-  string(JSON id GET "${signatures}" mutants ${i} id)
-  string(JSON define GET "${signatures}" mutants ${i} define)
-  transforms_add_mutant(${id} DEFINE ${define})
-  list(APPEND defines ${define})
-endforeach()
-
-# Every guard in the library is a registered mutant (a typo would be a block
-# no build ever switches on).
-foreach(source IN LISTS TRANSFORMS_LIB_SOURCES)
-  file(STRINGS ${source} lines REGEX "TRANSFORMS_MUTANT_")
-  string(REGEX MATCHALL "TRANSFORMS_MUTANT_[A-Z0-9_]+" used "${lines}")
-  foreach(define IN LISTS used)
-    if(NOT define IN_LIST defines)
-      message(FATAL_ERROR "${source} guards a block with ${define}, which is not in mutants/signatures.json")
-    endif()
-  endforeach()
+# --- the catalog: every entry checked and its copy written; the set "mutation" built
+set(mutation_catalog ${CMAKE_CURRENT_SOURCE_DIR}/catalog/mutation.json)
+file(GLOB catalogs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/catalog/*.json)
+foreach(catalog IN LISTS catalogs)
+  transforms_apply_mutant_catalog(${catalog} entries)
+  if(catalog STREQUAL mutation_catalog)
+    foreach(entry IN LISTS entries)
+      string(REPLACE "|" ";" entry "${entry}")
+      list(GET entry 0 id)
+      list(GET entry 1 file)
+      list(GET entry 2 copy)
+      transforms_add_mutant(${id} FILE ${file} SOURCE ${copy})
+    endforeach()
+  endif()
 endforeach()
 
 # --- the driver -------------------------------------------------------------------
@@ -81,79 +63,113 @@ target_compile_features(mutation_driver PRIVATE cxx_std_20)
 transforms_set_warnings(mutation_driver)
 
 # --- the manifest: what was built, for the driver ------------------------------
+# Built as JSON with string(JSON), never by pasting text; file(GENERATE) then
+# fills in the executables' paths.
+# <out> = <value> as a JSON string literal.
 function(_mutation_json_string out value)
   string(REPLACE "\\" "\\\\" value "${value}")
   string(REPLACE "\"" "\\\"" value "${value}")
   set(${out} "\"${value}\"" PARENT_SCOPE)
 endfunction()
 
-get_property(suites GLOBAL PROPERTY TRANSFORMS_MUTATION_SUITES)
-set(suite_entries)
-foreach(suite IN LISTS suites)
+# <out> = the JSON array of the strings in the list <items>.
+function(_mutation_json_array out)
+  set(array "[]")
+  set(i 0)
+  foreach(item IN LISTS ARGN)
+    _mutation_json_string(quoted "${item}")
+    string(JSON array SET "${array}" ${i} "${quoted}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  set(${out} "${array}" PARENT_SCOPE)
+endfunction()
+
+# <out> = the object {"name", "label", "executable", "environment"} of a suite.
+function(_mutation_suite_json out suite)
   get_target_property(label ${suite} TRANSFORMS_SUITE_LABEL)
   get_target_property(environment ${suite} TRANSFORMS_SUITE_ENVIRONMENT)
-  set(environment_entries)
-  if(environment)
-    foreach(assignment IN LISTS environment)
-      _mutation_json_string(quoted "${assignment}")
-      list(APPEND environment_entries "${quoted}")
-    endforeach()
+  if(NOT environment)
+    set(environment)
   endif()
-  list(JOIN environment_entries ", " environment_entries)
-  list(APPEND suite_entries
-    "    {\"name\": \"${suite}\", \"label\": \"${label}\", \"executable\": \"$<TARGET_FILE:${suite}>\", \"environment\": [${environment_entries}]}")
-endforeach()
-list(JOIN suite_entries ",\n" suite_entries)
+  set(object "{}")
+  foreach(pair IN ITEMS "name=${suite}" "label=${label}" "executable=$<TARGET_FILE:${suite}>")
+    string(FIND "${pair}" "=" equals)
+    string(SUBSTRING "${pair}" 0 ${equals} key)
+    math(EXPR equals "${equals} + 1")
+    string(SUBSTRING "${pair}" ${equals} -1 value)
+    _mutation_json_string(quoted "${value}")
+    string(JSON object SET "${object}" ${key} "${quoted}")
+  endforeach()
+  _mutation_json_array(environment_json ${environment})
+  string(JSON object SET "${object}" environment "${environment_json}")
+  set(${out} "${object}" PARENT_SCOPE)
+endfunction()
 
-set(mutant_entries)
-set(all_mutant_targets)
-get_property(mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS)
-foreach(id IN LISTS mutants)
+# <out> = the object {"id", "sources", "scene", "suites": {suite: executable}}
+# of a built mutant; appends its executables to the variable all_mutant_targets.
+function(_mutation_mutant_json out id suites)
   string(MAKE_C_IDENTIFIER ${id} tag)
-  get_target_property(define transforms_mutant_${tag} TRANSFORMS_MUTANT_DEFINE)
   get_target_property(sources transforms_mutant_${tag} TRANSFORMS_MUTANT_SOURCES)
   get_target_property(executables transforms_mutant_${tag} TRANSFORMS_MUTANT_EXECUTABLES)
-  set(source_entries)
+  set(relative_sources)
   foreach(source IN LISTS sources)
     file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${source})
-    list(APPEND source_entries "\"${relative}\"")
+    list(APPEND relative_sources ${relative})
   endforeach()
-  list(JOIN source_entries ", " source_entries)
-  set(executable_entries)
-  set(scene_path)
+  _mutation_json_string(quoted_id "${id}")
+  _mutation_json_array(sources_json ${relative_sources})
+  set(object "{}")
+  string(JSON object SET "${object}" id "${quoted_id}")
+  string(JSON object SET "${object}" sources "${sources_json}")
+  set(suite_map "{}")
+  set(targets ${all_mutant_targets})
   foreach(pair IN LISTS executables)
     string(REPLACE "=" ";" pair "${pair}")
     list(GET pair 0 base)
     list(GET pair 1 exe)
-    list(APPEND all_mutant_targets ${exe})
+    list(APPEND targets ${exe})
+    _mutation_json_string(path "$<TARGET_FILE:${exe}>")
     if(base STREQUAL "mutation_scene")
-      set(scene_path "$<TARGET_FILE:${exe}>")
+      string(JSON object SET "${object}" scene "${path}")
     elseif(base IN_LIST suites)
-      list(APPEND executable_entries "\"${base}\": \"$<TARGET_FILE:${exe}>\"")
+      string(JSON suite_map SET "${suite_map}" ${base} "${path}")
     endif()
   endforeach()
-  list(JOIN executable_entries ",\n        " executable_entries)
-  list(APPEND mutant_entries "    {\"id\": \"${id}\", \"define\": \"${define}\", \"sources\": [${source_entries}],
-      \"scene\": \"${scene_path}\",
-      \"suites\": {
-        ${executable_entries}}}")
-endforeach()
-list(JOIN mutant_entries ",\n" mutant_entries)
+  string(JSON object SET "${object}" suites "${suite_map}")
+  set(all_mutant_targets ${targets} PARENT_SCOPE)
+  set(${out} "${object}" PARENT_SCOPE)
+endfunction()
 
+get_property(suites GLOBAL PROPERTY TRANSFORMS_MUTATION_SUITES)
+get_property(mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS)
+set(suite_objects)
+foreach(suite IN LISTS suites)
+  _mutation_suite_json(object ${suite})
+  list(APPEND suite_objects "${object}")
+endforeach()
+set(all_mutant_targets)
+set(mutant_objects)
+foreach(id IN LISTS mutants)
+  _mutation_mutant_json(object ${id} "${suites}")
+  list(APPEND mutant_objects "${object}")
+endforeach()
+# (An array of n objects set one by one would re-parse the growing document n
+# times; joined once, it is parsed once.)
+list(JOIN suite_objects "," suite_objects)
+list(JOIN mutant_objects "," mutant_objects)
+_mutation_json_string(catalog_json "${mutation_catalog}")
+_mutation_json_string(output_json "${CMAKE_CURRENT_BINARY_DIR}/results")
+_mutation_json_string(scene_json "$<TARGET_FILE:mutation_scene>")
+_mutation_json_array(measurements_json quat_convention compose_order point_vs_frame)
+set(manifest_json "{}")
+string(JSON manifest_json SET "${manifest_json}" catalog "${catalog_json}")
+string(JSON manifest_json SET "${manifest_json}" output_dir "${output_json}")
+string(JSON manifest_json SET "${manifest_json}" scene "${scene_json}")
+string(JSON manifest_json SET "${manifest_json}" scene_measurements "${measurements_json}")
+string(JSON manifest_json SET "${manifest_json}" suites "[${suite_objects}]")
+string(JSON manifest_json SET "${manifest_json}" mutants "[${mutant_objects}]")
 set(manifest ${CMAKE_CURRENT_BINARY_DIR}/manifest.json)
-file(GENERATE OUTPUT ${manifest} CONTENT "{
-  \"signatures\": \"${signatures_file}\",
-  \"output_dir\": \"${CMAKE_CURRENT_BINARY_DIR}/results\",
-  \"scene\": \"$<TARGET_FILE:mutation_scene>\",
-  \"scene_measurements\": [\"quat_convention\", \"compose_order\", \"point_vs_frame\"],
-  \"suites\": [
-${suite_entries}
-  ],
-  \"mutants\": [
-${mutant_entries}
-  ]
-}
-")
+file(GENERATE OUTPUT ${manifest} CONTENT "${manifest_json}\n")
 
 # --- the driver's self-test: fake suites that fail, crash and hang on purpose ---
 add_executable(mutation_fake_suite EXCLUDE_FROM_ALL selftest/fake_suite.cc)
@@ -161,49 +177,26 @@ target_link_libraries(mutation_fake_suite PRIVATE GTest::gtest)
 transforms_set_warnings(mutation_fake_suite)
 set(fake_dir ${CMAKE_CURRENT_BINARY_DIR}/selftest)
 set(fake_copies)
+set(copy_commands)
 foreach(mode IN ITEMS pass fail crash hang flood slow interact scene)
-  list(APPEND fake_copies ${fake_dir}/mutation_fake_suite_${mode})
+  set(copy ${fake_dir}/mutation_fake_suite_${mode})
+  list(APPEND fake_copies ${copy})
+  list(APPEND copy_commands COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${copy})
 endforeach()
 add_custom_command(OUTPUT ${fake_copies}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${fake_dir}
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_pass
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_fail
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_crash
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_hang
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_flood
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_slow
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_interact
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:mutation_fake_suite> ${fake_dir}/mutation_fake_suite_scene
+  ${copy_commands}
   DEPENDS mutation_fake_suite VERBATIM)
 add_custom_target(mutation_fake_suites DEPENDS ${fake_copies})
-function(_mutation_fake_manifest path baseline)
-  set(entries)
-  foreach(pair IN ITEMS as-documented:FAKE_AS_DOCUMENTED:fail documented-survivor:FAKE_DOCUMENTED_SURVIVOR:pass
-                        crash:FAKE_CRASH:crash hang:FAKE_HANG:hang wrong-signature:FAKE_WRONG_SIGNATURE:fail
-                        wrong-magnitude:FAKE_WRONG_MAGNITUDE:fail false-equivalent:FAKE_FALSE_EQUIVALENT:fail
-                        misspelt-pattern:FAKE_MISSPELT_PATTERN:fail flood:FAKE_FLOOD:flood
-                        slow:FAKE_SLOW:slow interact:FAKE_INTERACT:interact)
-    string(REPLACE ":" ";" pair "${pair}")
-    list(GET pair 0 id)
-    list(GET pair 1 define)
-    list(GET pair 2 mode)
-    list(APPEND entries "    {\"id\": \"${id}\", \"define\": \"${define}\", \"sources\": [], \"scene\": \"${fake_dir}/mutation_fake_suite_scene\", \"suites\": {\"fake\": \"${fake_dir}/mutation_fake_suite_${mode}\"}}")
-  endforeach()
-  list(JOIN entries ",\n" entries)
-  file(WRITE ${path} "{
-  \"signatures\": \"${CMAKE_CURRENT_SOURCE_DIR}/selftest/signatures.json\",
-  \"output_dir\": \"${fake_dir}/results\",
-  \"scene\": \"${fake_dir}/mutation_fake_suite_scene\",
-  \"scene_measurements\": [\"quat_convention\"],
-  \"suites\": [{\"name\": \"fake\", \"label\": \"unit\", \"executable\": \"${fake_dir}/mutation_fake_suite_${baseline}\"}],
-  \"mutants\": [
-${entries}
-  ]
-}
-")
-endfunction()
-_mutation_fake_manifest(${fake_dir}/green_manifest.json pass)
-_mutation_fake_manifest(${fake_dir}/red_manifest.json fail)
+# Two manifests from one template: the baseline suite passes (green) or fails (red).
+set(FAKE_DIR ${fake_dir})
+set(FAKE_CATALOG ${CMAKE_CURRENT_SOURCE_DIR}/selftest/catalog.json)
+foreach(colour_mode IN ITEMS green:pass red:fail)
+  string(REPLACE ":" ";" colour_mode ${colour_mode})
+  list(GET colour_mode 0 colour)
+  list(GET colour_mode 1 FAKE_BASELINE)
+  configure_file(selftest/manifest.json.in ${fake_dir}/${colour}_manifest.json @ONLY)
+endforeach()
 
 # --- everything the label needs, built by its fixture ---------------------------
 add_custom_target(transforms_mutation_all)

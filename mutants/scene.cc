@@ -12,7 +12,7 @@
 // The ground truth is MuJoCo's, through the adapter; only the first operand of
 // each difference is our (possibly mutated) code. Against the real toolkit all
 // three are ~0; against a chapter mutant, its own figure is the signature the
-// mutation suite checks (signatures.json, "magnitude").
+// mutation suite checks (catalog/mutation.json, "magnitude").
 #include <bit>
 #include <cstdint>
 #include <iostream>

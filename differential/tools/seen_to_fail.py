@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Shows every differential comparison failing against a deliberately broken toolkit.
 
-For each bug below, a scratch copy of lib/ with that one change is compiled
+For each bug of the mutant catalog that names this script in used_by
+(mutants/catalog/*.json), a scratch copy of lib/ with that one change is compiled
 (in --work, outside the repository; lib/ itself is never touched) and linked
 with the differential suites' own sources, which are then run. A comparison
 "caught" a bug if it went over its bound, or, where it expects bit-for-bit
 agreement with MuJoCo, if it stopped being bit for bit.
 
     differential/tools/seen_to_fail.py                       # all bugs, 3000 samples
-    differential/tools/seen_to_fail.py --only quat_conjugate # one bug
+    differential/tools/seen_to_fail.py --only conjugate-keeps-z # one bug
 
 Prints, and writes to <work>/seen_to_fail.md and .json: each bug and the
 comparisons that caught it, each comparison and the bugs that caught it, and
@@ -27,181 +28,23 @@ REPO = Path(__file__).resolve().parents[2]
 DIFF = REPO / "differential"
 SUITES = ["mujoco_quaternion", "mujoco_rotation", "mujoco_kinematics", "mujoco_frame", "eigen_oracle"]
 
-# (name, file under lib/, text to replace (must occur exactly once), replacement, what it breaks)
-BUGS = [
-    ("multiply_y_cross_sign", "src/quaternion.cc",
-     "a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,",
-     "a.w * b.y + a.x * b.z + a.y * b.w - a.z * b.x,",
-     "quat_multiply: the cross term of y reversed"),
-    ("conjugate_keeps_z", "src/quaternion.cc",
-     "return Quaternion{q.w, -q.x, -q.y, -q.z};",
-     "return Quaternion{q.w, -q.x, -q.y, q.z};",
-     "quat_conjugate: z not negated"),
-    ("normalize_threshold_1e-12", "src/quaternion.cc",
-     "if (n < kMinNorm) return Quaternion::identity();",
-     "if (n < 1e-12) return Quaternion::identity();",
-     "normalize: zero threshold 1e-12 instead of mjMINVAL"),
-    ("quat_norm_squared", "src/quaternion.cc",
-     "double quat_norm(const Quaternion& q) { return std::sqrt(quat_dot(q, q)); }",
-     "double quat_norm(const Quaternion& q) { return quat_dot(q, q); }",
-     "quat_norm: the squared norm"),
-    ("quat_dot_drops_z", "src/quaternion.cc",
-     "return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;",
-     "return a.w * b.w + a.x * b.x + a.y * b.y;",
-     "quat_dot: z term lost"),
-    ("norm_drops_z", "src/vector.cc",
-     "double norm(const Vec3& v) { return std::sqrt(dot(v, v)); }",
-     "double norm(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y); }",
-     "norm: z lost (and everything built on it)"),
-    ("normalize3_fallback_z", "src/vector.cc",
-     "if (n < kMinNorm) return Vec3{1.0, 0.0, 0.0};",
-     "if (n < kMinNorm) return Vec3{0.0, 0.0, 1.0};",
-     "normalize3: tiny vectors fall back to +z, not MuJoCo's +x"),
-    ("mat3_product_transposed_b", "src/vector.cc",
-     "result(r, c) = a(r, 0) * b(0, c) + a(r, 1) * b(1, c) + a(r, 2) * b(2, c);",
-     "result(r, c) = a(r, 0) * b(c, 0) + a(r, 1) * b(c, 1) + a(r, 2) * b(c, 2);",
-     "Mat3 product: a * b^T"),
-    ("transpose_is_identity", "src/vector.cc",
-     "for (int c = 0; c < 3; ++c) result(r, c) = a(c, r);",
-     "for (int c = 0; c < 3; ++c) result(r, c) = a(r, c);",
-     "transpose: returns its input"),
-    ("cross_x_sign", "include/transforms/vector.h",
-     "return {a.y * b.z - a.z * b.y,",
-     "return {a.z * b.y - a.y * b.z,",
-     "cross (header, constexpr): x component negated"),
-    ("dot_drops_z", "include/transforms/vector.h",
-     "constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }",
-     "constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y; }",
-     "dot (header, constexpr): z lost"),
-    ("to_wxyz_writes_xyzw", "include/transforms/quaternion.h",
-     "constexpr std::array<double, 4> to_wxyz(const Quaternion& q) { return {q.w, q.x, q.y, q.z}; }",
-     "constexpr std::array<double, 4> to_wxyz(const Quaternion& q) { return {q.x, q.y, q.z, q.w}; }",
-     "to_wxyz (header): the chapter's bug #1, [x, y, z, w] handed over as [w, x, y, z]"),
-    ("quat_to_matrix_01_sign", "src/rotation.cc",
-     "      1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),\n      2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),\n      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y),\n  }};\n}",
-     "      1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z + w * y),\n      2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),\n      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y),\n  }};\n}",
-     "quat_to_matrix: entry (0, 1) with +wz"),
-    ("mat2quat_w_branch_x_sign", "src/rotation.cc",
-     "q.x = k * (r(2, 1) - r(1, 2));",
-     "q.x = k * (r(1, 2) - r(2, 1));",
-     "matrix_to_quat: trace > 0 branch, x from r12 - r21"),
-    ("mat2quat_y_branch_z_sign", "src/rotation.cc",
-     "q.z = k * (r(1, 2) + r(2, 1));\n  } else {",
-     "q.z = k * (r(1, 2) - r(2, 1));\n  } else {",
-     "matrix_to_quat: y-largest branch (rotations near pi), z from r12 - r21"),
-    ("sandwich_inverse", "src/rotation.cc",
-     "quat_multiply(quat_multiply(q, pure), quat_conjugate(q));",
-     "quat_multiply(quat_multiply(quat_conjugate(q), pure), q);",
-     "rotate_vector: q* v q, the inverse rotation"),
-    ("rotate_fast_t_x_sign", "src/rotation.cc",
-     "const Vec3 t{q.w * v.x + u.y * v.z - u.z * v.y,",
-     "const Vec3 t{q.w * v.x - u.y * v.z + u.z * v.y,",
-     "rotate_vector_fast (and every Frame operation): w v - u x v in x"),
-    ("rotate_fast_reassociated", "src/rotation.cc",
-     "return Vec3{v.x + 2.0 * (u.y * t.z - u.z * t.y),",
-     "return Vec3{(v.x + 2.0 * (u.y * t.z)) - 2.0 * (u.z * t.y),",
-     "rotate_vector_fast: the same value, rounded differently (only bit-identity can see it)"),
-    ("rotate_by_matrix_columns", "src/rotation.cc",
-     "return Vec3{dot(r.row(0), v), dot(r.row(1), v), dot(r.row(2), v)};\n}\n\nVec3 rotate_by_matrix_transpose",
-     "return Vec3{dot(r.column(0), v), dot(r.column(1), v), dot(r.column(2), v)};\n}\n\nVec3 rotate_by_matrix_transpose",
-     "rotate_by_matrix: R^T v"),
-    ("rotate_by_matrix_transpose_rows", "src/rotation.cc",
-     "return Vec3{dot(r.column(0), v), dot(r.column(1), v), dot(r.column(2), v)};",
-     "return Vec3{dot(r.row(0), v), dot(r.row(1), v), dot(r.row(2), v)};",
-     "rotate_by_matrix_transpose: R v"),
-    ("axis_angle_sin_full_angle", "src/rotation.cc",
-     "const double s = std::sin(half);",
-     "const double s = std::sin(angle);",
-     "axis_angle_to_quat: sin of the full angle"),
-    ("yaw_full_angle_cos", "src/rotation.cc",
-     "return Quaternion{std::cos(0.5 * yaw), 0.0, 0.0, std::sin(0.5 * yaw)};",
-     "return Quaternion{std::cos(yaw), 0.0, 0.0, std::sin(0.5 * yaw)};",
-     "yaw_quaternion: cos of the full angle"),
-    ("z_to_vec_atan2_swapped", "src/rotation.cc",
-     "const double angle = std::atan2(sin_angle, direction.z);",
-     "const double angle = std::atan2(direction.z, sin_angle);",
-     "quat_z_to_vec: atan2 arguments swapped"),
-    ("z_to_vec_antiparallel_about_y", "src/rotation.cc",
-     "return direction.z < 0.0 ? Quaternion{0.0, 1.0, 0.0, 0.0} : Quaternion::identity();",
-     "return direction.z < 0.0 ? Quaternion{0.0, 0.0, 1.0, 0.0} : Quaternion::identity();",
-     "quat_z_to_vec: -z turned about +y, not MuJoCo's +x"),
-    ("mul_quat_axis_yz_swapped", "src/kinematics.cc",
-     "return quat_multiply(q, Quaternion{0.0, axis.x, axis.y, axis.z});",
-     "return quat_multiply(q, Quaternion{0.0, axis.x, axis.z, axis.y});",
-     "mul_quat_axis: axis y and z swapped (and deriv_quat with it)"),
-    ("quat_to_vel_times_dt", "src/kinematics.cc",
-     "return (angle / dt) * axis;",
-     "return (angle * dt) * axis;",
-     "quat_to_vel: multiplies by dt"),
-    ("quat_to_vel_no_wrap", "src/kinematics.cc",
-     "  if (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;\n",
-     "",
-     "quat_to_vel (and sub_quat): the long way round past pi"),
-    ("sub_quat_world_frame", "src/kinematics.cc",
-     "return quat_to_vel(quat_multiply(quat_conjugate(qb), qa), 1.0);\n}",
-     "return quat_to_vel(quat_multiply(qa, quat_conjugate(qb)), 1.0);\n}",
-     "sub_quat: qa qb*, the difference in the world frame"),
-    ("deriv_quat_no_half", "src/kinematics.cc",
-     "return Quaternion{0.5 * product.w, 0.5 * product.x, 0.5 * product.y, 0.5 * product.z};",
-     "return product;",
-     "deriv_quat: the 1/2 lost"),
-    ("quat_integrate_ignores_dt", "src/kinematics.cc",
-     "axis_angle_to_quat(axis, scale * speed)",
-     "axis_angle_to_quat(axis, speed)",
-     "quat_integrate: the time step ignored"),
-    ("quat_integrate_normalizes_first", "src/kinematics.cc",
-     "return normalize(quat_multiply(q, axis_angle_to_quat(axis, scale * speed)));",
-     "return quat_multiply(normalize(q), axis_angle_to_quat(axis, scale * speed));",
-     "quat_integrate: the pre-52b97fa order (q normalised before the product)"),
-    ("transform_point_translate_first", "src/frame.cc",
-     "return rotate_vector_fast(rotation_, p_b) + translation_;",
-     "return rotate_vector_fast(rotation_, p_b + translation_);",
-     "Frame::transform_point: translate, then rotate"),
-    ("transform_vector_translates", "src/frame.cc",
-     "Vec3 Frame::transform_vector(const Vec3& v_b) const { return rotate_vector_fast(rotation_, v_b); }",
-     "Vec3 Frame::transform_vector(const Vec3& v_b) const { return rotate_vector_fast(rotation_, v_b) + translation_; }",
-     "Frame::transform_vector: a direction translated like a point"),
-    ("inverse_point_adds_t", "src/frame.cc",
-     "return rotate_vector_fast(quat_conjugate(rotation_), p_a - translation_);",
-     "return rotate_vector_fast(quat_conjugate(rotation_), p_a + translation_);",
-     "Frame::inverse_transform_point: p + t"),
-    ("compose_order", "src/frame.cc",
-     "return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_));",
-     "return Frame(quat_multiply(b_from_c.rotation_, rotation_), transform_point(b_from_c.translation_));",
-     "Frame::compose: rotations multiplied in the reversed order (the chapter's bug #2, rotation half)"),
-    ("compose_translation_unrotated", "src/frame.cc",
-     "return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_));",
-     "return Frame(quat_multiply(rotation_, b_from_c.rotation_), translation_ + b_from_c.translation_);",
-     "Frame::compose: translations added without rotating"),
-    ("inverse_negates_translation", "src/frame.cc",
-     "return Frame(inverse_rotation, -rotate_vector_fast(inverse_rotation, translation_));",
-     "return Frame(inverse_rotation, -translation_);",
-     "Frame::inverse: -t, not -R^T t (the chapter's point-vs-frame family)"),
-    ("inverse_keeps_rotation", "src/frame.cc",
-     "return Frame(inverse_rotation, -rotate_vector_fast(inverse_rotation, translation_));",
-     "return Frame(rotation_, -rotate_vector_fast(inverse_rotation, translation_));",
-     "Frame::inverse: rotation not inverted"),
-    ("quat_exp_series_sign", "src/lie.cc",
-     "sin_half_over_angle = 0.5 - angle * angle / 48.0;",
-     "sin_half_over_angle = 0.5 + angle * angle / 48.0;",
-     "quat_exp: small-angle series with the wrong sign (relative 4e-14 at 1e-6 rad)"),
-    ("quat_exp_full_angle_cos", "src/lie.cc",
-     "return Quaternion{std::cos(0.5 * angle), sin_half_over_angle * r.x,",
-     "return Quaternion{std::cos(angle), sin_half_over_angle * r.x,",
-     "quat_exp: cos of the full angle"),
-    ("quat_log_half_angle", "src/lie.cc",
-     "const double angle = 2.0 * std::atan2(sin_half, p.w);",
-     "const double angle = std::atan2(sin_half, p.w);",
-     "quat_log: the half angle"),
-    ("slerp_from_the_wrong_end", "src/lie.cc",
-     "return quat_multiply(a, quat_exp(t * quat_log(a_to_b)));",
-     "return quat_multiply(a, quat_exp((1.0 - t) * quat_log(a_to_b)));",
-     "slerp: t measured from b"),
-    ("angular_distance_no_abs", "src/lie.cc",
-     "return 2.0 * std::atan2(norm(d.vec()), std::fabs(d.w));",
-     "return 2.0 * std::atan2(norm(d.vec()), d.w);",
-     "angular_distance: q and -q apart"),
-]
+TOOL = "differential/tools/seen_to_fail.py"
+
+
+def catalog_bugs():
+    """The mutant catalog's entries whose used_by names this script (mutants/catalog/*.json):
+    (id, file under lib/, text to replace (must occur exactly once), replacement, what it breaks)."""
+    bugs = []
+    for catalog in sorted((REPO / "mutants" / "catalog").glob("*.json")):
+        for entry in json.loads(catalog.read_text())["mutants"]:
+            if TOOL in entry.get("used_by", []):
+                if not entry["file"].startswith("lib/"):
+                    sys.exit(f"seen_to_fail: catalog entry {entry['id']}: {entry['file']} is not under lib/")
+                bugs.append((entry["id"], entry["file"][len("lib/"):], entry["find"], entry["replace"], entry["bug"]))
+    return bugs
+
+
+BUGS = catalog_bugs()
 
 CMAKE = r"""
 cmake_minimum_required(VERSION 3.25)
@@ -301,7 +144,7 @@ def main():
         text = (pristine / rel).read_text()
         if text.count(old) != 1:
             sys.exit(f"seen_to_fail: bug {name}: the text to replace occurs {text.count(old)} times in lib/{rel}; "
-                     "lib/ has changed, update the bug")
+                     "lib/ has changed, update its catalog entry")
         bug_dir = work / "bugs" / name
         if rel.startswith("include/"):
             # A header bug: the whole toolkit and harness see the changed header.

@@ -38,9 +38,6 @@ Mat3 Frame::rotation_matrix() const {
 
 Vec3 Frame::transform_point(const Vec3& p_b) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::transform_point");
-#if defined(TRANSFORMS_MUTANT_TRANSLATE_BEFORE_ROTATE)  // mutant translate-before-rotate: R (p + t)
-  return rotate_vector_fast(rotation_, p_b + translation_);
-#endif
   return rotate_vector_fast(rotation_, p_b) + translation_;
 }
 
@@ -51,14 +48,6 @@ Vec3 Frame::transform_vector(const Vec3& v_b) const {
 
 Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::inverse_transform_point");
-#if defined(TRANSFORMS_MUTANT_POINT_VS_FRAME)  // mutant point-vs-frame: the frame applied forward,
-                                               // not inverted
-  return transform_point(p_a);
-#endif
-#if defined(TRANSFORMS_MUTANT_INVERSE_POINT_NO_CONJUGATE)  // mutant inverse-point-no-conjugate: R,
-                                                           // not R^T
-  return rotate_vector_fast(rotation_, p_a - translation_);
-#endif
   return rotate_vector_fast(quat_conjugate(rotation_), p_a - translation_);
 }
 
@@ -66,11 +55,6 @@ Frame Frame::compose(const Frame& b_from_c) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::compose");
   TRANSFORMS_ASSERT_UNIT_IN(b_from_c.rotation_, "Frame::compose");
   // a_from_c: R_ac = R_ab R_bc, and c's origin (t_bc, in b) sent through a_from_b.
-#if defined(TRANSFORMS_MUTANT_COMPOSE_ORDER)  // mutant compose-order: b_from_c.compose(*this), the
-                                              // reversed order
-  return Frame(quat_multiply(b_from_c.rotation_, rotation_), b_from_c.transform_point(translation_),
-               Unchecked{});
-#endif
   return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_),
                Unchecked{});
 }
@@ -81,10 +65,6 @@ Frame Frame::inverse() const {
   // -R_ab^T t_ab: the translation rotated into b, then negated.
   // quat_conjugate written out (no call).
   const Quaternion inverse_rotation{rotation_.w, -rotation_.x, -rotation_.y, -rotation_.z};
-#if defined(TRANSFORMS_MUTANT_INVERSE_NEGATES_TRANSLATION)  // mutant inverse-negates-translation:
-                                                            // -t, not -R^T t
-  return Frame(inverse_rotation, -translation_);
-#endif
   // R^T t: rotate_vector_fast's expression for the conjugate, written out
   // (called, its Vec3 result reloaded through memory, measured 0.3x
   // mju_negPose; bench/README.md). Bit for bit the value of the call.

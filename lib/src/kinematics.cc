@@ -37,10 +37,7 @@ Vec3 vel_of(const Quaternion& q, double dt) {
   double angle = 2.0 * std::atan2(sin_half, q.w);  // in [0, 2 pi]
   // q and -q are the same rotation; an angle past pi is the short way round
   // the other direction.
-#if !defined(TRANSFORMS_MUTANT_QUAT_TO_VEL_NO_WRAP)  // mutant quat-to-vel-no-wrap drops this line:
-                                                     // the long way round
   if (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;
-#endif
   return (angle / dt) * axis;
 }
 
@@ -55,10 +52,6 @@ Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb) {
   TRANSFORMS_ASSERT_UNIT(qa);
   TRANSFORMS_ASSERT_UNIT(qb);
   // qb * d = qa  =>  d = qb* qa, the difference in qb's local frame.
-#if defined(TRANSFORMS_MUTANT_SUB_QUAT_WORLD_FRAME)  // mutant sub-quat-world-frame: qa qb*, the
-                                                     // world-frame difference
-  return quat_to_vel(quat_multiply(qa, quat_conjugate(qb)), 1.0);
-#endif
   return vel_of(quat_multiply(quat_conjugate(qb), qa), 1.0);
 }
 
@@ -68,10 +61,6 @@ Quaternion deriv_quat(const Quaternion& q, const Vec3& vel) {
                            q.w * vel.x + q.y * vel.z - q.z * vel.y,   //
                            q.w * vel.y - q.x * vel.z + q.z * vel.x,   //
                            q.w * vel.z + q.x * vel.y - q.y * vel.x};
-#if defined(TRANSFORMS_MUTANT_DERIV_QUAT_NO_HALF)  // mutant deriv-quat-no-half: q (0, vel), the 1/2
-                                                   // lost
-  return product;
-#endif
   return Quaternion{0.5 * product.w, 0.5 * product.x, 0.5 * product.y, 0.5 * product.z};
 }
 

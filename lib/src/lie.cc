@@ -38,12 +38,7 @@ namespace detail {
 Vec3 log_of(const Quaternion& q) {
   // q and -q are one rotation; take the one with w >= 0 so the angle
   // 2 atan2(|u|, w) lands in [0, pi].
-#if defined(TRANSFORMS_MUTANT_QUAT_LOG_LONG_WAY)  // mutant quat-log-long-way: no flip to w >= 0,
-                                                  // angle up to 2 pi
-  const Quaternion p = q;
-#else
   const Quaternion p = q.w < 0.0 ? quat_negate(q) : q;
-#endif
   const Vec3 u = p.vec();
   const double sin_half = norm(u);
   // The identity has no axis; its rotation vector is zero. Any other u, even
@@ -78,10 +73,6 @@ double angular_distance(const Quaternion& a, const Quaternion& b) {
   const Quaternion d = quat_multiply(quat_conjugate(a), b);
   // 2 acos(|w|) loses half its digits near 0 (acos is flat at 1); atan2 of the
   // vector part's length against |w| keeps them all.
-#if defined(TRANSFORMS_MUTANT_ANGULAR_DISTANCE_NO_ABS)  // mutant angular-distance-no-abs: w's sign
-                                                        // kept, q and -q apart
-  return 2.0 * std::atan2(norm(d.vec()), d.w);
-#endif
   return 2.0 * std::atan2(norm(d.vec()), std::fabs(d.w));
 }
 

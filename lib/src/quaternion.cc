@@ -10,30 +10,15 @@ namespace transforms {
 
 Quaternion quat_multiply(const Quaternion& a, const Quaternion& b) {
   // The Hamilton product written out term by term; i*j = k, j*k = i, k*i = j.
-  return Quaternion {
-#if defined(TRANSFORMS_MUTANT_HAMILTON_SCALAR_SIGN)  // mutant hamilton-scalar-sign: + z1 z2 in the
-                                                     // scalar part
-    a.w *b.w - a.x *b.x - a.y *b.y + a.z *b.z,
-#else
-    a.w *b.w - a.x *b.x - a.y *b.y - a.z *b.z,      // scalar part
-#endif
-#if defined(TRANSFORMS_MUTANT_HAMILTON_CROSS_SIGN)  // mutant hamilton-cross-sign: - y1 z2 in the x
-                                                    // part
-        a.w *b.x + a.x *b.w - a.y *b.z - a.z *b.y,
-#else
-        a.w *b.x + a.x *b.w + a.y *b.z - a.z *b.y,  // x
-#endif
-        a.w *b.y - a.x *b.z + a.y *b.w + a.z *b.x,  // y
-        a.w *b.z + a.x *b.y - a.y *b.x + a.z *b.w,  // z
+  return Quaternion{
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,  // scalar part
+      a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,  // x
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,  // y
+      a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,  // z
   };
 }
 
-Quaternion quat_conjugate(const Quaternion& q) {
-#if defined(TRANSFORMS_MUTANT_CONJUGATE_FLIPS_W)  // mutant conjugate-flips-w: [-w, x, y, z]
-  return Quaternion{-q.w, q.x, q.y, q.z};
-#endif
-  return Quaternion{q.w, -q.x, -q.y, -q.z};
-}
+Quaternion quat_conjugate(const Quaternion& q) { return Quaternion{q.w, -q.x, -q.y, -q.z}; }
 
 Quaternion quat_negate(const Quaternion& q) { return Quaternion{-q.w, -q.x, -q.y, -q.z}; }
 
@@ -54,10 +39,6 @@ Quaternion normalize(const Quaternion& q) {
   // exactly as mju_normalize4's does.
   if (n > detail::kPlainNormMax) [[unlikely]]
     return from_wxyz(detail::divided_by_norm(to_wxyz(q), n));
-#if defined(TRANSFORMS_MUTANT_NORMALIZE_SQUARED_NORM)  // mutant normalize-squared-norm: divides by
-                                                       // |q|^2
-  return Quaternion{q.w / (n * n), q.x / (n * n), q.y / (n * n), q.z / (n * n)};
-#endif
   const double inv = 1.0 / n;
   return Quaternion{q.w * inv, q.x * inv, q.y * inv, q.z * inv};
 }

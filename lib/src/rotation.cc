@@ -13,14 +13,6 @@ Mat3 quat_to_matrix(const Quaternion& q) {
   // Every entry is quadratic in the components: the exact expansion of
   // q (0, v) q* collected into a matrix. The diagonal uses 1 - 2(..), which
   // relies on |q| = 1.
-#if defined(TRANSFORMS_MUTANT_MATRIX_TRANSPOSED)  // mutant matrix-transposed: R^T, the w terms'
-                                                  // signs flipped
-  return Mat3{{
-      1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y),  //
-      2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x),  //
-      2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y),  //
-  }};
-#endif
   return Mat3{{
       1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),  //
       2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),  //
@@ -47,12 +39,7 @@ Quaternion matrix_to_quat(const Mat3& r) {
   } else if (r(0, 0) > r(1, 1) && r(0, 0) > r(2, 2)) {
     q.x = 0.5 * std::sqrt(1.0 + r(0, 0) - r(1, 1) - r(2, 2));
     const double k = 0.25 / q.x;
-#if defined(TRANSFORMS_MUTANT_MAT2QUAT_BRANCH_SIGN)  // mutant mat2quat-branch-sign: x branch's w
-                                                     // from r12 - r21
-    q.w = k * (r(1, 2) - r(2, 1));
-#else
     q.w = k * (r(2, 1) - r(1, 2));
-#endif
     q.y = k * (r(0, 1) + r(1, 0));
     q.z = k * (r(0, 2) + r(2, 0));
   } else if (r(1, 1) > r(2, 2)) {
@@ -70,10 +57,6 @@ Quaternion matrix_to_quat(const Mat3& r) {
   }
   // A matrix that is orthonormal only to rounding gives |q| = 1 only to
   // rounding; normalize as mju_mat2Quat does.
-#if defined(TRANSFORMS_MUTANT_MAT2QUAT_NO_NORMALIZE)  // mutant mat2quat-no-normalize: Shepperd's q
-                                                      // returned as is
-  return q;
-#endif
   return normalize(q);
 }
 
@@ -99,22 +82,13 @@ Vec3 rotate_vector(const Quaternion& q, const Vec3& v) {
 
 Vec3 rotate_vector_fast(const Quaternion& q, const Vec3& v) {
   TRANSFORMS_ASSERT_UNIT(q);
-#if defined(TRANSFORMS_MUTANT_QUAT_CONVENTION)  // mutant quat-convention: q reindexed [w,x,y,z] ->
-                                                // [x,y,z,w], read as [w,x,y,z]
-  return rotate_vector(Quaternion{q.x, q.y, q.z, q.w}, v);
-#endif
   // Expanding the sandwich with u = (x, y, z) and |q| = 1 gives
   // v + 2 u x (u x v + w v). This is also the form (and the evaluation order)
   // of MuJoCo 2.2's mju_rotVecQuat, so the two agree bit for bit.
   const Vec3 u = q.vec();
-  const Vec3 t{q.w * v.x + u.y * v.z - u.z * v.y,     //
-               q.w * v.y + u.z * v.x - u.x * v.z,     //
-               q.w * v.z + u.x * v.y - u.y * v.x};    // w v + u x v
-#if defined(TRANSFORMS_MUTANT_ROTATE_FAST_DROPS_TWO)  // mutant rotate-fast-drops-two: v + u x t,
-                                                      // the 2 lost
-  return Vec3{v.x + (u.y * t.z - u.z * t.y), v.y + (u.z * t.x - u.x * t.z),
-              v.z + (u.x * t.y - u.y * t.x)};
-#endif
+  const Vec3 t{q.w * v.x + u.y * v.z - u.z * v.y,   //
+               q.w * v.y + u.z * v.x - u.x * v.z,   //
+               q.w * v.z + u.x * v.y - u.y * v.x};  // w v + u x v
   return Vec3{v.x + 2.0 * (u.y * t.z - u.z * t.y),  //
               v.y + 2.0 * (u.z * t.x - u.x * t.z),  //
               v.z + 2.0 * (u.x * t.y - u.y * t.x)};
@@ -125,10 +99,6 @@ Vec3 rotate_by_matrix(const Mat3& r, const Vec3& v) {
 }
 
 Vec3 rotate_by_matrix_transpose(const Mat3& r, const Vec3& v) {
-#if defined(TRANSFORMS_MUTANT_MATRIX_TRANSPOSE_USES_ROWS)  // mutant matrix-transpose-uses-rows: R
-                                                           // v, not R^T v
-  return Vec3{dot(r.row(0), v), dot(r.row(1), v), dot(r.row(2), v)};
-#endif
   return Vec3{dot(r.column(0), v), dot(r.column(1), v), dot(r.column(2), v)};
 }
 
@@ -136,17 +106,8 @@ Quaternion axis_angle_to_quat(const Vec3& axis, double angle) {
   // angle == 0 returns the identity exactly, whatever the axis (even a zero
   // one); sin(0) would give the same, but this keeps -0.0 out of the result.
   if (angle == 0.0) return Quaternion::identity();
-#if defined(TRANSFORMS_MUTANT_AXIS_ANGLE_FULL_ANGLE)  // mutant axis-angle-full-angle: the
-                                                      // half-angle forgotten
-  return Quaternion{std::cos(angle), std::sin(angle) * axis.x, std::sin(angle) * axis.y,
-                    std::sin(angle) * axis.z};
-#endif
   const double half = 0.5 * angle;
   const double s = std::sin(half);
-#if defined(TRANSFORMS_MUTANT_AXIS_ANGLE_YZ_SWAPPED)  // mutant axis-angle-yz-swapped: y and z
-                                                      // components swapped
-  return Quaternion{std::cos(half), s * axis.x, s * axis.z, s * axis.y};
-#endif
   return Quaternion{std::cos(half), s * axis.x, s * axis.y, s * axis.z};
 }
 
@@ -166,10 +127,6 @@ Quaternion quat_z_to_vec(const Vec3& v) {
   if (sin_angle < kMinNorm) {
     // Parallel to z: no turn, or anti-parallel: any axis in the xy plane
     // works; the half turn about +x is the fixed choice (MuJoCo's).
-#if defined(TRANSFORMS_MUTANT_Z_TO_VEC_ANTIPARALLEL)  // mutant z-to-vec-antiparallel: -z treated as
-                                                      // +z
-    return Quaternion::identity();
-#endif
     return direction.z < 0.0 ? Quaternion{0.0, 1.0, 0.0, 0.0} : Quaternion::identity();
   }
   const double angle = std::atan2(sin_angle, direction.z);

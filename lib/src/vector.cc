@@ -29,13 +29,10 @@ Vec3 normalize3(const Vec3& v) {
 }
 
 Result<Vec3> normalize3_checked(const Vec3& v) {
-  // mutant normalize3-checked-skips-finite drops this check
-#if !defined(TRANSFORMS_MUTANT_NORMALIZE3_CHECKED_SKIPS_FINITE)
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
     return Error{ErrorCode::kNonFinite, "normalize3_checked: vector " + detail::format_xyz(v) +
                                             " has a non-finite component"};
   }
-#endif
   const double n = norm(v);
   if (n < kMinNorm) {
     return Error{ErrorCode::kZeroNorm, "normalize3_checked: vector " + detail::format_xyz(v) +
@@ -48,12 +45,7 @@ Mat3 operator*(const Mat3& a, const Mat3& b) {
   Mat3 result;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
-#if defined(TRANSFORMS_MUTANT_MAT3_PRODUCT_TRANSPOSED)  // mutant mat3-product-transposed: b's
-                                                        // indices swapped, a b^T
-      result(r, c) = a(r, 0) * b(c, 0) + a(r, 1) * b(c, 1) + a(r, 2) * b(c, 2);
-#else
       result(r, c) = a(r, 0) * b(0, c) + a(r, 1) * b(1, c) + a(r, 2) * b(2, c);
-#endif
     }
   }
   return result;

@@ -158,7 +158,7 @@ nlohmann::ordered_json to_json(const RunReport& report) {
   for (const MutantReport& m : report.mutants) {
     nlohmann::ordered_json entry;
     entry["id"] = m.signature.id;
-    entry["define"] = m.signature.define;
+    entry["file"] = m.signature.file;
     entry["kind"] = m.signature.kind;
     entry["bug"] = m.signature.bug;
     entry["sources"] = m.sources;

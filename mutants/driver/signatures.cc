@@ -53,9 +53,9 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
   if (!in) throw std::runtime_error("cannot read " + path.string());
   const nlohmann::json file = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (file.is_discarded()) throw std::runtime_error(path.string() + " is not valid JSON");
-  if (file.value("schema", "") != "transforms.mutant_signatures/1") {
+  if (file.value("schema", "") != "transforms.mutant_catalog/1") {
     throw std::runtime_error(path.string() +
-                             ": \"schema\" must be \"transforms.mutant_signatures/1\"");
+                             ": \"schema\" must be \"transforms.mutant_catalog/1\"");
   }
   SignatureFile result;
   result.scene_baseline_tolerance = file.at("scene").at("baseline_tolerance").get<double>();
@@ -65,7 +65,11 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
     s.id = required_string(entry, "id", "a mutant");
     const std::string where = "mutant " + s.id;
     if (!ids.insert(s.id).second) throw std::runtime_error(where + " is listed twice");
-    s.define = required_string(entry, "define", where);
+    s.file = required_string(entry, "file", where);
+    required_string(entry, "find", where);  // applied by mutants/catalog.cmake
+    if (!entry.contains("replace") || !entry.at("replace").is_string())
+      throw std::runtime_error(where + ": \"replace\" (a string) is required");
+    s.why = required_string(entry, "why", where);
     s.kind = required_string(entry, "kind", where);
     s.bug = required_string(entry, "bug", where);
     s.expect = required_string(entry, "expect", where);

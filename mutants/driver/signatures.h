@@ -1,5 +1,6 @@
-// A mutant's documented signature (mutants/signatures.json) and the check of
-// one mutant's results against it. The file's schema is in mutants/README.md.
+// A mutant's catalog entry with its documented signature (mutants/catalog/
+// mutation.json) and the check of one mutant's results against it. The
+// catalog's schema is in mutants/README.md.
 #pragma once
 
 #include <filesystem>
@@ -25,9 +26,10 @@ struct Magnitude {
 
 struct Signature {
   std::string id;
-  std::string define;
+  std::string file;    // the project file whose copy the entry mutates
   std::string kind;    // "chapter" or "extra"
   std::string bug;     // one line: what the mutant gets wrong
+  std::string why;     // why it is a realistic bug
   std::string expect;  // "killed", "equivalent" or "survives"
   std::string reason;  // equivalent: why no check can see it; survives: the missing property
   std::vector<std::string> must_fail;  // glob patterns over "suite/Group.Test"
@@ -43,7 +45,8 @@ struct SignatureFile {
   double scene_baseline_tolerance = 0.0;  // every scene figure of the real toolkit is below this
 };
 
-/// Reads and validates the file; throws std::runtime_error naming the problem.
+/// Reads and validates a catalog file (its texts are applied, and checked, by
+/// mutants/catalog.cmake); throws std::runtime_error naming the problem.
 SignatureFile load_signatures(const std::filesystem::path& path);
 
 /// One check's state in a mutant run; the key is "suite/Group.Test".

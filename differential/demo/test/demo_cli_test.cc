@@ -29,7 +29,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kDemo = TRANSFORMS_DEMO_EXE;
-const fs::path kSignatures = fs::path(TRANSFORMS_SOURCE_DIR) / "mutants" / "signatures.json";
+const fs::path kSignatures =
+    fs::path(TRANSFORMS_SOURCE_DIR) / "mutants" / "catalog" / "mutation.json";
 
 // The tolerance for a bug's magnitude against its signature: the
 // signatures are stated to four decimals.
@@ -296,7 +297,7 @@ TEST_P(BreakMode, LeavesTheAgreementChecksAlone) {
   }
 }
 
-// The same figures as the mutation suite's signatures (mutants/signatures.json,
+// The same figures as the mutation suite's catalog (mutants/catalog/mutation.json,
 // schema in mutants/README.md): skipped, visibly, until that file exists.
 class MutationSignature : public ::testing::TestWithParam<std::string> {};
 
