@@ -73,6 +73,36 @@ if(TRANSFORMS_BUILD_HARNESS)
     set_tests_properties(unit_batch_kernel_env_${kernel} PROPERTIES
       LABELS unit TIMEOUT 60 ENVIRONMENT TRANSFORMS_BATCH_KERNEL=${kernel})
   endforeach()
+
+  # --- TaggedFrame: the two direction bugs must not compile (fmt-style) ----------
+  set(check ${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/check_compile.cmake)
+  set(snippet_args -DCOMPILER=${CMAKE_CXX_COMPILER}
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/tagged_frame_names.cc
+    -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/include "-DFLAGS=-Wall -Wextra -Wpedantic -Wshadow -Werror")
+  foreach(case IN ITEMS COMPOSE_REVERSED:fails:compose COMPOSE_IN_ORDER:compiles:
+                        POINT_FORWARD:fails:Point POINT_THROUGH_INVERSE:compiles:)
+    string(REPLACE ":" ";" case "${case}")
+    list(GET case 0 name)
+    list(GET case 1 expect)
+    list(GET case 2 regex)
+    string(TOLOWER ${name} lower)
+    set(args -DCASE=${name} -DEXPECT=${expect})
+    if(regex)
+      list(APPEND args -DERROR_REGEX=${regex})
+    endif()
+    set(test unit_tagged_frame_compile_${lower}_${expect})
+    add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${snippet_args} ${args} -P ${check})
+    set_tests_properties(${test} PROPERTIES LABELS unit TIMEOUT 60)
+  endforeach()
+  # Sanity pair: the checker, given the wrong expectation, must fail -- and say why.
+  add_test(NAME unit_tagged_frame_compile_checker_rejects_a_compiling_case
+    COMMAND ${CMAKE_COMMAND} ${snippet_args} -DCASE=COMPOSE_IN_ORDER -DEXPECT=fails -DERROR_REGEX=compose -P ${check})
+  set_tests_properties(unit_tagged_frame_compile_checker_rejects_a_compiling_case PROPERTIES
+    LABELS unit TIMEOUT 60 PASS_REGULAR_EXPRESSION "case COMPOSE_IN_ORDER must NOT compile but does")
+  add_test(NAME unit_tagged_frame_compile_checker_rejects_a_broken_case
+    COMMAND ${CMAKE_COMMAND} ${snippet_args} -DCASE=COMPOSE_REVERSED -DEXPECT=compiles -P ${check})
+  set_tests_properties(unit_tagged_frame_compile_checker_rejects_a_broken_case PROPERTIES
+    LABELS unit TIMEOUT 60 PASS_REGULAR_EXPRESSION "case COMPOSE_REVERSED must compile but does not")
 endif()
 
 # --- libFuzzer targets (TRANSFORMS_FUZZ, clang; ci/fuzz.sh) ----------------------

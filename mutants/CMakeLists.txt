@@ -221,31 +221,13 @@ add_test(NAME mutation_driver_selftest
 set_tests_properties(mutation_driver_selftest PROPERTIES LABELS mutation
   FIXTURES_REQUIRED transforms_mutation_build TIMEOUT 120)
 
-# --- TaggedFrame: the two direction bugs must not compile (fmt-style) ------------
-set(check ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check_compile.cmake)
-set(snippet_args -DCOMPILER=${CMAKE_CXX_COMPILER}
-  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/tagged_frame_names.cc
-  -DINCLUDE=${PROJECT_SOURCE_DIR}/lib/include "-DFLAGS=-Wall -Wextra -Wpedantic -Wshadow -Werror")
-foreach(case IN ITEMS COMPOSE_REVERSED:fails:compose COMPOSE_IN_ORDER:compiles:
-                      POINT_FORWARD:fails:Point POINT_THROUGH_INVERSE:compiles:)
-  string(REPLACE ":" ";" case "${case}")
-  list(GET case 0 name)
-  list(GET case 1 expect)
-  list(GET case 2 regex)
-  string(TOLOWER ${name} lower)
-  set(args -DCASE=${name} -DEXPECT=${expect})
-  if(regex)
-    list(APPEND args -DERROR_REGEX=${regex})
-  endif()
-  add_test(NAME mutation_tagged_frame_${lower}_${expect} COMMAND ${CMAKE_COMMAND} ${snippet_args} ${args} -P ${check})
-  set_tests_properties(mutation_tagged_frame_${lower}_${expect} PROPERTIES LABELS mutation TIMEOUT 60)
-endforeach()
-# Sanity pair: the checker, given the wrong expectation, must fail -- and say why.
-add_test(NAME mutation_tagged_frame_checker_rejects_a_compiling_case
-  COMMAND ${CMAKE_COMMAND} ${snippet_args} -DCASE=COMPOSE_IN_ORDER -DEXPECT=fails -DERROR_REGEX=compose -P ${check})
-set_tests_properties(mutation_tagged_frame_checker_rejects_a_compiling_case PROPERTIES LABELS mutation TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "case COMPOSE_IN_ORDER must NOT compile but does")
-add_test(NAME mutation_tagged_frame_checker_rejects_a_broken_case
-  COMMAND ${CMAKE_COMMAND} ${snippet_args} -DCASE=COMPOSE_REVERSED -DEXPECT=compiles -P ${check})
-set_tests_properties(mutation_tagged_frame_checker_rejects_a_broken_case PROPERTIES LABELS mutation TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "case COMPOSE_REVERSED must compile but does not")
+# --- the demo's --break against the catalog (mutant data, so tested here) ------
+add_executable(mutation_demo_break_test demo_break_test.cc)
+target_link_libraries(mutation_demo_break_test PRIVATE
+  transforms_demo_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(mutation_demo_break_test PRIVATE
+  TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>" TRANSFORMS_MUTATION_CATALOG="${mutation_catalog}")
+add_dependencies(mutation_demo_break_test transforms_demo)
+transforms_set_warnings(mutation_demo_break_test)
+add_test(NAME mutation_demo_break COMMAND mutation_demo_break_test)
+set_tests_properties(mutation_demo_break PROPERTIES LABELS mutation TIMEOUT 120)

@@ -12,10 +12,46 @@ target_compile_features(transforms_svg PUBLIC cxx_std_20)
 transforms_set_warnings(transforms_svg)
 transforms_add_unit_test(demo_svg_test svg/svg_test.cc LINK transforms::svg NO_MUTANTS)
 
+# --break's bugs are the mutant catalog's chapter entries: chapter_bugs.h is
+# generated from mutants/catalog/mutation.json (names, summaries, magnitudes).
+set(catalog ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${catalog})
+file(READ ${catalog} document)
+string(JSON count LENGTH "${document}" mutants)
+math(EXPR last "${count} - 1")
+set(enumerators)
+set(DEMO_BREAK_ENTRIES)
+foreach(i RANGE ${last})
+  string(JSON entry GET "${document}" mutants ${i})
+  string(JSON kind GET "${entry}" kind)
+  if(NOT kind STREQUAL "chapter")
+    continue()
+  endif()
+  string(JSON id GET "${entry}" id)
+  string(JSON summary GET "${entry}" chapter_bug)
+  string(JSON magnitude GET "${entry}" magnitude value)
+  # quat-convention -> kQuatConvention
+  string(REPLACE "-" ";" words ${id})
+  set(enumerator k)
+  foreach(word IN LISTS words)
+    string(SUBSTRING ${word} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${word} 1 -1 rest)
+    string(APPEND enumerator ${first}${rest})
+  endforeach()
+  list(APPEND enumerators ${enumerator})
+  string(APPEND DEMO_BREAK_ENTRIES
+    "    {BreakMode::${enumerator}, \"${id}\", R\"(${summary})\", ${magnitude}},\n")
+endforeach()
+list(LENGTH enumerators DEMO_BREAK_COUNT)
+list(JOIN enumerators ", " DEMO_BREAK_ENUMERATORS)
+configure_file(src/chapter_bugs.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/chapter_bugs.h @ONLY)
+
 # Everything but the command line, so that tests can call it directly.
 add_library(transforms_demo_core STATIC
   src/metrics.cc src/output_files.cc src/picture.cc src/scene.cc src/scene_toolkit.cc)
-target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(transforms_demo_core PUBLIC
   transforms::transforms transforms::mujoco_adapter nlohmann_json::nlohmann_json)
 target_link_libraries(transforms_demo_core PRIVATE transforms::svg)
@@ -56,12 +92,10 @@ target_link_libraries(demo_core_test PRIVATE
   transforms_demo_core transforms_demo_test_support GTest::gtest GTest::gtest_main)
 transforms_set_warnings(demo_core_test)
 
-foreach(group IN ITEMS SmokeRun Metrics Stdout Breaks Chapter/BreakMode Chapter/MutationSignature
-                       Picture Flags/BadInputTest BadInputDefaults)
+foreach(group IN ITEMS SmokeRun Metrics Stdout Breaks Chapter/BreakMode Picture Flags/BadInputTest
+                       BadInputDefaults)
   string(REPLACE "/" "_" name "${group}")
   transforms_add_demo_test(demo_${name} COMMAND demo_cli_test --gtest_filter=${group}.*)
-  # A skipped case (the signatures file not written yet) shows as skipped.
-  set_tests_properties(demo_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 transforms_add_demo_test(demo_core COMMAND demo_core_test)
 # Output failures (issue 15): full disk, file size limit, unwritable names,

@@ -197,6 +197,8 @@ int run(const Options& options) {
   } else {
     report.add("break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
                std::string(to_string(options.break_mode)).c_str(), outcome.max_error);
+    report.add("  (the mutation suite's mutant of that name: %.4f on the same scene)\n",
+               chapter_bug(options.break_mode)->magnitude);
   }
   report.add("metrics: %s\n", (options.out / "metrics.json").string().c_str());
   if (options.write_svg) {

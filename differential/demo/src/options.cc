@@ -106,13 +106,11 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
                  "if it does not exist.")
       ->type_name("DIR")
       ->default_str("outputs/ch0.3-transforms");
-  app.add_option("--break", break_text,
-                 "Inject one classic bug and measure the error it introduces: none (correct "
-                 "code), quat-convention ([w,x,y,z] handed over as [x,y,z,w]), compose-order "
-                 "(frames composed in reverse), point-vs-frame (a world point read with the frame "
-                 "instead of its inverse).")
-      ->type_name("MODE")
-      ->default_str("none");
+  std::string break_help =
+      "Inject one classic bug and measure the error it introduces: none (correct code)";
+  for (const ChapterBug& bug : kChapterBugs)
+    break_help += ", " + std::string(bug.id) + " (" + std::string(bug.summary) + ")";
+  app.add_option("--break", break_text, break_help + ".")->type_name("MODE")->default_str("none");
   CLI::Option* tee_pose_option =
       app.add_option("--tee-pose", tee_pose_text,
                      "The tee's pose on the table: X,Y in metres and its yaw about +z in "

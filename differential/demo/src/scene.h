@@ -15,19 +15,22 @@
 #include <random>
 #include <string_view>
 
+#include "chapter_bugs.h"  // BreakMode and kChapterBugs, from the mutant catalog
 #include "transforms/transforms.h"
 
 namespace transforms::demo {
 
-/// The bug --break injects; kNone is the correct code.
-enum class BreakMode { kNone, kQuatConvention, kComposeOrder, kPointVsFrame };
+/// Every mode, in the order --help lists them: none, then the catalog's.
+inline constexpr auto kBreakModes = [] {
+  std::array<BreakMode, kChapterBugs.size() + 1> modes{BreakMode::kNone};
+  for (std::size_t i = 0; i < kChapterBugs.size(); ++i) modes[i + 1] = kChapterBugs[i].mode;
+  return modes;
+}();
 
-/// Every mode, in the order --help lists them.
-inline constexpr std::array<BreakMode, 4> kBreakModes{BreakMode::kNone, BreakMode::kQuatConvention,
-                                                      BreakMode::kComposeOrder,
-                                                      BreakMode::kPointVsFrame};
+/// The catalog's entry for a bug; nullptr for kNone.
+const ChapterBug* chapter_bug(BreakMode mode);
 
-/// The flag spelling: "none", "quat-convention", "compose-order", "point-vs-frame".
+/// The flag spelling: "none", or the catalog's id ("quat-convention", ...).
 std::string_view to_string(BreakMode mode);
 
 /// The mode a flag value names, or nothing for an unknown value.

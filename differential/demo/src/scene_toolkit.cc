@@ -18,14 +18,16 @@ double max_abs_diff(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-std::string_view to_string(BreakMode mode) {
-  switch (mode) {
-    case BreakMode::kNone: return "none";
-    case BreakMode::kQuatConvention: return "quat-convention";
-    case BreakMode::kComposeOrder: return "compose-order";
-    case BreakMode::kPointVsFrame: return "point-vs-frame";
+const ChapterBug* chapter_bug(BreakMode mode) {
+  for (const ChapterBug& bug : kChapterBugs) {
+    if (bug.mode == mode) return &bug;
   }
-  return "none";  // unreachable: every enumerator is handled above
+  return nullptr;
+}
+
+std::string_view to_string(BreakMode mode) {
+  const ChapterBug* bug = chapter_bug(mode);
+  return bug ? bug->id : "none";
 }
 
 std::optional<BreakMode> parse_break_mode(std::string_view name) {

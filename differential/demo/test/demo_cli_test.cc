@@ -1,7 +1,7 @@
 // transforms_demo, run as a user runs it: its files, its stdout, its exit
 // status. Expected values come from planar trigonometry (cos and sin of the
-// chapter's angles, no quaternion code), and, for the three bugs, also from
-// the mutation suite's signatures file when it exists.
+// chapter's angles, no quaternion code). That the three bugs' magnitudes are
+// the mutant catalog's is checked with the mutants (mutants/demo_break_test.cc).
 //
 // What these tests cannot catch: a bug shared by the demo and the planar
 // formulas' reading of the chapter (both follow the chapter's Break-it text);
@@ -29,8 +29,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kDemo = TRANSFORMS_DEMO_EXE;
-const fs::path kSignatures =
-    fs::path(TRANSFORMS_SOURCE_DIR) / "mutants" / "catalog" / "mutation.json";
+fs::path(TRANSFORMS_SOURCE_DIR) / "mutants" / "catalog" / "mutation.json";
 
 // The tolerance for a bug's magnitude against its signature: the
 // signatures are stated to four decimals.
@@ -297,35 +296,6 @@ TEST_P(BreakMode, LeavesTheAgreementChecksAlone) {
   }
 }
 
-// The same figures as the mutation suite's catalog (mutants/catalog/mutation.json,
-// schema in mutants/README.md): skipped, visibly, until that file exists.
-class MutationSignature : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(MutationSignature, BreakErrorMatchesTheSignatureMagnitude) {
-  if (!fs::exists(kSignatures)) {
-    GTEST_SKIP() << kSignatures << " does not exist (yet): the mutation suite writes it";
-  }
-  const json signatures = json::parse(read_file(kSignatures));
-  // The chapter mutant of the same name ("quat-convention", ...), and its
-  // magnitude on the chapter's scene.
-  const json* magnitude = nullptr;
-  bool found = false;
-  for (const json& mutant : signatures.at("mutants")) {
-    if (mutant.contains("id") && mutant.at("id") == json(GetParam())) {
-      found = true;
-      if (mutant.contains("magnitude")) magnitude = &mutant.at("magnitude");
-      break;
-    }
-  }
-  ASSERT_TRUE(found) << "no mutant with id " << GetParam() << " in " << kSignatures;
-  ASSERT_NE(magnitude, nullptr) << "mutant " << GetParam() << " in " << kSignatures
-                                << " has no magnitude";
-  const DemoRun run({"--break", GetParam(), "--no-svg"});
-  ASSERT_EQ(run.done.status, 0) << run.done.err;
-  EXPECT_NEAR(run.metrics.at("break_max_err").get<double>(), magnitude->at("value").get<double>(),
-              kSignatureTolerance);
-}
-
 std::string mode_test_name(const ::testing::TestParamInfo<std::string>& param_info) {
   std::string name = param_info.param;
   name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
@@ -333,9 +303,6 @@ std::string mode_test_name(const ::testing::TestParamInfo<std::string>& param_in
 }
 
 INSTANTIATE_TEST_SUITE_P(Chapter, BreakMode,
-                         ::testing::Values("quat-convention", "compose-order", "point-vs-frame"),
-                         mode_test_name);
-INSTANTIATE_TEST_SUITE_P(Chapter, MutationSignature,
                          ::testing::Values("quat-convention", "compose-order", "point-vs-frame"),
                          mode_test_name);
 

@@ -34,12 +34,13 @@ if(TRANSFORMS_EMCC)
     COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs
             ${TRANSFORMS_EMCC} -std=c++20 -O2 -DNDEBUG
             -I${PROJECT_SOURCE_DIR}/lib/include -I${PROJECT_SOURCE_DIR}/differential/demo/src
-            -I${CMAKE_CURRENT_SOURCE_DIR}
+            -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_BINARY_DIR}/differential/demo/generated
             ${wasm_sources}
             -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createLiveModule
             -sEXPORTED_FUNCTIONS=${exports} -sEXPORTED_RUNTIME_METHODS=UTF8ToString
             -o ${TRANSFORMS_LIVE_MODULE}
     DEPENDS ${wasm_sources} ${wasm_headers} ${PROJECT_SOURCE_DIR}/differential/demo/src/scene.h
+            ${CMAKE_BINARY_DIR}/differential/demo/generated/chapter_bugs.h
             ${CMAKE_CURRENT_SOURCE_DIR}/live_steps.h
     COMMENT "emcc: the toolkit to WebAssembly for the live figure (about 30 s)"
     VERBATIM)
@@ -60,6 +61,6 @@ endif()
 transforms_add_browser_test(browser_live_figure
   SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_figure.py
   ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
-       --signatures ${PROJECT_SOURCE_DIR}/mutants/signatures.json
+       --signatures ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json
        --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
   NEEDS emcc)

@@ -1,6 +1,6 @@
 """The live figure in a real browser (headless chromium), checked against the native build.
 
-    test_live_figure.py --page live.html --demo transforms_demo --signatures signatures.json
+    test_live_figure.py --page live.html --demo transforms_demo --signatures mutants/catalog/mutation.json
                         --screenshots DIR
 
 Every expected number comes from the native transforms_demo (the same toolkit, compiled
@@ -18,7 +18,7 @@ Checks (one line each, then "N passed, N failed"):
     yaw), and the numbers are transforms_demo's for where it ends;
   - each bug toggle shows transforms_demo --break's error for the current pose; xyzw
     turns the arrows to the misread rotation; at the chapter code's scene the xyzw
-    error is the one mutants/signatures.json documents; switching off restores it;
+    error is the one mutants/catalog/mutation.json documents; switching off restores it;
   - with JavaScript disabled the poster is shown, with transforms_demo's numbers;
   - screenshots of each state are saved in DIR.
 """
@@ -43,7 +43,7 @@ TURN_STEP_DEGREES = 5.0
 # The chapter's caption ("See it work"): the page's documented starting pose.
 CAPTION_POSE = (0.100, -0.040, 26.0)
 CAPTION_PUSHER = (0.220, 0.120)
-# The chapter code's scene, where mutants/signatures.json measures each bug.
+# The chapter code's scene, where mutants/catalog/mutation.json measures each bug.
 CODE_POSE = (0.12, -0.05, math.degrees(0.9))
 CODE_PUSHER = (0.20, 0.10)
 
@@ -242,7 +242,7 @@ def run(args):
         shown = page.value("quat-convention-error")
         checks.check("xyzw at the chapter code's scene: the signature's magnitude",
                      abs(shown - magnitude["value"]) <= magnitude["tolerance"],
-                     f"page {shown}, signatures.json {magnitude['value']} +- {magnitude['tolerance']}")
+                     f"page {shown}, the mutant catalog {magnitude['value']} +- {magnitude['tolerance']}")
         chromium.screenshot(driver, args.screenshots, "live-xyzw-at-signature-scene")
         driver.find_element(By.ID, "toggle-quat-convention").click()
         checks.check("xyzw off: the row is gone", not page.visible("row-quat-convention"))
