@@ -76,7 +76,7 @@ add_executable(demo_cli_test test/demo_cli_test.cc)
 target_link_libraries(demo_cli_test PRIVATE
   transforms_demo_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(demo_cli_test PRIVATE
-  TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>" TRANSFORMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>")
 add_dependencies(demo_cli_test transforms_demo)
 transforms_set_warnings(demo_cli_test)
 

@@ -29,7 +29,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kDemo = TRANSFORMS_DEMO_EXE;
-fs::path(TRANSFORMS_SOURCE_DIR) / "mutants" / "catalog" / "mutation.json";
 
 // The tolerance for a bug's magnitude against its signature: the
 // signatures are stated to four decimals.
