@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -62,8 +63,28 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text, std::siz
   return values;
 }
 
+// The message with control characters written as escapes (\n, \xNN), so
+// that an argument holding a newline still gives one line (found by
+// fuzz_options).
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (u < 0x20 || u == 0x7f) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\x%02x", u);
+      out += buffer;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 ParseExit fail(std::ostream& err, const std::string& what) {
-  err << kProgram << ": error: " << what << '\n';
+  err << kProgram << ": error: " << one_line(what) << '\n';
   return ParseExit{kExitBadInput};
 }
 

@@ -49,11 +49,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (std::fabs(angle) < 3.0) {
       const Vec3 axis = normalize3(vel);
       const Quaternion turn = quat_integrate(Quaternion::identity(), vel, scale);
-      const bool tiny = norm(vel) < kMinNorm;  // normalize3's +x fallback: rebuild the axis
-      const Vec3 direction = tiny
-                                 ? normalize3(Vec3{std::ldexp(vel.x, 1000), std::ldexp(vel.y, 1000),
-                                                   std::ldexp(vel.z, 1000)})
-                                 : axis;
+      // normalize3's +x fallback below kMinNorm: rebuild the axis from vel
+      // scaled exactly to a largest component in [1, 2).
+      const bool tiny = norm(vel) < kMinNorm;
+      const int e = std::ilogb(max_abs(vel));
+      const Vec3 direction = tiny ? normalize3(Vec3{std::ldexp(vel.x, -e), std::ldexp(vel.y, -e),
+                                                    std::ldexp(vel.z, -e)})
+                                  : axis;
       const Quaternion expected = quat_exp(angle * direction);
       FUZZ_CHECK(rotation_diff(turn, expected) <= 64 * kEps,
                  "quat_integrate(I, vel, scale) turns off by %.3g (|vel| = %.3g)",
