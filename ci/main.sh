@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's main job: installs what is missing, builds (Release), runs the
 # whole harness label by label (unit, property, differential, mutation, demo,
-# bench), runs the chapter's demo, and ends with a summary a person can read
-# at a glance. Exits non-zero if any suite failed.
+# bench, browser), runs the chapter's demo and writes its live figure, and ends
+# with a summary a person can read at a glance (summary.txt) and the same as a
+# page (report.html). Exits non-zero if any suite failed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
@@ -17,7 +18,7 @@ mkdir -p "$harness"
 suites="$harness/suites.tsv"
 : >"$suites"
 failed=0
-for label in unit property differential mutation demo bench; do
+for label in unit property differential mutation demo bench browser; do
   log="$harness/ctest-$label.log"
   start=$(date +%s%N)
   status=PASS
@@ -42,14 +43,27 @@ done
 # $harness/demo.
 "$build_dir/differential/demo/transforms_demo" --out "$harness/demo" | tee "$harness/demo.log" || failed=1
 
-"$build_dir/ci/transforms_harness_summary" \
-  --suites "$suites" \
-  --differential "$build_dir/differential/reports" \
-  --kill-matrix "$build_dir/mutants/results/kill_matrix.json" \
-  --demo "$harness/demo/metrics.json" | tee "$harness/summary.txt" || failed=1
+# The chapter's live figure next to the demo's outputs (the toolkit compiled
+# to WebAssembly; the module exists when emcc was found at configure time,
+# which CI requires).
+if [ -f "$build_dir/differential/demo/web/transforms_live_module.js" ]; then
+  "$build_dir/differential/demo/web/transforms_live_page" --out "$harness/demo/live.html" || failed=1
+else
+  echo "main: no WebAssembly module (emscripten's emcc missing): no live figure"
+  if [ "${CI:-}" = true ]; then failed=1; fi
+fi
+
+inputs=(--suites "$suites"
+        --differential "$build_dir/differential/reports"
+        --kill-matrix "$build_dir/mutants/results/kill_matrix.json"
+        --demo "$harness/demo/metrics.json")
+"$build_dir/ci/transforms_harness_summary" "${inputs[@]}" | tee "$harness/summary.txt" || failed=1
+# The same numbers from the same files, as a page.
+"$build_dir/ci/transforms_harness_report" "${inputs[@]}" --out "$harness/report.html" \
+  --bench-plot "$root/bench/results/throughput-default.svg" --live-figure demo/live.html || failed=1
 
 if [ "$failed" -ne 0 ]; then
   echo "main: some suite FAILED; logs in $harness"
   exit 1
 fi
-echo "main: every suite passed; summary in $harness/summary.txt"
+echo "main: every suite passed; summary in $harness/summary.txt, report $harness/report.html"

@@ -28,21 +28,14 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "results.h"
+
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-std::optional<json> read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    std::cerr << "summary: " << path << " is not JSON: " << e.what() << "\n";
-    return std::nullopt;
-  }
-}
+namespace harness = transforms::harness;
+using harness::Comparison;
 
 std::string sci(double value) {
   char buffer[32];
@@ -58,26 +51,13 @@ std::string fixed(double value, int digits) {
 
 std::string rule() { return std::string(78, '-'); }
 
-struct SuiteLine {
-  std::string label, status;
-  int passed = 0, total = 0;
-  double seconds = 0.0;
-};
-
 bool print_suites(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "summary: cannot read " << path << "\n";
-    return false;
-  }
+  const auto suites = harness::read_suites(path);
+  if (!suites) return false;
   std::cout << "Suites (ctest labels)\n";
   std::printf("  %-14s %-6s %10s %10s\n", "label", "result", "tests", "seconds");
-  std::string line;
   bool all_pass = true;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    SuiteLine s;
-    if (!(fields >> s.label >> s.status >> s.passed >> s.total >> s.seconds)) continue;
+  for (const harness::SuiteLine& s : *suites) {
     all_pass = all_pass && s.status == "PASS";
     std::printf("  %-14s %-6s %5d/%-4d %10.1f\n", s.label.c_str(), s.status.c_str(), s.passed,
                 s.total, s.seconds);
@@ -85,54 +65,6 @@ bool print_suites(const fs::path& path) {
   std::cout << "  => " << (all_pass ? "every suite passed" : "SOME SUITE FAILED (see above)")
             << "\n";
   return true;
-}
-
-// One function against one oracle, aggregated over every report that ran it
-// (the full differential suites and the smoke run).
-struct Comparison {
-  std::string name, library, oracle;
-  bool passed = true;
-  long samples = 0;
-  double worst_absolute = 0.0;
-  double fraction_of_bound = 0.0;  // the worst error as a share of the bound at its input
-  json closest_case;               // the input that came closest to its bound
-};
-
-// Every comparison in the reports of `dir`, merged across suites by (name,
-// library): passed only if it passed everywhere, its samples summed, and the
-// case that came closest to its bound kept.
-std::vector<Comparison> read_comparisons(const fs::path& dir) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() == ".json") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  std::vector<Comparison> rows;
-  for (const fs::path& file : files) {
-    const auto report = read_json(file);
-    if (!report || !report->contains("comparisons")) continue;
-    for (const json& c : (*report)["comparisons"]) {
-      const std::string name = c.value("name", "?"), library = c.value("library", "?");
-      auto row = std::find_if(rows.begin(), rows.end(), [&](const Comparison& r) {
-        return r.name == name && r.library == library;
-      });
-      if (row == rows.end()) {
-        rows.push_back(
-            Comparison{name, library, c.value("oracle", "?"), true, 0, 0.0, 0.0, json()});
-        row = rows.end() - 1;
-      }
-      row->passed = row->passed && c.value("passed", false);
-      row->samples += c.value("samples", 0L);
-      row->worst_absolute = std::max(row->worst_absolute, c.value("worst_absolute", 0.0));
-      const double fraction = c.value("worst_fraction_of_bound", 0.0);
-      if (fraction >= row->fraction_of_bound) {
-        row->fraction_of_bound = fraction;
-        if (c.contains("worst_fraction_of_bound_case"))
-          row->closest_case = c["worst_fraction_of_bound_case"];
-      }
-    }
-  }
-  return rows;
 }
 
 // Per oracle library: how many comparisons, samples and failures, and the one
@@ -176,10 +108,8 @@ void print_mujoco_twins(const std::vector<Comparison>& rows) {
               "of bound");
   for (const Comparison& row : rows) {
     if (row.library.rfind("mujoco", 0) != 0) continue;
-    const double error =
-        row.closest_case.is_null() ? row.worst_absolute : row.closest_case.value("absolute", 0.0);
-    const double allowed =
-        row.closest_case.is_null() ? 0.0 : row.closest_case.value("allowed", 0.0);
+    const double error = row.error();
+    const double allowed = row.allowed();
     std::printf("    %-30s %9ld %10s %10s %8.0f%% %s\n", row.name.c_str(), row.samples,
                 sci(error).c_str(), sci(allowed).c_str(), 100.0 * row.fraction_of_bound,
                 row.passed ? "" : "FAILED");
@@ -187,15 +117,9 @@ void print_mujoco_twins(const std::vector<Comparison>& rows) {
 }
 
 bool print_differential(const fs::path& dir) {
-  if (!fs::is_directory(dir)) {
-    std::cerr << "summary: no differential reports in " << dir << "\n";
-    return false;
-  }
-  const std::vector<Comparison> rows = read_comparisons(dir);
-  if (rows.empty()) {
-    std::cerr << "summary: no comparisons found in " << dir << "\n";
-    return false;
-  }
+  const auto comparisons = harness::read_comparisons(dir);
+  if (!comparisons) return false;
+  const std::vector<Comparison>& rows = *comparisons;
   std::cout << "Differential (every function against an independent implementation)\n";
   print_per_library(rows);
   print_mujoco_twins(rows);
@@ -203,7 +127,7 @@ bool print_differential(const fs::path& dir) {
 }
 
 bool print_mutation(const fs::path& path) {
-  const auto matrix = read_json(path);
+  const auto matrix = harness::read_json(path);
   if (!matrix) {
     std::cerr << "summary: cannot read the kill matrix " << path << "\n";
     return false;
@@ -213,16 +137,8 @@ bool print_mutation(const fs::path& path) {
   std::printf("  %-30s %-8s %-10s %s\n", "mutant", "kind", "outcome", "signature");
   for (const json& m : (*matrix)["mutants"]) {
     std::string extra;
-    if (m.value("kind", "") == "chapter" && m.contains("scene")) {
-      const json& scene = m["scene"];
-      const std::string id = m.value("id", "");
-      const char* key = id == "quat-convention"  ? "quat_convention"
-                        : id == "compose-order"  ? "compose_order"
-                        : id == "point-vs-frame" ? "point_vs_frame"
-                                                 : nullptr;
-      if (key && scene.contains(key))
-        extra = "  error on the chapter's scene " + fixed(scene[key].get<double>(), 4) + " m";
-    }
+    if (const auto error = harness::chapter_scene_error(m))
+      extra = "  error on the chapter's scene " + fixed(*error, 4) + " m";
     std::printf("  %-30s %-8s %-10s %-9s%s\n", m.value("id", "?").c_str(),
                 m.value("kind", "?").c_str(), m.value("outcome", "?").c_str(),
                 m.value("signature_ok", false) ? "matches" : "MISMATCH", extra.c_str());
@@ -237,7 +153,7 @@ bool print_mutation(const fs::path& path) {
 }
 
 bool print_demo(const fs::path& path) {
-  const auto metrics = read_json(path);
+  const auto metrics = harness::read_json(path);
   if (!metrics) {
     std::cerr << "summary: cannot read the demo's " << path << "\n";
     return false;
