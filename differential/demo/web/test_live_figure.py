@@ -137,8 +137,8 @@ def run(args):
         page = Page(driver)
         driver.get(page_url)
         checks.check("the page starts its WebAssembly module", wait_ready(driver))
-        checks.check("no console errors or warnings on load", not chromium.console_problems(driver),
-                     str(chromium.console_problems(driver)))
+        problems = chromium.console_problems(driver)  # read once: reading empties the log
+        checks.check("no console errors or warnings on load", not problems, str(problems))
         checks.check("the live figure is shown, the poster hidden",
                      page.visible("scene") and not page.visible("poster"))
         steps = driver.find_element(By.ID, "scene")
