@@ -119,6 +119,10 @@ mnt dev --bind /dev
 mnt dev/pts --bind /dev/pts
 mnt dev/shm -t tmpfs -o mode=1777,size=1g shm
 cp /etc/resolv.conf "$run/etc/resolv.conf"
+# debootstrap writes no /etc/hosts (an installed Debian gets one from its
+# installer): without it "localhost" does not resolve, and chromedriver, which
+# the browser tests reach on localhost, cannot be connected to.
+[ -e "$run/etc/hosts" ] || printf '127.0.0.1\tlocalhost\n::1\tlocalhost ip6-localhost ip6-loopback\n' >"$run/etc/hosts"
 
 # The clone, without its build folders (a fresh clone has none).
 mkdir "$run/src"
