@@ -101,6 +101,13 @@ cleanup() {
     # shellcheck disable=SC2086
     [ -z "$pids" ] || kill -KILL $pids 2>/dev/null
   fi
+  # What the steps left for a person to look at (the browser tests'
+  # screenshots) outlives the copy: build/fresh-root/ in the clone keeps it.
+  if [ -d "$run/src/build" ]; then
+    mkdir -p "$root/build/fresh-root"
+    (cd "$run/src" && find build -type d -name screenshots -prune \
+      -exec cp -a --parents {} "$root/build/fresh-root/" \;)
+  fi
   for m in $(mounted); do
     umount "$m" 2>/dev/null || umount -l "$m" || say "could not unmount $m"
   done
