@@ -18,16 +18,14 @@ build_dir="${TRANSFORMS_FUZZ_BUILD_DIR:-$root/build/fuzz}"
 seed="${TRANSFORMS_FUZZ_SEED:-1}"
 seconds="${TRANSFORMS_FUZZ_SECONDS:-7}"
 
-bash "$root/ci/install-deps.sh"
+source "$root/ci/clang.sh"
+clang_prepare
 # -O1 keeps the Debug checks (no NDEBUG) and runs several times faster than -O0.
-cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DTRANSFORMS_FUZZ=ON -DTRANSFORMS_SANITIZE=address,undefined \
-  -DTRANSFORMS_BUILD_MUTANTS=OFF >/dev/null
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "${clang_cmake_args[@]}" \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DTRANSFORMS_FUZZ=ON >/dev/null
 cmake --build "$build_dir" --parallel "${TRANSFORMS_JOBS:-$(nproc)}" --target fuzz_quaternion \
   fuzz_rotation fuzz_lie fuzz_kinematics fuzz_frame fuzz_batch fuzz_options
 
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 artifacts="$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
 echo "fuzz: seed $seed, ${seconds} s per target (replay: TRANSFORMS_FUZZ_SEED=$seed ci/fuzz.sh)"

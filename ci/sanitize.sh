@@ -4,9 +4,9 @@
 # library's invariant asserts are on too), AddressSanitizer and
 # UndefinedBehaviorSanitizer, in build/clang. Runs the unit, property,
 # differential, demo and bench labels there; any sanitizer report aborts its
-# test, which fails. The mutation label is left out: it rebuilds the library a
-# dozen times over and tests the tests, not the code; the bench label only
-# proves the benchmarks run.
+# test, which fails (ci/clang.sh: the compiler, sanitizers and options shared
+# with ci/fuzz.sh). The mutation label is left out; the bench label only proves
+# the benchmarks run.
 #
 # Then the demo's --smoke metrics.json of this build must be byte-identical to
 # the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release, as
@@ -17,11 +17,9 @@ build_dir="${TRANSFORMS_SANITIZE_BUILD_DIR:-$root/build/clang}"
 gcc_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
 jobs="${TRANSFORMS_JOBS:-$(nproc)}"
 
-bash "$root/ci/install-deps.sh"
-bash "$root/ci/build.sh" "$build_dir" Debug -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DTRANSFORMS_SANITIZE=address,undefined -DTRANSFORMS_BUILD_MUTANTS=OFF
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+source "$root/ci/clang.sh"
+clang_prepare strict_string_checks=1
+bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}"
 ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
 
 if [ -f "$gcc_dir/build.ninja" ]; then
