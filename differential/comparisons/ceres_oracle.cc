@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "comparisons.h"
-#include "fixed.h"
+#include "inputs.h"
 #include "transforms/transforms.h"
 #include "transforms_ceres/ceres_adapter.h"
 #include "transforms_diff/own_math.h"
@@ -20,9 +20,6 @@ namespace {
 namespace cr = transforms::ceres_adapter;
 
 constexpr const char* kCeres = "ceres 2.1 rotation.h";
-
-double unit_scale(const Sample&) { return 1.0; }
-double vector_scale(const Sample& x) { return own::length(x.va); }
 
 // A rotation vector: half the time the family's angle about an axis (tiny
 // angles reach quat_exp's series branch), else the family's vector.
@@ -60,111 +57,82 @@ Vec3 radians_of(const Vec3& degrees) {
   return Vec3{degrees.x * to_radians, degrees.y * to_radians, degrees.z * to_radians};
 }
 
+constexpr Inputs kRotationVector{
+    .fields = {.va = "r"}, .draw = draw_rotation_vector, .fixed = fixed::vectors};
+
+// ceres' UnitQuaternionRotatePoint, the oracle of both of our rotations.
+Output<3> ceres_rotated(const Sample& x) {
+  return out(cr::unit_quaternion_rotate_point(x.qa, x.va));
+}
+
 }  // namespace
 
 std::vector<Comparison> ceres_comparisons() {
   return {
       Spec<4>{
-          .name = "ceres_angle_axis_to_quaternion",
-          .ours = "quat_exp(r)",
-          .oracle = "ceres::AngleAxisToQuaternion",
+          .labels = {"ceres_angle_axis_to_quaternion", "quat_exp(r)",
+                     "ceres::AngleAxisToQuaternion", "[w, x, y, z]"},
           .library = kCeres,
-          .output = "[w, x, y, z]",
-          .fields = {.va = "r"},
-          .draw = draw_rotation_vector,
-          .fixed = fixed::vectors,
+          .inputs = kRotationVector,
           .run_ours = [](const Sample& x) { return out(quat_exp(x.va)); },
           .run_oracle = [](const Sample& x) { return out(cr::angle_axis_to_quaternion(x.va)); },
           .scale = unit_scale,
       },
       Spec<3>{
-          .name = "ceres_quaternion_to_angle_axis",
-          .ours = "quat_log(q)",
-          .oracle = "ceres::QuaternionToAngleAxis",
+          .labels = {"ceres_quaternion_to_angle_axis", "quat_log(q)",
+                     "ceres::QuaternionToAngleAxis", "(x, y, z)"},
           .library = kCeres,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.rotation(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::rotation,
           .run_ours = [](const Sample& x) { return out(quat_log(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(cr::quaternion_to_angle_axis(x.qa)); },
           .scale = unit_scale,
       },
       Spec<4>{
-          .name = "ceres_quaternion_product",
-          .ours = "quat_multiply(a, b)",
-          .oracle = "ceres::QuaternionProduct",
+          .labels = {"ceres_quaternion_product", "quat_multiply(a, b)", "ceres::QuaternionProduct",
+                     "[w, x, y, z]"},
           .library = kCeres,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "a", .qb = "b"},
-          .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.any_quaternion_pair(); },
-          .fixed = fixed::rotation_pairs,
+          .inputs = inputs::any_quaternion_pair,
           .run_ours = [](const Sample& x) { return out(quat_multiply(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(cr::quaternion_product(x.qa, x.qb)); },
-          .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
+          .scale = quaternion_product_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "ceres_unit_quaternion_rotate_point",
-          .ours = "rotate_vector(q, p) (sandwich)",
-          .oracle = "ceres::UnitQuaternionRotatePoint",
+          .labels = {"ceres_unit_quaternion_rotate_point", "rotate_vector(q, p) (sandwich)",
+                     "ceres::UnitQuaternionRotatePoint", "(x, y, z)"},
           .library = kCeres,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "p"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.qa = s.rotation();
-                x.va = s.vector();
-              },
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = inputs::rotation_and_point,
           .run_ours = [](const Sample& x) { return out(rotate_vector(x.qa, x.va)); },
-          .run_oracle =
-              [](const Sample& x) { return out(cr::unit_quaternion_rotate_point(x.qa, x.va)); },
+          .run_oracle = ceres_rotated,
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "ceres_unit_quaternion_rotate_point_fast",
-          .ours = "rotate_vector_fast(q, p)",
-          .oracle = "ceres::UnitQuaternionRotatePoint",
+          .labels = {"ceres_unit_quaternion_rotate_point_fast", "rotate_vector_fast(q, p)",
+                     "ceres::UnitQuaternionRotatePoint", "(x, y, z)"},
           .library = kCeres,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "p"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.qa = s.rotation();
-                x.va = s.vector();
-              },
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = inputs::rotation_and_point,
           .run_ours = [](const Sample& x) { return out(rotate_vector_fast(x.qa, x.va)); },
-          .run_oracle =
-              [](const Sample& x) { return out(cr::unit_quaternion_rotate_point(x.qa, x.va)); },
+          .run_oracle = ceres_rotated,
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<9>{
-          .name = "ceres_quaternion_to_rotation",
-          .ours = "quat_to_matrix(q)",
-          .oracle = "ceres::QuaternionToRotation (row-major)",
+          .labels = {"ceres_quaternion_to_rotation", "quat_to_matrix(q)",
+                     "ceres::QuaternionToRotation (row-major)", "row-major [9]"},
           .library = kCeres,
-          .output = "row-major [9]",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.rotation(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::rotation,
           .run_ours = [](const Sample& x) { return out(quat_to_matrix(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(cr::quaternion_to_rotation(x.qa)); },
           .scale = unit_scale,
           .note = "ceres divides by |q|^2; on unit q the difference is rounding",
       },
       Spec<4>{
-          .name = "ceres_rotation_matrix_to_quaternion",
-          .ours = "matrix_to_quat(R)",
-          .oracle = "ceres::RotationMatrixToQuaternion (RowMajorAdapter3x3)",
+          .labels = {"ceres_rotation_matrix_to_quaternion", "matrix_to_quat(R)",
+                     "ceres::RotationMatrixToQuaternion (RowMajorAdapter3x3)",
+                     "[w, x, y, z] up to sign"},
           .library = kCeres,
-          .output = "[w, x, y, z] up to sign",
-          .fields = {.m = "R"},
-          .draw = [](Sampler& s, Sample& x) { x.m = s.rotation_matrix(); },
-          .fixed = nullptr,
+          .inputs = inputs::rotation_matrix,
           .run_ours = [](const Sample& x) { return out(matrix_to_quat(x.m)); },
           .run_oracle = [](const Sample& x) { return out(cr::rotation_matrix_to_quaternion(x.m)); },
           .scale = unit_scale,
@@ -173,14 +141,10 @@ std::vector<Comparison> ceres_comparisons() {
                   "difference is rounding",
       },
       Spec<9>{
-          .name = "ceres_angle_axis_to_rotation_matrix",
-          .ours = "quat_to_matrix(quat_exp(r))",
-          .oracle = "ceres::AngleAxisToRotationMatrix (RowMajorAdapter3x3)",
+          .labels = {"ceres_angle_axis_to_rotation_matrix", "quat_to_matrix(quat_exp(r))",
+                     "ceres::AngleAxisToRotationMatrix (RowMajorAdapter3x3)", "row-major [9]"},
           .library = kCeres,
-          .output = "row-major [9]",
-          .fields = {.va = "r"},
-          .draw = draw_rotation_vector,
-          .fixed = fixed::vectors,
+          .inputs = kRotationVector,
           .run_ours = [](const Sample& x) { return out(quat_to_matrix(quat_exp(x.va))); },
           .run_oracle =
               [](const Sample& x) { return out(cr::angle_axis_to_rotation_matrix(x.va)); },
@@ -189,14 +153,11 @@ std::vector<Comparison> ceres_comparisons() {
           .note = "Rodrigues against the quaternion's matrix",
       },
       Spec<3>{
-          .name = "ceres_rotation_matrix_to_angle_axis",
-          .ours = "quat_log(matrix_to_quat(R))",
-          .oracle = "ceres::RotationMatrixToAngleAxis (RowMajorAdapter3x3)",
+          .labels = {"ceres_rotation_matrix_to_angle_axis", "quat_log(matrix_to_quat(R))",
+                     "ceres::RotationMatrixToAngleAxis (RowMajorAdapter3x3)",
+                     "(x, y, z), up to sign within 1e-12 of a half turn"},
           .library = kCeres,
-          .output = "(x, y, z), up to sign within 1e-12 of a half turn",
-          .fields = {.m = "R"},
-          .draw = [](Sampler& s, Sample& x) { x.m = s.rotation_matrix(); },
-          .fixed = nullptr,
+          .inputs = inputs::rotation_matrix,
           .run_ours =
               [](const Sample& x) {
                 const Vec3 r = quat_log(matrix_to_quat(x.m));
@@ -216,14 +177,11 @@ std::vector<Comparison> ceres_comparisons() {
                   "half turn neither loses the axis",
       },
       Spec<9>{
-          .name = "ceres_euler_angles_to_rotation_matrix",
-          .ours = "quat_to_matrix(rpy_to_quat({x, y, z} deg -> rad))",
-          .oracle = "ceres::EulerAnglesToRotationMatrix (degrees, Rz Ry Rx)",
+          .labels = {"ceres_euler_angles_to_rotation_matrix",
+                     "quat_to_matrix(rpy_to_quat({x, y, z} deg -> rad))",
+                     "ceres::EulerAnglesToRotationMatrix (degrees, Rz Ry Rx)", "row-major [9]"},
           .library = kCeres,
-          .output = "row-major [9]",
-          .fields = {.va = "xyz_degrees"},
-          .draw = draw_euler_degrees,
-          .fixed = nullptr,
+          .inputs = {.fields = {.va = "xyz_degrees"}, .draw = draw_euler_degrees},
           .run_ours =
               [](const Sample& x) {
                 const Vec3 r = radians_of(x.va);

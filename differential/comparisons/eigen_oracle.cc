@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "comparisons.h"
-#include "fixed.h"
+#include "inputs.h"
 #include "transforms/transforms.h"
 #include "transforms_diff/own_math.h"
 #include "transforms_eigen/eigen_adapter.h"
@@ -28,37 +28,6 @@ using eigen::to_isometry;
 constexpr const char* kEigen = "eigen " EIGEN_MAKESTRING(EIGEN_WORLD_VERSION) "." EIGEN_MAKESTRING(
     EIGEN_MAJOR_VERSION) "." EIGEN_MAKESTRING(EIGEN_MINOR_VERSION);
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-double unit_scale(const Sample&) { return 1.0; }
-double vector_scale(const Sample& x) { return own::length(x.va); }
-double point_scale(const Sample& x) { return std::fmax(own::length(x.vc), own::length(x.va)); }
-
-// Honest looser regions for the isometry comparisons, as in mujoco_frame.cc:
-// Eigen's inverse applies R^T to p and to t separately, ours to p - t, so
-// their rounding is proportional to |p| + |t| (the intermediates' length), not
-// max(|p|, |t|); and a round trip, on either side, carries the rounding of two
-// transforms, of order |p| + 2 |t|. Up to 4e-14 and 6e-14 are allowed at
-// |p| = |t| = 10 (measured: 1.07e-14 and 1.24e-14 at |p|, |t| < 10, where
-// max(|p|, |t|) alone allowed 1e-14).
-double intermediate_scale(const Sample& x) { return own::length(x.vc) + own::length(x.va); }
-double round_trip_scale(const Sample& x) { return own::length(x.vc) + 2.0 * own::length(x.va); }
-
-void draw_rotation_and_vector(Sampler& s, Sample& x) {
-  x.qa = s.rotation();
-  x.va = s.vector();
-}
-
-void draw_frame_and_point(Sampler& s, Sample& x) {
-  x.qa = s.rotation();
-  x.va = s.vector();
-  x.vc = s.vector();
-}
-
-void draw_frame_pair(Sampler& s, Sample& x) {
-  std::tie(x.qa, x.qb) = s.rotation_pair();
-  x.va = s.vector();
-  x.vb = s.vector();
-}
 
 // Eigen's normalized() divides by the norm whatever it is (0 stays 0); ours
 // has MuJoCo's rule (|q| < 1e-15 gives the identity). The two agree by design
@@ -108,51 +77,58 @@ double own_dot(const Quaternion& a, const Quaternion& b) {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
+constexpr Inputs kMatrixAndVector{.fields = {.va = "v", .m = "R"},
+                                  .draw = [](Sampler& s, Sample& x) {
+                                    x.m = s.rotation_matrix();
+                                    x.va = s.vector();
+                                  }};
+
+constexpr Inputs kRotationVector{
+    .fields = {.va = "r"}, .draw = draw_rotation_vector, .fixed = fixed::vectors};
+
+constexpr Inputs kFramePair{.fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
+                            .draw = draw_frame_pair};
+
+// Quaterniond q * Vector3d v, the oracle of both of our rotations.
+Output<3> eigen_rotated(const Sample& x) {
+  return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va))));
+}
+
 }  // namespace
 
 std::vector<Comparison> eigen_comparisons() {
   return {
       Spec<4>{
-          .name = "eigen_quat_multiply",
-          .ours = "quat_multiply(a, b)",
-          .oracle = "Quaterniond a * b",
+          .labels = {"eigen_quat_multiply", "quat_multiply(a, b)", "Quaterniond a * b",
+                     "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "a", .qb = "b"},
-          .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.any_quaternion_pair(); },
-          .fixed = fixed::rotation_pairs,
+          .inputs = inputs::any_quaternion_pair,
           .run_ours = [](const Sample& x) { return out(quat_multiply(x.qa, x.qb)); },
           .run_oracle =
               [](const Sample& x) { return out(from_eigen(to_eigen(x.qa) * to_eigen(x.qb))); },
-          .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
+          .scale = quaternion_product_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<4>{
-          .name = "eigen_quat_conjugate",
-          .ours = "quat_conjugate(q)",
-          .oracle = "Quaterniond::conjugate()",
+          .labels = {"eigen_quat_conjugate", "quat_conjugate(q)", "Quaterniond::conjugate()",
+                     "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.any_quaternion(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::any_quaternion,
           .run_ours = [](const Sample& x) { return out(quat_conjugate(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).conjugate())); },
-          .scale = [](const Sample& x) { return own::length(x.qa); },
+          .scale = quaternion_scale,
       },
       Spec<4>{
-          .name = "eigen_normalize",
-          .ours = "normalize(q)",
-          .oracle = "Quaterniond::normalized()",
+          .labels = {"eigen_normalize", "normalize(q)", "Quaterniond::normalized()",
+                     "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.qa = s.any_quaternion();
-                if (own::length(x.qa) < kNormalizeFloor) x.qa = s.uniform_rotation();
-              },
-          .fixed = fixed::rotations,
+          .inputs = {.fields = {.qa = "q"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           x.qa = s.any_quaternion();
+                           if (own::length(x.qa) < kNormalizeFloor) x.qa = s.uniform_rotation();
+                         },
+                     .fixed = fixed::rotations},
           .run_ours = [](const Sample& x) { return out(normalize(x.qa)); },
           .run_oracle =
               [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).normalized())); },
@@ -160,56 +136,38 @@ std::vector<Comparison> eigen_comparisons() {
           .note = "only |q| >= 1e-13: the zero rules differ by design (MuJoCo's is ours)",
       },
       Spec<1>{
-          .name = "eigen_quat_norm",
-          .ours = "quat_norm(q)",
-          .oracle = "Quaterniond::norm()",
+          .labels = {"eigen_quat_norm", "quat_norm(q)", "Quaterniond::norm()", "[norm]"},
           .library = kEigen,
-          .output = "[norm]",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.any_quaternion(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::any_quaternion,
           .run_ours = [](const Sample& x) { return out(quat_norm(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(to_eigen(x.qa).norm()); },
-          .scale = [](const Sample& x) { return own::length(x.qa); },
+          .scale = quaternion_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<1>{
-          .name = "eigen_quat_dot",
-          .ours = "quat_dot(a, b)",
-          .oracle = "Quaterniond::dot()",
+          .labels = {"eigen_quat_dot", "quat_dot(a, b)", "Quaterniond::dot()", "[dot]"},
           .library = kEigen,
-          .output = "[dot]",
-          .fields = {.qa = "a", .qb = "b"},
-          .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.any_quaternion_pair(); },
-          .fixed = fixed::rotation_pairs,
+          .inputs = inputs::any_quaternion_pair,
           .run_ours = [](const Sample& x) { return out(quat_dot(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(to_eigen(x.qa).dot(to_eigen(x.qb))); },
-          .scale = [](const Sample& x) { return own::length(x.qa) * own::length(x.qb); },
+          .scale = quaternion_product_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<9>{
-          .name = "eigen_quat_to_matrix",
-          .ours = "quat_to_matrix(q)",
-          .oracle = "Quaterniond::toRotationMatrix()",
+          .labels = {"eigen_quat_to_matrix", "quat_to_matrix(q)", "Quaterniond::toRotationMatrix()",
+                     "row-major [9]"},
           .library = kEigen,
-          .output = "row-major [9]",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.rotation(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::rotation,
           .run_ours = [](const Sample& x) { return out(quat_to_matrix(x.qa)); },
           .run_oracle =
               [](const Sample& x) { return out(from_eigen(to_eigen(x.qa).toRotationMatrix())); },
           .scale = unit_scale,
       },
       Spec<4>{
-          .name = "eigen_matrix_to_quat",
-          .ours = "matrix_to_quat(R)",
-          .oracle = "Quaterniond(Matrix3d R)",
+          .labels = {"eigen_matrix_to_quat", "matrix_to_quat(R)", "Quaterniond(Matrix3d R)",
+                     "[w, x, y, z] up to sign"},
           .library = kEigen,
-          .output = "[w, x, y, z] up to sign",
-          .fields = {.m = "R"},
-          .draw = [](Sampler& s, Sample& x) { x.m = s.rotation_matrix(); },
-          .fixed = nullptr,
+          .inputs = inputs::rotation_matrix,
           .run_ours = [](const Sample& x) { return out(matrix_to_quat(x.m)); },
           .run_oracle =
               [](const Sample& x) { return out(from_eigen(Eigen::Quaterniond(to_eigen(x.m)))); },
@@ -219,52 +177,30 @@ std::vector<Comparison> eigen_comparisons() {
                   "difference stays within rounding",
       },
       Spec<3>{
-          .name = "eigen_rotate_vector",
-          .ours = "rotate_vector(q, v) (sandwich)",
-          .oracle = "Quaterniond q * Vector3d v",
+          .labels = {"eigen_rotate_vector", "rotate_vector(q, v) (sandwich)",
+                     "Quaterniond q * Vector3d v", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "v"},
-          .draw = draw_rotation_and_vector,
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = inputs::rotation_and_vector,
           .run_ours = [](const Sample& x) { return out(rotate_vector(x.qa, x.va)); },
-          .run_oracle =
-              [](const Sample& x) {
-                return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va))));
-              },
+          .run_oracle = eigen_rotated,
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "eigen_rotate_vector_fast",
-          .ours = "rotate_vector_fast(q, v)",
-          .oracle = "Quaterniond q * Vector3d v",
+          .labels = {"eigen_rotate_vector_fast", "rotate_vector_fast(q, v)",
+                     "Quaterniond q * Vector3d v", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "v"},
-          .draw = draw_rotation_and_vector,
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = inputs::rotation_and_vector,
           .run_ours = [](const Sample& x) { return out(rotate_vector_fast(x.qa, x.va)); },
-          .run_oracle =
-              [](const Sample& x) {
-                return out(from_eigen(Eigen::Vector3d(to_eigen(x.qa) * to_eigen(x.va))));
-              },
+          .run_oracle = eigen_rotated,
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "eigen_rotate_by_matrix",
-          .ours = "rotate_by_matrix(R, v)",
-          .oracle = "Matrix3d R * Vector3d v",
+          .labels = {"eigen_rotate_by_matrix", "rotate_by_matrix(R, v)", "Matrix3d R * Vector3d v",
+                     "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.va = "v", .m = "R"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.m = s.rotation_matrix();
-                x.va = s.vector();
-              },
-          .fixed = nullptr,
+          .inputs = kMatrixAndVector,
           .run_ours = [](const Sample& x) { return out(rotate_by_matrix(x.m, x.va)); },
           .run_oracle =
               [](const Sample& x) {
@@ -274,18 +210,10 @@ std::vector<Comparison> eigen_comparisons() {
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "eigen_rotate_by_matrix_transpose",
-          .ours = "rotate_by_matrix_transpose(R, v)",
-          .oracle = "Matrix3d R.transpose() * Vector3d v",
+          .labels = {"eigen_rotate_by_matrix_transpose", "rotate_by_matrix_transpose(R, v)",
+                     "Matrix3d R.transpose() * Vector3d v", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.va = "v", .m = "R"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.m = s.rotation_matrix();
-                x.va = s.vector();
-              },
-          .fixed = nullptr,
+          .inputs = kMatrixAndVector,
           .run_ours = [](const Sample& x) { return out(rotate_by_matrix_transpose(x.m, x.va)); },
           .run_oracle =
               [](const Sample& x) {
@@ -295,18 +223,10 @@ std::vector<Comparison> eigen_comparisons() {
           .bound = kDifferentFormulaBound,
       },
       Spec<4>{
-          .name = "eigen_axis_angle_to_quat",
-          .ours = "axis_angle_to_quat(axis, angle)",
-          .oracle = "Quaterniond(AngleAxisd(angle, axis))",
+          .labels = {"eigen_axis_angle_to_quat", "axis_angle_to_quat(axis, angle)",
+                     "Quaterniond(AngleAxisd(angle, axis))", "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.va = "axis", .s = "angle"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.va = s.axis();
-                x.s = s.angle();
-              },
-          .fixed = fixed::axis_angles,
+          .inputs = inputs::axis_angle,
           .run_ours = [](const Sample& x) { return out(axis_angle_to_quat(x.va, x.s)); },
           .run_oracle =
               [](const Sample& x) {
@@ -315,14 +235,11 @@ std::vector<Comparison> eigen_comparisons() {
           .scale = unit_scale,
       },
       Spec<4>{
-          .name = "eigen_yaw_quaternion",
-          .ours = "yaw_quaternion(yaw)",
-          .oracle = "Quaterniond(AngleAxisd(yaw, Vector3d::UnitZ()))",
+          .labels = {"eigen_yaw_quaternion", "yaw_quaternion(yaw)",
+                     "Quaterniond(AngleAxisd(yaw, Vector3d::UnitZ()))", "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.s = "yaw"},
-          .draw = [](Sampler& s, Sample& x) { x.s = s.angle(); },
-          .fixed = nullptr,
+          .inputs = {.fields = {.s = "yaw"},
+                     .draw = [](Sampler& s, Sample& x) { x.s = s.angle(); }},
           .run_ours = [](const Sample& x) { return out(yaw_quaternion(x.s)); },
           .run_oracle =
               [](const Sample& x) {
@@ -332,14 +249,10 @@ std::vector<Comparison> eigen_comparisons() {
           .scale = unit_scale,
       },
       Spec<4>{
-          .name = "eigen_quat_exp",
-          .ours = "quat_exp(r)",
-          .oracle = "Quaterniond(AngleAxisd(|r|, r / |r|))",
+          .labels = {"eigen_quat_exp", "quat_exp(r)", "Quaterniond(AngleAxisd(|r|, r / |r|))",
+                     "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.va = "r"},
-          .draw = draw_rotation_vector,
-          .fixed = fixed::vectors,
+          .inputs = kRotationVector,
           .run_ours = [](const Sample& x) { return out(quat_exp(x.va)); },
           .run_oracle = [](const Sample& x) { return out(eigen_exp(x.va)); },
           // The half angle's rounding, eps |r| / 2, moves cos and sin by as
@@ -347,14 +260,10 @@ std::vector<Comparison> eigen_comparisons() {
           .scale = [](const Sample& x) { return std::fmax(1.0, own::length(x.va)); },
       },
       Spec<3>{
-          .name = "eigen_quat_exp_vector",
-          .ours = "quat_exp(r) vector part",
-          .oracle = "Quaterniond(AngleAxisd(|r|, r / |r|)).vec()",
+          .labels = {"eigen_quat_exp_vector", "quat_exp(r) vector part",
+                     "Quaterniond(AngleAxisd(|r|, r / |r|)).vec()", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.va = "r"},
-          .draw = draw_rotation_vector,
-          .fixed = fixed::vectors,
+          .inputs = kRotationVector,
           .run_ours = [](const Sample& x) { return out(quat_exp(x.va).vec()); },
           .run_oracle = [](const Sample& x) { return out(eigen_exp(x.va).vec()); },
           // The vector part is about r / 2: relative to |r| (so for tiny r the
@@ -363,14 +272,9 @@ std::vector<Comparison> eigen_comparisons() {
           .note = "|r| >= 1e-150 only: below, Eigen's norm() underflows (|r|^2 < 1e-300)",
       },
       Spec<3>{
-          .name = "eigen_quat_log",
-          .ours = "quat_log(q)",
-          .oracle = "AngleAxisd(q): angle * axis",
+          .labels = {"eigen_quat_log", "quat_log(q)", "AngleAxisd(q): angle * axis", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.rotation(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::rotation,
           .run_ours = [](const Sample& x) { return out(quat_log(x.qa)); },
           .run_oracle =
               [](const Sample& x) {
@@ -382,27 +286,25 @@ std::vector<Comparison> eigen_comparisons() {
                   "below 4.5e-16)",
       },
       Spec<4>{
-          .name = "eigen_slerp",
-          .ours = "slerp(a, b, t)",
-          .oracle = "Quaterniond a.slerp(t, b)",
+          .labels = {"eigen_slerp", "slerp(a, b, t)", "Quaterniond a.slerp(t, b)", "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "a", .qb = "b", .s = "t"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                std::tie(x.qa, x.qb) = s.rotation_pair();
-                while (std::fabs(own_dot(x.qa, x.qb)) < kSlerpTie) x.qb = s.uniform_rotation();
-                x.s = s.chance(0.125) ? s.uniform(-0.5, 1.5) : s.uniform(0.0, 1.0);
-              },
-          .fixed =
-              [](std::vector<Sample>& cases) {
-                fixed::rotation_pairs(cases);
-                std::erase_if(cases, [](const Sample& x) {
-                  return std::fabs(own_dot(x.qa, x.qb)) < kSlerpTie;
-                });
-                for (std::size_t i = 0; i < cases.size(); ++i)
-                  cases[i].s = static_cast<double>(i % 5) / 4.0;
-              },
+          .inputs = {.fields = {.qa = "a", .qb = "b", .s = "t"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           std::tie(x.qa, x.qb) = s.rotation_pair();
+                           while (std::fabs(own_dot(x.qa, x.qb)) < kSlerpTie)
+                             x.qb = s.uniform_rotation();
+                           x.s = s.chance(0.125) ? s.uniform(-0.5, 1.5) : s.uniform(0.0, 1.0);
+                         },
+                     .fixed =
+                         [](std::vector<Sample>& cases) {
+                           fixed::rotation_pairs(cases);
+                           std::erase_if(cases, [](const Sample& x) {
+                             return std::fabs(own_dot(x.qa, x.qb)) < kSlerpTie;
+                           });
+                           for (std::size_t i = 0; i < cases.size(); ++i)
+                             cases[i].s = static_cast<double>(i % 5) / 4.0;
+                         }},
           .run_ours = [](const Sample& x) { return out(slerp(x.qa, x.qb, x.s)); },
           .run_oracle =
               [](const Sample& x) {
@@ -413,48 +315,47 @@ std::vector<Comparison> eigen_comparisons() {
               "pairs half a turn apart (|a.b| < 1e-9: the shorter arc is a tie) are not compared",
       },
       Spec<1>{
-          .name = "eigen_angular_distance",
-          .ours = "angular_distance(a, b)",
-          .oracle = "Quaterniond a.angularDistance(b)",
+          .labels = {"eigen_angular_distance", "angular_distance(a, b)",
+                     "Quaterniond a.angularDistance(b)", "[angle]"},
           .library = kEigen,
-          .output = "[angle]",
-          .fields = {.qa = "a", .qb = "b"},
-          .draw = [](Sampler& s, Sample& x) { std::tie(x.qa, x.qb) = s.rotation_pair(); },
-          .fixed = fixed::rotation_pairs,
+          .inputs = {.fields = {.qa = "a", .qb = "b"},
+                     .draw = [](Sampler& s,
+                                Sample& x) { std::tie(x.qa, x.qb) = s.rotation_pair(); },
+                     .fixed = fixed::rotation_pairs},
           .run_ours = [](const Sample& x) { return out(angular_distance(x.qa, x.qb)); },
           .run_oracle =
               [](const Sample& x) { return out(to_eigen(x.qa).angularDistance(to_eigen(x.qb))); },
           .scale = unit_scale,
       },
       Spec<4>{
-          .name = "eigen_quat_z_to_vec",
-          .ours = "quat_z_to_vec(v)",
-          .oracle = "Quaterniond::FromTwoVectors(UnitZ, v)",
+          .labels = {"eigen_quat_z_to_vec", "quat_z_to_vec(v)",
+                     "Quaterniond::FromTwoVectors(UnitZ, v)", "[w, x, y, z]"},
           .library = kEigen,
-          .output = "[w, x, y, z]",
-          .fields = {.va = "v"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                if (s.family() == Family::kNearPi) {  // towards -z, down to the SVD switch
-                  const double off = std::sqrt(2.0 * s.log_uniform(kZ2VecAntiparallel, 1e-2));
-                  const Vec3 u = s.unit_vector();
-                  x.va = own::unit(Vec3{off * u.x, off * u.y, -1.0});
-                } else {
-                  x.va = s.vector();
-                }
-                while (own::length(x.va) < kNormalizeFloor ||
-                       one_plus_cos_from_z(x.va) < kZ2VecAntiparallel) {
-                  x.va = s.unit_vector();
-                }
-              },
-          .fixed =
-              [](std::vector<Sample>& cases) {
-                fixed::vectors(cases);
-                std::erase_if(cases, [](const Sample& x) {
-                  return own::length(x.va) < kNormalizeFloor ||
-                         one_plus_cos_from_z(x.va) < kZ2VecAntiparallel;
-                });
-              },
+          .inputs = {.fields = {.va = "v"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           if (s.family() ==
+                               Family::kNearPi) {  // towards -z, down to the SVD switch
+                             const double off =
+                                 std::sqrt(2.0 * s.log_uniform(kZ2VecAntiparallel, 1e-2));
+                             const Vec3 u = s.unit_vector();
+                             x.va = own::unit(Vec3{off * u.x, off * u.y, -1.0});
+                           } else {
+                             x.va = s.vector();
+                           }
+                           while (own::length(x.va) < kNormalizeFloor ||
+                                  one_plus_cos_from_z(x.va) < kZ2VecAntiparallel) {
+                             x.va = s.unit_vector();
+                           }
+                         },
+                     .fixed =
+                         [](std::vector<Sample>& cases) {
+                           fixed::vectors(cases);
+                           std::erase_if(cases, [](const Sample& x) {
+                             return own::length(x.va) < kNormalizeFloor ||
+                                    one_plus_cos_from_z(x.va) < kZ2VecAntiparallel;
+                           });
+                         }},
           .run_ours = [](const Sample& x) { return out(quat_z_to_vec(x.va)); },
           .run_oracle =
               [](const Sample& x) {
@@ -467,14 +368,10 @@ std::vector<Comparison> eigen_comparisons() {
           .allowance = [](const Sample& x) { return kZ2VecLoss / one_plus_cos_from_z(x.va); },
       },
       Spec<3>{
-          .name = "eigen_frame_transform_point",
-          .ours = "a_from_b.transform_point(p_b)",
-          .oracle = "Isometry3d T * p_b",
+          .labels = {"eigen_frame_transform_point", "a_from_b.transform_point(p_b)",
+                     "Isometry3d T * p_b", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p_b"},
-          .draw = draw_frame_and_point,
-          .fixed = nullptr,
+          .inputs = {.fields = {.qa = "q", .va = "t", .vc = "p_b"}, .draw = draw_frame_and_point},
           .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.va).transform_point(x.vc)); },
           .run_oracle =
               [](const Sample& x) {
@@ -484,14 +381,10 @@ std::vector<Comparison> eigen_comparisons() {
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "eigen_frame_inverse_transform_point",
-          .ours = "a_from_b.inverse_transform_point(p_a)",
-          .oracle = "Isometry3d T.inverse(Isometry) * p_a",
+          .labels = {"eigen_frame_inverse_transform_point", "a_from_b.inverse_transform_point(p_a)",
+                     "Isometry3d T.inverse(Isometry) * p_a", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p_a"},
-          .draw = draw_frame_and_point,
-          .fixed = nullptr,
+          .inputs = {.fields = {.qa = "q", .va = "t", .vc = "p_a"}, .draw = draw_frame_and_point},
           .run_ours =
               [](const Sample& x) { return out(Frame(x.qa, x.va).inverse_transform_point(x.vc)); },
           .run_oracle =
@@ -503,14 +396,10 @@ std::vector<Comparison> eigen_comparisons() {
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "eigen_frame_compose_translation",
-          .ours = "a_from_b.compose(b_from_c).translation()",
-          .oracle = "(Isometry3d Ta * Tb).translation()",
+          .labels = {"eigen_frame_compose_translation", "a_from_b.compose(b_from_c).translation()",
+                     "(Isometry3d Ta * Tb).translation()", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
-          .draw = draw_frame_pair,
-          .fixed = nullptr,
+          .inputs = kFramePair,
           .run_ours =
               [](const Sample& x) {
                 return out(Frame(x.qa, x.va).compose(Frame(x.qb, x.vb)).translation());
@@ -524,14 +413,10 @@ std::vector<Comparison> eigen_comparisons() {
           .bound = kDifferentFormulaBound,
       },
       Spec<4>{
-          .name = "eigen_frame_compose_rotation",
-          .ours = "a_from_b.compose(b_from_c).rotation()",
-          .oracle = "Quaterniond((Isometry3d Ta * Tb).linear())",
+          .labels = {"eigen_frame_compose_rotation", "a_from_b.compose(b_from_c).rotation()",
+                     "Quaterniond((Isometry3d Ta * Tb).linear())", "[w, x, y, z] up to sign"},
           .library = kEigen,
-          .output = "[w, x, y, z] up to sign",
-          .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
-          .draw = draw_frame_pair,
-          .fixed = nullptr,
+          .inputs = kFramePair,
           .run_ours =
               [](const Sample& x) {
                 return out(Frame(x.qa, x.va).compose(Frame(x.qb, x.vb)).rotation());
@@ -548,14 +433,10 @@ std::vector<Comparison> eigen_comparisons() {
                   "matrix-to-quaternion",
       },
       Spec<3>{
-          .name = "eigen_frame_inverse_translation",
-          .ours = "a_from_b.inverse().translation()",
-          .oracle = "Isometry3d T.inverse(Isometry).translation()",
+          .labels = {"eigen_frame_inverse_translation", "a_from_b.inverse().translation()",
+                     "Isometry3d T.inverse(Isometry).translation()", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t"},
-          .draw = draw_frame_and_point,
-          .fixed = nullptr,
+          .inputs = {.fields = {.qa = "q", .va = "t"}, .draw = draw_frame_and_point},
           .run_ours =
               [](const Sample& x) { return out(Frame(x.qa, x.va).inverse().translation()); },
           .run_oracle =
@@ -563,18 +444,14 @@ std::vector<Comparison> eigen_comparisons() {
                 return out(from_eigen(Eigen::Vector3d(
                     to_isometry(x.qa, x.va).inverse(Eigen::Isometry).translation())));
               },
-          .scale = [](const Sample& x) { return own::length(x.va); },
+          .scale = vector_scale,
           .bound = kDifferentFormulaBound,
       },
       Spec<3>{
-          .name = "eigen_frame_round_trip",
-          .ours = "f.inverse().transform_point(f.transform_point(p))",
-          .oracle = "T.inverse(Isometry) * (T * p)",
+          .labels = {"eigen_frame_round_trip", "f.inverse().transform_point(f.transform_point(p))",
+                     "T.inverse(Isometry) * (T * p)", "(x, y, z)"},
           .library = kEigen,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p"},
-          .draw = draw_frame_and_point,
-          .fixed = nullptr,
+          .inputs = {.fields = {.qa = "q", .va = "t", .vc = "p"}, .draw = draw_frame_and_point},
           .run_ours =
               [](const Sample& x) {
                 const Frame f(x.qa, x.va);

@@ -7,7 +7,7 @@
 #include <tuple>
 
 #include "comparisons.h"
-#include "fixed.h"
+#include "inputs.h"
 #include "transforms/transforms.h"
 #include "transforms_diff/own_math.h"
 #include "transforms_mujoco/mujoco_adapter.h"
@@ -17,44 +17,9 @@ namespace {
 
 namespace mj = transforms::mujoco;
 
-double unit_scale(const Sample&) { return 1.0; }
-
 // Frames a_from_b = (qa, va), b_from_c = (qb, vb); a point vc.
 Frame frame_a(const Sample& x) { return Frame(x.qa, x.va); }
 Frame frame_b(const Sample& x) { return Frame(x.qb, x.vb); }
-
-void draw_frame_pair(Sampler& s, Sample& x) {
-  std::tie(x.qa, x.qb) = s.rotation_pair();
-  x.va = s.vector();
-  x.vb = s.vector();
-}
-
-void draw_frame_and_point(Sampler& s, Sample& x) {
-  x.qa = s.rotation();
-  x.va = s.vector();
-  x.vc = s.vector();
-}
-
-// A point p through a frame with translation t: unit scale while both are at
-// most 10 long (the "vectors and translations up to length 10"),
-// relative to the longer one beyond.
-double point_scale(const Sample& x) { return std::fmax(own::length(x.vc), own::length(x.va)); }
-
-// Honest looser region. inverse_transform_point computes R^T (p - t), MuJoCo
-// R^T p + (-R^T t): the same in exact arithmetic, but the rounding of each is
-// proportional to its intermediates, p - t or R^T p and R^T t, up to |p| + |t|
-// long, not to max(|p|, |t|). So this comparison's scale is |p| + |t|: for
-// unit-scale inputs with |p| + |t| > 10 the bound is relative to that sum, up
-// to 4e-14 at |p| = |t| = 10 (measured: 1.07e-14 with |p - t| = 17.8, where
-// max(|p|, |t|) = 9.7 would have allowed only 1e-14).
-double intermediate_scale(const Sample& x) { return own::length(x.vc) + own::length(x.va); }
-
-// Against exact arithmetic, the round trip R^T (R p + t) - R^T t has an
-// intermediate |p| + |t| long and subtracts R^T t, |t| long: its rounding is
-// of order |p| + 2 |t|.
-double round_trip_error_scale(const Sample& x) {
-  return own::length(x.vc) + 2.0 * own::length(x.va);
-}
 
 Vec3 round_trip(const Sample& x) {
   const Frame a_from_b = frame_a(x);
@@ -68,7 +33,7 @@ Vec3 mujoco_round_trip(const Sample& x) {
 
 // The round trip against the point itself, exact arithmetic's answer: the
 // error of two transforms is allowed, not one. Per transform the error is a
-// few ulps of its intermediate (see round_trip_error_scale); 1e-14 would be 45 ulps
+// few ulps of its intermediate (see round_trip_scale); 1e-14 would be 45 ulps
 // at |p| + 2|t| = 1, but at the top of the unit range (|p| = |t| = 10, scale
 // 30) a few ulps of 30 is ~1e-14 itself. So this comparison's bound is
 // relative at every scale: kRoundTripRelative * (|p| + 2 |t|), 16 eps: two
@@ -92,20 +57,31 @@ void fixed_frames_with_points(std::vector<Sample>& cases) {
   }
 }
 
+constexpr Inputs kFramePair{.fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
+                            .draw = draw_frame_pair,
+                            .fixed = fixed::frame_pairs};
+
+constexpr Inputs kFrame{.fields = {.qa = "q", .va = "t"},
+                        .draw = draw_frame_and_point,
+                        .fixed = fixed_frames_with_points};
+
+constexpr Inputs kFrameAndPoint{.fields = {.qa = "q", .va = "t", .vc = "p"},
+                                .draw = draw_frame_and_point,
+                                .fixed = fixed_frames_with_points};
+
+// Ours, against MuJoCo's round trip and against the point itself.
+Output<3> ours_round_trip(const Sample& x) { return out(round_trip(x)); }
+
 }  // namespace
 
 std::vector<Comparison> mujoco_frame_comparisons() {
   const char* lib = mj::library_name();
   return {
       Spec<3>{
-          .name = "frame_compose_translation",
-          .ours = "a_from_b.compose(b_from_c).translation()",
-          .oracle = "mju_mulPose(pos, quat, ta, qa, tb, qb): pos",
+          .labels = {"frame_compose_translation", "a_from_b.compose(b_from_c).translation()",
+                     "mju_mulPose(pos, quat, ta, qa, tb, qb): pos", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
-          .draw = draw_frame_pair,
-          .fixed = fixed::frame_pairs,
+          .inputs = kFramePair,
           .run_ours =
               [](const Sample& x) { return out(frame_a(x).compose(frame_b(x)).translation()); },
           .run_oracle =
@@ -114,14 +90,10 @@ std::vector<Comparison> mujoco_frame_comparisons() {
           .bit_identical = true,
       },
       Spec<4>{
-          .name = "frame_compose_rotation",
-          .ours = "a_from_b.compose(b_from_c).rotation()",
-          .oracle = "mju_mulPose(pos, quat, ta, qa, tb, qb): quat",
+          .labels = {"frame_compose_rotation", "a_from_b.compose(b_from_c).rotation()",
+                     "mju_mulPose(pos, quat, ta, qa, tb, qb): quat", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "qa", .qb = "qb", .va = "ta", .vb = "tb"},
-          .draw = draw_frame_pair,
-          .fixed = fixed::frame_pairs,
+          .inputs = kFramePair,
           .run_ours =
               [](const Sample& x) { return out(frame_a(x).compose(frame_b(x)).rotation()); },
           .run_oracle =
@@ -130,56 +102,44 @@ std::vector<Comparison> mujoco_frame_comparisons() {
           .note = "mju_mulPose normalises the product, compose does not: a few ulps apart",
       },
       Spec<3>{
-          .name = "frame_inverse_translation",
-          .ours = "a_from_b.inverse().translation()",
-          .oracle = "mju_negPose(pos, quat, t, q): pos",
+          .labels = {"frame_inverse_translation", "a_from_b.inverse().translation()",
+                     "mju_negPose(pos, quat, t, q): pos", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t"},
-          .draw = draw_frame_and_point,
-          .fixed = fixed_frames_with_points,
+          .inputs = kFrame,
           .run_ours = [](const Sample& x) { return out(frame_a(x).inverse().translation()); },
           .run_oracle = [](const Sample& x) { return out(mj::neg_pose(frame_a(x)).pos); },
-          .scale = [](const Sample& x) { return own::length(x.va); },
+          .scale = vector_scale,
           .bit_identical = true,
       },
       Spec<4>{
-          .name = "frame_inverse_rotation",
-          .ours = "a_from_b.inverse().rotation()",
-          .oracle = "mju_negPose(pos, quat, t, q): quat",
+          .labels = {"frame_inverse_rotation", "a_from_b.inverse().rotation()",
+                     "mju_negPose(pos, quat, t, q): quat", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q", .va = "t"},
-          .draw = draw_frame_and_point,
-          .fixed = fixed_frames_with_points,
+          .inputs = kFrame,
           .run_ours = [](const Sample& x) { return out(frame_a(x).inverse().rotation()); },
           .run_oracle = [](const Sample& x) { return out(mj::neg_pose(frame_a(x)).quat); },
           .scale = unit_scale,
           .bit_identical = true,
       },
       Spec<3>{
-          .name = "frame_transform_point",
-          .ours = "a_from_b.transform_point(p_b)",
-          .oracle = "mju_trnVecPose(res, t, q, p_b)",
+          .labels = {"frame_transform_point", "a_from_b.transform_point(p_b)",
+                     "mju_trnVecPose(res, t, q, p_b)", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p_b"},
-          .draw = draw_frame_and_point,
-          .fixed = fixed_frames_with_points,
+          .inputs = {.fields = {.qa = "q", .va = "t", .vc = "p_b"},
+                     .draw = draw_frame_and_point,
+                     .fixed = fixed_frames_with_points},
           .run_ours = [](const Sample& x) { return out(frame_a(x).transform_point(x.vc)); },
           .run_oracle = [](const Sample& x) { return out(mj::trn_vec_pose(frame_a(x), x.vc)); },
           .scale = point_scale,
           .bit_identical = true,
       },
       Spec<3>{
-          .name = "frame_inverse_transform_point",
-          .ours = "a_from_b.inverse_transform_point(p_a)",
-          .oracle = "mju_trnVecPose(res, mju_negPose(t, q), p_a)",
+          .labels = {"frame_inverse_transform_point", "a_from_b.inverse_transform_point(p_a)",
+                     "mju_trnVecPose(res, mju_negPose(t, q), p_a)", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p_a"},
-          .draw = draw_frame_and_point,
-          .fixed = fixed_frames_with_points,
+          .inputs = {.fields = {.qa = "q", .va = "t", .vc = "p_a"},
+                     .draw = draw_frame_and_point,
+                     .fixed = fixed_frames_with_points},
           .run_ours = [](const Sample& x) { return out(frame_a(x).inverse_transform_point(x.vc)); },
           .run_oracle =
               [](const Sample& x) { return out(mj::trn_vec_pose(mj::neg_pose(frame_a(x)), x.vc)); },
@@ -189,31 +149,23 @@ std::vector<Comparison> mujoco_frame_comparisons() {
                   "intermediates' length (up to 4e-14 allowed at |p| = |t| = 10)",
       },
       Spec<3>{
-          .name = "frame_round_trip",
-          .ours = "f.inverse().transform_point(f.transform_point(p))",
-          .oracle = "mju_trnVecPose(mju_negPose(f), mju_trnVecPose(f, p))",
+          .labels = {"frame_round_trip", "f.inverse().transform_point(f.transform_point(p))",
+                     "mju_trnVecPose(mju_negPose(f), mju_trnVecPose(f, p))", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p"},
-          .draw = draw_frame_and_point,
-          .fixed = fixed_frames_with_points,
-          .run_ours = [](const Sample& x) { return out(round_trip(x)); },
+          .inputs = kFrameAndPoint,
+          .run_ours = ours_round_trip,
           .run_oracle = [](const Sample& x) { return out(mujoco_round_trip(x)); },
           .scale = point_scale,
           .bit_identical = true,
       },
       Spec<3>{
-          .name = "frame_round_trip_exact",
-          .ours = "f.inverse().transform_point(f.transform_point(p))",
-          .oracle = "p (exact arithmetic)",
+          .labels = {"frame_round_trip_exact", "f.inverse().transform_point(f.transform_point(p))",
+                     "p (exact arithmetic)", "(x, y, z)"},
           .library = "exact",
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "t", .vc = "p"},
-          .draw = draw_frame_and_point,
-          .fixed = fixed_frames_with_points,
-          .run_ours = [](const Sample& x) { return out(round_trip(x)); },
+          .inputs = kFrameAndPoint,
+          .run_ours = ours_round_trip,
           .run_oracle = [](const Sample& x) { return out(x.vc); },
-          .scale = round_trip_error_scale,
+          .scale = round_trip_scale,
           .bound = kRoundTripBound,
           .note = "bound relative at every scale: 16 eps of |p| + 2|t| (two transforms' rounding)",
       },

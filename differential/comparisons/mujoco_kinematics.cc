@@ -5,7 +5,7 @@
 #include <tuple>
 
 #include "comparisons.h"
-#include "fixed.h"
+#include "inputs.h"
 #include "transforms/transforms.h"
 #include "transforms_diff/own_math.h"
 #include "transforms_mujoco/mujoco_adapter.h"
@@ -14,8 +14,6 @@ namespace transforms::diff {
 namespace {
 
 namespace mj = transforms::mujoco;
-
-double unit_scale(const Sample&) { return 1.0; }
 
 void fixed_rotations_with_time_steps(std::vector<Sample>& cases) {
   for (const Quaternion& q : FixedCases::rotations()) {
@@ -110,20 +108,21 @@ void agreeing_fixed_integrations(std::vector<Sample>& cases) {
   for (Sample& x : cases) agreeing_velocity(x);
 }
 
+// Ours, against MuJoCo's derivQuat through the frame change and directly.
+Output<4> ours_deriv_quat(const Sample& x) { return out(deriv_quat(x.qa, x.va)); }
+
 }  // namespace
 
 std::vector<Comparison> mujoco_kinematics_comparisons() {
   const char* lib = mj::library_name();
   return {
       Spec<4>{
-          .name = "mul_quat_axis",
-          .ours = "mul_quat_axis(q, axis)",
-          .oracle = "mju_mulQuatAxis(res, q, axis)",
+          .labels = {"mul_quat_axis", "mul_quat_axis(q, axis)", "mju_mulQuatAxis(res, q, axis)",
+                     "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q", .va = "axis"},
-          .draw = draw_quaternion_and_vector,
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = {.fields = {.qa = "q", .va = "axis"},
+                     .draw = draw_quaternion_and_vector,
+                     .fixed = fixed::rotations_with_vectors},
           .run_ours = [](const Sample& x) { return out(mul_quat_axis(x.qa, x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::mul_quat_axis(x.qa, x.va)); },
           .scale = product_scale,
@@ -132,15 +131,13 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
                   "terms in another order, a few ulps apart",
       },
       Spec<4>{
-          .name = "deriv_quat",
-          .ours = "deriv_quat(q, vel_local)",
-          .oracle = "1/2 mju_mulQuatAxis(res, q, vel)",
+          .labels = {"deriv_quat", "deriv_quat(q, vel_local)", "1/2 mju_mulQuatAxis(res, q, vel)",
+                     "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q", .va = "vel"},
-          .draw = draw_quaternion_and_vector,
-          .fixed = fixed::rotations_with_vectors,
-          .run_ours = [](const Sample& x) { return out(deriv_quat(x.qa, x.va)); },
+          .inputs = {.fields = {.qa = "q", .va = "vel"},
+                     .draw = draw_quaternion_and_vector,
+                     .fixed = fixed::rotations_with_vectors},
+          .run_ours = ours_deriv_quat,
           .run_oracle =
               [](const Sample& x) {
                 const Quaternion p = mj::mul_quat_axis(x.qa, x.va);
@@ -152,38 +149,33 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
                   "deriv_quat_vs_mju_derivQuat",
       },
       Spec<4>{
-          .name = "deriv_quat_vs_mju_derivQuat",
-          .ours = "deriv_quat(q, vel_local)",
-          .oracle = "mju_derivQuat(res, q, mju_rotVecQuat(vel_local, q))",
+          .labels = {"deriv_quat_vs_mju_derivQuat", "deriv_quat(q, vel_local)",
+                     "mju_derivQuat(res, q, mju_rotVecQuat(vel_local, q))", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q", .va = "vel"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.qa = s.rotation();  // the frame change needs a unit q
-                x.va = s.vector();
-              },
-          .fixed = fixed::rotations_with_vectors,
-          .run_ours = [](const Sample& x) { return out(deriv_quat(x.qa, x.va)); },
+          .inputs = {.fields = {.qa = "q", .va = "vel"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           x.qa = s.rotation();  // the frame change needs a unit q
+                           x.va = s.vector();
+                         },
+                     .fixed = fixed::rotations_with_vectors},
+          .run_ours = ours_deriv_quat,
           .run_oracle = [](const Sample& x) { return out(mj::deriv_quat_local(x.qa, x.va)); },
-          .scale = [](const Sample& x) { return own::length(x.va); },
+          .scale = vector_scale,
           .bound = kDifferentFormulaBound,
           .note = "MuJoCo's velocity is in the parent frame: the local one is rotated out first",
       },
       Spec<3>{
-          .name = "quat_to_vel",
-          .ours = "quat_to_vel(q, dt)",
-          .oracle = "mju_quat2Vel(res, q, dt)",
+          .labels = {"quat_to_vel", "quat_to_vel(q, dt)", "mju_quat2Vel(res, q, dt)", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .s = "dt"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.qa = s.rotation();
-                x.s = s.time_step();
-                agreeing_rotation(x);
-              },
-          .fixed = agreeing_fixed_rotations_with_time_steps,
+          .inputs = {.fields = {.qa = "q", .s = "dt"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           x.qa = s.rotation();
+                           x.s = s.time_step();
+                           agreeing_rotation(x);
+                         },
+                     .fixed = agreeing_fixed_rotations_with_time_steps},
           .run_ours = [](const Sample& x) { return out(quat_to_vel(x.qa, x.s)); },
           .run_oracle = [](const Sample& x) { return out(mj::quat_to_vel(x.qa, x.s)); },
           // The result is at most pi / |dt| long.
@@ -194,18 +186,15 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
                   "0 < |u| < 1e-15 moved to u = 0 (MuJoCo's axis is +x there, ours u/|u|)",
       },
       Spec<3>{
-          .name = "sub_quat",
-          .ours = "sub_quat(qa, qb)",
-          .oracle = "mju_subQuat(res, qa, qb)",
+          .labels = {"sub_quat", "sub_quat(qa, qb)", "mju_subQuat(res, qa, qb)", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "qa", .qb = "qb"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                std::tie(x.qa, x.qb) = s.rotation_pair();
-                agreeing_pair(x);
-              },
-          .fixed = agreeing_fixed_rotation_pairs,
+          .inputs = {.fields = {.qa = "qa", .qb = "qb"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           std::tie(x.qa, x.qb) = s.rotation_pair();
+                           agreeing_pair(x);
+                         },
+                     .fixed = agreeing_fixed_rotation_pairs},
           .run_ours = [](const Sample& x) { return out(sub_quat(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(mj::sub_quat(x.qa, x.qb)); },
           .scale = unit_scale,  // at most pi long
@@ -213,20 +202,18 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
           .note = "0 < |(qb* qa).vec| < 1e-15 moved to qa = qb (MuJoCo's axis is +x there)",
       },
       Spec<4>{
-          .name = "quat_integrate",
-          .ours = "quat_integrate(q, vel, dt)",
-          .oracle = "mju_quatIntegrate(q, vel, dt)",
+          .labels = {"quat_integrate", "quat_integrate(q, vel, dt)",
+                     "mju_quatIntegrate(q, vel, dt)", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.qa = "q", .va = "vel", .s = "dt"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.qa = s.any_quaternion();
-                x.va = s.vector();
-                x.s = s.time_step();
-                agreeing_velocity(x);
-              },
-          .fixed = agreeing_fixed_integrations,
+          .inputs = {.fields = {.qa = "q", .va = "vel", .s = "dt"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           x.qa = s.any_quaternion();
+                           x.va = s.vector();
+                           x.s = s.time_step();
+                           agreeing_velocity(x);
+                         },
+                     .fixed = agreeing_fixed_integrations},
           .run_ours = [](const Sample& x) { return out(quat_integrate(x.qa, x.va, x.s)); },
           .run_oracle = [](const Sample& x) { return out(mj::quat_integrate(x.qa, x.va, x.s)); },
           .scale = unit_scale,  // a unit result

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "comparisons.h"
-#include "fixed.h"
+#include "inputs.h"
 #include "transforms/transforms.h"
 #include "transforms_diff/own_math.h"
 #include "transforms_mujoco/mujoco_adapter.h"
@@ -14,21 +14,11 @@ namespace {
 
 namespace mj = transforms::mujoco;
 
-double unit_scale(const Sample&) { return 1.0; }
-
-// The rotated vector's length is |v|; so is the size of its rounding error.
-double vector_scale(const Sample& x) { return own::length(x.va); }
-
 // A matrix times a vector: |v| times the largest row length (1 for a rotation).
 double matrix_vector_scale(const Sample& x) {
   double row = 1.0;
   for (int r = 0; r < 3; ++r) row = std::fmax(row, own::length(x.m.row(r)));
   return row * own::length(x.va);
-}
-
-void draw_rotation_and_vector(Sampler& s, Sample& x) {
-  x.qa = s.rotation();
-  x.va = s.vector();
 }
 
 void draw_matrix_and_vector(Sampler& s, Sample& x) {
@@ -97,20 +87,23 @@ void fixed_yaws(std::vector<Sample>& cases) {
   }
 }
 
+constexpr Inputs kMatrixAndVector{.fields = {.va = "v", .m = "R"},
+                                  .draw = draw_matrix_and_vector,
+                                  .fixed = fixed_matrices_and_vectors};
+
+// mju_rotVecQuat, the oracle of each of our rotations of a vector.
+Output<3> mujoco_rotated(const Sample& x) { return out(mj::rot_vec_quat(x.qa, x.va)); }
+
 }  // namespace
 
 std::vector<Comparison> mujoco_rotation_comparisons() {
   const char* lib = mj::library_name();
   return {
       Spec<9>{
-          .name = "quat_to_matrix",
-          .ours = "quat_to_matrix(q)",
-          .oracle = "mju_quat2Mat(res, q)",
+          .labels = {"quat_to_matrix", "quat_to_matrix(q)", "mju_quat2Mat(res, q)",
+                     "row-major [9]"},
           .library = lib,
-          .output = "row-major [9]",
-          .fields = {.qa = "q"},
-          .draw = [](Sampler& s, Sample& x) { x.qa = s.rotation(); },
-          .fixed = fixed::rotations,
+          .inputs = inputs::rotation,
           .run_ours = [](const Sample& x) { return out(quat_to_matrix(x.qa)); },
           .run_oracle = [](const Sample& x) { return out(mj::quat_to_mat(x.qa)); },
           .scale = unit_scale,
@@ -119,14 +112,12 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
               "a few ulps apart in rounding",
       },
       Spec<4>{
-          .name = "matrix_to_quat",
-          .ours = "matrix_to_quat(R)",
-          .oracle = "mju_mat2Quat(res, R)",
+          .labels = {"matrix_to_quat", "matrix_to_quat(R)", "mju_mat2Quat(res, R)",
+                     "[w, x, y, z] up to sign"},
           .library = lib,
-          .output = "[w, x, y, z] up to sign",
-          .fields = {.m = "R"},
-          .draw = [](Sampler& s, Sample& x) { x.m = s.rotation_matrix(); },
-          .fixed = fixed_rotation_matrices,
+          .inputs = {.fields = {.m = "R"},
+                     .draw = [](Sampler& s, Sample& x) { x.m = s.rotation_matrix(); },
+                     .fixed = fixed_rotation_matrices},
           .run_ours = [](const Sample& x) { return out(matrix_to_quat(x.m)); },
           .run_oracle = [](const Sample& x) { return out(mj::mat_to_quat(x.m)); },
           .scale = unit_scale,
@@ -134,101 +125,76 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
           .note = "q and -q are one rotation: compared against whichever of +-oracle is closer",
       },
       Spec<3>{
-          .name = "rotate_vector_fast",
-          .ours = "rotate_vector_fast(q, v)",
-          .oracle = "mju_rotVecQuat(res, v, q)",
+          .labels = {"rotate_vector_fast", "rotate_vector_fast(q, v)", "mju_rotVecQuat(res, v, q)",
+                     "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "v"},
-          .draw = draw_rotation_and_vector,
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = inputs::rotation_and_vector,
           .run_ours = [](const Sample& x) { return out(rotate_vector_fast(x.qa, x.va)); },
-          .run_oracle = [](const Sample& x) { return out(mj::rot_vec_quat(x.qa, x.va)); },
+          .run_oracle = mujoco_rotated,
           .scale = vector_scale,
           .bit_identical = true,
           .note = "same formula and order as MuJoCo 2.2.2 (v + 2 u x (w v + u x v))",
       },
       Spec<3>{
-          .name = "rotate_vector",
-          .ours = "rotate_vector(q, v) (sandwich)",
-          .oracle = "mju_rotVecQuat(res, v, q)",
+          .labels = {"rotate_vector", "rotate_vector(q, v) (sandwich)", "mju_rotVecQuat(res, v, q)",
+                     "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "v"},
-          .draw = draw_rotation_and_vector,
-          .fixed = fixed::rotations_with_vectors,
+          .inputs = inputs::rotation_and_vector,
           .run_ours = [](const Sample& x) { return out(rotate_vector(x.qa, x.va)); },
-          .run_oracle = [](const Sample& x) { return out(mj::rot_vec_quat(x.qa, x.va)); },
+          .run_oracle = mujoco_rotated,
           .scale = vector_scale,
           .bound = kDifferentFormulaBound,
           .note = "two Hamilton products against the two-cross-product form: equal in exact "
                   "arithmetic, a few ulps of |v| apart in rounding",
       },
       Spec<3>{
-          .name = "frame_transform_vector",
-          .ours = "Frame(q, t).transform_vector(v)",
-          .oracle = "mju_rotVecQuat(res, v, q)",
+          .labels = {"frame_transform_vector", "Frame(q, t).transform_vector(v)",
+                     "mju_rotVecQuat(res, v, q)", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.qa = "q", .va = "v", .vb = "t"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                draw_rotation_and_vector(s, x);
-                x.vb = s.vector();  // a direction must not feel the translation
-              },
-          .fixed =
-              [](std::vector<Sample>& cases) {
-                fixed::rotations_with_vectors(cases);
-                for (std::size_t i = 0; i < cases.size(); ++i) {
-                  cases[i].vb = FixedCases::vectors()[(i + 1) % FixedCases::vectors().size()];
-                }
-              },
+          .inputs = {.fields = {.qa = "q", .va = "v", .vb = "t"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           draw_rotation_and_vector(s, x);
+                           x.vb = s.vector();  // a direction must not feel the translation
+                         },
+                     .fixed =
+                         [](std::vector<Sample>& cases) {
+                           fixed::rotations_with_vectors(cases);
+                           for (std::size_t i = 0; i < cases.size(); ++i) {
+                             cases[i].vb =
+                                 FixedCases::vectors()[(i + 1) % FixedCases::vectors().size()];
+                           }
+                         }},
           .run_ours = [](const Sample& x) { return out(Frame(x.qa, x.vb).transform_vector(x.va)); },
-          .run_oracle = [](const Sample& x) { return out(mj::rot_vec_quat(x.qa, x.va)); },
+          .run_oracle = mujoco_rotated,
           .scale = vector_scale,
           .bit_identical = true,
       },
       Spec<3>{
-          .name = "rotate_by_matrix",
-          .ours = "rotate_by_matrix(R, v)",
-          .oracle = "mju_rotVecMat(res, v, R)",
+          .labels = {"rotate_by_matrix", "rotate_by_matrix(R, v)", "mju_rotVecMat(res, v, R)",
+                     "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.va = "v", .m = "R"},
-          .draw = draw_matrix_and_vector,
-          .fixed = fixed_matrices_and_vectors,
+          .inputs = kMatrixAndVector,
           .run_ours = [](const Sample& x) { return out(rotate_by_matrix(x.m, x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::rot_vec_mat(x.m, x.va)); },
           .scale = matrix_vector_scale,
           .bit_identical = true,
       },
       Spec<3>{
-          .name = "rotate_by_matrix_transpose",
-          .ours = "rotate_by_matrix_transpose(R, v)",
-          .oracle = "mju_rotVecMatT(res, v, R)",
+          .labels = {"rotate_by_matrix_transpose", "rotate_by_matrix_transpose(R, v)",
+                     "mju_rotVecMatT(res, v, R)", "(x, y, z)"},
           .library = lib,
-          .output = "(x, y, z)",
-          .fields = {.va = "v", .m = "R"},
-          .draw = draw_matrix_and_vector,
-          .fixed = fixed_matrices_and_vectors,
+          .inputs = kMatrixAndVector,
           .run_ours = [](const Sample& x) { return out(rotate_by_matrix_transpose(x.m, x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::rot_vec_mat_t(x.m, x.va)); },
           .scale = matrix_vector_scale,
           .bit_identical = true,
       },
       Spec<4>{
-          .name = "axis_angle_to_quat",
-          .ours = "axis_angle_to_quat(axis, angle)",
-          .oracle = "mju_axisAngle2Quat(res, axis, angle)",
+          .labels = {"axis_angle_to_quat", "axis_angle_to_quat(axis, angle)",
+                     "mju_axisAngle2Quat(res, axis, angle)", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.va = "axis", .s = "angle"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                x.va = s.axis();
-                x.s = s.angle();
-              },
-          .fixed = fixed::axis_angles,
+          .inputs = inputs::axis_angle,
           .run_ours = [](const Sample& x) { return out(axis_angle_to_quat(x.va, x.s)); },
           .run_oracle = [](const Sample& x) { return out(mj::axis_angle_to_quat(x.va, x.s)); },
           .scale = unit_scale,
@@ -236,14 +202,12 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
           .note = "angle == 0 (and -0.0) is the exact identity on both sides",
       },
       Spec<4>{
-          .name = "yaw_quaternion",
-          .ours = "yaw_quaternion(yaw)",
-          .oracle = "mju_axisAngle2Quat(res, (0, 0, 1), yaw)",
+          .labels = {"yaw_quaternion", "yaw_quaternion(yaw)",
+                     "mju_axisAngle2Quat(res, (0, 0, 1), yaw)", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.s = "yaw"},
-          .draw = [](Sampler& s, Sample& x) { x.s = s.angle(); },
-          .fixed = fixed_yaws,
+          .inputs = {.fields = {.s = "yaw"},
+                     .draw = [](Sampler& s, Sample& x) { x.s = s.angle(); },
+                     .fixed = fixed_yaws},
           .run_ours = [](const Sample& x) { return out(yaw_quaternion(x.s)); },
           .run_oracle =
               [](const Sample& x) {
@@ -252,27 +216,24 @@ std::vector<Comparison> mujoco_rotation_comparisons() {
           .scale = unit_scale,
       },
       Spec<4>{
-          .name = "quat_z_to_vec",
-          .ours = "quat_z_to_vec(v)",
-          .oracle = "mju_quatZ2Vec(res, v)",
+          .labels = {"quat_z_to_vec", "quat_z_to_vec(v)", "mju_quatZ2Vec(res, v)", "[w, x, y, z]"},
           .library = lib,
-          .output = "[w, x, y, z]",
-          .fields = {.va = "v"},
-          .draw =
-              [](Sampler& s, Sample& x) {
-                // Directions near +z (tiny_angle) and -z (near_pi) are where
-                // the shortest rotation degenerates; everything else as vector().
-                const double length = s.chance(0.5) ? 1.0 : s.uniform(0.0, 10.0);
-                if (s.family() == Family::kTinyAngle || s.family() == Family::kNearPi) {
-                  const double side = s.family() == Family::kTinyAngle ? 1.0 : -1.0;
-                  const double off = s.log_uniform(1e-18, 1e-3);
-                  const Vec3 u = s.unit_vector();
-                  x.va = own::scaled(Vec3{off * u.x, off * u.y, side}, length);
-                } else {
-                  x.va = s.vector();
-                }
-              },
-          .fixed = fixed_directions,
+          .inputs = {.fields = {.va = "v"},
+                     .draw =
+                         [](Sampler& s, Sample& x) {
+                           // Directions near +z (tiny_angle) and -z (near_pi) are where
+                           // the shortest rotation degenerates; everything else as vector().
+                           const double length = s.chance(0.5) ? 1.0 : s.uniform(0.0, 10.0);
+                           if (s.family() == Family::kTinyAngle || s.family() == Family::kNearPi) {
+                             const double side = s.family() == Family::kTinyAngle ? 1.0 : -1.0;
+                             const double off = s.log_uniform(1e-18, 1e-3);
+                             const Vec3 u = s.unit_vector();
+                             x.va = own::scaled(Vec3{off * u.x, off * u.y, side}, length);
+                           } else {
+                             x.va = s.vector();
+                           }
+                         },
+                     .fixed = fixed_directions},
           .run_ours = [](const Sample& x) { return out(quat_z_to_vec(x.va)); },
           .run_oracle = [](const Sample& x) { return out(mj::quat_z_to_vec(x.va)); },
           .scale = unit_scale,

@@ -64,3 +64,18 @@ struct ComparisonName {
 };
 
 }  // namespace transforms::diff::testing
+
+/// The tests of one comparison set, one per comparison, named
+/// Differential/<Suite>.AgreesWithinBound/<comparison> (the names the mutation
+/// signatures and the reports use). At file scope:
+///   TRANSFORMS_DIFFERENTIAL_SUITE(MujocoFrame, mujoco_frame_comparisons);
+#define TRANSFORMS_DIFFERENTIAL_SUITE(Suite, comparisons)                           \
+  namespace transforms::diff {                                                      \
+  namespace {                                                                       \
+  class Suite : public ::testing::TestWithParam<Comparison> {};                     \
+  TEST_P(Suite, AgreesWithinBound) { testing::expect_agreement(GetParam()); }       \
+  INSTANTIATE_TEST_SUITE_P(Differential, Suite, ::testing::ValuesIn(comparisons()), \
+                           testing::ComparisonName());                              \
+  }                                                                                 \
+  }                                                                                 \
+  static_assert(true, "a semicolon after the macro")

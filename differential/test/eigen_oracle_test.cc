@@ -2,15 +2,4 @@
 #include "comparisons.h"
 #include "diff_test.h"
 
-namespace transforms::diff {
-namespace {
-
-class Eigen : public ::testing::TestWithParam<Comparison> {};
-
-TEST_P(Eigen, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(Differential, Eigen, ::testing::ValuesIn(eigen_comparisons()),
-                         testing::ComparisonName());
-
-}  // namespace
-}  // namespace transforms::diff
+TRANSFORMS_DIFFERENTIAL_SUITE(Eigen, eigen_comparisons);

@@ -2,15 +2,4 @@
 #include "comparisons.h"
 #include "diff_test.h"
 
-namespace transforms::diff {
-namespace {
-
-class MujocoFrame : public ::testing::TestWithParam<Comparison> {};
-
-TEST_P(MujocoFrame, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoFrame, ::testing::ValuesIn(mujoco_frame_comparisons()),
-                         testing::ComparisonName());
-
-}  // namespace
-}  // namespace transforms::diff
+TRANSFORMS_DIFFERENTIAL_SUITE(MujocoFrame, mujoco_frame_comparisons);

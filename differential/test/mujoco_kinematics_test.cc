@@ -6,18 +6,12 @@
 #include "transforms_diff/own_math.h"
 #include "transforms_mujoco/mujoco_adapter.h"
 
+TRANSFORMS_DIFFERENTIAL_SUITE(MujocoKinematics, mujoco_kinematics_comparisons);
+
 namespace transforms::diff {
 namespace {
 
 namespace mj = transforms::mujoco;
-
-class MujocoKinematics : public ::testing::TestWithParam<Comparison> {};
-
-TEST_P(MujocoKinematics, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoKinematics,
-                         ::testing::ValuesIn(mujoco_kinematics_comparisons()),
-                         testing::ComparisonName());
 
 double max_abs_difference(const Quaternion& a, const Quaternion& b) {
   return std::fmax(std::fmax(std::fabs(a.w - b.w), std::fabs(a.x - b.x)),
@@ -116,8 +110,7 @@ TEST(TinyAxisRegion, QuatIntegrateKeepsTheAxisMujocoTakesX) {
     EXPECT_LE(max_abs_difference(ours, own::turn(axis, 1.0)), kProductRounding);
     const Quaternion theirs =
         mj::quat_integrate(Quaternion::identity(), own::scaled(axis, 1e-16), 1e16);
-    EXPECT_LE(max_abs_difference(theirs, own::turn(Vec3{1.0, 0.0, 0.0}, 1.0)),
-              kProductRounding);
+    EXPECT_LE(max_abs_difference(theirs, own::turn(Vec3{1.0, 0.0, 0.0}, 1.0)), kProductRounding);
   }
 }
 

@@ -2,16 +2,4 @@
 #include "comparisons.h"
 #include "diff_test.h"
 
-namespace transforms::diff {
-namespace {
-
-class MujocoQuaternion : public ::testing::TestWithParam<Comparison> {};
-
-TEST_P(MujocoQuaternion, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoQuaternion,
-                         ::testing::ValuesIn(mujoco_quaternion_comparisons()),
-                         testing::ComparisonName());
-
-}  // namespace
-}  // namespace transforms::diff
+TRANSFORMS_DIFFERENTIAL_SUITE(MujocoQuaternion, mujoco_quaternion_comparisons);

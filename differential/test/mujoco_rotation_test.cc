@@ -6,18 +6,12 @@
 #include "transforms/transforms.h"
 #include "transforms_mujoco/mujoco_adapter.h"
 
+TRANSFORMS_DIFFERENTIAL_SUITE(MujocoRotation, mujoco_rotation_comparisons);
+
 namespace transforms::diff {
 namespace {
 
 namespace mj = transforms::mujoco;
-
-class MujocoRotation : public ::testing::TestWithParam<Comparison> {};
-
-TEST_P(MujocoRotation, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(Differential, MujocoRotation,
-                         ::testing::ValuesIn(mujoco_rotation_comparisons()),
-                         testing::ComparisonName());
 
 // mju_rotVecQuat copies v for the exact identity and returns 0 for a zero v;
 // ours reaches the same values by arithmetic, exactly.

@@ -2,15 +2,4 @@
 #include "comparisons.h"
 #include "diff_test.h"
 
-namespace transforms::diff {
-namespace {
-
-class Scipy : public ::testing::TestWithParam<Comparison> {};
-
-TEST_P(Scipy, AgreesWithinBound) { testing::expect_agreement(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(Differential, Scipy, ::testing::ValuesIn(scipy_comparisons()),
-                         testing::ComparisonName());
-
-}  // namespace
-}  // namespace transforms::diff
+TRANSFORMS_DIFFERENTIAL_SUITE(Scipy, scipy_comparisons);

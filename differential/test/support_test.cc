@@ -189,18 +189,14 @@ Output<3> oracle_rotation(const Sample& x) {  // v rotated by q, the harness's o
 }
 
 Spec<3> rotation_spec(Output<3> (*ours)(const Sample&)) {
-  return Spec<3>{.name = "sanity",
-                 .ours = "ours",
-                 .oracle = "oracle",
+  return Spec<3>{.labels = {"sanity", "ours", "oracle", "(x, y, z)"},
                  .library = "self",
-                 .output = "(x, y, z)",
-                 .fields = {.qa = "q", .va = "v"},
-                 .draw =
-                     [](Sampler& s, Sample& x) {
-                       x.qa = s.rotation();
-                       x.va = s.vector();
-                     },
-                 .fixed = nullptr,
+                 .inputs = {.fields = {.qa = "q", .va = "v"},
+                            .draw =
+                                [](Sampler& s, Sample& x) {
+                                  x.qa = s.rotation();
+                                  x.va = s.vector();
+                                }},
                  .run_ours = ours,
                  .run_oracle = oracle_rotation,
                  .scale = [](const Sample& x) { return own::length(x.va); }};

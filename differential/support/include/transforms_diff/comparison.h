@@ -1,8 +1,9 @@
 // A differential comparison: one function of ours against one oracle function,
 // run over fixed cases and seeded random samples, summarised as worst errors.
 //
-// A comparison is declared as a Spec: how to draw a sample, how to compute our
-// output and the oracle's from it, and the sample's scale (see bounds.h). The
+// A comparison is declared as a Spec: its labels, its inputs (how to draw a
+// sample, its fixed cases), how to compute our output and the oracle's from a
+// sample, and the sample's scale (see bounds.h). The
 // harness does the rest: runs the fixed cases, then `samples` random ones,
 // measures every pair of outputs (metrics.h), keeps the worst of each measure
 // with the input that produced it, and counts the samples over the bound.
@@ -126,16 +127,28 @@ inline Output<3> out(const Vec3& v) { return {v.x, v.y, v.z}; }
 inline Output<9> out(const Mat3& m) { return m.row_major(); }
 inline Output<1> out(double d) { return {d}; }
 
+/// What a comparison compares, as its reports name it.
+struct Labels {
+  const char* name;    ///< e.g. "quat_multiply"
+  const char* ours;    ///< e.g. "quat_multiply(a, b)"
+  const char* oracle;  ///< e.g. "mju_mulQuat(res, a, b)"
+  const char* output;  ///< the output's layout, e.g. "[w, x, y, z]"
+};
+
+/// A comparison's inputs: the names its reports give the Sample fields it
+/// uses, how to draw a random sample, and its fixed cases (nullptr: none).
+/// Sets several comparisons share are named in comparisons/inputs.h.
+struct Inputs {
+  Fields fields;
+  void (*draw)(Sampler&, Sample&) = nullptr;
+  void (*fixed)(std::vector<Sample>&) = nullptr;
+};
+
 template <std::size_t N>
 struct Spec {
-  const char* name;
-  const char* ours;
-  const char* oracle;
-  const char* library;
-  const char* output;
-  Fields fields;
-  void (*draw)(Sampler&, Sample&);
-  void (*fixed)(std::vector<Sample>&);  ///< may be nullptr
+  Labels labels;
+  const char* library;  ///< e.g. "mujoco 2.2.2"
+  Inputs inputs;
   Output<N> (*run_ours)(const Sample&);
   Output<N> (*run_oracle)(const Sample&);
   double (*scale)(const Sample&);
@@ -162,31 +175,32 @@ double seconds_since(std::int64_t start_ticks);
 template <std::size_t N>
 Summary run_spec(const Spec<N>& spec, const RunConfig& config) {
   const std::int64_t start = now_ticks();
-  Accumulator acc(
-      summary_header(spec.name, spec.ours, spec.oracle, spec.library, spec.output, spec.note,
-                     spec.fields, spec.bound, spec.up_to_sign, spec.bit_identical, config.seed),
-      config.max_failures_kept);
+  const Labels& labels = spec.labels;
+  Accumulator acc(summary_header(labels.name, labels.ours, labels.oracle, spec.library,
+                                 labels.output, spec.note, spec.inputs.fields, spec.bound,
+                                 spec.up_to_sign, spec.bit_identical, config.seed),
+                  config.max_failures_kept);
   const auto observe = [&](const Sample& s) {
     const Output<N> ours = spec.run_ours(s);
     const Output<N> oracle = spec.run_oracle(s);
     acc.add(s, ours, oracle, spec.scale(s), spec.allowance != nullptr ? spec.allowance(s) : 0.0);
   };
-  if (spec.fixed != nullptr && config.fixed_cases) {
+  if (spec.inputs.fixed != nullptr && config.fixed_cases) {
     std::vector<Sample> fixed;
-    spec.fixed(fixed);
+    spec.inputs.fixed(fixed);
     for (std::size_t i = 0; i < fixed.size(); ++i) {
       fixed[i].family = Family::kFixed;
       fixed[i].index = i;
       observe(fixed[i]);
     }
   }
-  const std::uint64_t stream = stream_id(spec.name);
+  const std::uint64_t stream = stream_id(labels.name);
   for (std::uint64_t i = config.first_sample; i < config.first_sample + config.samples; ++i) {
     Sampler sampler(config.seed, stream, i);
     Sample s;
     s.family = sampler.family();
     s.index = i;
-    spec.draw(sampler, s);
+    spec.inputs.draw(sampler, s);
     observe(s);
   }
   return acc.finish(seconds_since(start));
@@ -197,7 +211,7 @@ class Comparison {
  public:
   template <std::size_t N>
   Comparison(const Spec<N>& spec)  // NOLINT: implicit, so lists of Specs read naturally
-      : name_(spec.name),
+      : name_(spec.labels.name),
         run_([spec](const RunConfig& config) { return run_spec(spec, config); }) {}
 
   /// A comparison that runs itself, e.g. over the cases of a reference file
