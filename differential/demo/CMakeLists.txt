@@ -54,7 +54,7 @@ target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DI
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(transforms_demo_core PUBLIC
   transforms::transforms transforms::mujoco_adapter nlohmann_json::nlohmann_json)
-target_link_libraries(transforms_demo_core PRIVATE transforms::svg)
+target_link_libraries(transforms_demo_core PRIVATE transforms::svg transforms::reference)
 transforms_set_warnings(transforms_demo_core)
 
 add_executable(transforms_demo src/main.cc src/options.cc)

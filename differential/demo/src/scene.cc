@@ -5,27 +5,11 @@
 
 #include "standard_normal.h"
 #include "transforms_mujoco/mujoco_adapter.h"
+#include "transforms_reference/arithmetic.h"
 
 namespace transforms::demo {
-namespace {
-
 // max |a_i - b_i|: the chapter's np.max(np.abs(a - b)).
-double max_abs_diff(const Vec3& a, const Vec3& b) {
-  return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-}
-
-double max_abs_diff(const Quaternion& a, const Quaternion& b) {
-  return std::max(
-      {std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-}
-
-double max_abs_diff(const Mat3& a, const Mat3& b) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.m[i] - b.m[i]));
-  return worst;
-}
-
-}  // namespace
+using reference::max_abs_diff;
 
 AgreementErrors max_error_against_mujoco(std::mt19937_64& generator, std::uint64_t count) {
   StandardNormal normal;

@@ -4,9 +4,11 @@
 // Everything here is the behaviour of the chapter's transforms.py (its Demo
 // section), ported; main.cc only prints and writes it. All lengths in metres.
 //
-// Two files: scene_toolkit.cc needs nothing but the toolkit, and is also
-// compiled to WebAssembly for the live figure (web/); scene.cc holds what
-// needs MuJoCo (the answer key and the MuJoCo ground truth of measure_break).
+// Two files: scene_toolkit.cc needs nothing but the toolkit and the reference
+// layer (differential/reference/: the scene's numbers, stated once for the
+// demo, the properties and the mutants), and is also compiled to WebAssembly
+// for the live figure (web/); scene.cc holds what needs MuJoCo (the answer
+// key and the MuJoCo ground truth of measure_break).
 #pragma once
 
 #include <array>
@@ -46,7 +48,8 @@ struct Scene {
   double arc_step_yaw;         ///< the extra yaw of each "watch compositions" step
 };
 
-/// The scene exactly as the chapter's code sets it up.
+/// The scene exactly as the chapter's code sets it up: reference::chapter_scene()'s
+/// numbers, the tee's Frame built with the toolkit (yaw_quaternion).
 Scene chapter_scene();
 
 /// Where the tee and the pusher stand on the table (metres; yaw in radians

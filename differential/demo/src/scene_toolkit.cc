@@ -1,22 +1,18 @@
-// The part of the demo's scene that needs nothing but the toolkit: the scene
-// itself, the pusher's readout, and the three classic bugs as the chapter's
-// Break-it code writes them. Also compiled to WebAssembly for the live figure
-// (differential/demo/web/), so the page shows the bugs this code defines.
-#include <algorithm>
-#include <cmath>
+// The part of the demo's scene that needs nothing but the toolkit and the
+// reference layer (whose numbers state the scene): the scene, the pusher's
+// readout, and the three classic bugs as the chapter's Break-it code writes
+// them. Also compiled to WebAssembly for the live figure (differential/demo/web/,
+// with the reference layer's sources), so the page shows the bugs this code defines.
 #include <numbers>
 
 #include "scene.h"
+#include "transforms_reference/arithmetic.h"
+#include "transforms_reference/scene.h"
 
 namespace transforms::demo {
-namespace {
 
 // max |a_i - b_i|: the chapter's np.max(np.abs(a - b)).
-double max_abs_diff(const Vec3& a, const Vec3& b) {
-  return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-}
-
-}  // namespace
+using reference::max_abs_diff;
 
 const ChapterBug* chapter_bug(BreakMode mode) {
   for (const ChapterBug& bug : kChapterBugs) {
@@ -38,14 +34,16 @@ std::optional<BreakMode> parse_break_mode(std::string_view name) {
 }
 
 Scene chapter_scene() {
-  constexpr double kTeeYaw = 0.9;
+  // The numbers are the reference layer's statement of the scene; the frame
+  // is built here, with the toolkit, as the chapter's code builds it.
+  const reference::ChapterScene chapter = reference::chapter_scene();
   return Scene{
-      .tee_yaw = kTeeYaw,
-      .world_from_tee = Frame(yaw_quaternion(kTeeYaw), Vec3{0.12, -0.05, 0.0}),
-      .pusher_world = Vec3{0.20, 0.10, 0.0},
-      .tee_long_axis_tee = Vec3{0.06, 0.0, 0.0},
-      .tee_from_pusher_yaw = 0.7,
-      .arc_step_yaw = std::numbers::pi / 12.0,  // 15 degrees
+      .tee_yaw = chapter.tee_yaw,
+      .world_from_tee = Frame(yaw_quaternion(chapter.tee_yaw), chapter.tee_origin_world),
+      .pusher_world = chapter.pusher_world,
+      .tee_long_axis_tee = chapter.tee_long_axis_tee,
+      .tee_from_pusher_yaw = chapter.tee_from_pusher_yaw,
+      .arc_step_yaw = chapter.arc_step_yaw,
   };
 }
 

@@ -8,7 +8,7 @@ set(TRANSFORMS_LIVE_PAGE ${CMAKE_CURRENT_BINARY_DIR}/live.html)
 
 # The page writer is native: it draws the poster with the demo's picture code.
 add_executable(transforms_live_page live_page.cc)
-target_link_libraries(transforms_live_page PRIVATE transforms_demo_core CLI11::CLI11)
+target_link_libraries(transforms_live_page PRIVATE transforms_demo_core transforms::svg CLI11::CLI11)
 target_compile_definitions(transforms_live_page PRIVATE
   TRANSFORMS_LIVE_MODULE="${TRANSFORMS_LIVE_MODULE}"
   TRANSFORMS_LIVE_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -16,13 +16,19 @@ transforms_set_warnings(transforms_live_page)
 
 if(TRANSFORMS_EMCC)
   # Every library source but the batch kernels (SIMD for the host, not used by
-  # the figure), the demo's toolkit-only scene code, and the C API.
-  set(wasm_sources ${TRANSFORMS_LIB_SOURCES})
+  # the figure), the reference layer (the scene's numbers), the demo's
+  # toolkit-only scene code, and the C API.
+  get_target_property(reference_dir transforms_reference SOURCE_DIR)
+  get_target_property(reference_sources transforms_reference SOURCES)
+  list(TRANSFORM reference_sources PREPEND ${reference_dir}/)
+  set(reference_include ${reference_dir}/include)
+  set(wasm_sources ${TRANSFORMS_LIB_SOURCES} ${reference_sources})
   list(FILTER wasm_sources EXCLUDE REGEX "/batch[^/]*\\.cc$")
   list(APPEND wasm_sources ${PROJECT_SOURCE_DIR}/differential/demo/src/scene_toolkit.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/live_api.cc)
   file(GLOB wasm_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/include/transforms/*.h
-       ${PROJECT_SOURCE_DIR}/lib/include/transforms/detail/*.h ${PROJECT_SOURCE_DIR}/lib/src/*.h)
+       ${PROJECT_SOURCE_DIR}/lib/include/transforms/detail/*.h ${PROJECT_SOURCE_DIR}/lib/src/*.h
+       ${reference_include}/transforms_reference/*.h)
   set(exports _live_place _live_reset _live_move _live_turn _live_drag_start _live_drag_to
       _live_readout)
   list(JOIN exports "," exports)
@@ -33,7 +39,8 @@ if(TRANSFORMS_EMCC)
     OUTPUT ${TRANSFORMS_LIVE_MODULE}
     COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs
             ${TRANSFORMS_EMCC} -std=c++20 -O2 -DNDEBUG
-            -I${PROJECT_SOURCE_DIR}/lib/include -I${PROJECT_SOURCE_DIR}/differential/demo/src
+            -I${PROJECT_SOURCE_DIR}/lib/include -I${reference_include}
+            -I${PROJECT_SOURCE_DIR}/differential/demo/src
             -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_BINARY_DIR}/differential/demo/generated
             ${wasm_sources}
             -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createLiveModule
