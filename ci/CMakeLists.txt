@@ -12,7 +12,8 @@ transforms_set_warnings(transforms_harness_summary)
 
 # The same results as one HTML page (issue 14), beside summary.txt.
 add_executable(transforms_harness_report report/report.cc)
-target_link_libraries(transforms_harness_report PRIVATE transforms_harness_results CLI11::CLI11)
+target_link_libraries(transforms_harness_report PRIVATE transforms_harness_results transforms::svg
+  CLI11::CLI11)
 transforms_set_warnings(transforms_harness_report)
 
 include(TransformsBrowser)

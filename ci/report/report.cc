@@ -31,26 +31,15 @@
 #include <nlohmann/json.hpp>
 
 #include "results.h"
+#include "transforms_svg/svg.h"
 
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 namespace harness = transforms::harness;
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+using transforms::svg::escape;
+using transforms::svg::read_file;
 
 // An id from free text: letters, digits and '-' only.
 std::string id_of(const std::string& text) {
@@ -118,15 +107,6 @@ std::string base64(const std::string& bytes) {
     out += '=';
   }
   return out;
-}
-
-bool read_file(const fs::path& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  text = buffer.str();
-  return true;
 }
 
 std::string missing(const std::string& what, const fs::path& path) {

@@ -1,6 +1,8 @@
 #include "transforms_svg/svg.h"
 
 #include <charconv>
+#include <fstream>
+#include <sstream>
 
 namespace transforms::svg {
 
@@ -25,6 +27,15 @@ std::string escape(std::string_view text) {
     }
   }
   return out;
+}
+
+bool read_file(const std::filesystem::path& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  text = buffer.str();
+  return static_cast<bool>(in) || in.eof();
 }
 
 std::string stroke(std::string_view color, double width) {

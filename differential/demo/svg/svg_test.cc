@@ -2,6 +2,9 @@
 // element (the picture's and the plot's tests read the documents back).
 #include "transforms_svg/svg.h"
 
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -25,6 +28,18 @@ TEST(SvgFixed, NegativeZeroIsWrittenAsZero) {
 TEST(SvgEscape, ReplacesTheFourSpecialCharacters) {
   EXPECT_EQ(escape("a < b & c > \"d\""), "a &lt; b &amp; c &gt; &quot;d&quot;");
   EXPECT_EQ(escape("R\u00b7v"), "R\u00b7v");  // UTF-8 passes through
+}
+
+TEST(SvgReadFile, ReadsEveryByteAndRefusesAMissingFile) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "transforms_svg_read_file_test.bin";
+  const std::string bytes("<svg>\r\n\0\xff</svg>", 15);
+  std::ofstream(path, std::ios::binary) << bytes;
+  std::string text;
+  EXPECT_TRUE(read_file(path, text));
+  EXPECT_EQ(text, bytes);
+  std::filesystem::remove(path);
+  EXPECT_FALSE(read_file(path, text));
 }
 
 TEST(SvgDocument, WritesEachElementExactly) {

@@ -28,6 +28,7 @@
 #include "output_files.h"
 #include "picture.h"
 #include "scene.h"
+#include "transforms_svg/svg.h"
 
 #ifndef TRANSFORMS_LIVE_MODULE
 #define TRANSFORMS_LIVE_MODULE ""
@@ -40,20 +41,12 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace demo = transforms::demo;
+using transforms::svg::read_file;
 
 constexpr int kExitBadInput = 2;
 // The poster's legend says how many samples the answer key checked; the
 // demo's default run checks this many.
 constexpr std::uint64_t kPosterSamples = 512;
-
-bool read_file(const fs::path& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  text = buffer.str();
-  return static_cast<bool>(in) || in.eof();
-}
 
 // Replaces the one occurrence of {{NAME}}; false if it is not there exactly once.
 bool fill(std::string& page, const std::string& name, const std::string& value) {

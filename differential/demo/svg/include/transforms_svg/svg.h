@@ -11,6 +11,7 @@
 // attribute text is the caller's.
 #pragma once
 
+#include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
@@ -30,6 +31,11 @@ std::string fixed(double value, int decimals);
 /// `text` with &, <, > and " replaced by their entities, for element text
 /// and attribute values.
 std::string escape(std::string_view text);
+
+/// Reads the whole of `path` (bytes, unchanged) into `text`; false if it cannot
+/// be opened or read. For the pages that embed a drawn picture or a module
+/// (ci/report's page, the live figure's page).
+bool read_file(const std::filesystem::path& path, std::string& text);
 
 /// The attributes `stroke="<color>" stroke-width="<width>"` (one decimal).
 std::string stroke(std::string_view color, double width);
