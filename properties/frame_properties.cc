@@ -41,9 +41,6 @@ constexpr double kComposeRotationTol = 3 * kEps;
 /// agree to a few ulps; a gap above this is a genuine one.
 constexpr double kCommuteTranslationTol = 64 * kEps;
 
-/// make_checked's rotation against q / |q| computed by us: ~2.5 eps each.
-constexpr double kNormalizeTol = 6 * kEps;
-
 Frame frame_of(const YawFrame& f) { return Frame(yaw_quaternion(f.yaw.radians()), f.translation); }
 
 std::string frame_token(const Frame& f) { return Text<Frame>::token(f); }

@@ -42,10 +42,6 @@ constexpr double kCommuteTol = 64 * kEps;
 /// moving each component by up to ~4 eps.
 constexpr double kIdempotentTol = 4 * kEps;
 
-/// normalize(q) against q / |q| computed by us (overflow-safe): both are a
-/// sum of squares, a sqrt, a division and a product, each ~2.5 eps from exact.
-constexpr double kNormalizeTol = 6 * kEps;
-
 // ---- the Hamilton product -------------------------------------------------------------
 
 // Cannot catch a product that is unit but wrong (b a for a b).

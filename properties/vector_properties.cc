@@ -10,10 +10,6 @@
 namespace transforms::properties {
 namespace {
 
-/// normalize3(v) against v / |v| computed by us (overflow-safe): a sum of
-/// squares, a sqrt, a division and a scaling each, ~2.5 eps from exact.
-constexpr double kNormalizeTol = 6 * kEps;
-
 /// Mat3 products against ours, entry-wise, for entries of magnitude <= 1 + 1e-6:
 /// three-term sums, ~3 eps if summed in another order.
 constexpr double kMatrixProductTol = 4 * kEps;

@@ -26,6 +26,11 @@ inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 /// For laws that hold bit for bit, with the reason given where each is used.
 inline constexpr double kExact = 0.0;
 
+/// A normalization (normalize, normalize3, make_checked's rotation) against
+/// q / |q| computed by us (overflow-safe): each side is a sum of squares, a
+/// sqrt, a division and a scaling, ~2.5 eps from exact.
+inline constexpr double kNormalizeTol = 6 * kEps;
+
 /// Fails the current case with a reason (RapidCheck shows it with the counterexample).
 [[noreturn]] inline void fail(const std::string& why) {
   throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, why);
