@@ -8,30 +8,23 @@ find_path(TRANSFORMS_CERES_INCLUDE_DIR ceres/rotation.h REQUIRED DOC "ceres-solv
 # properties/, mutants/ and the demo); see reference/README.md.
 add_subdirectory(reference)
 
-# The adapter: MuJoCo's conventions stated once (header-only).
-add_library(transforms_mujoco_adapter INTERFACE)
-add_library(transforms::mujoco_adapter ALIAS transforms_mujoco_adapter)
-# It does not link the toolkit itself: each test links the toolkit target it
-# checks (the real one, or a mutant from mutants/), and only the headers are shared.
-target_include_directories(transforms_mujoco_adapter INTERFACE
-  ${CMAKE_CURRENT_SOURCE_DIR}/adapter/include ${PROJECT_SOURCE_DIR}/lib/include)
-target_link_libraries(transforms_mujoco_adapter INTERFACE mujoco::mujoco)
-
-# The Eigen adapter: the [x, y, z, w]-storage seam crossed by named functions
-# (header-only; like the MuJoCo adapter it does not link the toolkit).
-add_library(transforms_eigen_adapter INTERFACE)
-add_library(transforms::eigen_adapter ALIAS transforms_eigen_adapter)
-target_include_directories(transforms_eigen_adapter INTERFACE
-  ${CMAKE_CURRENT_SOURCE_DIR}/eigen_adapter/include ${PROJECT_SOURCE_DIR}/lib/include)
-target_link_libraries(transforms_eigen_adapter INTERFACE Eigen3::Eigen)
-
-# The ceres adapter: ceres' conventions stated once (header-only, like the others).
-add_library(transforms_ceres_adapter INTERFACE)
-add_library(transforms::ceres_adapter ALIAS transforms_ceres_adapter)
-target_include_directories(transforms_ceres_adapter INTERFACE
-  ${CMAKE_CURRENT_SOURCE_DIR}/ceres_adapter/include ${PROJECT_SOURCE_DIR}/lib/include)
+# The adapters, one per oracle, each its conventions stated once (header-only).
+# None links the toolkit itself: each test links the toolkit target it checks
+# (the real one, or a mutant from mutants/), and only the headers are shared.
+#   mujoco_adapter  MuJoCo's (adapter/)
+#   eigen_adapter   the [x, y, z, w]-storage seam crossed by named functions
+#   ceres_adapter   ceres' rotation.h, header-only (glog, which it includes)
+function(differential_add_adapter name folder)
+  add_library(transforms_${name} INTERFACE)
+  add_library(transforms::${name} ALIAS transforms_${name})
+  target_include_directories(transforms_${name} INTERFACE
+    ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/include ${PROJECT_SOURCE_DIR}/lib/include)
+  target_link_libraries(transforms_${name} INTERFACE ${ARGN})
+endfunction()
+differential_add_adapter(mujoco_adapter adapter mujoco::mujoco)
+differential_add_adapter(eigen_adapter eigen_adapter Eigen3::Eigen)
+differential_add_adapter(ceres_adapter ceres_adapter glog::glog)
 target_include_directories(transforms_ceres_adapter SYSTEM INTERFACE ${TRANSFORMS_CERES_INCLUDE_DIR})
-target_link_libraries(transforms_ceres_adapter INTERFACE glog::glog)
 
 # The harness's own code: input generation, error metrics, bounds, reports.
 # It uses the toolkit's types but calls none of its functions (so a mutant

@@ -14,15 +14,8 @@
 # the top-level CMakeLists.txt declares.)
 set(TRANSFORMS_MUTATION_JOBS 2 CACHE STRING "Parallel jobs for building and running the mutation suite")
 
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(mujoco REQUIRED)
-# Packages the suites may link: their imported targets must be visible here too,
-# where the mutant executables are linked.
-find_package(rapidcheck QUIET)
-find_package(Eigen3 QUIET NO_MODULE)
-find_package(fmt QUIET)
-find_package(Threads QUIET)
+# The packages are found once, at the top level (their imported targets are
+# visible here, where the mutant executables are linked).
 include(${CMAKE_CURRENT_SOURCE_DIR}/catalog.cmake)
 
 # --- built once, relinked per mutant ----------------------------------------------

@@ -72,20 +72,17 @@ add_library(transforms_demo_test_support STATIC test/run_command.cc)
 target_include_directories(transforms_demo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
 transforms_set_warnings(transforms_demo_test_support)
 
-add_executable(demo_cli_test test/demo_cli_test.cc)
-target_link_libraries(demo_cli_test PRIVATE
-  transforms_demo_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_definitions(demo_cli_test PRIVATE
-  TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>")
-add_dependencies(demo_cli_test transforms_demo)
-transforms_set_warnings(demo_cli_test)
-
-add_executable(demo_output_test test/demo_output_test.cc)
-target_link_libraries(demo_output_test PRIVATE
-  transforms_demo_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(demo_output_test PRIVATE TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>")
-add_dependencies(demo_output_test transforms_demo)
-transforms_set_warnings(demo_output_test)
+# A test that runs the binary (TRANSFORMS_DEMO_EXE) as a user would.
+function(demo_add_command_test name)
+  add_executable(${name} test/${name}.cc)
+  target_link_libraries(${name} PRIVATE
+    transforms_demo_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TRANSFORMS_DEMO_EXE="$<TARGET_FILE:transforms_demo>")
+  add_dependencies(${name} transforms_demo)
+  transforms_set_warnings(${name})
+endfunction()
+demo_add_command_test(demo_cli_test)
+demo_add_command_test(demo_output_test)
 
 add_executable(demo_core_test test/demo_core_test.cc)
 target_link_libraries(demo_core_test PRIVATE

@@ -104,6 +104,111 @@ class Report {
   std::string text_;
 };
 
+// What one run computes (the chapter's Demo section), before anything is written.
+struct Computed {
+  PusherReadout pusher;
+  BreakOutcome outcome;
+  AgreementErrors agreement;
+  /// metrics.json, and transforms.svg unless --no-svg: (name, contents).
+  std::vector<std::pair<std::string, std::string>> files;
+};
+
+Computed compute(const Options& options) {
+  const Scene scene = scene_of(options);
+  Computed c;
+  c.pusher = read_pusher(scene);
+  c.outcome = measure_break(scene, c.pusher, options.break_mode);
+  std::mt19937_64 generator(options.seed);  // the only source of randomness
+  c.agreement = max_error_against_mujoco(generator, options.samples);
+
+  Metrics metrics;
+  metrics.seed = options.seed;
+  metrics.samples = options.samples;
+  metrics.break_mode = options.break_mode;
+  metrics.agreement = c.agreement;
+  metrics.break_max_err = c.outcome.max_error;
+  metrics.pusher_in_tee = c.pusher.pusher_tee;
+  metrics.pusher_recovered = c.pusher.pusher_recovered_world;
+  c.files.emplace_back("metrics.json", metrics_json(metrics));
+  if (options.write_svg) {
+    PictureInput picture;
+    picture.scene = scene;
+    picture.mode = options.break_mode;
+    picture.tee_rotation_shown = shown_tee_rotation(scene, options.break_mode);
+    picture.pusher = c.pusher;
+    picture.arc = composed_tip_arc(scene);
+    picture.outcome = c.outcome;
+    picture.seed = options.seed;
+    picture.samples = options.samples;
+    c.files.emplace_back("transforms.svg", render_svg(picture));
+  }
+  return c;
+}
+
+bool agrees_with_mujoco(const AgreementErrors& agreement) {
+  return agreement.quat_multiply <= kAgreementTolerance &&
+         agreement.quat_to_matrix <= kAgreementTolerance &&
+         agreement.rotate_vector <= kAgreementTolerance &&
+         agreement.frame_roundtrip <= kAgreementTolerance;
+}
+
+// The chapter's print lines, after the banner.
+void add_answers(Report& report, const Options& options, const Computed& c) {
+  const AgreementErrors& agreement = c.agreement;
+  report.add("checked %llu random quats/points against mju_* \u2014 worst disagreement:\n",
+             static_cast<unsigned long long>(options.samples));
+  report.add("  quat_multiply %.2e   quat_to_matrix %.2e   rotate_vector %.2e\n",
+             agreement.quat_multiply, agreement.quat_to_matrix, agreement.rotate_vector);
+  if (agrees_with_mujoco(agreement)) {
+    report.add(
+        "  frame round-trip %.2e  (all ~machine epsilon => the from-scratch math is correct)\n",
+        agreement.frame_roundtrip);
+  } else {
+    report.add(
+        "  frame round-trip %.2e  (DISAGREEMENT above %.0e: the from-scratch math is wrong)\n",
+        agreement.frame_roundtrip, kAgreementTolerance);
+  }
+  report.add("pusher in the tee's frame: %s  (recovered world: %s)\n",
+             rounded4(c.pusher.pusher_tee).c_str(),
+             rounded4(c.pusher.pusher_recovered_world).c_str());
+  if (options.break_mode == BreakMode::kNone) {
+    report.add("break: none \u2014 the convention check agrees with MuJoCo to %.2e\n",
+               c.outcome.max_error);
+  } else {
+    report.add("break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
+               std::string(to_string(options.break_mode)).c_str(), c.outcome.max_error);
+    report.add("  (the mutation suite's mutant of that name: %.4f on the same scene)\n",
+               chapter_bug(options.break_mode)->magnitude);
+  }
+  report.add("metrics: %s\n", (options.out / "metrics.json").string().c_str());
+  if (options.write_svg) {
+    report.add("picture: %s \u2014 open it in a browser\n",
+               (options.out / "transforms.svg").string().c_str());
+  }
+}
+
+// Stages every file, then renames them into place together; on failure
+// nothing is left behind (the directories this run created are removed).
+std::variant<CommittedFiles, IoError> write_all(
+    const Options& options, const std::vector<std::pair<std::string, std::string>>& files,
+    CreatedDirectories& created) {
+  if (auto error = created.create(options.out)) return *error;
+  std::vector<StagedFile> staged;
+  for (const auto& [name, contents] : files) {
+    auto result = StagedFile::stage(options.out, name, contents);
+    if (auto* error = std::get_if<IoError>(&result)) {
+      staged.clear();  // removes the temporary files before their directory
+      created.remove_all();
+      return *error;
+    }
+    staged.push_back(std::move(std::get<StagedFile>(result)));
+  }
+  auto committed = CommittedFiles::commit_all(staged);
+  staged.clear();
+  if (std::holds_alternative<IoError>(committed)) created.remove_all();
+  return committed;
+}
+
 int run(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   if (auto error = check_creatable_directory(options.out)) return report_io_error(*error);
@@ -121,90 +226,12 @@ int run(const Options& options) {
              TRANSFORMS_DEMO_BUILD_TYPE, kAsserts, static_cast<unsigned long long>(options.seed),
              static_cast<unsigned long long>(options.samples), options.smoke ? " (smoke)" : "");
 
-  // --- compute (the chapter's Demo section) ---------------------------------
-  const Scene scene = scene_of(options);
-  const PusherReadout pusher = read_pusher(scene);
-  const BreakOutcome outcome = measure_break(scene, pusher, options.break_mode);
-  std::mt19937_64 generator(options.seed);  // the only source of randomness
-  const AgreementErrors agreement = max_error_against_mujoco(generator, options.samples);
-
-  Metrics metrics;
-  metrics.seed = options.seed;
-  metrics.samples = options.samples;
-  metrics.break_mode = options.break_mode;
-  metrics.agreement = agreement;
-  metrics.break_max_err = outcome.max_error;
-  metrics.pusher_in_tee = pusher.pusher_tee;
-  metrics.pusher_recovered = pusher.pusher_recovered_world;
-
-  std::vector<std::pair<std::string, std::string>> files{{"metrics.json", metrics_json(metrics)}};
-  if (options.write_svg) {
-    PictureInput picture;
-    picture.scene = scene;
-    picture.mode = options.break_mode;
-    picture.tee_rotation_shown = shown_tee_rotation(scene, options.break_mode);
-    picture.pusher = pusher;
-    picture.arc = composed_tip_arc(scene);
-    picture.outcome = outcome;
-    picture.seed = options.seed;
-    picture.samples = options.samples;
-    files.emplace_back("transforms.svg", render_svg(picture));
-  }
-
-  // --- write: everything staged first, then renamed into place together ----
+  const Computed computed = compute(options);
   CreatedDirectories created;
-  if (auto error = created.create(options.out)) return report_io_error(*error);
-  std::vector<StagedFile> staged;
-  for (const auto& [name, contents] : files) {
-    auto result = StagedFile::stage(options.out, name, contents);
-    if (auto* error = std::get_if<IoError>(&result)) {
-      staged.clear();  // removes the temporary files before their directory
-      created.remove_all();
-      return report_io_error(*error);
-    }
-    staged.push_back(std::move(std::get<StagedFile>(result)));
-  }
-  auto committed = CommittedFiles::commit_all(staged);
-  staged.clear();
-  if (auto* error = std::get_if<IoError>(&committed)) {
-    created.remove_all();
-    return report_io_error(*error);
-  }
+  auto committed = write_all(options, computed.files, created);
+  if (auto* error = std::get_if<IoError>(&committed)) return report_io_error(*error);
 
-  // --- report (the chapter's print lines) -----------------------------------
-  const bool agrees = agreement.quat_multiply <= kAgreementTolerance &&
-                      agreement.quat_to_matrix <= kAgreementTolerance &&
-                      agreement.rotate_vector <= kAgreementTolerance &&
-                      agreement.frame_roundtrip <= kAgreementTolerance;
-  report.add("checked %llu random quats/points against mju_* \u2014 worst disagreement:\n",
-             static_cast<unsigned long long>(options.samples));
-  report.add("  quat_multiply %.2e   quat_to_matrix %.2e   rotate_vector %.2e\n",
-             agreement.quat_multiply, agreement.quat_to_matrix, agreement.rotate_vector);
-  if (agrees) {
-    report.add(
-        "  frame round-trip %.2e  (all ~machine epsilon => the from-scratch math is correct)\n",
-        agreement.frame_roundtrip);
-  } else {
-    report.add(
-        "  frame round-trip %.2e  (DISAGREEMENT above %.0e: the from-scratch math is wrong)\n",
-        agreement.frame_roundtrip, kAgreementTolerance);
-  }
-  report.add("pusher in the tee's frame: %s  (recovered world: %s)\n",
-             rounded4(pusher.pusher_tee).c_str(), rounded4(pusher.pusher_recovered_world).c_str());
-  if (options.break_mode == BreakMode::kNone) {
-    report.add("break: none \u2014 the convention check agrees with MuJoCo to %.2e\n",
-               outcome.max_error);
-  } else {
-    report.add("break: '%s' introduces %.4f of error \u2014 a wrong answer with no error message\n",
-               std::string(to_string(options.break_mode)).c_str(), outcome.max_error);
-    report.add("  (the mutation suite's mutant of that name: %.4f on the same scene)\n",
-               chapter_bug(options.break_mode)->magnitude);
-  }
-  report.add("metrics: %s\n", (options.out / "metrics.json").string().c_str());
-  if (options.write_svg) {
-    report.add("picture: %s \u2014 open it in a browser\n",
-               (options.out / "transforms.svg").string().c_str());
-  }
+  add_answers(report, options, computed);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.add("wall-clock: %.3f s (build %s; printed here, never in metrics.json)\n", seconds,
@@ -215,7 +242,7 @@ int run(const Options& options) {
     return report_io_error(*error);
   }
   std::get<CommittedFiles>(committed).finish();
-  return agrees ? kExitOk : kExitDisagreement;
+  return agrees_with_mujoco(computed.agreement) ? kExitOk : kExitDisagreement;
 }
 
 }  // namespace
