@@ -13,12 +13,11 @@
 # The runs are time-bounded, so how far each gets depends on the machine; the
 # seed fixes the mutation sequence, and a finding replays from its artifact.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/clang.sh"  # root, clang_cmake_args, clang_prepare
 build_dir="${TRANSFORMS_FUZZ_BUILD_DIR:-$root/build/fuzz}"
 seed="${TRANSFORMS_FUZZ_SEED:-1}"
 seconds="${TRANSFORMS_FUZZ_SECONDS:-7}"
 
-source "$root/ci/clang.sh"
 clang_prepare
 # -O1 keeps the Debug checks (no NDEBUG) and runs several times faster than -O0.
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "${clang_cmake_args[@]}" \

@@ -12,12 +12,11 @@
 # the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release, as
 # ci/test.sh leaves it; its demo is brought up to date first).
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/clang.sh"  # root, clang_cmake_args, clang_prepare
 build_dir="${TRANSFORMS_SANITIZE_BUILD_DIR:-$root/build/clang}"
 gcc_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
 jobs="${TRANSFORMS_JOBS:-$(nproc)}"
 
-source "$root/ci/clang.sh"
 clang_prepare strict_string_checks=1
 bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}"
 ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
