@@ -112,3 +112,6 @@ set_tests_properties(differential_run_smoke PROPERTIES LABELS differential TIMEO
 
 # The chapter demo (its own issue and owner).
 add_subdirectory(demo)
+
+# transforms_check: the harness pointed at anyone's implementation (check/README.md).
+add_subdirectory(check)

@@ -47,6 +47,9 @@ foreach(catalog IN LISTS catalogs)
     endforeach()
   endif()
 endforeach()
+# ... and each as a C ABI library for transforms_check, which must name it
+# (label check; differential/check/CMakeLists.txt).
+transforms_check_add_mutant_shims()
 
 # --- the driver -------------------------------------------------------------------
 add_executable(mutation_driver EXCLUDE_FROM_ALL

@@ -1,0 +1,590 @@
+#include "checks.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "oracle.h"
+#include "transforms_diff/samples.h"
+#include "transforms_reference/arithmetic.h"
+
+namespace transforms::check {
+
+double allowed(double scale) {
+  if (scale > kUnitScaleTop || scale < kTinyScale) return kRelativeTolerance * scale;
+  return kAbsoluteTolerance;
+}
+
+std::string_view to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kPass: return "pass";
+    case Outcome::kFail: return "fail";
+    case Outcome::kNonFinite: return "non-finite";
+    case Outcome::kCrashed: return "crashed";
+    case Outcome::kTimedOut: return "timed out";
+    case Outcome::kMalformed: return "malformed answer";
+    case Outcome::kNotProvided: return "not provided";
+  }
+  return "?";
+}
+
+namespace {
+
+using Numbers = std::vector<double>;
+constexpr double kHalf = std::numbers::sqrt2 / 2.0;
+
+// The simplest inputs, fed first (so the first counterexample is a readable
+// one): the identity, quarter turns about x, y, z, a half turn about z, a
+// third of a turn about the cube diagonal; axis vectors and (1, 2, 3).
+constexpr std::array<std::array<double, 4>, 6> kFixedQuats = {{{1, 0, 0, 0},
+                                                               {kHalf, kHalf, 0, 0},
+                                                               {kHalf, 0, kHalf, 0},
+                                                               {kHalf, 0, 0, kHalf},
+                                                               {0, 0, 0, 1},
+                                                               {0.5, 0.5, 0.5, 0.5}}};
+constexpr std::array<std::array<double, 3>, 4> kFixedVecs = {
+    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 2, 3}}};
+constexpr int kFixedCount = static_cast<int>(kFixedQuats.size());
+
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+  return std::string(buffer, end);
+}
+
+std::string array_text(const double* x, int n) {
+  std::string text = "[";
+  for (int i = 0; i < n; ++i) text += (i ? ", " : "") + number_text(x[i]);
+  return text + "]";
+}
+
+std::string inputs_text(const FunctionSpec& f, const double* in) {
+  std::string text;
+  for (const Argument& a : f.input_args()) {
+    if (!text.empty()) text += ", ";
+    text += std::string(a.name) + " = " +
+            (a.shape == Shape::kScalar ? number_text(*in) : array_text(in, size_of(a.shape)));
+    in += size_of(a.shape);
+  }
+  return text;
+}
+
+void put(Numbers& out, const Quaternion& q) { out.insert(out.end(), {q.w, q.x, q.y, q.z}); }
+void put(Numbers& out, const Vec3& v) { out.insert(out.end(), {v.x, v.y, v.z}); }
+void put(Numbers& out, const Mat3& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.push_back(m(r, c));
+}
+Quaternion quat_at(const std::array<double, 4>& a) { return {a[0], a[1], a[2], a[3]}; }
+Vec3 vec_at(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+// The inputs of sample i of f: a fixed case for i < kFixedCount, else a
+// random draw of its family from (seed, "check/<function>", i).
+std::string draw(const FunctionSpec& f, std::uint64_t seed, int i, Numbers& out) {
+  const std::string_view name = f.name;
+  if (i < kFixedCount) {
+    int quats = 0, vecs = 0;
+    for (const Argument& a : f.input_args()) {
+      switch (a.shape) {
+        case Shape::kQuat:
+          put(out, quat_at(kFixedQuats[static_cast<std::size_t>((i + 3 * quats++) % kFixedCount)]));
+          break;
+        case Shape::kVec3:
+          put(out, vec_at(kFixedVecs[static_cast<std::size_t>((i + vecs++) % 4)]));
+          break;
+        case Shape::kMat3:
+          put(out, reference::matrix_of(quat_at(kFixedQuats[static_cast<std::size_t>(i)])));
+          break;
+        case Shape::kScalar:
+          out.push_back(name == "quat_to_vel" ? 1.0 : std::numbers::pi / 2);
+          break;
+      }
+    }
+    if (name == "quat_normalize") {
+      for (std::size_t k = out.size() - 4; k < out.size(); ++k) out[k] *= 3.0;
+    }
+    return "fixed";
+  }
+  diff::Sampler s(seed, diff::stream_id("check/" + std::string(name)),
+                  static_cast<std::uint64_t>(i));
+  if (name == "normalize3_checked") {
+    // Zero, non-finite and ordinary vectors; none between 0 and 1e-12, where
+    // an implementation may reasonably answer either way.
+    const double kind = s.uniform(0.0, 1.0);
+    Vec3 v = s.vector();
+    if (kind < 0.15)
+      v = {0.0, 0.0, 0.0};
+    else if (kind < 0.3)
+      v.y = std::numeric_limits<double>::quiet_NaN();
+    else if (kind < 0.45)
+      v.z = s.sign() * std::numeric_limits<double>::infinity();
+    else if (reference::safe_length(v) < 1e-12)
+      v = s.unit_vector();
+    put(out, v);
+    return std::string(diff::to_string(s.family()));
+  }
+  const auto [qa, qb] = s.rotation_pair();
+  int quats = 0;
+  for (const Argument& a : f.input_args()) {
+    switch (a.shape) {
+      case Shape::kQuat: {
+        Quaternion q = quats++ == 0 ? qa : qb;
+        if (name == "quat_normalize") q = reference::scaled(q, s.log_uniform(1e-3, 1e3));
+        put(out, q);
+        break;
+      }
+      case Shape::kVec3: {
+        Vec3 v = name == "axis_angle_to_quat" ? s.axis() : s.vector();
+        // quat_z_to_vec needs a direction: a (near-)zero vector gets an axis.
+        if (name == "quat_z_to_vec" && reference::safe_length(v) < 1e-6) v = s.coordinate_axis();
+        put(out, v);
+        break;
+      }
+      case Shape::kMat3: {
+        Mat3 m = s.rotation_matrix();
+        if (name == "mat3_product") m = reference::product(m, reference::matrix_of(s.rotation()));
+        put(out, m);
+        break;
+      }
+      case Shape::kScalar: out.push_back(name == "quat_to_vel" ? s.time_step() : s.angle()); break;
+    }
+  }
+  return std::string(diff::to_string(s.family()));
+}
+
+double max_abs_of(const double* x, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) m = std::max(m, std::fabs(x[i]));
+  return m;
+}
+
+// The scale of one sample's answer, for allowed(): the length of what is
+// rotated or moved, the product of the factors' sizes, else the answer's own
+// size (at least 1 for unit-scale results).
+double scale_of(const FunctionSpec& f, const double* in, const double* expected) {
+  const std::string_view n = f.name;
+  if (n == "rotate_vector" || n == "deriv_quat") return max_abs_of(in + 4, 3);
+  if (n == "rotate_by_matrix_transpose") return max_abs_of(in + 9, 3);
+  if (n == "frame_compose") return std::max(max_abs_of(in, 3), max_abs_of(in + 7, 3));
+  if (n == "frame_inverse") return max_abs_of(in, 3);
+  if (n == "frame_transform_point" || n == "frame_inverse_transform_point")
+    return std::max(max_abs_of(in, 3), max_abs_of(in + 7, 3));
+  if (n == "mat3_product") return 3.0 * max_abs_of(in, 9) * max_abs_of(in + 9, 9);
+  return std::max(1.0, max_abs_of(expected, f.output_size()));
+}
+
+// One checked part of an output: offset and length in the output numbers.
+struct Part {
+  std::string suffix;  ///< "w", "xyz", "translation", "rotation.w", ...
+  int offset;
+  int length;
+  bool rotation;  ///< part of a quaternion answer
+};
+
+std::vector<Part> parts_of(const FunctionSpec& f) {
+  std::vector<Part> parts;
+  int offset = 0;
+  for (const Argument& a : f.output_args()) {
+    const std::string prefix = f.output_count == 1 ? "" : std::string(a.name) + ".";
+    if (a.name == "status") {
+      offset += 1;
+      continue;
+    }
+    if (a.shape == Shape::kQuat) {
+      parts.push_back({prefix + "w", offset, 1, true});
+      parts.push_back({prefix + "xyz", offset + 1, 3, true});
+    } else {
+      std::string whole = prefix.empty() ? "" : std::string(a.name);
+      parts.push_back({whole, offset, size_of(a.shape), false});
+    }
+    offset += size_of(a.shape);
+  }
+  return parts;
+}
+
+// Functions whose quaternion answer is a rotation, either sign acceptable.
+bool up_to_sign(const FunctionSpec& f) {
+  return f.name == "matrix_to_quat" || f.name == "quat_z_to_vec";
+}
+
+// A sample the comparison does not judge (the law of the function does).
+bool skip_comparison(const FunctionSpec& f, const double* in, const double* got,
+                     const double* expected) {
+  if (f.name == "quat_z_to_vec")
+    return in[0] == 0.0 && in[1] == 0.0 && in[2] < 0.0;  // any half turn is right
+  if (f.name == "normalize3_checked") return expected[0] != 0.0 || got[0] != 0.0;
+  return false;
+}
+
+// Accumulates one check's samples.
+class Judge {
+ public:
+  Judge(std::string name, const FunctionSpec& f, std::string against) {
+    result_.name = std::move(name);
+    result_.function = std::string(f.name);
+    result_.against = std::move(against);
+    result_.outcome = Outcome::kPass;
+  }
+  void add(int sample, const std::string& family, const std::string& inputs, const double* got,
+           const double* expected, int n, double error, double bound) {
+    ++result_.samples;
+    const bool non_finite = std::isnan(error) || !std::isfinite(max_abs_of(got, n));
+    const bool bad = non_finite || error > bound;
+    const double ratio = non_finite ? std::numeric_limits<double>::infinity() : error / bound;
+    if (bad) {
+      ++result_.failures;
+      if (non_finite)
+        result_.outcome = Outcome::kNonFinite;
+      else if (result_.outcome == Outcome::kPass)
+        result_.outcome = Outcome::kFail;
+    }
+    if (!bad && result_.worst && ratio <= worst_ratio_) return;
+    Counterexample c{static_cast<std::uint64_t>(sample),
+                     family,
+                     inputs,
+                     array_text(got, n),
+                     array_text(expected, n),
+                     error,
+                     bound};
+    if (bad && !result_.first) result_.first = c;
+    if (!result_.worst || ratio > worst_ratio_) {
+      worst_ratio_ = ratio;
+      result_.worst = c;
+      result_.worst_error = error;
+      result_.worst_allowed = bound;
+    }
+  }
+  void call_failed(const CallResult& call) {
+    result_.outcome = call.kind == CallResult::Kind::kNotProvided ? Outcome::kNotProvided
+                      : call.kind == CallResult::Kind::kCrashed   ? Outcome::kCrashed
+                      : call.kind == CallResult::Kind::kTimedOut  ? Outcome::kTimedOut
+                                                                  : Outcome::kMalformed;
+    result_.message = call.message;
+  }
+  CheckResult take() { return std::move(result_); }
+
+ private:
+  CheckResult result_;
+  double worst_ratio_ = -1.0;
+};
+
+double max_diff(const double* a, const double* b, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double d = std::fabs(a[i] - b[i]);
+    if (std::isnan(d)) return d;
+    m = std::max(m, d);
+  }
+  return m;
+}
+
+// A batch: the inputs of `count` samples of f, their families and texts.
+struct Batch {
+  const FunctionSpec* f;
+  Numbers inputs;
+  std::vector<std::string> families;
+  int count = 0;
+  const double* at(int i) const {
+    return inputs.data() + static_cast<std::ptrdiff_t>(i) * f->input_size();
+  }
+};
+
+Batch make_batch(const FunctionSpec& f, const RunOptions& options) {
+  Batch b{&f, {}, {}, options.samples};
+  for (int i = 0; i < b.count; ++i) b.families.push_back(draw(f, options.seed, i, b.inputs));
+  return b;
+}
+
+// --- the comparisons: one batch per function, every part checked ----------------
+void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& options,
+             std::vector<CheckResult>& results) {
+  const std::vector<Part> parts = parts_of(f);
+  std::vector<Judge> judges;
+  for (const Part& p : parts) {
+    judges.emplace_back(std::string(f.name) + ".mju" + (p.suffix.empty() ? "" : "." + p.suffix), f,
+                        oracle_name(f));
+  }
+  const Batch batch = make_batch(f, options);
+  const CallResult call = impl.call(f, batch.inputs, batch.count);
+  if (call.kind != CallResult::Kind::kOk) {
+    for (Judge& j : judges) j.call_failed(call);
+  } else {
+    const int width = f.output_size();
+    Numbers expected(static_cast<std::size_t>(width));
+    for (int i = 0; i < batch.count; ++i) {
+      const double* in = batch.at(i);
+      oracle(f, in, expected.data());
+      Numbers got(call.values.begin() + i * width, call.values.begin() + (i + 1) * width);
+      if (skip_comparison(f, in, got.data(), expected.data())) continue;
+      if (up_to_sign(f)) {
+        const double dot = got[0] * expected[0] + got[1] * expected[1] + got[2] * expected[2] +
+                           got[3] * expected[3];
+        if (dot < 0)
+          for (double& x : got) x = -x;
+      }
+      const double scale = scale_of(f, in, expected.data());
+      const std::string text = inputs_text(f, in);
+      for (std::size_t p = 0; p < parts.size(); ++p) {
+        const double* g = got.data() + parts[p].offset;
+        const double* e = expected.data() + parts[p].offset;
+        // A rotation is unit whatever the translations' scale.
+        const double part_scale = parts[p].rotation && f.name != "deriv_quat" ? 1.0 : scale;
+        judges[p].add(i, batch.families[static_cast<std::size_t>(i)], text, g, e, parts[p].length,
+                      max_diff(g, e, parts[p].length), allowed(part_scale));
+      }
+    }
+  }
+  for (Judge& j : judges) results.push_back(j.take());
+}
+
+// --- the laws ---------------------------------------------------------------------
+// Each law exercises one function of the implementation; anything else it
+// needs is the reference layer's arithmetic (reference/arithmetic.h).
+using Law = std::function<void(Implementation&, const RunOptions&, Judge&)>;
+
+struct LawSpec {
+  const char* function;
+  const char* name;  ///< the check's name after "<function>."
+  const char* what;
+  Law law;
+};
+
+Quaternion quat_of(const double* x) { return {x[0], x[1], x[2], x[3]}; }
+Vec3 vec_of(const double* x) { return {x[0], x[1], x[2]}; }
+
+// Calls f on `inputs`; false (and the judge told) if the call failed.
+bool call_into(Implementation& impl, const FunctionSpec& f, const Numbers& inputs, int count,
+               Judge& judge, Numbers& values) {
+  const CallResult call = impl.call(f, inputs, count);
+  if (call.kind != CallResult::Kind::kOk) {
+    judge.call_failed(call);
+    return false;
+  }
+  values = call.values;
+  return true;
+}
+
+// (a b) c = a (b c), for the quaternion product or for frames.
+void associative(Implementation& impl, const RunOptions& options, Judge& judge,
+                 const FunctionSpec& f) {
+  const int width_in = f.input_size(), half = width_in / 2, width_out = f.output_size();
+  const Batch ab = make_batch(f, options);
+  RunOptions shifted = options;
+  shifted.seed = options.seed + 1;  // c: another draw of the same families
+  const Batch cc = make_batch(f, shifted);
+  Numbers abv, bcv, left, right, in_ab_c, in_a_bc, in_bc;
+  for (int i = 0; i < ab.count; ++i) {
+    in_bc.insert(in_bc.end(), ab.at(i) + half, ab.at(i) + width_in);
+    in_bc.insert(in_bc.end(), cc.at(i), cc.at(i) + half);
+  }
+  if (!call_into(impl, f, ab.inputs, ab.count, judge, abv) ||
+      !call_into(impl, f, in_bc, ab.count, judge, bcv))
+    return;
+  for (int i = 0; i < ab.count; ++i) {
+    in_ab_c.insert(in_ab_c.end(), abv.begin() + i * width_out, abv.begin() + (i + 1) * width_out);
+    in_ab_c.insert(in_ab_c.end(), cc.at(i), cc.at(i) + half);
+    in_a_bc.insert(in_a_bc.end(), ab.at(i), ab.at(i) + half);
+    in_a_bc.insert(in_a_bc.end(), bcv.begin() + i * width_out, bcv.begin() + (i + 1) * width_out);
+  }
+  if (!call_into(impl, f, in_ab_c, ab.count, judge, left) ||
+      !call_into(impl, f, in_a_bc, ab.count, judge, right))
+    return;
+  for (int i = 0; i < ab.count; ++i) {
+    const double* l = left.data() + i * width_out;
+    const double* r = right.data() + i * width_out;
+    // The frames' translations set the scale (a rotation is unit: at least 1).
+    double scale = 1.0;
+    if (f.name == "frame_compose") {
+      scale = std::max(
+          {scale, max_abs_of(ab.at(i), 3), max_abs_of(ab.at(i) + 7, 3), max_abs_of(cc.at(i), 3)});
+    }
+    // Three products on each side: twice the single product's allowance.
+    judge.add(i, ab.families[static_cast<std::size_t>(i)],
+              inputs_text(f, ab.at(i)) + ", c = " + array_text(cc.at(i), half), l, r, width_out,
+              max_diff(l, r, width_out), 2 * allowed(3 * scale));
+  }
+}
+
+// Runs f on its own batch and judges each answer with `expect`, which gets the
+// inputs and the answer and returns (expected, error): for laws of one call.
+using Expectation =
+    std::function<double(const double* in, const double* got, Numbers& expected, double& scale)>;
+void single_call_law(Implementation& impl, const RunOptions& options, Judge& judge,
+                     const FunctionSpec& f, const Batch& batch, const Expectation& expect) {
+  Numbers values;
+  if (!call_into(impl, f, batch.inputs, batch.count, judge, values)) return;
+  const int width = f.output_size();
+  Numbers expected;
+  for (int i = 0; i < batch.count; ++i) {
+    const double* got = values.data() + i * width;
+    expected.clear();
+    double scale = 1.0;
+    const double error = expect(batch.at(i), got, expected, scale);
+    if (std::isnan(error) && expected.empty()) continue;  // not judged by this law
+    judge.add(i, batch.families[static_cast<std::size_t>(i)], inputs_text(f, batch.at(i)), got,
+              expected.empty() ? got : expected.data(),
+              static_cast<int>(expected.empty() ? width : expected.size()), error, allowed(scale));
+  }
+  (void)options;
+}
+
+const std::vector<LawSpec>& laws() {
+  static const std::vector<LawSpec> all = {
+      {"quat_multiply", "associative", "(a b) c = a (b c)",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         associative(impl, o, j, *find_function("quat_multiply"));
+       }},
+      {"quat_conjugate", "inverts", "q q* = identity (our product)",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("quat_conjugate");
+         single_call_law(impl, o, j, f, make_batch(f, o),
+                         [](const double* in, const double* got, Numbers& e, double&) {
+                           const Quaternion p = reference::hamilton(quat_of(in), quat_of(got));
+                           e = {1, 0, 0, 0};
+                           return reference::max_abs_diff(p, Quaternion{1, 0, 0, 0});
+                         });
+       }},
+      {"quat_to_matrix", "is_rotation", "M M^T = I (our product)",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("quat_to_matrix");
+         single_call_law(impl, o, j, f, make_batch(f, o),
+                         [](const double*, const double* got, Numbers& e, double&) {
+                           Mat3 m;
+                           for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = got[k];
+                           const Mat3 mmt = reference::product(m, reference::transposed(m));
+                           e = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+                           Mat3 identity;
+                           for (int k = 0; k < 9; ++k)
+                             identity(k / 3, k % 3) = e[static_cast<std::size_t>(k)];
+                           e.clear();
+                           put(e, mmt);
+                           return reference::max_abs_diff(mmt, identity);
+                         });
+       }},
+      {"rotate_vector", "keeps_length", "|q v q*| = |v|",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("rotate_vector");
+         single_call_law(impl, o, j, f, make_batch(f, o),
+                         [](const double* in, const double* got, Numbers& e, double& scale) {
+                           const double want = reference::safe_length(vec_of(in + 4));
+                           const double have = reference::safe_length(vec_of(got));
+                           scale = std::max(want, 1e-300);
+                           e = {want};
+                           return std::fabs(have - want);
+                         });
+       }},
+      {"frame_compose", "associative", "(a b) c = a (b c)",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         associative(impl, o, j, *find_function("frame_compose"));
+       }},
+      {"frame_inverse", "undoes", "f . f^-1 = identity (our arithmetic)",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("frame_inverse");
+         single_call_law(
+             impl, o, j, f, make_batch(f, o),
+             [](const double* in, const double* got, Numbers& e, double& scale) {
+               // f . g = (R_f t_g + t_f, q_f q_g) must be the identity frame.
+               const Quaternion q = quat_of(in + 3);
+               const Vec3 t = reference::times(reference::matrix_of(q), vec_of(got));
+               const Vec3 translation{t.x + in[0], t.y + in[1], t.z + in[2]};
+               const Quaternion rotation = reference::hamilton(q, quat_of(got + 3));
+               e = {translation.x, translation.y, translation.z};
+               scale = std::max(1.0, max_abs_of(in, 3));  // the rotation's residual is unit-scale
+               return std::max(reference::max_abs(translation),
+                               reference::rotation_diff(rotation, Quaternion{1, 0, 0, 0}));
+             });
+       }},
+      {"matrix_to_quat", "unit_for_drifted", "a unit answer for a slightly non-orthonormal matrix",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("matrix_to_quat");
+         Batch batch = make_batch(f, o);
+         // Drift every entry by up to 1e-6 (a matrix integrated for a while).
+         for (int i = 0; i < batch.count; ++i) {
+           diff::Rng rng(o.seed, diff::stream_id("check/matrix_to_quat/drift"),
+                         static_cast<std::uint64_t>(i));
+           for (int k = 0; k < 9; ++k)
+             batch.inputs[static_cast<std::size_t>(i * 9 + k)] += 1e-6 * (2 * rng.uniform01() - 1);
+         }
+         single_call_law(impl, o, j, f, batch,
+                         [](const double*, const double* got, Numbers& e, double&) {
+                           e = {1.0};
+                           return std::fabs(reference::length(quat_of(got)) - 1.0);
+                         });
+       }},
+      {"normalize3_checked", "rejects_zero_and_non_finite",
+       "status != 0 exactly for a zero or non-finite v",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("normalize3_checked");
+         single_call_law(impl, o, j, f, make_batch(f, o),
+                         [](const double* in, const double* got, Numbers& e, double&) {
+                           const bool finite =
+                               std::isfinite(in[0]) && std::isfinite(in[1]) && std::isfinite(in[2]);
+                           const bool reject =
+                               !finite || (in[0] == 0.0 && in[1] == 0.0 && in[2] == 0.0);
+                           e = {reject ? 1.0 : 0.0};
+                           const bool rejected = got[0] != 0.0;
+                           return rejected == reject ? 0.0 : 1.0;
+                         });
+       }},
+      {"quat_z_to_vec", "turns_z_onto_v", "mju_rotVecQuat(+z, q) = v / |v|",
+       [](Implementation& impl, const RunOptions& o, Judge& j) {
+         const FunctionSpec& f = *find_function("quat_z_to_vec");
+         single_call_law(impl, o, j, f, make_batch(f, o),
+                         [](const double* in, const double* got, Numbers& e, double&) {
+                           const Vec3 z{0, 0, 1};
+                           const Vec3 turned =
+                               reference::times(reference::matrix_of(quat_of(got)), z);
+                           const Vec3 want = reference::unit(vec_of(in));
+                           e = {want.x, want.y, want.z};
+                           return std::max(reference::max_abs_diff(turned, want),
+                                           std::fabs(reference::length(quat_of(got)) - 1.0));
+                         });
+       }},
+  };
+  return all;
+}
+
+bool selected(const RunOptions& options, std::string_view function) {
+  return options.only.empty() ||
+         std::find(options.only.begin(), options.only.end(), function) != options.only.end();
+}
+
+}  // namespace
+
+std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& options) {
+  std::vector<CheckResult> results;
+  for (const FunctionSpec& f : all_functions()) {
+    if (!selected(options, f.name)) continue;
+    compare(impl, f, options, results);
+    for (const LawSpec& law : laws()) {
+      if (law.function != f.name) continue;
+      Judge judge(std::string(f.name) + "." + law.name, f, std::string("law: ") + law.what);
+      if (!impl.provides(f.name)) {
+        judge.call_failed(CallResult{CallResult::Kind::kNotProvided, {}, "not provided"});
+      } else {
+        law.law(impl, options, judge);
+      }
+      results.push_back(judge.take());
+    }
+  }
+  return results;
+}
+
+std::vector<std::string> all_check_names() {
+  std::vector<std::string> names;
+  for (const FunctionSpec& f : all_functions()) {
+    for (const Part& p : parts_of(f))
+      names.push_back(std::string(f.name) + ".mju" + (p.suffix.empty() ? "" : "." + p.suffix));
+    for (const LawSpec& law : laws()) {
+      if (law.function == f.name) names.push_back(std::string(f.name) + "." + law.name);
+    }
+  }
+  return names;
+}
+
+}  // namespace transforms::check

@@ -1,0 +1,187 @@
+#include "diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace transforms::check {
+
+bool glob_match(std::string_view pattern, std::string_view text) {
+  if (pattern.empty()) return text.empty();
+  if (pattern[0] == '*') {
+    for (std::size_t i = 0; i <= text.size(); ++i) {
+      if (glob_match(pattern.substr(1), text.substr(i))) return true;
+    }
+    return false;
+  }
+  if (text.empty()) return false;
+  if (pattern[0] != '?' && pattern[0] != text[0]) return false;
+  return glob_match(pattern.substr(1), text.substr(1));
+}
+
+namespace {
+
+std::vector<std::string> strings(const nlohmann::json& j, const char* key) {
+  std::vector<std::string> out;
+  if (j.contains(key)) {
+    for (const auto& s : j.at(key)) out.push_back(s.get<std::string>());
+  }
+  return out;
+}
+
+CatalogEntry::Alternative alternative(const nlohmann::json& j,
+                                      const std::vector<std::string>& names,
+                                      const std::string& where) {
+  CatalogEntry::Alternative a;
+  a.must_fail = strings(j, "must_fail");
+  a.may_fail = strings(j, "may_fail");
+  for (const auto* list : {&a.must_fail, &a.may_fail}) {
+    for (const std::string& pattern : *list) {
+      const bool any = std::any_of(names.begin(), names.end(),
+                                   [&](const std::string& n) { return glob_match(pattern, n); });
+      if (!any)
+        throw std::runtime_error(where + ": pattern \"" + pattern +
+                                 "\" matches no transforms_check check");
+    }
+  }
+  if (j.contains("scene")) {
+    a.measurement = j.at("scene").at("measurement").get<std::string>();
+    a.value = j.at("scene").at("value").get<double>();
+    a.tolerance = j.at("scene").at("tolerance").get<double>();
+  }
+  if (j.contains("probe")) a.probe = j.at("probe").get<std::string>();
+  if (!a.probe.empty() && a.probe != "component_order") {
+    throw std::runtime_error(where + ": unknown probe \"" + a.probe + "\"");
+  }
+  return a;
+}
+
+bool matches_any(const std::vector<std::string>& patterns, const std::string& name) {
+  return std::any_of(patterns.begin(), patterns.end(),
+                     [&](const std::string& p) { return glob_match(p, name); });
+}
+
+// Whether the results show this alternative's pattern: every must_fail
+// pattern matches a provided check and every provided check it matches
+// failed; every failure is in must_fail or may_fail.
+bool checks_match(const CatalogEntry::Alternative& a, const std::vector<CheckResult>& results) {
+  for (const std::string& pattern : a.must_fail) {
+    bool seen = false;
+    for (const CheckResult& r : results) {
+      if (!glob_match(pattern, r.name) || r.outcome == Outcome::kNotProvided) continue;
+      if (!failed(r.outcome)) return false;
+      seen = true;
+    }
+    if (!seen) return false;
+  }
+  for (const CheckResult& r : results) {
+    if (failed(r.outcome) && !matches_any(a.must_fail, r.name) && !matches_any(a.may_fail, r.name))
+      return false;
+  }
+  return true;
+}
+
+std::string fixed4(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4f", x);
+  return buffer;
+}
+
+}  // namespace
+
+std::vector<CatalogEntry> load_catalog(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the mutant catalog " + path);
+  nlohmann::json catalog;
+  try {
+    catalog = nlohmann::json::parse(in);
+  } catch (const std::exception& e) { throw std::runtime_error(path + ": " + e.what()); }
+  const std::vector<std::string> names = all_check_names();
+  std::vector<CatalogEntry> entries;
+  for (const auto& m : catalog.at("mutants")) {
+    if (!m.contains("check_signature")) continue;
+    CatalogEntry entry;
+    entry.id = m.at("id").get<std::string>();
+    if (m.contains("bug")) entry.bug = m.at("bug").get<std::string>();
+    const std::string where = path + ": entry " + entry.id + ", check_signature";
+    const auto& signature = m.at("check_signature");
+    if (signature.is_array()) {
+      for (const auto& alt : signature)
+        entry.alternatives.push_back(alternative(alt, names, where));
+    } else {
+      entry.alternatives.push_back(alternative(signature, names, where));
+    }
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
+Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
+                   const std::vector<CheckResult>& results,
+                   const std::map<std::string, double>& scene,
+                   const std::map<std::string, std::string>& probe) {
+  Diagnosis d;
+  if (std::none_of(results.begin(), results.end(),
+                   [](const CheckResult& r) { return failed(r.outcome); })) {
+    d.line = "diagnosis: correct (every check passed)";
+    return d;
+  }
+  // Candidates whose checks match; a candidate whose scene figure matches (or
+  // whose probe holds) is more specific and beats one that states neither.
+  struct Candidate {
+    const CatalogEntry* entry;
+    bool specific;
+    std::string measurement;
+  };
+  std::vector<Candidate> candidates;
+  for (const CatalogEntry& entry : catalog) {
+    for (const auto& a : entry.alternatives) {
+      if (!checks_match(a, results)) continue;
+      if (!a.probe.empty() && probe.empty()) continue;
+      bool specific = !a.probe.empty();
+      if (!a.measurement.empty()) {
+        const auto it = scene.find(a.measurement);
+        if (it == scene.end() || !(std::fabs(it->second - a.value) <= a.tolerance)) continue;
+        specific = true;
+      }
+      candidates.push_back({&entry, specific, a.measurement});
+      break;
+    }
+  }
+  if (std::any_of(candidates.begin(), candidates.end(),
+                  [](const Candidate& c) { return c.specific; })) {
+    std::erase_if(candidates, [](const Candidate& c) { return !c.specific; });
+  }
+  for (const Candidate& c : candidates) d.ids.push_back(c.entry->id);
+  if (candidates.empty()) {
+    d.kind = Diagnosis::Kind::kUnknown;
+    d.line = "diagnosis: unknown (no catalog entry has this pattern of failures)";
+  } else if (candidates.size() > 1) {
+    d.kind = Diagnosis::Kind::kAmbiguous;
+    std::string ids;
+    for (const std::string& id : d.ids) ids += (ids.empty() ? "" : ", ") + id;
+    d.line =
+        "diagnosis: one of " + ids + " (their signatures cannot be told apart on these checks)";
+  } else {
+    d.kind = Diagnosis::Kind::kKnown;
+    d.bug = candidates[0].entry->bug;
+    d.measurement = candidates[0].measurement;
+    d.line = "diagnosis: " + candidates[0].entry->id;
+    // The chapter's figure of the matched bug, if the scene measured it.
+    const std::string& m =
+        candidates[0].measurement.empty() ? std::string() : candidates[0].measurement;
+    if (!m.empty()) {
+      d.magnitude = scene.at(m);
+      d.line += " (" + fixed4(d.magnitude) + " m on the chapter's scene)";
+    } else if (!probe.empty()) {
+      d.line += " (" + probe.begin()->first + " is right when its quaternions are read as " +
+                probe.begin()->second + ")";
+    }
+  }
+  return d;
+}
+
+}  // namespace transforms::check

@@ -1,0 +1,112 @@
+#include "implementation.h"
+
+#include "protocol.h"
+
+namespace transforms::check {
+namespace {
+
+bool line_complete(std::string_view text) { return text.find('\n') != std::string_view::npos; }
+
+std::string tail(const std::string& text) {
+  const std::size_t n = text.size() > 600 ? text.size() - 600 : 0;
+  std::string t = text.substr(n);
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  return t.empty() ? "" : " (its stderr: " + t + ")";
+}
+
+}  // namespace
+
+Implementation::Implementation(std::vector<std::string> argv, std::chrono::milliseconds timeout)
+    : argv_(std::move(argv)), timeout_(timeout) {
+  start();
+}
+
+void Implementation::start() {
+  child_ = std::make_unique<Child>(argv_);
+  const std::string hello = std::string(kProtocolHello) + "\n";
+  const auto answer = child_->exchange(hello, timeout_, line_complete);
+  if (answer.status != Child::Status::kOk) {
+    std::string why =
+        answer.status == Child::Status::kTimedOut
+            ? "did not answer the hello within " + std::to_string(timeout_.count()) + " ms"
+            : "ended before answering the hello: " + child_->ending();
+    throw LoadError{argv_.front() + " " + why + tail(child_->stderr_tail())};
+  }
+  const auto names = parse_provides(answer.reply.substr(0, answer.reply.find('\n')));
+  if (!names) {
+    throw LoadError{argv_.front() + " answered the hello with \"" + answer.reply.substr(0, 80) +
+                    "\", not \"provides ...\" (PROTOCOL.md)" + tail(child_->stderr_tail())};
+  }
+  provided_ = std::set<std::string>(names->begin(), names->end());
+}
+
+CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>& inputs,
+                                int count) {
+  CallResult result;
+  if (!provides(f.name)) {
+    result.kind = CallResult::Kind::kNotProvided;
+    result.message = "not provided";
+    return result;
+  }
+  if (!child_) {
+    try {
+      start();
+    } catch (const LoadError& e) {
+      result.kind = CallResult::Kind::kCrashed;
+      result.message = "could not restart after a crash: " + e.message;
+      return result;
+    }
+  }
+  ++calls_;
+  samples_ += count;
+  const auto exchange =
+      child_->exchange(encode_request(f, inputs, count), timeout_,
+                       [count](std::string_view text) { return reply_complete(text, count); });
+  switch (exchange.status) {
+    case Child::Status::kOk: break;
+    case Child::Status::kTimedOut:
+      result.kind = CallResult::Kind::kTimedOut;
+      result.message = "no answer to a batch of " + std::to_string(count) + " within " +
+                       std::to_string(timeout_.count()) + " ms (stopped)";
+      child_.reset();
+      return result;
+    case Child::Status::kFlooded:
+      result.kind = CallResult::Kind::kMalformed;
+      result.message =
+          "wrote more than " + std::to_string(Child::kMaxReply >> 20) + " MB (stopped)";
+      child_.reset();
+      return result;
+    case Child::Status::kExited:
+      result.kind = CallResult::Kind::kCrashed;
+      result.message = "crashed on a batch of " + std::to_string(count) + ": " + child_->ending() +
+                       tail(child_->stderr_tail());
+      child_.reset();
+      return result;
+  }
+  const Reply reply = parse_reply(f, exchange.reply, count);
+  switch (reply.kind) {
+    case Reply::Kind::kOk:
+      result.kind = CallResult::Kind::kOk;
+      result.values = reply.values;
+      break;
+    case Reply::Kind::kError:
+      result.kind = CallResult::Kind::kError;
+      result.message = "answered error: " + reply.message;
+      break;
+    case Reply::Kind::kMalformed:
+      result.kind = CallResult::Kind::kMalformed;
+      result.message = "malformed answer: " + reply.message;
+      child_.reset();  // it may be out of step with the protocol now
+      break;
+  }
+  return result;
+}
+
+void Implementation::quit() {
+  if (!child_) return;
+  child_->exchange("quit\n", std::chrono::milliseconds(1000),
+                   [](std::string_view) { return false; });
+  child_.reset();
+}
+
+}  // namespace transforms::check

@@ -1,0 +1,65 @@
+// The implementation under test, as the checker sees it: a child process
+// (the C ABI runner with a library, or any command) behind the batch
+// protocol, asked one batch per call. A crash or hang ends that call only:
+// the next call starts a fresh child.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "child.h"
+#include "functions.h"
+
+namespace transforms::check {
+
+/// What one batch call gave.
+struct CallResult {
+  enum class Kind {
+    kOk,
+    kNotProvided,
+    kCrashed,
+    kTimedOut,
+    kMalformed,
+    kError
+  } kind = Kind::kError;
+  std::vector<double> values;  ///< count * output_size numbers when kOk
+  std::string message;         ///< what went wrong, in words
+};
+
+/// The implementation could not be started or did not speak the protocol (exit 2).
+struct LoadError {
+  std::string message;
+};
+
+class Implementation {
+ public:
+  /// Starts `argv` and reads its hello; throws LoadError.
+  Implementation(std::vector<std::string> argv, std::chrono::milliseconds timeout);
+
+  bool provides(std::string_view function) const {
+    return provided_.contains(std::string(function));
+  }
+  const std::set<std::string>& provided() const { return provided_; }
+  /// `count` samples of `f`: inputs holds count * f.input_size() numbers.
+  CallResult call(const FunctionSpec& f, const std::vector<double>& inputs, int count);
+  /// The protocol calls made so far, and how many samples they carried.
+  int calls() const { return calls_; }
+  long samples() const { return samples_; }
+  /// Ends the child politely ("quit").
+  void quit();
+
+ private:
+  void start();
+
+  std::vector<std::string> argv_;
+  std::chrono::milliseconds timeout_;
+  std::unique_ptr<Child> child_;
+  std::set<std::string> provided_;
+  int calls_ = 0;
+  long samples_ = 0;
+};
+
+}  // namespace transforms::check
