@@ -51,17 +51,34 @@ function(transforms_check_expect name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
-  list(JOIN ARG_COMMAND "\;" command)
-  list(JOIN ARG_REGEX "\;" regex)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:transforms_check>\;${command}"
-    -DSTATUS=${ARG_STATUS} "-DREGEX=${regex}" "-DNOT_REGEX=${ARG_NOT_REGEX}" -P ${TRANSFORMS_CHECK_EXPECT})
+  set(regex_args)
+  set(i 0)
+  foreach(re IN LISTS ARG_REGEX)
+    list(APPEND regex_args "-DREGEX_${i}=${re}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DSTATUS=${ARG_STATUS} ${regex_args}
+    "-DNOT_REGEX=${ARG_NOT_REGEX}" -P ${TRANSFORMS_CHECK_EXPECT} -- $<TARGET_FILE:transforms_check> ${ARG_COMMAND})
   set_tests_properties(${name} PROPERTIES LABELS check TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 # Every catalog mutant as a C ABI library, each diagnosed as itself. Called
 # from mutants/CMakeLists.txt once the mutant toolkits exist.
 function(transforms_check_add_mutant_shims)
-  get_property(mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS)
+  get_property(built GLOBAL PROPERTY TRANSFORMS_MUTANTS)
+  # The entries of the mutation set that state a check_signature (generated
+  # mutants without one are the mutation suite's only).
+  file(READ ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json document)
+  string(JSON count LENGTH "${document}" mutants)
+  math(EXPR last "${count} - 1")
+  set(mutants)
+  foreach(i RANGE ${last})
+    string(JSON id GET "${document}" mutants ${i} id)
+    string(JSON signature ERROR_VARIABLE missing GET "${document}" mutants ${i} check_signature)
+    if(NOT missing AND id IN_LIST built)
+      list(APPEND mutants ${id})
+    endif()
+  endforeach()
   set(shims)
   foreach(id IN LISTS mutants)
     string(MAKE_C_IDENTIFIER ${id} tag)
@@ -75,6 +92,19 @@ function(transforms_check_add_mutant_shims)
     set_tests_properties(check_mutant_${id} PROPERTIES FIXTURES_REQUIRED transforms_check_mutant_shims)
   endforeach()
   add_custom_target(transforms_check_mutant_shims DEPENDS ${shims})
+  # The chapter's three bugs injected into the Python example (the catalog's
+  # set "check", whose copies catalog.cmake wrote): each diagnosed as its entry.
+  set(catalog ${PROJECT_SOURCE_DIR}/mutants/catalog/check.json)
+  file(READ ${catalog} document)
+  string(JSON count LENGTH "${document}" mutants)
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON id GET "${document}" mutants ${i} id)
+    string(JSON file GET "${document}" mutants ${i} file)
+    string(JSON diagnosed_as GET "${document}" mutants ${i} diagnosed_as)
+    transforms_check_expect(check_${id} STATUS 1 REGEX "diagnosis: ${diagnosed_as}( |\n|$)"
+      COMMAND -- ${TRANSFORMS_CHECK_PYTHON_ADAPTER} ${CMAKE_CURRENT_BINARY_DIR}/${id}/${file})
+  endforeach()
   add_test(NAME check_mutant_shims_build
     COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target transforms_check_mutant_shims
             --parallel ${TRANSFORMS_MUTATION_JOBS})
@@ -85,3 +115,59 @@ endfunction()
 # --- the checker on known implementations (label check) ---------------------------
 transforms_check_expect(check_toolkit STATUS 0 REGEX "diagnosis: correct" "result: CORRECT"
   COMMAND --lib $<TARGET_FILE:transforms_check_toolkit>)
+
+# Implementations that are not our toolkit.
+function(transforms_check_add_test_library name)
+  add_library(${name} SHARED ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  transforms_set_warnings(${name})
+endfunction()
+# Eigen's coeffs() order is [x, y, z, w]: crossed correctly, it is right.
+transforms_check_add_test_library(transforms_check_eigen_impl test/eigen_impl.cc)
+target_link_libraries(transforms_check_eigen_impl PRIVATE Eigen3::Eigen)
+transforms_check_expect(check_eigen_implementation STATUS 0 REGEX "diagnosis: correct"
+  COMMAND --lib $<TARGET_FILE:transforms_check_eigen_impl>)
+# [x, y, z, w] stored consistently everywhere: quat-convention.
+transforms_check_add_test_library(transforms_check_xyzw_impl test/xyzw_impl.cc)
+transforms_check_expect(check_xyzw_implementation STATUS 1
+  REGEX "diagnosis: quat-convention \\(.*once fed their quaternions as \\[x, y, z, w\\]"
+  COMMAND --lib $<TARGET_FILE:transforms_check_xyzw_impl>)
+# Crashing, hanging, NaN-returning: reported, exit 1, the checker survives.
+foreach(mode IN ITEMS crash:MISBEHAVE_CRASH:crashed hang:MISBEHAVE_HANG:timed\ out nan:MISBEHAVE_NAN:non-finite)
+  string(REPLACE ":" ";" mode "${mode}")
+  list(GET mode 0 name)
+  list(GET mode 1 define)
+  list(GET mode 2 outcome)
+  transforms_check_add_test_library(transforms_check_${name}_impl test/misbehaving_impl.cc)
+  target_compile_definitions(transforms_check_${name}_impl PRIVATE MISBEHAVE=${define})
+  target_link_libraries(transforms_check_${name}_impl PRIVATE transforms::transforms)
+  transforms_check_expect(check_misbehaving_${name} STATUS 1
+    REGEX "FAIL rotate_vector.mju .*-- ${outcome}" "result: WRONG"
+    COMMAND --lib $<TARGET_FILE:transforms_check_${name}_impl> --only rotate_vector --timeout-ms 2000)
+endforeach()
+
+# The Python example: our numpy implementation of the chapter's API behind
+# the adapter; the protocol's misbehaviours through a wrapped adapter.
+set(_check_python ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set(TRANSFORMS_CHECK_PYTHON_ADAPTER ${TRANSFORMS_SCIPY_PYTHON} ${_check_python}/transforms_check_adapter.py
+  CACHE INTERNAL "the adapter's command, before the module")
+transforms_check_expect(check_python_implementation STATUS 0 REGEX "diagnosis: correct"
+  COMMAND -- ${TRANSFORMS_CHECK_PYTHON_ADAPTER} ${_check_python}/chapter_transforms.py)
+foreach(mode IN ITEMS short:malformed\ answer garbage:malformed\ answer exit:crashed)
+  string(REPLACE ":" ";" mode "${mode}")
+  list(GET mode 0 name)
+  list(GET mode 1 outcome)
+  transforms_check_expect(check_misbehaving_python_${name} STATUS 1
+    REGEX "FAIL rotate_vector.mju .*-- ${outcome}" "result: WRONG"
+    COMMAND --only rotate_vector -- ${TRANSFORMS_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/misbehaving_child.py
+            ${name} ${_check_python} ${_check_python}/chapter_transforms.py)
+endforeach()
+
+# Bad invocations and implementations that cannot run: exit 2, saying why.
+transforms_check_expect(check_rejects_missing_library STATUS 2 REGEX "no such file" COMMAND --lib /nonexistent.so)
+transforms_check_expect(check_rejects_missing_core STATUS 2 REGEX "does not provide the core function.*tc_quat_multiply"
+  COMMAND --lib $<TARGET_FILE:transforms_check_nan_impl>)
+transforms_check_expect(check_rejects_a_non_protocol_child STATUS 2 REGEX "not \"provides"
+  COMMAND -- ${CMAKE_COMMAND} -E echo hello)
+transforms_check_expect(check_rejects_two_implementations STATUS 2 REGEX "exactly one implementation"
+  COMMAND --lib x.so -- true)

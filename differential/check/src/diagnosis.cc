@@ -177,8 +177,13 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
       d.magnitude = scene.at(m);
       d.line += " (" + fixed4(d.magnitude) + " m on the chapter's scene)";
     } else if (!probe.empty()) {
-      d.line += " (" + probe.begin()->first + " is right when its quaternions are read as " +
-                probe.begin()->second + ")";
+      // Matched through the component-order probe: say which functions it explains.
+      std::string names;
+      for (const auto& [function, order] : probe) names += (names.empty() ? "" : ", ") + function;
+      d.line += " (" + names + " agree with MuJoCo once fed their quaternions as " + probe.begin()->second;
+      const auto figure = scene.find("quat_convention");
+      if (figure != scene.end()) d.line += "; " + fixed4(figure->second) + " m on the chapter's scene";
+      d.line += ")";
     }
   }
   return d;

@@ -1,14 +1,25 @@
-# Runs COMMAND (a list), requires exit status STATUS and every regular
-# expression of REGEX (a list) in its output, and none matching NOT_REGEX.
-# Prints the output either way, so a failing test shows the checker's report.
-execute_process(COMMAND ${COMMAND} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# cmake -DSTATUS=<n> [-DREGEX_0=<re> -DREGEX_1=...] [-DNOT_REGEX=<re>] -P expect.cmake -- <command>...
+# Runs the command, requires exit status STATUS and every REGEX_<i> in its
+# output, and NOT_REGEX nowhere. Prints the output either way, so a failing
+# test shows the checker's report.
+set(command)
+set(after_dashes FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE ${last})
+  if(after_dashes)
+    list(APPEND command "${CMAKE_ARGV${i}}")
+  elseif(CMAKE_ARGV${i} STREQUAL "--")
+    set(after_dashes TRUE)
+  endif()
+endforeach()
+execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT status STREQUAL "${STATUS}")
   message(FATAL_ERROR "exit status ${status}, expected ${STATUS}")
 endif()
-foreach(re IN LISTS REGEX)
-  if(NOT "${out}${err}" MATCHES "${re}")
-    message(FATAL_ERROR "output does not match \"${re}\"")
+foreach(i RANGE 9)
+  if(DEFINED REGEX_${i} AND NOT "${out}${err}" MATCHES "${REGEX_${i}}")
+    message(FATAL_ERROR "output does not match \"${REGEX_${i}}\"")
   endif()
 endforeach()
 if(NOT_REGEX AND "${out}${err}" MATCHES "${NOT_REGEX}")
