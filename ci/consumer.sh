@@ -4,8 +4,10 @@
 # and run ci/consumer/ against it with find_package(transforms), once as a
 # Release and once as a Debug project. Each must link its own configuration:
 # the Debug consumer's library aborts on a non-unit quaternion (checks on),
-# the Release one's does not. Builds the Release tree first if it is missing;
-# the Debug library (no harness) is built in build/consumer-debug.
+# the Release one's does not. In the Release project, transforms_add_check's
+# test (the installed transforms_check on the installed toolkit's C ABI shim)
+# must pass. Builds the Release tree first if it is missing; the Debug
+# library (no harness) is built in build/consumer-debug.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
@@ -49,5 +51,14 @@ for config in Release Debug; do
       exit 1
     fi
     echo "consumer: Release build linked the Release library (checks off)"
+    # transforms_add_check() from the package: transforms_check on the
+    # installed toolkit's C ABI shim must call it correct.
+    if ! ctest --test-dir "$scratch/build-$config" -R '^consumer_check$' -V \
+      >"$scratch/check.log" 2>&1 || ! grep -q "tests failed out of 1$" "$scratch/check.log"; then
+      cat "$scratch/check.log"
+      echo "consumer.sh: transforms_add_check's test did not pass on the installed toolkit" >&2
+      exit 1
+    fi
+    echo "consumer: transforms_add_check ran the installed transforms_check: $(grep -m1 '^diagnosis' "$scratch/check.log" || true)"
   fi
 done

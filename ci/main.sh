@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The README's main job: installs what is missing, builds (Release), runs the
-# whole harness label by label (unit, property, differential, mutation, demo,
-# bench, browser), runs the chapter's demo and writes its live figure, and ends
-# with a summary a person can read at a glance (summary.txt) and the same as a
-# page (report.html). Exits non-zero if any suite failed.
+# whole harness label by label (unit, property, differential, mutation, check,
+# demo, bench, browser), runs transforms_check on our own library and the
+# chapter's demo, writes its live figure, and ends with a summary a person can
+# read at a glance (summary.txt) and the same as a page (report.html). Exits
+# non-zero if any suite failed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
@@ -18,7 +19,7 @@ mkdir -p "$harness"
 suites="$harness/suites.tsv"
 : >"$suites"
 failed=0
-for label in unit property differential mutation demo bench browser; do
+for label in unit property differential mutation check demo bench browser; do
   log="$harness/ctest-$label.log"
   start=$(date +%s%N)
   status=PASS
@@ -53,11 +54,16 @@ else
   if [ "${CI:-}" = true ]; then failed=1; fi
 fi
 
+# transforms_check on our own library through its C ABI (the shim), as a
+# user would run it on theirs; its report joins the summary.
+"$build_dir/differential/check/transforms_check" --lib "$build_dir/differential/check/libtransforms_check_toolkit.so" \
+  --json "$harness/check.json" >"$harness/check.txt" || failed=1
+
 inputs=(--suites "$suites"
         --differential "$build_dir/differential/reports"
         --kill-matrix "$build_dir/mutants/results/kill_matrix.json"
         --demo "$harness/demo/metrics.json")
-"$build_dir/ci/transforms_harness_summary" "${inputs[@]}" | tee "$harness/summary.txt" || failed=1
+"$build_dir/ci/transforms_harness_summary" "${inputs[@]}" --check "$harness/check.json" | tee "$harness/summary.txt" || failed=1
 # The same numbers from the same files, as a page.
 "$build_dir/ci/transforms_harness_report" "${inputs[@]}" --out "$harness/report.html" \
   --bench-plot "$root/bench/results/throughput-default.svg" --live-figure demo/live.html || failed=1

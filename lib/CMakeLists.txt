@@ -56,7 +56,8 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/transformsConfig.cmake
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/transformsConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/transformsConfigVersion.cmake DESTINATION ${TRANSFORMS_CMAKE_DIR})
+  ${CMAKE_CURRENT_BINARY_DIR}/transformsConfigVersion.cmake ${PROJECT_SOURCE_DIR}/cmake/TransformsCheck.cmake
+  DESTINATION ${TRANSFORMS_CMAKE_DIR})
 
 # --- first tests of every function (label unit) ----------------------------------
 if(TRANSFORMS_BUILD_HARNESS)

@@ -7,13 +7,14 @@
 //     worst against Eigen;
 //   - each mutant: caught or not, its signature checked or not, and the
 //     chapter mutants' magnitudes on the chapter's scene;
-//   - the demo's answers (pusher in the tee frame, the four residuals).
+//   - the demo's answers (pusher in the tee frame, the four residuals);
+//   - transforms_check's verdict on our own library through its C ABI.
 // It judges nothing itself: pass/fail comes from the suites. Exit code 0,
 // unless an input it was told to read is missing or unreadable (then 2).
 //
 // Usage:
 //   transforms_harness_summary --suites FILE.tsv --differential DIR
-//                              --kill-matrix FILE.json --demo METRICS.json
+//                              --kill-matrix FILE.json --demo METRICS.json [--check CHECK.json]
 // suites.tsv: one line per label: label<TAB>status<TAB>passed<TAB>total<TAB>seconds
 #include <algorithm>
 #include <cstdio>
@@ -179,6 +180,36 @@ bool print_demo(const fs::path& path) {
 
 }  // namespace
 
+// transforms_check's run on our own library (its JSON report, schema
+// transforms.check/1): the verdict, the diagnosis line, the counts, the time.
+bool print_check(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "summary: cannot read " << path << "\n";
+    return false;
+  }
+  json report;
+  try {
+    report = json::parse(in);
+  } catch (const std::exception& e) {
+    std::cerr << "summary: " << path << ": " << e.what() << "\n";
+    return false;
+  }
+  int passed = 0, failed = 0, skipped = 0;
+  for (const json& check : report.at("checks")) {
+    const std::string outcome = check.at("outcome").get<std::string>();
+    outcome == "pass" ? ++passed : outcome == "not provided" ? ++skipped : ++failed;
+  }
+  std::cout << "transforms_check on our own library ("
+            << report.at("implementation").get<std::string>() << ")\n  "
+            << (report.at("passed").get<bool>() ? "CORRECT" : "WRONG") << ": " << passed
+            << " checks passed, " << failed << " failed, " << skipped << " not provided; "
+            << fixed(report.at("seconds").get<double>(), 1) << " s\n  "
+            << report.at("diagnosis").at("line").get<std::string>()
+            << "\n  replay: " << report.at("replay").get<std::string>() << "\n";
+  return true;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"Prints the whole harness's results on one screen."};
   std::string suites, differential, kill_matrix, demo;
@@ -186,6 +217,8 @@ int main(int argc, char** argv) {
   app.add_option("--differential", differential, "folder of differential report JSON files");
   app.add_option("--kill-matrix", kill_matrix, "the mutation suite's kill_matrix.json");
   app.add_option("--demo", demo, "the demo's metrics.json");
+  std::string check;
+  app.add_option("--check", check, "transforms_check's JSON report on our own library");
   CLI11_PARSE(app, argc, argv);
 
   bool ok = true;
@@ -202,6 +235,10 @@ int main(int argc, char** argv) {
   if (!demo.empty()) {
     std::cout << rule() << "\n";
     ok = print_demo(demo) && ok;
+  }
+  if (!check.empty()) {
+    std::cout << rule() << "\n";
+    ok = print_check(check) && ok;
   }
   std::cout << rule() << "\n";
   return ok ? 0 : 2;

@@ -20,6 +20,9 @@ target_compile_definitions(transforms_check PRIVATE
   TRANSFORMS_CHECK_SOURCE_CATALOG="${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json")
 transforms_set_warnings(transforms_check)
 
+add_executable(transforms::check ALIAS transforms_check)
+include(TransformsCheck)
+
 # The child that dlopens a C ABI library and serves the protocol for it.
 add_executable(transforms_check_runner src/runner.cc)
 target_link_libraries(transforms_check_runner PRIVATE transforms_check_protocol ${CMAKE_DL_LIBS})
@@ -171,3 +174,61 @@ transforms_check_expect(check_rejects_a_non_protocol_child STATUS 2 REGEX "not \
   COMMAND -- ${CMAKE_COMMAND} -E echo hello)
 transforms_check_expect(check_rejects_two_implementations STATUS 2 REGEX "exactly one implementation"
   COMMAND --lib x.so -- true)
+
+# --- installed with the package ----------------------------------------------------
+# The command and its runner (side by side: the checker starts the runner
+# next to itself, and reads the catalog from ../share/transforms/check), the
+# ABI header, and, as examples and data: the catalog, our toolkit's shim, the
+# protocol, the Python adapter and implementation. find_package(transforms)
+# then provides transforms::check and transforms_add_check().
+install(TARGETS transforms_check transforms_check_runner EXPORT transformsCheckTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT transformsCheckTargets NAMESPACE transforms:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/transforms)
+install(FILES include/transforms_check/abi.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/transforms_check)
+install(FILES ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json shim/toolkit_shim.cc PROTOCOL.md
+  python/transforms_check_adapter.py python/chapter_transforms.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/transforms/check)
+
+# --- the chapter's exercises (exercises/): the starters as the learner gets
+# them, each checked by the command its file names; the answer in test/ ------
+set(_exercises ${CMAKE_CURRENT_SOURCE_DIR}/exercises)
+function(transforms_check_add_exercise name)
+  transforms_check_add_test_library(${name} ${_exercises}/chapter_abi.cc ${ARGN})
+  target_include_directories(${name} PRIVATE ${_exercises})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/exercises)
+endfunction()
+# 1. predict-then-run: the program prints what it measured and which answer that is.
+add_executable(ex1_predict_compose_order exercises/ex1_predict_compose_order.cc)
+target_link_libraries(ex1_predict_compose_order PRIVATE transforms::transforms)
+set_target_properties(ex1_predict_compose_order PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/exercises)
+transforms_set_warnings(ex1_predict_compose_order)
+# Its gap must be the catalog's compose-order figure (the chapter's 0.091).
+file(READ ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json _catalog)
+string(JSON _entries LENGTH "${_catalog}" mutants)
+math(EXPR _last "${_entries} - 1")
+foreach(i RANGE ${_last})
+  string(JSON _id GET "${_catalog}" mutants ${i} id)
+  if(_id STREQUAL "compose-order")
+    string(JSON _compose_gap GET "${_catalog}" mutants ${i} magnitude value)
+  endif()
+endforeach()
+# string(JSON) gives the double's 17 digits (0.091200000000000003); the
+# catalog states 4 decimals, as the program prints them.
+string(REGEX MATCH "^[0-9]+\\.[0-9][0-9][0-9][0-9]" _compose_gap "${_compose_gap}")
+string(REPLACE "." "\\." _compose_gap_re "${_compose_gap}")
+add_test(NAME check_exercise1_predict COMMAND ${CMAKE_COMMAND} -DSTATUS=0
+  "-DREGEX_0=same final rotation: yes" "-DREGEX_1=same place: no \\(${_compose_gap_re} m apart" "-DREGEX_2=answer: B"
+  -P ${TRANSFORMS_CHECK_EXPECT} -- $<TARGET_FILE:ex1_predict_compose_order>)
+set_tests_properties(check_exercise1_predict PROPERTIES LABELS check TIMEOUT 60)
+# 2. bug-hunt: quat-convention until fixed.
+transforms_check_add_exercise(ex2_bughunt ${_exercises}/ex2_bughunt_quat_convention.cc)
+transforms_check_expect(check_exercise2_starter STATUS 1 REGEX "diagnosis: quat-convention \\("
+  COMMAND --lib $<TARGET_FILE:ex2_bughunt>)
+# 3. code-completion: rotate_vector against mju_rotVecQuat.
+transforms_check_add_exercise(ex3_rotate_vector ${_exercises}/ex3_complete_rotate_vector.cc)
+transforms_check_expect(check_exercise3_starter STATUS 1 REGEX "FAIL rotate_vector.mju \\[mju_rotVecQuat\\]"
+  COMMAND --lib $<TARGET_FILE:ex3_rotate_vector> --only rotate_vector)
+# The answer to both, checked through the user-facing transforms_add_check().
+transforms_check_add_exercise(exercise_answer ${CMAKE_CURRENT_SOURCE_DIR}/test/rotate_vector_answer.cc)
+transforms_add_check(check_exercise_answer TARGET exercise_answer)
+set_tests_properties(check_exercise_answer PROPERTIES LABELS check)

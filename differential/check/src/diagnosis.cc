@@ -105,7 +105,13 @@ std::vector<CatalogEntry> load_catalog(const std::string& path) {
     if (!m.contains("check_signature")) continue;
     CatalogEntry entry;
     entry.id = m.at("id").get<std::string>();
-    if (m.contains("bug")) entry.bug = m.at("bug").get<std::string>();
+    // A chapter entry's words for the bug (chapter_bug) fit any implementation;
+    // its `bug` describes where the mutant put it in our toolkit.
+    if (m.contains("chapter_bug")) {
+      entry.bug = m.at("chapter_bug").get<std::string>();
+    } else if (m.contains("bug")) {
+      entry.bug = m.at("bug").get<std::string>();
+    }
     const std::string where = path + ": entry " + entry.id + ", check_signature";
     const auto& signature = m.at("check_signature");
     if (signature.is_array()) {
@@ -180,9 +186,11 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
       // Matched through the component-order probe: say which functions it explains.
       std::string names;
       for (const auto& [function, order] : probe) names += (names.empty() ? "" : ", ") + function;
-      d.line += " (" + names + " agree with MuJoCo once fed their quaternions as " + probe.begin()->second;
+      d.line += " (" + names + " agree with MuJoCo once fed their quaternions as " +
+                probe.begin()->second;
       const auto figure = scene.find("quat_convention");
-      if (figure != scene.end()) d.line += "; " + fixed4(figure->second) + " m on the chapter's scene";
+      if (figure != scene.end())
+        d.line += "; " + fixed4(figure->second) + " m on the chapter's scene";
       d.line += ")";
     }
   }

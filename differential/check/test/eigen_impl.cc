@@ -47,27 +47,33 @@ void tc_quat_to_matrix(double res[9], const double q[4]) {
   Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rows(res);
   rows = from_wxyz(q).toRotationMatrix();
 }
-void tc_rotate_vector(double res[3], const double q[4], const double v[3]) { put(from_wxyz(q) * vec(v), res); }
-void tc_frame_compose(double res_pos[3], double res_quat[4], const double pos_ab[3], const double quat_ab[4],
-                      const double pos_bc[3], const double quat_bc[4]) {
+void tc_rotate_vector(double res[3], const double q[4], const double v[3]) {
+  put(from_wxyz(q) * vec(v), res);
+}
+void tc_frame_compose(double res_pos[3], double res_quat[4], const double pos_ab[3],
+                      const double quat_ab[4], const double pos_bc[3], const double quat_bc[4]) {
   // Rotations compose as quaternions (no round trip through a matrix).
   const Eigen::Quaterniond q_ab = from_wxyz(quat_ab);
   put(q_ab * vec(pos_bc) + vec(pos_ab), res_pos);
   to_wxyz(q_ab * from_wxyz(quat_bc), res_quat);
 }
-void tc_frame_inverse(double res_pos[3], double res_quat[4], const double pos[3], const double quat[4]) {
+void tc_frame_inverse(double res_pos[3], double res_quat[4], const double pos[3],
+                      const double quat[4]) {
   const Eigen::Quaterniond inverse = from_wxyz(quat).conjugate();
   put(-(inverse * vec(pos)), res_pos);
   to_wxyz(inverse, res_quat);
 }
-void tc_frame_transform_point(double res[3], const double pos[3], const double quat[4], const double point[3]) {
+void tc_frame_transform_point(double res[3], const double pos[3], const double quat[4],
+                              const double point[3]) {
   put(pose(pos, quat) * vec(point), res);
 }
 void tc_frame_inverse_transform_point(double res[3], const double pos[3], const double quat[4],
                                       const double point[3]) {
   put(pose(pos, quat).inverse(Eigen::Isometry) * vec(point), res);
 }
-void tc_quat_normalize(double res[4], const double q[4]) { to_wxyz(from_wxyz(q).normalized(), res); }
+void tc_quat_normalize(double res[4], const double q[4]) {
+  to_wxyz(from_wxyz(q).normalized(), res);
+}
 void tc_axis_angle_to_quat(double res[4], const double axis[3], double angle) {
   to_wxyz(Eigen::Quaterniond(Eigen::AngleAxisd(angle, vec(axis))), res);
 }

@@ -19,8 +19,7 @@ extern "C" void tc_rotate_vector(double res[3], const double q[4], const double 
   if (v[2] != 0.0) std::raise(SIGSEGV);  // on the first sample with a z component
 #elif MISBEHAVE == MISBEHAVE_HANG
   if (v[2] != 0.0) {
-    for (volatile bool forever = true; forever;) {
-    }
+    for (volatile bool forever = true; forever;) {}
   }
 #elif MISBEHAVE == MISBEHAVE_NAN
   if (v[2] != 0.0) {
@@ -28,8 +27,8 @@ extern "C" void tc_rotate_vector(double res[3], const double q[4], const double 
     return;
   }
 #endif
-  const transforms::Vec3 r =
-      transforms::rotate_vector_fast(transforms::Quaternion{q[0], q[1], q[2], q[3]}, {v[0], v[1], v[2]});
+  const transforms::Vec3 r = transforms::rotate_vector_fast(
+      transforms::Quaternion{q[0], q[1], q[2], q[3]}, {v[0], v[1], v[2]});
   res[0] = r.x;
   res[1] = r.y;
   res[2] = r.z;

@@ -46,18 +46,20 @@ void tc_quat_to_matrix(double res[9], const double q[4]) {
   for (int i = 0; i < 9; ++i) res[i] = m[i];
 }
 void tc_rotate_vector(double res[3], const double q[4], const double v[3]) { rotate(res, q, v); }
-void tc_frame_compose(double res_pos[3], double res_quat[4], const double pos_ab[3], const double quat_ab[4],
-                      const double pos_bc[3], const double quat_bc[4]) {
+void tc_frame_compose(double res_pos[3], double res_quat[4], const double pos_ab[3],
+                      const double quat_ab[4], const double pos_bc[3], const double quat_bc[4]) {
   rotate(res_pos, quat_ab, pos_bc);
   for (int i = 0; i < 3; ++i) res_pos[i] += pos_ab[i];
   multiply(res_quat, quat_ab, quat_bc);
 }
-void tc_frame_inverse(double res_pos[3], double res_quat[4], const double pos[3], const double quat[4]) {
+void tc_frame_inverse(double res_pos[3], double res_quat[4], const double pos[3],
+                      const double quat[4]) {
   conjugate(res_quat, quat);
   rotate(res_pos, res_quat, pos);
   for (int i = 0; i < 3; ++i) res_pos[i] = -res_pos[i];
 }
-void tc_frame_transform_point(double res[3], const double pos[3], const double quat[4], const double point[3]) {
+void tc_frame_transform_point(double res[3], const double pos[3], const double quat[4],
+                              const double point[3]) {
   rotate(res, quat, point);
   for (int i = 0; i < 3; ++i) res[i] += pos[i];
 }
