@@ -59,6 +59,6 @@ for config in Release Debug; do
       echo "consumer.sh: transforms_add_check's test did not pass on the installed toolkit" >&2
       exit 1
     fi
-    echo "consumer: transforms_add_check ran the installed transforms_check: $(grep -m1 '^diagnosis' "$scratch/check.log" || true)"
+    echo "consumer: transforms_add_check ran the installed transforms_check: $(grep -m1 -o 'diagnosis: .*' "$scratch/check.log" || true)"
   fi
 done

@@ -181,6 +181,9 @@ transforms_check_expect(check_rejects_two_implementations STATUS 2 REGEX "exactl
 # ABI header, and, as examples and data: the catalog, our toolkit's shim, the
 # protocol, the Python adapter and implementation. find_package(transforms)
 # then provides transforms::check and transforms_add_check().
+include(GNUInstallDirs)
+set_target_properties(transforms_check PROPERTIES EXPORT_NAME check)
+set_target_properties(transforms_check_runner PROPERTIES EXPORT_NAME check_runner)
 install(TARGETS transforms_check transforms_check_runner EXPORT transformsCheckTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT transformsCheckTargets NAMESPACE transforms:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/transforms)
