@@ -15,88 +15,95 @@
 
 namespace transforms::diff::fixed {
 
-/// qa = each fixed rotation.
-inline void rotations(std::vector<Sample>& cases) {
-  for (const Quaternion& q : FixedCases::rotations()) {
+/// One case per element of `values`, in order: put(case, value) sets its fields.
+template <class T, class Put>
+void each(std::vector<Sample>& cases, const std::vector<T>& values, Put put) {
+  for (const T& value : values) {
     Sample s;
-    s.qa = q;
+    put(s, value);
     cases.push_back(s);
   }
+}
+
+/// One case per ordered pair (a, b), a in the outer loop: put(case, a, b).
+template <class A, class B, class Put>
+void every_pair(std::vector<Sample>& cases, const std::vector<A>& as, const std::vector<B>& bs,
+                Put put) {
+  for (const A& a : as) {
+    for (const B& b : bs) {
+      Sample s;
+      put(s, a, b);
+      cases.push_back(s);
+    }
+  }
+}
+
+/// qa = each fixed rotation.
+inline void rotations(std::vector<Sample>& cases) {
+  each(cases, FixedCases::rotations(), [](Sample& s, const Quaternion& q) { s.qa = q; });
 }
 
 /// (qa, qb) = every ordered pair of fixed rotations.
 inline void rotation_pairs(std::vector<Sample>& cases) {
-  for (const Quaternion& a : FixedCases::rotations()) {
-    for (const Quaternion& b : FixedCases::rotations()) {
-      Sample s;
-      s.qa = a;
-      s.qb = b;
-      cases.push_back(s);
-    }
-  }
+  every_pair(cases, FixedCases::rotations(), FixedCases::rotations(),
+             [](Sample& s, const Quaternion& a, const Quaternion& b) {
+               s.qa = a;
+               s.qb = b;
+             });
 }
 
 /// (qa, va) = every fixed rotation with every fixed vector.
 inline void rotations_with_vectors(std::vector<Sample>& cases) {
-  for (const Quaternion& q : FixedCases::rotations()) {
-    for (const Vec3& v : FixedCases::vectors()) {
-      Sample s;
-      s.qa = q;
-      s.va = v;
-      cases.push_back(s);
-    }
-  }
+  every_pair(cases, FixedCases::rotations(), FixedCases::vectors(),
+             [](Sample& s, const Quaternion& q, const Vec3& v) {
+               s.qa = q;
+               s.va = v;
+             });
 }
 
 /// va = each fixed vector.
 inline void vectors(std::vector<Sample>& cases) {
-  for (const Vec3& v : FixedCases::vectors()) {
-    Sample s;
-    s.va = v;
-    cases.push_back(s);
-  }
+  each(cases, FixedCases::vectors(), [](Sample& s, const Vec3& v) { s.va = v; });
 }
 
 /// (va, vb) = every ordered pair of fixed vectors.
 inline void vector_pairs(std::vector<Sample>& cases) {
-  for (const Vec3& a : FixedCases::vectors()) {
-    for (const Vec3& b : FixedCases::vectors()) {
-      Sample s;
-      s.va = a;
-      s.vb = b;
-      cases.push_back(s);
-    }
-  }
+  every_pair(cases, FixedCases::vectors(), FixedCases::vectors(),
+             [](Sample& s, const Vec3& a, const Vec3& b) {
+               s.va = a;
+               s.vb = b;
+             });
 }
 
 /// (va = axis, s = angle) = every fixed axis at every fixed angle.
 inline void axis_angles(std::vector<Sample>& cases) {
-  for (const Vec3& a : FixedCases::axes()) {
-    for (const double angle : FixedCases::angles()) {
-      Sample s;
-      s.va = a;
-      s.s = angle;
-      cases.push_back(s);
-    }
-  }
+  every_pair(cases, FixedCases::axes(), FixedCases::angles(),
+             [](Sample& s, const Vec3& axis, double angle) {
+               s.va = axis;
+               s.s = angle;
+             });
+}
+
+/// (qa, s = dt) = every fixed rotation with every fixed time step.
+inline void rotations_with_time_steps(std::vector<Sample>& cases) {
+  every_pair(cases, FixedCases::rotations(), FixedCases::time_steps(),
+             [](Sample& s, const Quaternion& q, double dt) {
+               s.qa = q;
+               s.s = dt;
+             });
 }
 
 /// Frames (qa, va) and (qb, vb): every pair of fixed rotations, the
 /// translations cycling through the fixed vectors; vc a point likewise.
 inline void frame_pairs(std::vector<Sample>& cases) {
+  const std::size_t first = cases.size();
+  rotation_pairs(cases);
   const auto& vectors = FixedCases::vectors();
-  std::size_t k = 0;
-  for (const Quaternion& a : FixedCases::rotations()) {
-    for (const Quaternion& b : FixedCases::rotations()) {
-      Sample s;
-      s.qa = a;
-      s.qb = b;
-      s.va = vectors[k % vectors.size()];
-      s.vb = vectors[(k / vectors.size() + 3 * k + 1) % vectors.size()];
-      s.vc = vectors[(7 * k + 2) % vectors.size()];
-      ++k;
-      cases.push_back(s);
-    }
+  for (std::size_t k = 0; first + k < cases.size(); ++k) {
+    Sample& s = cases[first + k];
+    s.va = vectors[k % vectors.size()];
+    s.vb = vectors[(k / vectors.size() + 3 * k + 1) % vectors.size()];
+    s.vc = vectors[(7 * k + 2) % vectors.size()];
   }
 }
 

@@ -45,15 +45,12 @@ constexpr Bound kRoundTripBound{.absolute = kRoundTripRelative * 1.0,
                                 .tiny_scale = 1.0};
 
 void fixed_frames_with_points(std::vector<Sample>& cases) {
+  const std::size_t first = cases.size();
+  fixed::rotations_with_vectors(cases);
   const auto& vectors = FixedCases::vectors();
-  for (const Quaternion& q : FixedCases::rotations()) {
-    for (std::size_t i = 0; i < vectors.size(); ++i) {
-      Sample s;
-      s.qa = q;
-      s.va = vectors[i];
-      s.vc = vectors[(i * 5 + 3) % vectors.size()];
-      cases.push_back(s);
-    }
+  for (std::size_t k = 0; first + k < cases.size(); ++k) {
+    const std::size_t i = k % vectors.size();  // the translation's index
+    cases[first + k].vc = vectors[(i * 5 + 3) % vectors.size()];
   }
 }
 

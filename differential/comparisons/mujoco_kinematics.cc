@@ -15,17 +15,6 @@ namespace {
 
 namespace mj = transforms::mujoco;
 
-void fixed_rotations_with_time_steps(std::vector<Sample>& cases) {
-  for (const Quaternion& q : FixedCases::rotations()) {
-    for (const double dt : FixedCases::time_steps()) {
-      Sample s;
-      s.qa = q;
-      s.s = dt;
-      cases.push_back(s);
-    }
-  }
-}
-
 void fixed_integrations(std::vector<Sample>& cases) {
   for (const Quaternion& q : FixedCases::rotations()) {
     for (const Vec3& v : FixedCases::vectors()) {
@@ -94,7 +83,7 @@ void agreeing_velocity(Sample& x) {
 }
 
 void agreeing_fixed_rotations_with_time_steps(std::vector<Sample>& cases) {
-  fixed_rotations_with_time_steps(cases);
+  fixed::rotations_with_time_steps(cases);
   for (Sample& x : cases) agreeing_rotation(x);
 }
 

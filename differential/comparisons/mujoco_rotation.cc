@@ -33,25 +33,19 @@ void draw_matrix_and_vector(Sampler& s, Sample& x) {
 }
 
 void fixed_matrices_and_vectors(std::vector<Sample>& cases) {
-  for (const Quaternion& q : FixedCases::rotations()) {
-    for (const Vec3& v : FixedCases::vectors()) {
-      Sample s;
-      s.m = own::matrix_of(q);
-      s.va = v;
-      cases.push_back(s);
-    }
-  }
+  fixed::every_pair(cases, FixedCases::rotations(), FixedCases::vectors(),
+                    [](Sample& s, const Quaternion& q, const Vec3& v) {
+                      s.m = own::matrix_of(q);
+                      s.va = v;
+                    });
 }
 
 // The fixed rotations as matrices, and every signed permutation matrix with
 // determinant +1 (the 24 rotations of the cube: each Shepperd branch, and the
 // ties between diagonal entries that pick between branches).
 void fixed_rotation_matrices(std::vector<Sample>& cases) {
-  for (const Quaternion& q : FixedCases::rotations()) {
-    Sample s;
-    s.m = own::matrix_of(q);
-    cases.push_back(s);
-  }
+  fixed::each(cases, FixedCases::rotations(),
+              [](Sample& s, const Quaternion& q) { s.m = own::matrix_of(q); });
   static constexpr std::array<std::array<int, 3>, 6> kPermutations{
       {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
   for (std::size_t p = 0; p < kPermutations.size(); ++p) {
@@ -71,20 +65,14 @@ void fixed_rotation_matrices(std::vector<Sample>& cases) {
 
 void fixed_directions(std::vector<Sample>& cases) {
   fixed::vectors(cases);
-  for (const Vec3& v : {Vec3{0, 0, 1}, Vec3{0, 0, -1}, Vec3{0, 0, -1e-20}, Vec3{1e-17, 0, -1},
-                        Vec3{0, 1e-16, 1}, Vec3{1e-300, 1e-300, 1e-300}}) {
-    Sample s;
-    s.va = v;
-    cases.push_back(s);
-  }
+  const std::vector<Vec3> near_z = {Vec3{0, 0, 1},      Vec3{0, 0, -1},
+                                    Vec3{0, 0, -1e-20}, Vec3{1e-17, 0, -1},
+                                    Vec3{0, 1e-16, 1},  Vec3{1e-300, 1e-300, 1e-300}};
+  fixed::each(cases, near_z, [](Sample& s, const Vec3& v) { s.va = v; });
 }
 
 void fixed_yaws(std::vector<Sample>& cases) {
-  for (const double angle : FixedCases::angles()) {
-    Sample s;
-    s.s = angle;
-    cases.push_back(s);
-  }
+  fixed::each(cases, FixedCases::angles(), [](Sample& s, double angle) { s.s = angle; });
 }
 
 constexpr Inputs kMatrixAndVector{.fields = {.va = "v", .m = "R"},
