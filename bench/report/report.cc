@@ -353,7 +353,8 @@ std::string answers_table(const BenchmarkRun& run) {
 
 // --- the Markdown table --------------------------------------------------------------
 
-std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
+// The build, the machine and the run.
+std::string run_header(const BenchmarkRun& run, const std::string& label) {
   std::string md;
   md += "### Build: " + label + "\n\n";
   md += "- flags: `" + context_line(run, "transforms_cxx_flags") +
@@ -366,15 +367,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
         (run.repetitions == 1 ? " repetition" : " repetitions") +
         " (medians; cv = spread across them), seed " + context_line(run, "seed") +
         ", CPU affinity " + context_line(run, "cpus_allowed") + "\n\n";
+  return md;
+}
 
-  md += answers_table(run) + "\n";
-  if (!twins(run).empty()) {
-    md += "#### Every scalar function with an `mju_*` twin, per call\n\n";
-    md +=
-        "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
-        "library, MuJoCo's from `libmujoco`.\n\n";
-    md += twins_table(run) + "\n";
-  }
+// One quaternion per vector: the stream of (rotation, vector) pairs.
+std::string pairs_section(const BenchmarkRun& run) {
+  std::string md;
   md += "#### One quaternion per vector: a stream of different (rotation, vector) pairs\n\n";
   md += "256 pairs stay in L1, 4096 in L2.\n\n";
   md +=
@@ -391,7 +389,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
          " | ", mega(lookup(run, long_stream)), " | ",
          times(ratio(run, long_stream, "BM_MjuRotVecQuat/4096")), " |\n"});
   }
+  return md;
+}
 
+// One rotation, N = 256 vectors.
+std::string one_rotation_section(const BenchmarkRun& run) {
+  std::string md;
   md += "\n#### One rotation, N = 256 vectors\n\n";
   md += "| path | G vectors/s | cv | × Eigen `R * V` | × plain SoA loop |\n|---|--:|--:|--:|--:|\n";
   for (const Described& row : kSweepRows) {
@@ -401,7 +404,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
           cv_of(run, name) + " | " + times(ratio(run, name, "BM_EigenMatrixProduct/256")) + " | " +
           times(ratio(run, name, "BM_PlainSoaLoop/256")) + " |\n";
   }
+  return md;
+}
 
+// The crossovers: from which N the matrix, built once, wins.
+std::string crossover_section(const BenchmarkRun& run) {
+  std::string md;
   md += "\n#### Crossover: from which N the matrix, built once, beats the sandwich per vector\n\n";
   md +=
       "Crossover: the first N where the matrix is at least as fast and stays so at the next two "
@@ -424,7 +432,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   }
   md += "\nThe library's `kMatrixCrossover` (kAuto's switch) is " +
         std::to_string(kMatrixCrossover) + ".\n";
+  return md;
+}
 
+// Struct of arrays against array of Vec3.
+std::string layout_section(const BenchmarkRun& run) {
+  std::string md;
   md += "\n#### Layout: struct of arrays ÷ array of Vec3 (same function, same run)\n\n";
   md += "| N | `rotate_vectors` kAuto | kSandwich | kMatrix |\n|--:|--:|--:|--:|\n";
   for (const char* n : {"1", "16", "256", "4096", "65536"}) {
@@ -440,7 +453,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
            times(ratio(run, "BM_RotatePairsSoa/256", "BM_RotatePairsAos/256")),
            " | | |\n| 4096 pairs | `rotate_pairs`: ",
            times(ratio(run, "BM_RotatePairsSoa/4096", "BM_RotatePairsAos/4096")), " | | |\n"});
+  return md;
+}
 
+// Each batch kernel forced.
+std::string kernels_section(const BenchmarkRun& run) {
+  std::string md;
   md += "\n#### Batch kernels, each forced (`set_batch_kernel`), same run\n\n";
   md +=
       "| kernel | `rotate_pairs` SoA, 256: M pairs/s | × `mju_rotVecQuat` | 4096: × "
@@ -457,7 +475,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
              giga(lookup(run, one)), " | ", times(ratio(run, one, "BM_EigenMatrixProduct/256")),
              " | ", times(ratio(run, one, "BM_PlainSoaLoopNative/256")), " |\n"});
   }
+  return md;
+}
 
+// Issue 13's goals, from this run.
+std::string goals_section(const BenchmarkRun& run) {
+  std::string md;
   md += "\n#### Goals (issue 13), ratios from this run\n\n";
   md += "Batch kernel chosen at run time: " + context_line(run, "batch_kernel") + ".\n\n";
   md += "| goal | ours (fastest) | reference | ratio | verdict |\n|---|---|---|--:|---|\n";
@@ -469,7 +492,12 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
     md += "| " + g.description + " | " + g.ours + " | " + g.reference + " | " + times(g.ratio) +
           " | " + verdict + " |\n";
   }
+  return md;
+}
 
+// The whole sweep, every N.
+std::string sweep_section(const BenchmarkRun& run) {
+  std::string md;
   md += "\n#### The whole sweep, G vectors/s\n\n| benchmark |";
   std::vector<std::int64_t> axis;  // every N measured by any row
   for (const Described& row : kSweepRows) {
@@ -491,6 +519,27 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
     for (std::int64_t n : axis) add(md, {" ", giga(s.at(n)), " |"});
     md += "\n";
   }
+  return md;
+}
+
+std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
+  std::string md;
+  md += run_header(run, label);
+  md += answers_table(run) + "\n";
+  if (!twins(run).empty()) {
+    md += "#### Every scalar function with an `mju_*` twin, per call\n\n";
+    md +=
+        "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
+        "library, MuJoCo's from `libmujoco`.\n\n";
+    md += twins_table(run) + "\n";
+  }
+  md += pairs_section(run);
+  md += one_rotation_section(run);
+  md += crossover_section(run);
+  md += layout_section(run);
+  md += kernels_section(run);
+  md += goals_section(run);
+  md += sweep_section(run);
   return md;
 }
 
