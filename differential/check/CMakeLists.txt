@@ -105,8 +105,9 @@ function(transforms_check_add_mutant_shims)
     string(JSON id GET "${document}" mutants ${i} id)
     string(JSON file GET "${document}" mutants ${i} file)
     string(JSON diagnosed_as GET "${document}" mutants ${i} diagnosed_as)
+    # (500 samples: a diagnosis needs the pattern, not the default run's depth.)
     transforms_check_expect(check_${id} STATUS 1 REGEX "diagnosis: ${diagnosed_as}( |\n|$)"
-      COMMAND -- ${TRANSFORMS_CHECK_PYTHON_ADAPTER} ${CMAKE_CURRENT_BINARY_DIR}/${id}/${file})
+      COMMAND --samples 500 -- ${TRANSFORMS_CHECK_PYTHON_ADAPTER} ${CMAKE_CURRENT_BINARY_DIR}/${id}/${file})
   endforeach()
   add_test(NAME check_mutant_shims_build
     COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target transforms_check_mutant_shims

@@ -25,6 +25,9 @@ Child::Child(const std::vector<std::string>& argv) {
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    // Its own process group: stopping it stops whatever it started too (a
+    // shell wrapper's interpreter, say).
+    setpgid(0, 0);
     dup2(in[0], 0);
     dup2(out[1], 1);
     dup2(err[1], 2);
@@ -37,6 +40,7 @@ Child::Child(const std::vector<std::string>& argv) {
     (void)!write(2, message.data(), message.size());
     _exit(127);
   }
+  setpgid(pid_, pid_);  // also from here, so kill() finds the group whichever runs first
   close(in[0]);
   close(out[1]);
   close(err[1]);
@@ -102,6 +106,7 @@ void Child::reap(bool wait) {
 
 void Child::kill() {
   if (pid_ > 0 && !reaped_) {
+    ::kill(-pid_, SIGKILL);
     ::kill(pid_, SIGKILL);
     reap(true);
   }
