@@ -134,7 +134,7 @@ transforms_check_expect(check_eigen_implementation STATUS 0 REGEX "diagnosis: co
 # [x, y, z, w] stored consistently everywhere: quat-convention.
 transforms_check_add_test_library(transforms_check_xyzw_impl test/xyzw_impl.cc)
 transforms_check_expect(check_xyzw_implementation STATUS 1
-  REGEX "diagnosis: quat-convention \\(.*once fed their quaternions as \\[x, y, z, w\\]"
+  REGEX "diagnosis: quat-convention \\(.*once fed its quaternions as \\[x, y, z, w\\]"
   COMMAND --lib $<TARGET_FILE:transforms_check_xyzw_impl>)
 # Crashing, hanging, NaN-returning: reported, exit 1, the checker survives.
 foreach(mode IN ITEMS crash:MISBEHAVE_CRASH:crashed hang:MISBEHAVE_HANG:timed\ out nan:MISBEHAVE_NAN:non-finite)
@@ -236,3 +236,9 @@ transforms_check_expect(check_exercise3_starter STATUS 1 REGEX "FAIL rotate_vect
 transforms_check_add_exercise(exercise_answer ${CMAKE_CURRENT_SOURCE_DIR}/test/rotate_vector_answer.cc)
 transforms_add_check(check_exercise_answer TARGET exercise_answer)
 set_tests_properties(check_exercise_answer PROPERTIES LABELS check)
+# The two exercises in Python too (the protocol makes it one command each);
+# their answer is chapter_transforms.py's rotate_vector (check_python_implementation).
+transforms_check_expect(check_exercise2_python_starter STATUS 1 REGEX "diagnosis: quat-convention \\("
+  COMMAND --only rotate_vector -- ${TRANSFORMS_CHECK_PYTHON_ADAPTER} ${_exercises}/ex2_bughunt_quat_convention.py)
+transforms_check_expect(check_exercise3_python_starter STATUS 1 REGEX "FAIL rotate_vector.mju \\[mju_rotVecQuat\\]"
+  COMMAND --only rotate_vector -- ${TRANSFORMS_CHECK_PYTHON_ADAPTER} ${_exercises}/ex3_complete_rotate_vector.py)

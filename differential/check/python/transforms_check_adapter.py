@@ -55,18 +55,16 @@ def load(path):
 
 def functions_of(m):
     """The ABI functions the module provides, each taking the split inputs."""
-    Frame = m.Frame
-    table = {
-        "quat_multiply": lambda a, b: m.quat_multiply(a, b),
-        "quat_conjugate": lambda q: m.quat_conjugate(q),
-        "quat_to_matrix": lambda q: np.asarray(m.quat_to_matrix(q)).reshape(9),
-        "rotate_vector": lambda q, v: m.rotate_vector(q, v),
-        "frame_compose": lambda pa, qa, pb, qb: pose(Frame(qa, pa).compose(Frame(qb, pb))),
-        "frame_inverse": lambda p, q: pose(Frame(q, p).inverse()),
-        "frame_transform_point": lambda p, q, v: Frame(q, p).transform_point(v),
-    }
-    if hasattr(Frame, "inverse_transform_point"):
-        table["frame_inverse_transform_point"] = lambda p, q, v: Frame(q, p).inverse_transform_point(v)
+    table = {}
+    if hasattr(m, "quat_to_matrix"):
+        table["quat_to_matrix"] = lambda q: np.asarray(m.quat_to_matrix(q)).reshape(9)
+    Frame = getattr(m, "Frame", None)
+    if Frame is not None:
+        table["frame_compose"] = lambda pa, qa, pb, qb: pose(Frame(qa, pa).compose(Frame(qb, pb)))
+        table["frame_inverse"] = lambda p, q: pose(Frame(q, p).inverse())
+        table["frame_transform_point"] = lambda p, q, v: Frame(q, p).transform_point(v)
+        if hasattr(Frame, "inverse_transform_point"):
+            table["frame_inverse_transform_point"] = lambda p, q, v: Frame(q, p).inverse_transform_point(v)
     for name in SHAPES:
         if name not in table and callable(getattr(m, name, None)):
             table[name] = getattr(m, name)

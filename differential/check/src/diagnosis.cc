@@ -186,8 +186,8 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
       // Matched through the component-order probe: say which functions it explains.
       std::string names;
       for (const auto& [function, order] : probe) names += (names.empty() ? "" : ", ") + function;
-      d.line += " (" + names + " agree with MuJoCo once fed their quaternions as " +
-                probe.begin()->second;
+      d.line += " (" + names + (probe.size() == 1 ? " agrees" : " agree") +
+                " with MuJoCo once fed its quaternions as " + probe.begin()->second;
       const auto figure = scene.find("quat_convention");
       if (figure != scene.end())
         d.line += "; " + fixed4(figure->second) + " m on the chapter's scene";

@@ -7,6 +7,7 @@
 // Exit status: 0 correct, 1 wrong (a check failed, crashed or hung), 2 bad
 // invocation, or an implementation that could not be loaded or run.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -172,10 +173,11 @@ int main(int argc, char** argv) {
       return 2;
     }
     run.checks = transforms::check::run_checks(impl, run.options);
-    if (only.empty()) {
-      run.scene = transforms::check::measure_scene(impl);
-      run.probe = transforms::check::probe_component_order(impl, run.options.seed);
-    }
+    const auto selected = [&only](std::string_view name) {
+      return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+    };
+    run.scene = transforms::check::measure_scene(impl, selected);
+    run.probe = transforms::check::probe_component_order(impl, run.options.seed, selected);
     run.calls = impl.calls();
     run.samples_sent = impl.samples();
     impl.quit();

@@ -24,7 +24,11 @@ double max_diff(const double* a, const double* b, int n) {
 }
 
 // One sample of `name`; nullopt if it could not be computed.
-std::optional<Numbers> one(Implementation& impl, std::string_view name, const Numbers& in) {
+using Selected = std::function<bool(std::string_view)>;
+
+std::optional<Numbers> one(Implementation& impl, const Selected& selected, std::string_view name,
+                           const Numbers& in) {
+  if (!selected(name)) return std::nullopt;
   const FunctionSpec& f = *find_function(name);
   const CallResult call = impl.call(f, in, 1);
   if (call.kind != CallResult::Kind::kOk) return std::nullopt;
@@ -33,7 +37,7 @@ std::optional<Numbers> one(Implementation& impl, std::string_view name, const Nu
 
 }  // namespace
 
-std::map<std::string, double> measure_scene(Implementation& impl) {
+std::map<std::string, double> measure_scene(Implementation& impl, const Selected& selected) {
   const reference::ChapterScene scene = reference::chapter_scene();
   std::map<std::string, double> figures;
   Numbers tee;  // world_from_tee as (pos, quat)
@@ -46,7 +50,7 @@ std::map<std::string, double> measure_scene(Implementation& impl) {
   put(in, scene.tee_long_axis_tee);
   double truth[4], pusher_tee[3];
   mju_rotVecQuat(truth, in.data() + 4, in.data());
-  if (const auto got = one(impl, "rotate_vector", in))
+  if (const auto got = one(impl, selected, "rotate_vector", in))
     figures["quat_convention"] = max_diff(got->data(), truth, 3);
 
   // The pusher in the tee frame, by MuJoCo (the truth the other two use).
@@ -60,24 +64,25 @@ std::map<std::string, double> measure_scene(Implementation& impl) {
   put(compose_in, scene.tee_from_pusher);
   double composed[7];
   oracle(*find_function("frame_compose"), compose_in.data(), composed);
-  if (const auto got = one(impl, "frame_compose", compose_in)) {
+  if (const auto got = one(impl, selected, "frame_compose", compose_in)) {
     figures["compose_order"] = max_diff(got->data(), composed, 3);
   }
 
   // #3: the pusher read in the tee frame.
-  std::optional<Numbers> got = one(impl, "frame_inverse_transform_point", pusher_in);
+  std::optional<Numbers> got = one(impl, selected, "frame_inverse_transform_point", pusher_in);
   if (!got) {
-    if (const auto inverse = one(impl, "frame_inverse", tee)) {
+    if (const auto inverse = one(impl, selected, "frame_inverse", tee)) {
       Numbers through = *inverse;
       put(through, scene.pusher_world);
-      got = one(impl, "frame_transform_point", through);
+      got = one(impl, selected, "frame_transform_point", through);
     }
   }
   if (got) figures["point_vs_frame"] = max_diff(got->data(), pusher_tee, 3);
   return figures;
 }
 
-std::map<std::string, std::string> probe_component_order(Implementation& impl, std::uint64_t seed) {
+std::map<std::string, std::string> probe_component_order(Implementation& impl, std::uint64_t seed,
+                                                         const Selected& selected) {
   constexpr int kProbeSamples = 64;
   // Every failure is well above this; agreement to rounding is well below.
   constexpr double kAgrees = 1e-9;
@@ -86,7 +91,8 @@ std::map<std::string, std::string> probe_component_order(Implementation& impl, s
   for (const FunctionSpec& f : all_functions()) {
     bool has_quat = false;
     for (const Argument& a : f.input_args()) has_quat |= a.shape == Shape::kQuat;
-    if (!has_quat || !impl.provides(f.name) || f.name == "normalize3_checked") continue;
+    if (!has_quat || !impl.provides(f.name) || !selected(f.name) || f.name == "normalize3_checked")
+      continue;
     Numbers inputs;
     for (int i = 0; i < kProbeSamples; ++i) {
       diff::Sampler s(seed, diff::stream_id("check/probe/" + std::string(f.name)),

@@ -4,6 +4,7 @@
 // state (mutants/catalog/mutation.json, magnitude.measurement).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 
@@ -16,12 +17,16 @@ namespace transforms::check {
 /// "point_vs_frame": the pusher expressed in the tee frame, max-abs error
 /// (inverse_transform_point if provided, else inverse then transform_point).
 /// A measurement the implementation could not answer is absent.
-std::map<std::string, double> measure_scene(Implementation& impl);
+/// Only the functions `selected` admits are called.
+std::map<std::string, double> measure_scene(Implementation& impl,
+                                            const std::function<bool(std::string_view)>& selected);
 
 /// Component-order probe: the functions that disagree with MuJoCo as given
 /// but agree once their quaternion arguments are fed cyclically shifted (and
 /// their quaternion answers read back shifted), with the order that makes
 /// them agree, e.g. {"rotate_vector", "[x, y, z, w]"}.
-std::map<std::string, std::string> probe_component_order(Implementation& impl, std::uint64_t seed);
+std::map<std::string, std::string> probe_component_order(
+    Implementation& impl, std::uint64_t seed,
+    const std::function<bool(std::string_view)>& selected);
 
 }  // namespace transforms::check
