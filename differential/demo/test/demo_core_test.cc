@@ -189,8 +189,7 @@ TEST(CreatedDirectories, ConcurrentCreatesOfOneNewPathAllSucceed) {
     std::vector<std::thread> threads;
     for (int i = 0; i < kThreads; ++i) {
       threads.emplace_back([&] {
-        while (!go.load()) {
-        }
+        while (!go.load()) {}
         CreatedDirectories created;
         if (created.create(out)) ++failed;
       });
@@ -203,18 +202,29 @@ TEST(CreatedDirectories, ConcurrentCreatesOfOneNewPathAllSucceed) {
   EXPECT_EQ(failures, 0) << "of " << kThreads * kRounds << " concurrent creations";
 }
 
+// metrics.json and transforms.svg, each "new\n", staged in `dir` (an empty
+// list, and a test failure, if either cannot be).
+std::vector<StagedFile> stage_both(const fs::path& dir) {
+  std::vector<StagedFile> staged;
+  for (const char* name : {"metrics.json", "transforms.svg"}) {
+    auto one = StagedFile::stage(dir, name, "new\n");
+    if (!std::holds_alternative<StagedFile>(one)) {
+      ADD_FAILURE() << "cannot stage " << name;
+      return {};
+    }
+    staged.push_back(std::move(std::get<StagedFile>(one)));
+  }
+  return staged;
+}
+
 // Issue 15 C3: the second rename fails (its name is a directory), so the
 // first file, already renamed, is put back: together or not at all.
 TEST(CommittedFiles, ASecondFailedRenameUndoesTheFirst) {
   ScratchDirectory scratch;
   { std::ofstream(scratch.path() / "metrics.json") << "old\n"; }
   fs::create_directory(scratch.path() / "transforms.svg");
-  std::vector<StagedFile> staged;
-  for (const char* name : {"metrics.json", "transforms.svg"}) {
-    auto one = StagedFile::stage(scratch.path(), name, "new\n");
-    ASSERT_TRUE(std::holds_alternative<StagedFile>(one));
-    staged.push_back(std::move(std::get<StagedFile>(one)));
-  }
+  std::vector<StagedFile> staged = stage_both(scratch.path());
+  ASSERT_EQ(staged.size(), 2u);
   auto committed = CommittedFiles::commit_all(staged);
   staged.clear();
   ASSERT_TRUE(std::holds_alternative<IoError>(committed));
@@ -226,12 +236,8 @@ TEST(CommittedFiles, ASecondFailedRenameUndoesTheFirst) {
 TEST(CommittedFiles, RollbackRestoresOldFilesAndRemovesNewOnes) {
   ScratchDirectory scratch;
   { std::ofstream(scratch.path() / "metrics.json") << "old\n"; }
-  std::vector<StagedFile> staged;
-  for (const char* name : {"metrics.json", "transforms.svg"}) {
-    auto one = StagedFile::stage(scratch.path(), name, "new\n");
-    ASSERT_TRUE(std::holds_alternative<StagedFile>(one));
-    staged.push_back(std::move(std::get<StagedFile>(one)));
-  }
+  std::vector<StagedFile> staged = stage_both(scratch.path());
+  ASSERT_EQ(staged.size(), 2u);
   auto committed = CommittedFiles::commit_all(staged);
   ASSERT_TRUE(std::holds_alternative<CommittedFiles>(committed));
   EXPECT_EQ(read_file(scratch.path() / "metrics.json"), "new\n");

@@ -64,6 +64,16 @@ void append_key(std::string& out, const char* key) {
   out += "\":";
 }
 
+// "key": value, one member of the object being written.
+void append_field(std::string& out, const char* key, double value) {
+  append_key(out, key);
+  append_number(out, value);
+}
+void append_field(std::string& out, const char* key, const Vec3& value) {
+  append_key(out, key);
+  append_vec(out, value);
+}
+
 // The tips of the arrows that draw a frame with `rotation` at `origin`: the
 // points kArrowLength along its x, y and z, in world.
 void append_arrow_tips(std::string& out, const Quaternion& rotation, const Vec3& origin) {
@@ -150,17 +160,13 @@ const char* live_readout() {
   out = "{";
   append_key(out, "steps");
   out += "{";
-  append_key(out, "move_metres");
-  append_number(out, kMoveStepMetres);
-  append_key(out, "turn_degrees");
-  append_number(out, kTurnStepDegrees);
+  append_field(out, "move_metres", kMoveStepMetres);
+  append_field(out, "turn_degrees", kTurnStepDegrees);
   out += "}";
   append_key(out, "tee");
   out += "{";
-  append_key(out, "translation");
-  append_vec(out, world_from_tee.translation());
-  append_key(out, "yaw_degrees");
-  append_number(out, yaw_degrees(world_from_tee.rotation()));
+  append_field(out, "translation", world_from_tee.translation());
+  append_field(out, "yaw_degrees", yaw_degrees(world_from_tee.rotation()));
   const Quaternion& q = world_from_tee.rotation();
   append_key(out, "quaternion_wxyz");
   out += '[';
@@ -174,15 +180,11 @@ const char* live_readout() {
   out += ']';
   append_key(out, "arrow_tips");
   append_arrow_tips(out, q, world_from_tee.translation());
-  append_key(out, "long_axis_tip");
-  append_vec(out, long_axis_world + world_from_tee.translation());
+  append_field(out, "long_axis_tip", long_axis_world + world_from_tee.translation());
   out += "}";
-  append_key(out, "pusher_world");
-  append_vec(out, scene.pusher_world);
-  append_key(out, "pusher_tee");
-  append_vec(out, pusher.pusher_tee);
-  append_key(out, "pusher_recovered_world");
-  append_vec(out, pusher.pusher_recovered_world);
+  append_field(out, "pusher_world", scene.pusher_world);
+  append_field(out, "pusher_tee", pusher.pusher_tee);
+  append_field(out, "pusher_recovered_world", pusher.pusher_recovered_world);
 
   // The three bugs, measured by the demo's own --break code on this scene.
   append_key(out, "bugs");
@@ -194,16 +196,11 @@ const char* live_readout() {
     const std::string name(demo::to_string(mode));
     append_key(out, name.c_str());
     out += "{";
-    append_key(out, "error");
-    append_number(out, outcome.max_error);
-    append_key(out, "correct");
-    append_vec(out, outcome.correct_value);
-    append_key(out, "buggy");
-    append_vec(out, outcome.buggy_value);
-    append_key(out, "correct_world");
-    append_vec(out, outcome.correct_world);
-    append_key(out, "buggy_world");
-    append_vec(out, outcome.buggy_world);
+    append_field(out, "error", outcome.max_error);
+    append_field(out, "correct", outcome.correct_value);
+    append_field(out, "buggy", outcome.buggy_value);
+    append_field(out, "correct_world", outcome.correct_world);
+    append_field(out, "buggy_world", outcome.buggy_world);
     // The tee's arrows as this bug draws them (only quat-convention differs).
     append_key(out, "arrow_tips");
     append_arrow_tips(out, demo::shown_tee_rotation(scene, mode), world_from_tee.translation());
