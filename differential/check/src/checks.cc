@@ -433,12 +433,125 @@ void single_call_law(Implementation& impl, const RunOptions& options, Judge& jud
   (void)options;
 }
 
+// Laws that feed the implementation inputs built from a batch's samples:
+// `build` appends, for sample i, the inputs of one call of f; the answers
+// come back in the same order, `per_sample` calls per sample.
+Numbers derived_call(Implementation& impl, const FunctionSpec& f, const Batch& batch,
+                     int per_sample, const std::function<void(int, Numbers&)>& build, Judge& judge,
+                     bool& ok) {
+  Numbers inputs, values;
+  for (int i = 0; i < batch.count; ++i) build(i, inputs);
+  ok = call_into(impl, f, inputs, batch.count * per_sample, judge, values);
+  return values;
+}
+
+void put_raw(Numbers& out, const double* x, int n) { out.insert(out.end(), x, x + n); }
+
+// q 1 = 1 q = q.
+void multiply_identity(Implementation& impl, const RunOptions& o, Judge& judge) {
+  const FunctionSpec& f = *find_function("quat_multiply");
+  const Batch batch = make_batch(f, o);
+  const double one[4] = {1, 0, 0, 0};
+  bool ok = false;
+  const Numbers v = derived_call(
+      impl, f, batch, 2,
+      [&](int i, Numbers& in) {
+        put_raw(in, batch.at(i), 4);
+        put_raw(in, one, 4);
+        put_raw(in, one, 4);
+        put_raw(in, batch.at(i), 4);
+      },
+      judge, ok);
+  if (!ok) return;
+  for (int i = 0; i < batch.count; ++i) {
+    const double* q = batch.at(i);
+    const double error =
+        std::max(max_diff(v.data() + 8 * i, q, 4), max_diff(v.data() + 8 * i + 4, q, 4));
+    judge.add(i, batch.families[static_cast<std::size_t>(i)], inputs_text(f, q), v.data() + 8 * i,
+              q, 4, error, allowed(1.0));
+  }
+}
+
+// M(a b) = M(a) M(b), the product a b in our arithmetic.
+void matrix_multiplicative(Implementation& impl, const RunOptions& o, Judge& judge) {
+  const FunctionSpec& f = *find_function("quat_to_matrix");
+  RunOptions pairs = o;
+  const Batch batch =
+      make_batch(*find_function("quat_multiply"), pairs);  // (a, b) pairs of its families
+  bool ok = false;
+  const Numbers m = derived_call(
+      impl, f, batch, 3,
+      [&](int i, Numbers& in) {
+        const double* ab = batch.at(i);
+        put_raw(in, ab, 8);
+        put(in, reference::hamilton(quat_of(ab), quat_of(ab + 4)));
+      },
+      judge, ok);
+  if (!ok) return;
+  const auto mat = [](const double* x) {
+    Mat3 r;
+    for (int k = 0; k < 9; ++k) r(k / 3, k % 3) = x[k];
+    return r;
+  };
+  for (int i = 0; i < batch.count; ++i) {
+    const double* base = m.data() + 27 * i;
+    const Mat3 product = reference::product(mat(base), mat(base + 9));
+    Numbers expected;
+    put(expected, product);
+    // Two products' rounding on each side.
+    judge.add(i, batch.families[static_cast<std::size_t>(i)],
+              "a = " + array_text(batch.at(i), 4) + ", b = " + array_text(batch.at(i) + 4, 4),
+              base + 18, expected.data(), 9, max_diff(base + 18, expected.data(), 9),
+              2 * allowed(1.0));
+  }
+}
+
+// rotate(a b, v) = rotate(a, rotate(b, v)), the product a b in our arithmetic.
+void rotate_composes(Implementation& impl, const RunOptions& o, Judge& judge) {
+  const FunctionSpec& f = *find_function("rotate_vector");
+  const Batch batch = make_batch(f, o);  // (a, v)
+  RunOptions other = o;
+  other.seed = o.seed + 1;
+  const Batch second = make_batch(f, other);  // b
+  bool ok = false;
+  const Numbers first = derived_call(
+      impl, f, batch, 2,
+      [&](int i, Numbers& in) {
+        put(in, reference::hamilton(quat_of(batch.at(i)), quat_of(second.at(i))));
+        put_raw(in, batch.at(i) + 4, 3);
+        put_raw(in, second.at(i), 4);
+        put_raw(in, batch.at(i) + 4, 3);
+      },
+      judge, ok);
+  if (!ok) return;
+  const Numbers outer = derived_call(
+      impl, f, batch, 1,
+      [&](int i, Numbers& in) {
+        put_raw(in, batch.at(i), 4);
+        put_raw(in, first.data() + 6 * i + 3, 3);
+      },
+      judge, ok);
+  if (!ok) return;
+  for (int i = 0; i < batch.count; ++i) {
+    const double* direct = first.data() + 6 * i;
+    const double* nested = outer.data() + 3 * i;
+    judge.add(i, batch.families[static_cast<std::size_t>(i)],
+              inputs_text(f, batch.at(i)) + ", b = " + array_text(second.at(i), 4), direct, nested,
+              3, max_diff(direct, nested, 3), 2 * allowed(max_abs_of(batch.at(i) + 4, 3)));
+  }
+}
+
 const std::vector<LawSpec>& laws() {
   static const std::vector<LawSpec> all = {
       {"quat_multiply", "associative", "(a b) c = a (b c)",
        [](Implementation& impl, const RunOptions& o, Judge& j) {
          associative(impl, o, j, *find_function("quat_multiply"));
        }},
+      {"quat_multiply", "identity", "q 1 = 1 q = q", multiply_identity},
+      {"quat_to_matrix", "multiplicative", "M(a b) = M(a) M(b) (a b and the matrix product ours)",
+       matrix_multiplicative},
+      {"rotate_vector", "composes", "rotate(a b, v) = rotate(a, rotate(b, v)) (a b ours)",
+       rotate_composes},
       {"quat_conjugate", "inverts", "q q* = identity (our product)",
        [](Implementation& impl, const RunOptions& o, Judge& j) {
          const FunctionSpec& f = *find_function("quat_conjugate");
