@@ -64,11 +64,14 @@ set(DIFF "@DIFF@")
 set(LIB_SOURCES @LIB_SOURCES@)
 set(SUITES @SUITES@)
 
-# One build of the harness (support + suite objects) per include directory.
+# One build of the harness (support, the reference layer it draws on, and the
+# suite objects) per include directory.
+file(GLOB REFERENCE_SOURCES ${DIFF}/reference/src/*.cc)
 function(harness tag include_dir)
   add_library(support_${tag} STATIC ${DIFF}/support/src/metrics.cc ${DIFF}/support/src/options.cc
-    ${DIFF}/support/src/report.cc ${DIFF}/support/src/samples.cc)
-  target_include_directories(support_${tag} PUBLIC ${DIFF}/support/include ${include_dir})
+    ${DIFF}/support/src/report.cc ${DIFF}/support/src/samples.cc ${REFERENCE_SOURCES})
+  target_include_directories(support_${tag} PUBLIC ${DIFF}/support/include ${DIFF}/reference/include
+    ${include_dir})
   target_link_libraries(support_${tag} PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
   foreach(suite IN LISTS SUITES)
     add_library(suite_${tag}_${suite} OBJECT ${DIFF}/comparisons/${suite}.cc ${DIFF}/test/${suite}_test.cc
