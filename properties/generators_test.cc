@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -173,6 +174,43 @@ TEST(Vectors, SpanEveryScaleFromMicroToMega) {
   for (int d = 0; d < 12; ++d) EXPECT_GT(decades[d], 50000 * 0.03) << "decade 1e" << d - 6;
 }
 
+// Issue 15: the full-range draws reach both ends of the double range, every
+// one of the decades 1e-320 .. 1e300 of |v| and of its largest component, and
+// the shares stated in full_range_vec3.h (zero components, subnormal ones).
+TEST(FullRange, VectorsSpanSubnormalTo1e300) {
+  constexpr int kDraws = 50000;
+  int zero_components = 0, subnormal_components = 0, beyond_plain_norm = 0;
+  std::set<int> decades;
+  for (const FullRangeVec3& f : draw(full_range_vectors(), kDraws)) {
+    ASSERT_TRUE(is_full_range_input(f.v)) << vector_token(f.v);
+    for (const double c : components(f.v)) {
+      zero_components += c == 0.0;
+      subnormal_components += std::fpclassify(c) == FP_SUBNORMAL;
+    }
+    const double n = safe_length(f.v);
+    if (n > 0.0) decades.insert(static_cast<int>(std::floor(std::log10(n))));
+    // Where sqrt(x^2 + y^2 + z^2) overflows or underflows: what issue 15 is about.
+    beyond_plain_norm += n > 1.4e154 || (n > 0.0 && n < 1.5e-154);
+  }
+  for (int d = -323; d < 300; ++d) EXPECT_EQ(decades.count(d), 1U) << "decade 1e" << d;
+  // A component is zero for 10% (drawn zero, or all three zero with the
+  // magnitude of the quarter drawn along one direction), subnormal for 12%
+  // (less the few that round to zero along a direction).
+  EXPECT_NEAR(zero_components / (3.0 * kDraws), 0.10, 0.02);
+  EXPECT_NEAR(subnormal_components / (3.0 * kDraws), 0.12, 0.02);
+  EXPECT_GT(beyond_plain_norm, kDraws / 3);
+}
+
+TEST(FullRange, TinyRotationVectorsReachSubnormalAngles) {
+  double smallest = 1.0;
+  for (const TinyRotationVector& t : draw(tiny_rotation_vectors(), 20000)) {
+    const double a = safe_length(t.r);
+    ASSERT_TRUE(is_tiny_angle(a)) << vector_token(t.r);
+    smallest = std::min(smallest, a);
+  }
+  EXPECT_LT(smallest, 1e-310);
+}
+
 TEST(BadInputs, AreBadAndUsableInputsAreUsable) {
   for (const BadQuaternion& b : draw(bad_quaternions(), 5000))
     ASSERT_TRUE(is_bad_input(b.q)) << quaternion_token(b.q);
@@ -291,6 +329,10 @@ TEST(Tokens, ReadBackBitForBit) {
   expect_round_trip(bad_frame_inputs());
   expect_round_trip(usable_frame_inputs());
   expect_round_trip(near_rotation_matrices());
+  expect_round_trip(full_range_vectors());
+  expect_round_trip(full_range_quaternions());
+  expect_round_trip(full_range_scales());
+  expect_round_trip(tiny_rotation_vectors());
 }
 
 template <class T>
@@ -309,6 +351,10 @@ TEST(Tokens, RejectValuesOutsideTheirDomain) {
   expect_rejected<BadQuaternion>("[1, 0, 0, 0]");
   expect_rejected<UsableQuaternion>("[1e-300, 0, 0, 0]");
   expect_rejected<BadFrameInput>("{[1, 0, 0, 0], (0, 0, 0)}");
+  expect_rejected<FullRangeVec3>("(1e305, 0, 0)");  // beyond 1e300
+  expect_rejected<FullRangeQuaternion>("[inf, 0, 0, 0]");
+  expect_rejected<FullRangeScale>("0");
+  expect_rejected<TinyRotationVector>("(0.01, 0, 0)");  // beyond 1e-3
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "generators/all.h"
@@ -114,6 +115,91 @@ TRANSFORMS_PROPERTY(MulQuatAxis, MatchesProductWithPureQuaternion,
   const Quaternion expected = quat_multiply(q, Quaternion{0.0, v.x, v.y, v.z});
   REQUIRE_WITHIN("max |mul_quat_axis(q, v) - q (0, v)|", max_abs_diff(got, expected), kExact,
                  [&] { return "mul_quat_axis = " + quaternion_token(got); });
+}
+
+// ---- the whole double range and the exact values the docs promise (issue 15) --------
+
+/// quat_to_vel / sub_quat of a tiny turn against the turn, relative to its
+/// angle: our turn is cos, sin (1 ulp each) times our r / |r| (~2 eps); the
+/// library's norm, atan2 and angle / |u| times u add ~3 eps.
+constexpr double kTinyTurnTol = 8 * kEps;
+
+/// quat_integrate(I, vel, angle / |vel|) against our turn by that angle about
+/// vel / |vel|, component-wise: the angle is rounded twice (our division, the
+/// library's product, ~2 eps of it), sin and cos ~1 ulp each, our direction
+/// and the library's ~2 eps each, the final normalize ~1.5 eps.
+constexpr double kAnyVelocityTol = 8 * kEps;
+
+// quat_to_vel's doc: the axis is u / |u| however short u is, "a turn of 1e-200
+// keeps its axis" (it took +x below 1e-15, and gave 0 below ~1e-162, before
+// issue 15). Cannot tell the two axes apart for a turn below ~1e-323.
+TRANSFORMS_PROPERTY(QuatToVel, KeepsTheAxisOfTinyTurns, (const TinyRotationVector& r)) {
+  const double angle = safe_length(r.r);
+  const Quaternion q = turn(unit(r.r), angle);
+  const Vec3 got = quat_to_vel(q, 1.0);
+  REQUIRE_WITHIN(
+      "max |quat_to_vel(turn(r), 1) - r|", max_abs_diff(got, r.r),
+      kTinyTurnTol * angle + kSubnormalSteps,
+      [&] { return "turn(r) = " + quaternion_token(q) + "\nquat_to_vel = " + vector_token(got); });
+}
+
+// sub_quat's doc: its axis is that of quat_to_vel, so a tiny difference keeps
+// its axis too. (qb is the identity, so that qb exp(r) is exact: for another
+// qb a difference of 1e-200 does not survive the rounding of the product.)
+TRANSFORMS_PROPERTY(SubQuat, KeepsTheAxisOfTinyDifferences, (const TinyRotationVector& r)) {
+  const double angle = safe_length(r.r);
+  const Quaternion qa = turn(unit(r.r), angle);
+  const Vec3 got = sub_quat(qa, Quaternion::identity());
+  REQUIRE_WITHIN("max |sub_quat(turn(r), I) - r|", max_abs_diff(got, r.r),
+                 kTinyTurnTol * angle + kSubnormalSteps, [&] {
+                   return "turn(r) = " + quaternion_token(qa) + "\nsub_quat = " + vector_token(got);
+                 });
+}
+
+// quat_to_vel's doc: for q = identity the result is exactly zero, for every
+// dt != 0 (subnormal to 1e300, either sign).
+TRANSFORMS_PROPERTY(QuatToVel, IdentityIsExactlyZero, (const FullRangeScale& dt)) {
+  const Vec3 got = quat_to_vel(Quaternion::identity(), dt.s);
+  require(got == Vec3{0.0, 0.0, 0.0},
+          [&] { return "quat_to_vel(I, dt) = " + vector_token(got) + ", not exactly zero"; });
+}
+
+// quat_integrate's doc: vel == 0 returns normalize(q), whatever the scale,
+// infinite included (it was NaN for an infinite scale before issue 15), for
+// any finite q. Bit for bit: nothing is computed but normalize(q).
+TRANSFORMS_PROPERTY(QuatIntegrate, ZeroVelocityIsExactlyNormalize,
+                    (const FullRangeQuaternion& q, const FullRangeScale& scale)) {
+  const Quaternion expected = normalize(q.q);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (const double s : {scale.s, kInf, -kInf}) {
+    const Quaternion got = quat_integrate(q.q, Vec3{0.0, 0.0, 0.0}, s);
+    require(got == expected, [&] {
+      return "scale " + number_token(s) +
+             ": quat_integrate(q, 0, scale) = " + quaternion_token(got) +
+             "\nnormalize(q) = " + quaternion_token(expected);
+    });
+  }
+}
+
+// quat_integrate's doc: any other finite vel turns about vel / |vel| by
+// scale |vel|, however short or long vel is ({1e200, 0, 0} for 1e-200 s is
+// 1 rad about +x; it was NaN, or +x below 1e-15, before issue 15): tiny vel
+// times huge scale, huge vel times tiny scale. Cannot reach a vel whose
+// angle / |vel| is not finite (|vel| subnormal below angle / DBL_MAX).
+TRANSFORMS_PROPERTY(QuatIntegrate, TurnsAboutAnyVelocityByItsAngle,
+                    (const FullRangeVec3& vel, const Yaw& yaw)) {
+  const double speed = safe_length(vel.v);
+  const double angle = std::fmod(yaw.radians(), 3.0);  // within (-3, 3): no wrap past pi
+  const double scale = angle / speed;
+  if (speed == 0.0 || !std::isfinite(scale)) return;
+  const Quaternion got = quat_integrate(Quaternion::identity(), vel.v, scale);
+  const Quaternion expected = turn(unit(vel.v), angle);
+  REQUIRE_WITHIN("max |quat_integrate(I, vel, angle / |vel|) - turn|", max_abs_diff(got, expected),
+                 kAnyVelocityTol, [&] {
+                   return "scale = " + number_token(scale) +
+                          "\nquat_integrate = " + quaternion_token(got) +
+                          "\nexpected = " + quaternion_token(expected);
+                 });
 }
 
 }  // namespace

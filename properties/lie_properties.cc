@@ -4,6 +4,7 @@
 #include "harness/property.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "generators/all.h"
@@ -36,7 +37,68 @@ constexpr double kAngleTol = 16 * kEps;
 /// (c a)* (c b) another ~1.5 eps, and the angle 2 atan2(..) doubles it.
 constexpr double kInvarianceTol = 10 * kEps;
 
+/// | |exp(r)| - 1 | for any finite r: cos and sin of the half angle within an
+/// ulp each, the ratio sin(half) / half and its product with r ~2 eps; their
+/// squares sum to 1 within ~4 eps.
+constexpr double kExpNormTol = 4 * kEps;
+
+/// |u x r / |r|| for the vector part u of exp(r), absolute (|u| <= 1): u is
+/// sin(half) / half times r / 2, each component ~2 eps off along r, and our
+/// r / |r| ~2 eps; the cross product of the two adds ~2 eps.
+constexpr double kExpAxisTol = 8 * kEps;
+
 // ---- exp and log ------------------------------------------------------------------
+
+// ---- the whole double range (issue 15): quat_exp takes "any finite r" ----------------
+
+// quat_exp's doc: any finite r, subnormal to DBL_MAX components; unit to
+// rounding (it was NaN for {1e155, 0, 0} before issue 15).
+TRANSFORMS_PROPERTY(QuatExp, UnitForAnyFiniteVector, (const FullRangeVec3& r)) {
+  const Quaternion q = quat_exp(r.v);
+  REQUIRE_WITHIN("| |exp(r)| - 1 |", std::fabs(safe_length(q) - 1.0), kExpNormTol,
+                 [&] { return "exp(r) = " + quaternion_token(q); });
+}
+
+// quat_exp's doc: [cos(|r|/2), sin(|r|/2) r/|r|]: the vector part is along r
+// at every magnitude. Cannot check the angle itself above ~1e16 (one ulp of
+// |r| is more than a turn there; the sign of sin(|r|/2) is not checked).
+TRANSFORMS_PROPERTY(QuatExp, TurnsAboutTheDirectionOfAnyFiniteVector, (const FullRangeVec3& r)) {
+  if (r.v == Vec3{0.0, 0.0, 0.0}) return;  // no direction (UnitForAnyFiniteVector covers it)
+  const Quaternion q = quat_exp(r.v);
+  const Vec3 u = q.vec();
+  const Vec3 d = unit(r.v);
+  const Vec3 off_axis{u.y * d.z - u.z * d.y, u.z * d.x - u.x * d.z, u.x * d.y - u.y * d.x};
+  REQUIRE_WITHIN("|vec(exp(r)) x r / |r||", safe_length(off_axis), kExpAxisTol, [&] {
+    return "exp(r) = " + quaternion_token(q) + "\nr / |r| = " + vector_token(d);
+  });
+}
+
+// quat_log's doc: accurate for tiny rotations too, a vector part of 1e-300 is
+// not rounded to zero (it returned 0 below |u| ~ 2e-162 before issue 15).
+TRANSFORMS_PROPERTY(QuatLog, InvertsExpForTinyRotations, (const TinyRotationVector& r)) {
+  const Quaternion q = quat_exp(r.r);
+  require_unit("exp(r)", q);
+  const Vec3 back = quat_log(q);
+  REQUIRE_WITHIN(
+      "max |log(exp(r)) - r|", max_abs_diff(back, r.r),
+      kLogExpTol * safe_length(r.r) + kSubnormalSteps,
+      [&] { return "exp(r) = " + quaternion_token(q) + "\nlog(exp(r)) = " + vector_token(back); });
+}
+
+// The round trip at any magnitude: exp(log(exp(r))) is exp(r) as a rotation,
+// for r up to 1e300 (where log(exp(r)) is r wrapped to the shorter arc) and
+// down to subnormal. Cannot catch log taking the long way round (exp of it is
+// the same rotation).
+TRANSFORMS_PROPERTY(QuatLog, RoundTripsExpOfAnyFiniteVector, (const FullRangeVec3& r)) {
+  const Quaternion q = quat_exp(r.v);
+  require_unit("exp(r)", q);
+  const Vec3 back = quat_log(q);
+  const Quaternion again = quat_exp(back);
+  REQUIRE_WITHIN("max |exp(log(exp(r))) -+ exp(r)|", rotation_diff(again, q), kExpLogTol, [&] {
+    return "exp(r) = " + quaternion_token(q) + "\nlog(exp(r)) = " + vector_token(back) +
+           "\nexp(log(exp(r))) = " + quaternion_token(again);
+  });
+}
 
 // Cannot catch log and exp wrong consistently.
 TRANSFORMS_PROPERTY(QuatExp, LogInvertsExp, (const RotationVector& r)) {

@@ -4,6 +4,7 @@
 // Generated rotations are unit to within ~2 eps (they are built with sqrt,
 // sin and cos, or are exact); every tolerance below starts from that.
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "generators/all.h"
@@ -118,7 +119,7 @@ TRANSFORMS_PROPERTY(Normalize, IsIdempotent, (const AnyQuaternion& input)) {
                  });
 }
 
-// Cannot catch anything above 1e150, where the generators stop (kUsableNormMax).
+// Cannot probe the threshold kMinNorm itself (UsableQuaternion starts at 1e-14).
 TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& input)) {
   const Quaternion got = normalize(input.q);
   const Quaternion expected = scaled(input.q, 1.0 / safe_length(input.q));
@@ -134,6 +135,39 @@ TRANSFORMS_PROPERTY(Normalize, TinyBecomesIdentity, (const TinyQuaternion& input
   // to keep, and the answer is exactly the identity.
   const Quaternion got = normalize(input.q);
   require(got == Quaternion::identity(), [&] { return "normalize(q) = " + quaternion_token(got); });
+}
+
+// ---- the whole double range (issue 15): "any finite q" ---------------------------------
+
+// quat_norm's doc: accurate for any finite q (no overflow or underflow of the squares).
+// Cannot catch an error of a few eps (the tolerance is ours plus the library's).
+TRANSFORMS_PROPERTY(QuatNorm, AccurateOverTheWholeRange, (const FullRangeQuaternion& input)) {
+  const double got = quat_norm(input.q);
+  const double expected = safe_length(input.q);
+  REQUIRE_WITHIN("|quat_norm(q) - |q||", std::fabs(got - expected),
+                 kFullRangeNormTol * expected + kSubnormalSteps, [&] {
+                   return "quat_norm(q) = " + number_token(got) +
+                          "\n|q|          = " + number_token(expected);
+                 });
+}
+
+// normalize's doc: exactly the identity below kMinNorm, q / |q| for any other
+// finite q. Cannot probe kMinNorm itself (skipped between kTinyNormMax and
+// kUsableNormMin, where rounding may decide).
+TRANSFORMS_PROPERTY(Normalize, UnitAlongAnyFiniteQuaternion, (const FullRangeQuaternion& input)) {
+  const double n = safe_length(input.q);
+  const Quaternion got = normalize(input.q);
+  if (n <= kTinyNormMax) {
+    require(got == Quaternion::identity(),
+            [&] { return "normalize(tiny q) = " + quaternion_token(got) + ", not the identity"; });
+    return;
+  }
+  if (n < kUsableNormMin) return;
+  const Quaternion expected = unit(input.q);
+  REQUIRE_WITHIN("max |normalize(q) - q / |q||", max_abs_diff(got, expected), kNormalizeTol, [&] {
+    return "normalize(q) = " + quaternion_token(got) +
+           "\nq / |q|      = " + quaternion_token(expected);
+  });
 }
 
 // Cannot check the message's wording beyond its prefix.

@@ -175,14 +175,17 @@ TRANSFORMS_PROPERTY(RotateVector, AgreesWithMatrix, (const Quaternion& q, const 
                  });
 }
 
-// Cannot catch both wrong alike (the differential suite against MuJoCo can).
+// rotate_vector_fast against the chapter's sandwich q (0, v) q* in our own
+// arithmetic (two Hamilton products of the reference layer): rotate_vector
+// evaluates the same expression as rotate_vector_fast today, so comparing the
+// two could not fail on a slip they share. Cannot catch a fast form that is
+// wrong only for non-unit q (the generators give unit ones).
 TRANSFORMS_PROPERTY(RotateVectorFast, AgreesWithSandwich, (const Quaternion& q, const Vec3& v)) {
   const Vec3 fast = rotate_vector_fast(q, v);
-  const Vec3 sandwich = rotate_vector(q, v);
+  const Vec3 sandwich = hamilton(hamilton(q, Quaternion{0.0, v.x, v.y, v.z}), conjugated(q)).vec();
   REQUIRE_WITHIN(
-      "max |fast - sandwich|", max_abs_diff(fast, sandwich), kRotatedVectorTol * length(v), [&] {
-        return "fast     = " + vector_token(fast) + "\nsandwich = " + vector_token(sandwich);
-      });
+      "max |fast - q v q*|", max_abs_diff(fast, sandwich), kRotatedVectorTol * length(v),
+      [&] { return "fast   = " + vector_token(fast) + "\nq v q* = " + vector_token(sandwich); });
 }
 
 TRANSFORMS_PROPERTY(RotateByMatrix, MatchesOurMatrixProduct, (const Quaternion& q, const Vec3& v)) {
@@ -234,7 +237,8 @@ TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis,
                  });
 }
 
-// Cannot check that the turn is the shortest one.
+// Cannot check that the turn is the shortest one (nor above 1e300, or below 1e-14:
+// TurnsZOntoAnyFiniteDirection).
 TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input)) {
   const Quaternion q = quat_z_to_vec(input.v);
   require_unit("quat_z_to_vec(v)", q);
@@ -246,6 +250,63 @@ TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input
                           "\nturned +z = " + vector_token(turned) +
                           "\nv / |v|   = " + vector_token(direction);
                  });
+}
+
+// ---- the whole double range and the exact values the docs promise (issue 15) --------
+
+// axis_angle_to_quat's doc: angle == 0 gives exactly the identity (as
+// mju_axisAngle2Quat), for any axis, of any length, zero included: bit for
+// bit, so no -0.0 component either (sin(0) times a negative component would
+// give one). Cannot catch a wrong result for angles near 0.
+TRANSFORMS_PROPERTY(AxisAngleToQuat, ZeroAngleIsExactlyTheIdentity, (const FullRangeVec3& axis)) {
+  for (const double zero : {0.0, -0.0}) {
+    const Quaternion got = axis_angle_to_quat(axis.v, zero);
+    const bool bit_for_bit = got == Quaternion::identity() && !std::signbit(got.w) &&
+                             !std::signbit(got.x) && !std::signbit(got.y) && !std::signbit(got.z);
+    require(bit_for_bit, [&] {
+      return "axis_angle_to_quat(axis, " + number_token(zero) + ") = " + quaternion_token(got) +
+             ", not [1, 0, 0, 0] bit for bit";
+    });
+  }
+}
+
+// quat_z_to_vec's doc: "any finite v" (it gave the identity for {1e200, 1e200, 0}
+// before issue 15); exactly the identity below kMinNorm. Cannot probe kMinNorm itself.
+TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoAnyFiniteDirection, (const FullRangeVec3& input)) {
+  const Quaternion q = quat_z_to_vec(input.v);
+  const double n = safe_length(input.v);
+  if (n <= kTinyNormMax) {
+    require(q == Quaternion::identity(), [&] {
+      return "quat_z_to_vec(tiny v) = " + quaternion_token(q) + ", not the identity";
+    });
+    return;
+  }
+  if (n < kUsableNormMin) return;
+  require_unit("quat_z_to_vec(v)", q);
+  const Vec3 turned = rotate_vector(q, kZ);
+  const Vec3 direction = unit(input.v);
+  REQUIRE_WITHIN("max |rotate(quat_z_to_vec(v), +z) - v / |v||", max_abs_diff(turned, direction),
+                 kZToVecTol, [&] {
+                   return "quat_z_to_vec(v) = " + quaternion_token(q) +
+                          "\nturned +z = " + vector_token(turned) +
+                          "\nv / |v|   = " + vector_token(direction);
+                 });
+}
+
+// quat_z_to_vec's doc: v anti-parallel to +z gives the half turn about +x,
+// [0, 1, 0, 0], exactly, and v along +z the identity, at any length (it gave
+// the identity for {0, 0, -1e200} before issue 15). Cannot catch another
+// fixed half turn that is also documented (none is).
+TRANSFORMS_PROPERTY(QuatZToVec, AlongZIsExactlyIdentityOrHalfTurnAboutX,
+                    (const FullRangeScale& length_of_v)) {
+  const double s = std::fabs(length_of_v.s);
+  if (s < kUsableNormMin) return;  // below kMinNorm the identity either way
+  const Quaternion down = quat_z_to_vec(Vec3{0.0, 0.0, -s});
+  require(down == (Quaternion{0.0, 1.0, 0.0, 0.0}),
+          [&] { return "quat_z_to_vec(0, 0, -s) = " + quaternion_token(down); });
+  const Quaternion up = quat_z_to_vec(Vec3{0.0, 0.0, s});
+  require(up == Quaternion::identity(),
+          [&] { return "quat_z_to_vec(0, 0, s) = " + quaternion_token(up); });
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // Mat3's product and transpose (its determinant is QuatToMatrix.HasDeterminantOne's).
 #include "harness/property.h"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "generators/all.h"
@@ -30,10 +32,42 @@ TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatri
                  max_abs_diff(transpose(m.matrix()), transposed(m.matrix())), kExact);
 }
 
-// Cannot catch lengths above 1e150, where the generators stop (kUsableNormMax).
+// Cannot probe the threshold kMinNorm itself (UsableVec3 starts at 1e-14).
 TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)) {
   const Vec3 got = normalize3(input.v);
   const Vec3 expected = (1.0 / safe_length(input.v)) * input.v;
+  REQUIRE_WITHIN("max |normalize3(v) - v / |v||", max_abs_diff(got, expected), kNormalizeTol, [&] {
+    return "normalize3(v) = " + vector_token(got) + "\nv / |v|       = " + vector_token(expected);
+  });
+}
+
+// ---- the whole double range (issue 15): "any finite v" ---------------------------------
+
+// norm's doc: accurate for any finite v, subnormal to DBL_MAX components (it
+// overflowed above ~1.3e154 and underflowed below ~1.5e-154 before issue 15).
+// Cannot catch an error of a few eps (the tolerance is ours plus the library's).
+TRANSFORMS_PROPERTY(Norm, AccurateOverTheWholeRange, (const FullRangeVec3& input)) {
+  const double got = norm(input.v);
+  const double expected = safe_length(input.v);
+  REQUIRE_WITHIN(
+      "|norm(v) - |v||", std::fabs(got - expected), kFullRangeNormTol * expected + kSubnormalSteps,
+      [&] { return "norm(v) = " + number_token(got) + "\n|v|     = " + number_token(expected); });
+}
+
+// normalize3's doc: (1, 0, 0) below kMinNorm, exactly; the direction of any
+// other finite v. Cannot probe kMinNorm itself (skipped between kTinyNormMax
+// and kUsableNormMin, where rounding may decide).
+TRANSFORMS_PROPERTY(Normalize3, DirectionOfAnyFiniteVector, (const FullRangeVec3& input)) {
+  const double n = safe_length(input.v);
+  const Vec3 got = normalize3(input.v);
+  if (n <= kTinyNormMax) {
+    require(got == Vec3{1.0, 0.0, 0.0}, [&] {
+      return "normalize3(tiny v) = " + vector_token(got) + ", not exactly (1, 0, 0)";
+    });
+    return;
+  }
+  if (n < kUsableNormMin) return;
+  const Vec3 expected = unit(input.v);
   REQUIRE_WITHIN("max |normalize3(v) - v / |v||", max_abs_diff(got, expected), kNormalizeTol, [&] {
     return "normalize3(v) = " + vector_token(got) + "\nv / |v|       = " + vector_token(expected);
   });

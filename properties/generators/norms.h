@@ -33,13 +33,17 @@ inline bool all_finite(const Vec3& v) {
 /// where rounding in the library's norm legitimately decides either way.
 inline constexpr double kTinyNormMax = 5e-16;
 inline constexpr double kUsableNormMin = 1e-14;
-/// Above ~1.3e154 a sum of squares overflows; usable inputs stay below 1e150
-/// (see README: the library's behaviour above that is a reported limitation).
-inline constexpr double kUsableNormMax = 1e150;
+/// Usable norms reach 1e300, far past ~1.3e154, where a plain sum of squares
+/// overflows (issue 15: the generators stopped at 1e150 and hid exactly that);
+/// 1e300 stays far enough below DBL_MAX (1.8e308) that 1 / |v| is a normal
+/// number and a law's sum of a few such lengths is finite.
+inline constexpr double kUsableNormMax = 1e300;
+/// The decimal exponent of kUsableNormMax, for log-uniform draws.
+inline constexpr double kUsableNormMaxExp10 = 300.0;
 
-/// Norms of usable input: 1 for a tenth, else log-uniform on [1e-14, 1e150).
+/// Norms of usable input: 1 for a tenth, else log-uniform on [1e-14, 1e300).
 inline double draw_usable_norm(Bits& bits) {
-  return bits.below(10) == 0 ? 1.0 : bits.log_uniform(-14.0, 150.0);
+  return bits.below(10) == 0 ? 1.0 : bits.log_uniform(-14.0, kUsableNormMaxExp10);
 }
 
 /// Norms of tiny input: 0 for a quarter, else log-uniform on [1e-320, kTinyNormMax).

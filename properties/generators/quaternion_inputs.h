@@ -47,7 +47,8 @@ struct AnyQuaternion {
 inline rc::Gen<AnyQuaternion> any_quaternions() {
   const auto draw = [](Bits& bits) {
     const std::size_t k = bits.weighted(std::array<int, 3>{4, 8, 88});
-    return k == 0 ? 0.0 : k == 1 ? 1.0 : bits.log_uniform(-30.0, 150.0);
+    // Down to subnormal norms (1e-320) and up to kUsableNormMax.
+    return k == 0 ? 0.0 : k == 1 ? 1.0 : bits.log_uniform(-320.0, kUsableNormMaxExp10);
   };
   return scaled_unit_quaternions<AnyQuaternion>(draw, 0.0, kUsableNormMax);
 }

@@ -31,6 +31,18 @@ inline constexpr double kExact = 0.0;
 /// sqrt, a division and a scaling, ~2.5 eps from exact.
 inline constexpr double kNormalizeTol = 6 * kEps;
 
+/// A norm (norm, quat_norm) against our overflow-free length, relative: the
+/// library's plain or exactly rescaled sum of up to four squares and a sqrt
+/// (~2 eps), ours one division per component, the sum, a sqrt and a product
+/// (~3.5 eps).
+inline constexpr double kFullRangeNormTol = 6 * kEps;
+
+/// For the full-range laws (issue 15): a result that is itself subnormal lies
+/// on a grid denorm_min apart, and both sides round to it (our turn or length
+/// by half a step, the library's halving or doubling by another): a few steps,
+/// absolute, added to a relative tolerance.
+inline constexpr double kSubnormalSteps = 4 * std::numeric_limits<double>::denorm_min();
+
 /// Fails the current case with a reason (RapidCheck shows it with the counterexample).
 [[noreturn]] inline void fail(const std::string& why) {
   throw rc::detail::CaseResult(rc::detail::CaseResult::Type::Failure, why);

@@ -152,9 +152,24 @@ inline std::string this_executable() {
 
 // ---- regression files ----------------------------------------------------------------
 
+/// The test source as the compiler named it. A relative name (ccache with
+/// CCACHE_BASEDIR rewrites the source path, and so __FILE__, relative to the
+/// compiler's working directory, the build root) is resolved against the
+/// first of the working directory and the folders above this binary in which
+/// it exists: CTest runs each binary in its own folder, below the build root.
+inline std::filesystem::path resolved_source(const std::filesystem::path& source) {
+  std::error_code ec;
+  if (source.is_absolute() || std::filesystem::exists(source, ec)) return source;
+  std::filesystem::path dir = std::filesystem::path(this_executable()).parent_path();
+  for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+    if (std::filesystem::exists(dir / source, ec)) return dir / source;
+  }
+  return source;
+}
+
 /// regressions/<unit>.txt next to the test source <unit>_properties.cc.
 inline std::filesystem::path regression_file(const std::string& source_file) {
-  const std::filesystem::path source(source_file);
+  const std::filesystem::path source = resolved_source(source_file);
   std::string unit = source.stem().string();
   const std::string suffix = "_properties";
   if (unit.size() > suffix.size() &&

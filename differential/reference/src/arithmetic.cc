@@ -27,6 +27,18 @@ double safe_length_of(std::initializer_list<double> values) {
   return m * std::sqrt(sum);
 }
 
+// Outside [2^-500, 2^500] the plain 1 / |v| overflows (|v| subnormal) or its
+// sum of squares does (|v| above ~1e154): there v is first multiplied by the
+// power of two that brings its largest component into [1, 2), which is exact,
+// so the direction is the same and only the plain path's rounding is left.
+// Inside, v * (1 / |v|) unscaled (the same bits the scaled form would give).
+int unit_scale_exponent(double largest) {
+  constexpr double kPlainMin = 0x1p-500, kPlainMax = 0x1p+500;
+  if (largest >= kPlainMin && largest <= kPlainMax) return 0;
+  if (largest == 0.0 || !std::isfinite(largest)) return 0;  // no direction: NaN as before
+  return std::ilogb(largest);
+}
+
 }  // namespace
 
 double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -51,9 +63,19 @@ Quaternion scaled(const Quaternion& q, double s) {
   return Quaternion{s * q.w, s * q.x, s * q.y, s * q.z};
 }
 
-Vec3 unit(const Vec3& v) { return scaled(v, 1.0 / length(v)); }
+Vec3 unit(const Vec3& v) {
+  const int e = unit_scale_exponent(max_abs(v));
+  const Vec3 s{std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+  return scaled(s, 1.0 / length(s));
+}
 
-Quaternion unit(const Quaternion& q) { return scaled(q, 1.0 / length(q)); }
+Quaternion unit(const Quaternion& q) {
+  const int e = unit_scale_exponent(std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)),
+                                              std::fmax(std::fabs(q.y), std::fabs(q.z))));
+  const Quaternion s{std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e),
+                     std::ldexp(q.z, -e)};
+  return scaled(s, 1.0 / length(s));
+}
 
 Quaternion negated(const Quaternion& q) { return Quaternion{-q.w, -q.x, -q.y, -q.z}; }
 

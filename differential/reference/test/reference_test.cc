@@ -50,6 +50,22 @@ TEST(ReferenceSafeLength, NeitherOverflowsNorUnderflows) {
   EXPECT_TRUE(std::isinf(length(Vec3{big, big, 0})));  // why safe_length exists
 }
 
+TEST(ReferenceUnit, KeepsTheDirectionFromSubnormalToDblMax) {
+  // The components below make |v| overflow (1e300), underflow to a subnormal
+  // sum (1e-170), or be subnormal itself (4.9e-322 = 99 denorm_min); the
+  // direction of (3, 4, 0) s is (0.6, 0.8, 0) for every s.
+  const double dmin = std::numeric_limits<double>::denorm_min();
+  for (const double s : {1e300, 1e-170, 100 * dmin, 1.0}) {
+    const Vec3 u = unit(Vec3{3 * s, 4 * s, 0});
+    EXPECT_NEAR(u.x, 0.6, kSafeLengthRounding) << s;
+    EXPECT_NEAR(u.y, 0.8, kSafeLengthRounding) << s;
+    const Quaternion q = unit(Quaternion{0, 0, 3 * s, -4 * s});
+    EXPECT_NEAR(q.y, 0.6, kSafeLengthRounding) << s;
+    EXPECT_NEAR(q.z, -0.8, kSafeLengthRounding) << s;
+  }
+  EXPECT_EQ(unit(Vec3{0, 0, 2}), (Vec3{0, 0, 1}));
+}
+
 TEST(ReferenceSampling, UniformRotationsAreUnitAndTakeBothSigns) {
   int negative_w = 0;
   constexpr int kSteps = 7;

@@ -36,9 +36,11 @@ double max_abs(const Vec3& v);
 Vec3 scaled(const Vec3& v, double s);
 Quaternion scaled(const Quaternion& q, double s);
 
-/// v * (1 / |v|), for a v known to be far from zero and from overflow.
+/// v / |v| for any finite nonzero v, subnormal to DBL_MAX components: v * (1 /
+/// |v|), after an exact power-of-two scaling where |v| is below 2^-500 or
+/// above 2^500 (so neither 1 / |v| nor the squares overflow). NaN for zero.
 Vec3 unit(const Vec3& v);
-/// q * (1 / |q|), for a q known to be far from zero and from overflow.
+/// q / |q| for any finite nonzero q, the same way.
 Quaternion unit(const Quaternion& q);
 
 /// -q: the same rotation, the other quaternion.
