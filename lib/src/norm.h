@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace transforms::detail {
 
@@ -58,34 +59,68 @@ std::array<double, N> scaled_down(const std::array<double, N>& c, int e) {
   return out;
 }
 
-/// The rare path: |c| from the rescaled components. Non-finite input keeps the
-/// plain answer (inf for an infinite component, NaN for a NaN).
-template <std::size_t N>
-[[gnu::noinline, gnu::cold]] double rescaled_norm(const std::array<double, N>& c, double plain) {
+/// The rare path of stable_norm: |c| from the rescaled components, which
+/// arrive one by one (in registers), so that the common path keeps nothing in
+/// memory for this call (passing the array by reference made every call spill
+/// it: issue 13, norm at 0.92x mju_norm3). Non-finite input keeps the plain
+/// answer (inf for an infinite component, NaN for a NaN).
+template <class... D>
+[[gnu::noinline, gnu::cold]] double rescaled_norm(double plain, D... components) {
+  const std::array<double, sizeof...(D)> c{components...};
   if (!all_finite(c)) return plain;
   const int e = scale_exponent(c);
   return std::ldexp(std::sqrt(sum_of_squares(scaled_down(c, e))), e);
 }
 
-/// |c| for any finite c: inf only if the true norm exceeds DBL_MAX.
+template <std::size_t N, std::size_t... I>
+double rescaled_norm_of(const std::array<double, N>& c, double plain, std::index_sequence<I...>) {
+  return rescaled_norm(plain, c[I]...);
+}
+
+/// |c| for any finite c: inf only if the true norm exceeds DBL_MAX. The
+/// common path is the plain sum, its sqrt and one well-predicted range check;
+/// it inlines into each caller (normalize, normalize3), so they make no call.
 template <std::size_t N>
-double stable_norm(const std::array<double, N>& c) {
+inline double stable_norm(const std::array<double, N>& c) {
   const double plain = std::sqrt(sum_of_squares(c));
   if (plain >= kPlainNormMin && plain <= kPlainNormMax) [[likely]]
     return plain;
-  return rescaled_norm(c, plain);
+  return rescaled_norm_of(c, plain, std::make_index_sequence<N>{});
+}
+
+/// The rare path of divided_by_norm (n outside [kPlainNormMin, kPlainNormMax],
+/// or not finite): the rescaled components divided by their own norm, which
+/// is in [1, 2 sqrt(N)), so that a norm above DBL_MAX, or a subnormal one
+/// whose inverse overflows, still gives the direction. Non-finite input
+/// propagates through the plain 1/n times c.
+template <class... D>
+[[gnu::noinline, gnu::cold]] std::array<double, sizeof...(D)> rescaled_direction(double n,
+                                                                                 D... components) {
+  const std::array<double, sizeof...(D)> c{components...};
+  std::array<double, sizeof...(D)> out;
+  if (!all_finite(c)) {
+    const double inverse = 1.0 / n;
+    for (std::size_t i = 0; i < c.size(); ++i) out[i] = c[i] * inverse;
+    return out;
+  }
+  const std::array<double, sizeof...(D)> s = scaled_down(c, scale_exponent(c));
+  const double inverse = 1.0 / std::sqrt(sum_of_squares(s));
+  for (std::size_t i = 0; i < s.size(); ++i) out[i] = s[i] * inverse;
+  return out;
+}
+
+template <std::size_t N, std::size_t... I>
+std::array<double, N> rescaled_direction_of(const std::array<double, N>& c, double n,
+                                            std::index_sequence<I...>) {
+  return rescaled_direction(n, c[I]...);
 }
 
 /// c / n with n = stable_norm(c) > 0: 1/n times c on the common path (as
-/// mju_normalize3/4), the rescaled components divided by their own norm
-/// otherwise (so that a norm above DBL_MAX, or a subnormal one whose inverse
-/// overflows, still gives the direction).
+/// mju_normalize3/4, bit for bit), rescaled_direction otherwise.
 template <std::size_t N>
-std::array<double, N> divided_by_norm(const std::array<double, N>& c, double n) {
-  if (!(n >= kPlainNormMin && n <= kPlainNormMax) && all_finite(c)) [[unlikely]] {
-    const std::array<double, N> s = scaled_down(c, scale_exponent(c));
-    return divided_by_norm(s, std::sqrt(sum_of_squares(s)));
-  }
+inline std::array<double, N> divided_by_norm(const std::array<double, N>& c, double n) {
+  if (!(n >= kPlainNormMin && n <= kPlainNormMax)) [[unlikely]]
+    return rescaled_direction_of(c, n, std::make_index_sequence<N>{});
   const double inverse = 1.0 / n;
   std::array<double, N> out;
   for (std::size_t i = 0; i < N; ++i) out[i] = c[i] * inverse;

@@ -29,7 +29,9 @@ double quat_dot(const Quaternion& a, const Quaternion& b) {
 double quat_norm(const Quaternion& q) { return detail::stable_norm(to_wxyz(q)); }
 
 Quaternion normalize(const Quaternion& q) {
-  const double n = quat_norm(q);
+  // quat_norm's body, inlined: a call to it (and the scaled norm's rare path
+  // kept out of line) ran at 0.77x mju_normalize4 (issue 13).
+  const double n = detail::stable_norm(to_wxyz(q));
   // No direction to keep: the identity is the only rotation that is not a
   // guess, and it is what mju_normalize4 returns for the same input.
   if (n < kMinNorm) return Quaternion::identity();

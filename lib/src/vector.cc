@@ -11,17 +11,10 @@ namespace transforms {
 
 double norm(const Vec3& v) { return detail::stable_norm(v.to_array()); }
 
-namespace detail {
-
-Vec3 direction(const Vec3& v, double n) {
-  if (n == 0.0) return Vec3{1.0, 0.0, 0.0};
-  return Vec3::from_array(divided_by_norm(v.to_array(), n));
-}
-
-}  // namespace detail
-
 Vec3 normalize3(const Vec3& v) {
-  const double n = norm(v);
+  // norm's body, inlined, and detail::direction inline (vector_internal.h): as
+  // two calls it ran at 0.66x mju_normalize3 (issue 13).
+  const double n = detail::stable_norm(v.to_array());
   // Too short to have a direction: fall back to +x, as mju_normalize3 does, so
   // callers that normalize a possibly-zero axis get a valid unit vector.
   if (n < kMinNorm) return Vec3{1.0, 0.0, 0.0};
