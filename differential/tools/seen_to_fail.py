@@ -95,6 +95,8 @@ function(variant name include_dir tag)
   endforeach()
   add_library(lib_${name} STATIC ${objects} ${own})
   target_include_directories(lib_${name} PUBLIC ${include_dir})
+  # The library's private headers (norm.h, lie_internal.h, ...), unchanged.
+  target_include_directories(lib_${name} PRIVATE ${CMAKE_SOURCE_DIR}/pristine/src)
   foreach(suite IN LISTS SUITES)
     add_executable(${name}__${suite} $<TARGET_OBJECTS:suite_${tag}_${suite}>)
     target_link_libraries(${name}__${suite} PRIVATE lib_${name} support_${tag} mujoco::mujoco Eigen3::Eigen
