@@ -20,7 +20,8 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-UNITS = ["quaternion", "vector", "rotation", "lie", "kinematics", "frame"]
+UNITS = ["quaternion", "vector", "rotation", "lie", "kinematics", "frame", "euler", "nearest_rotation",
+         "se3", "average"]
 START = re.compile(r"^\[ property \] (\S+) \((law|witness search)\): seed (\d+) \((\w+)\), (\d+) cases")
 HOLDS = re.compile(r"^\[ property \] (\S+): holds for (\d+) cases; closest approach to each tolerance "
                    r"\(error / tolerance\): (.*)$")
