@@ -131,49 +131,108 @@ function(transforms_add_bench name)
 endfunction()
 
 # --- mutants -------------------------------------------------------------------
-# transforms_add_mutant(<id> FILE <library source> SOURCE <its mutated copy>)
+# transforms_add_mutant(<id> FILE <library file> SOURCE <its mutated copy>
+#                       [SET <set>] [NO_PROGRAMS])
 #
-# A mutant is the toolkit with one library source replaced by a mutated copy
-# (mutants/ writes the copies from its catalog, mutants/catalog/*.json).
-# Creates (all EXCLUDE_FROM_ALL):
+# A mutant is the toolkit with one library file replaced by a mutated copy
+# (mutants/ writes the copies from its catalog, mutants/catalog/*.json, to
+# <root>/<FILE relative to the project>). Creates (all EXCLUDE_FROM_ALL):
 #   transforms_mutant_<id>   the mutant toolkit: the copy, compiled exactly as
 #                            the shipped library compiles FILE, plus the shipped
 #                            library's own objects for every other file;
 #   <suite>__<id>            per suite in TRANSFORMS_MUTATION_SUITES: the suite's
 #                            objects linked against the mutant toolkit;
 #   <program>__<id>          per program in TRANSFORMS_MUTATION_PROGRAMS (see
-#                            transforms_add_mutation_program), likewise.
-# So a mutant costs one compile plus relinks; no suite is ever recompiled.
+#                            transforms_add_mutation_program), likewise, unless
+#                            NO_PROGRAMS.
+# So a source mutant costs one compile plus relinks; no suite is recompiled.
+# A header mutant (FILE a header of lib/src or lib/include) costs more: every
+# library source that includes it (directly or not) is compiled again against
+# the copy, and so is every suite whose sources include it; the rest is reused.
+# How the copy wins: a public header's copy lives in <root>/lib/include, put
+# first on the include path (a quoted "transforms/x.h" is looked up there
+# before lib/include); a private header is found next to the file that
+# includes it, so the affected sources and every lib/src header are copied
+# next to the mutated one. Libraries other than the toolkit and the suites
+# (adapters, oracles) keep the real header.
 # The mutant toolkit is linked whole-archive, so every toolkit symbol resolves
 # to it even if another library on the link line drags in the real toolkit.
-# FILE must be one of TRANSFORMS_LIB_SOURCES (a header would need every suite
-# recompiled; see mutants/README.md).
 # The variable TRANSFORMS_MUTANT_LINK_OPTIONS, if set by the caller, is added
 # to every mutant executable's link (mutants/ uses it to pick a faster linker).
-# Sets, on target transforms_mutant_<id>: TRANSFORMS_MUTANT_SOURCES (FILE) and
+# Sets, on target transforms_mutant_<id>: TRANSFORMS_MUTANT_SOURCES (FILE),
+# TRANSFORMS_MUTANT_RECOMPILED (what was compiled again) and
 # TRANSFORMS_MUTANT_EXECUTABLES (suite=target pairs), and appends <id> to the
-# global property TRANSFORMS_MUTANTS.
+# global property TRANSFORMS_MUTANTS (SET mutation, the default) or
+# TRANSFORMS_MUTANTS_<SET>.
 function(transforms_add_mutant id)
-  cmake_parse_arguments(ARG "" "FILE;SOURCE" "" ${ARGN})
-  if(NOT ARG_FILE IN_LIST TRANSFORMS_LIB_SOURCES)
-    message(FATAL_ERROR "transforms_add_mutant(${id}): FILE ${ARG_FILE} is not one of "
-                        "TRANSFORMS_LIB_SOURCES")
-  endif()
+  cmake_parse_arguments(ARG "NO_PROGRAMS" "FILE;SOURCE;SET" "" ${ARGN})
   if(NOT ARG_SOURCE)
     message(FATAL_ERROR "transforms_add_mutant(${id}): SOURCE <the mutated copy> is required")
   endif()
-  get_filename_component(stem ${ARG_FILE} NAME)
-  string(REPLACE "." "\\." stem ${stem})
-  get_filename_component(file_dir ${ARG_FILE} DIRECTORY)
   string(MAKE_C_IDENTIFIER ${id} tag)
   set(library transforms_mutant_${tag})
-  add_library(${library} STATIC EXCLUDE_FROM_ALL ${ARG_SOURCE}
-    "$<FILTER:$<TARGET_OBJECTS:transforms>,EXCLUDE,/${stem}\\.o$>")
+  file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${ARG_FILE})
+  set(header_include)
+  set(recompiled)
+  if(ARG_FILE IN_LIST TRANSFORMS_LIB_SOURCES)
+    set(compile ${ARG_SOURCE})
+    set(replaced ${ARG_FILE})
+  elseif(relative MATCHES "^lib/(src|include)/.*\\.(h|inc)$")
+    string(LENGTH "${ARG_SOURCE}" length)
+    string(LENGTH "${relative}" rel_length)
+    math(EXPR root_length "${length} - ${rel_length} - 1")
+    string(SUBSTRING "${ARG_SOURCE}" 0 ${root_length} root)
+    set(replaced)
+    foreach(source IN LISTS TRANSFORMS_LIB_SOURCES)
+      _transforms_includes(hit ${source} ${ARG_FILE})
+      if(hit)
+        list(APPEND replaced ${source})
+      endif()
+    endforeach()
+    if(relative MATCHES "^lib/src/")
+      # Private: the affected sources and every other private header next to the copy.
+      set(compile)
+      file(GLOB private_headers ${PROJECT_SOURCE_DIR}/lib/src/*.h ${PROJECT_SOURCE_DIR}/lib/src/*.inc)
+      foreach(file IN LISTS private_headers replaced)
+        if(NOT file STREQUAL ARG_FILE)
+          get_filename_component(name ${file} NAME)
+          file(COPY_FILE ${file} ${root}/lib/src/${name} ONLY_IF_DIFFERENT)
+          if(file IN_LIST replaced)
+            list(APPEND compile ${root}/lib/src/${name})
+          endif()
+        endif()
+      endforeach()
+    else()
+      set(compile ${replaced})
+      set(header_include ${root}/lib/include)
+    endif()
+  else()
+    message(FATAL_ERROR "transforms_add_mutant(${id}): FILE ${ARG_FILE} is neither one of "
+                        "TRANSFORMS_LIB_SOURCES nor a header of lib/")
+  endif()
+  set(excluded)
+  foreach(file IN LISTS replaced)
+    get_filename_component(name ${file} NAME)
+    string(REPLACE "." "\\." name ${name})
+    list(APPEND excluded ${name})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${file})
+    list(APPEND recompiled ${rel})
+  endforeach()
+  if(excluded)
+    list(JOIN excluded "|" excluded)
+    set(shipped "$<FILTER:$<TARGET_OBJECTS:transforms>,EXCLUDE,/(${excluded})\\.o$>")
+  else()
+    set(shipped "$<TARGET_OBJECTS:transforms>")
+  endif()
+  add_library(${library} STATIC EXCLUDE_FROM_ALL ${compile} "${shipped}")
   # Compiled exactly as the shipped library; the copy's own folder holds no
-  # private header, so FILE's folder is searched for them.
+  # private header, so FILE's folder (lib/src) is searched for them.
+  if(header_include)
+    target_include_directories(${library} BEFORE PRIVATE ${header_include})
+  endif()
   target_include_directories(${library}
     PUBLIC $<TARGET_PROPERTY:transforms,INTERFACE_INCLUDE_DIRECTORIES>
-    PRIVATE ${file_dir} $<TARGET_PROPERTY:transforms,INCLUDE_DIRECTORIES>)
+    PRIVATE ${PROJECT_SOURCE_DIR}/lib/src $<TARGET_PROPERTY:transforms,INCLUDE_DIRECTORIES>)
   target_compile_definitions(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_DEFINITIONS>)
   target_compile_options(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_OPTIONS>)
   target_compile_features(${library} PUBLIC cxx_std_20)
@@ -185,19 +244,131 @@ function(transforms_add_mutant id)
     TRANSFORMS_MUTANT_SOURCES "${ARG_FILE}")
 
   get_property(suites GLOBAL PROPERTY TRANSFORMS_MUTATION_SUITES)
-  get_property(programs GLOBAL PROPERTY TRANSFORMS_MUTATION_PROGRAMS)
+  set(programs)
+  if(NOT ARG_NO_PROGRAMS)
+    get_property(programs GLOBAL PROPERTY TRANSFORMS_MUTATION_PROGRAMS)
+  endif()
   foreach(base IN LISTS suites programs)
-    _transforms_link_mutant_executable(${id} ${base} ${library})
+    set(objects ${base}_objects)
+    if(header_include)
+      _transforms_mutant_objects(objects ${base} ${tag} ${ARG_FILE} ${header_include})
+      if(NOT objects STREQUAL "${base}_objects")
+        list(APPEND recompiled ${base})
+      endif()
+    endif()
+    _transforms_link_mutant_executable(${id} ${base} ${library} ${objects})
   endforeach()
-  set_property(GLOBAL APPEND PROPERTY TRANSFORMS_MUTANTS ${id})
+  set_property(TARGET ${library} PROPERTY TRANSFORMS_MUTANT_RECOMPILED "${recompiled}")
+  if(NOT ARG_SET OR ARG_SET STREQUAL "mutation")
+    set_property(GLOBAL APPEND PROPERTY TRANSFORMS_MUTANTS ${id})
+  else()
+    set_property(GLOBAL APPEND PROPERTY TRANSFORMS_MUTANTS_${ARG_SET} ${id})
+  endif()
 endfunction()
 
-# <base>__<id>: the objects of suite or program <base> linked with the mutant
-# toolkit <library> in place of the real one.
-function(_transforms_link_mutant_executable id base library)
+# The project folders a quoted or angled include is looked up in, besides the
+# including file's own folder (an over-approximation is harmless: it only
+# recompiles more).
+function(_transforms_include_roots out)
+  file(GLOB roots LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/*/include ${PROJECT_SOURCE_DIR}/*/*/include
+       ${PROJECT_SOURCE_DIR}/properties ${PROJECT_SOURCE_DIR}/differential)
+  set(${out} ${roots} PARENT_SCOPE)
+endfunction()
+
+# <out> = the project files <file> includes directly (memoized).
+function(_transforms_direct_includes out file)
+  string(MD5 key "${file}")
+  get_property(known GLOBAL PROPERTY _TRANSFORMS_INCLUDES_${key} SET)
+  if(NOT known)
+    get_property(roots GLOBAL PROPERTY _TRANSFORMS_INCLUDE_ROOTS)
+    if(NOT roots)
+      _transforms_include_roots(roots)
+      set_property(GLOBAL PROPERTY _TRANSFORMS_INCLUDE_ROOTS "${roots}")
+    endif()
+    get_filename_component(dir ${file} DIRECTORY)
+    file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]")
+    set(result)
+    foreach(line IN LISTS lines)
+      if(line MATCHES "include[ \t]*[\"<]([^\">]+)[\">]")
+        set(name ${CMAKE_MATCH_1})
+        foreach(root IN ITEMS ${dir} ${roots})
+          if(EXISTS ${root}/${name} AND NOT IS_DIRECTORY ${root}/${name})
+            get_filename_component(path ${root}/${name} ABSOLUTE)
+            list(APPEND result ${path})
+            break()
+          endif()
+        endforeach()
+      endif()
+    endforeach()
+    set_property(GLOBAL PROPERTY _TRANSFORMS_INCLUDES_${key} "${result}")
+  endif()
+  get_property(result GLOBAL PROPERTY _TRANSFORMS_INCLUDES_${key})
+  set(${out} "${result}" PARENT_SCOPE)
+endfunction()
+
+# <out> = TRUE if <file> includes <header>, directly or through other headers.
+function(_transforms_includes out file header)
+  set(seen)
+  set(work ${file})
+  while(work)
+    list(POP_FRONT work current)
+    if(current IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${current})
+    if(current STREQUAL header)
+      set(${out} TRUE PARENT_SCOPE)
+      return()
+    endif()
+    _transforms_direct_includes(direct ${current})
+    list(APPEND work ${direct})
+  endwhile()
+  set(${out} FALSE PARENT_SCOPE)
+endfunction()
+
+# <out> = the object library to link suite or program <base> from, for a
+# mutant of the public header <header> whose copy's include folder is
+# <include_dir>: <base>_objects if no source of <base> includes the header,
+# else <base>__<tag>_objects, the same sources compiled again with the same
+# settings and <include_dir> first on the include path.
+function(_transforms_mutant_objects out base tag header include_dir)
+  get_target_property(sources ${base}_objects SOURCES)
+  get_target_property(source_dir ${base}_objects SOURCE_DIR)
+  set(absolute)
+  set(hit FALSE)
+  foreach(source IN LISTS sources)
+    get_filename_component(path ${source} ABSOLUTE BASE_DIR ${source_dir})
+    list(APPEND absolute ${path})
+    if(NOT hit)
+      _transforms_includes(hit ${path} ${header})
+    endif()
+  endforeach()
+  if(NOT hit)
+    set(${out} ${base}_objects PARENT_SCOPE)
+    return()
+  endif()
+  set(objects ${base}__${tag}_objects)
+  add_library(${objects} OBJECT EXCLUDE_FROM_ALL ${absolute})
+  foreach(property IN ITEMS INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS COMPILE_FEATURES)
+    get_target_property(values ${base}_objects ${property})
+    if(values)
+      set_property(TARGET ${objects} PROPERTY ${property} ${values})
+    endif()
+  endforeach()
+  get_target_property(libraries ${base}_objects LINK_LIBRARIES)
+  if(libraries)
+    target_link_libraries(${objects} PRIVATE ${libraries})
+  endif()
+  target_include_directories(${objects} BEFORE PRIVATE ${include_dir})
+  set(${out} ${objects} PARENT_SCOPE)
+endfunction()
+
+# <base>__<id>: the objects <objects> of suite or program <base> linked with
+# the mutant toolkit <library> in place of the real one.
+function(_transforms_link_mutant_executable id base library objects)
   string(MAKE_C_IDENTIFIER ${id} tag)
   set(exe ${base}__${tag})
-  add_executable(${exe} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:${base}_objects>)
+  add_executable(${exe} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:${objects}>)
   get_target_property(libraries ${base} LINK_LIBRARIES)
   list(REMOVE_ITEM libraries transforms::transforms transforms)
   foreach(item IN LISTS libraries)

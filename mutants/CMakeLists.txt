@@ -32,12 +32,45 @@ transforms_add_mutation_test(mutation_signature_test signature_test.cc
 transforms_add_mutation_program(mutation_scene scene.cc
   LINK transforms::mujoco_adapter transforms::reference nlohmann_json::nlohmann_json)
 
-# --- the catalog: every entry checked and its copy written; the set "mutation" built
+# --- the catalog: every entry checked and its copy written; the sets built ------
+# "mutation" (catalog/mutation.json, with signatures) is built for the label
+# mutation; "generated" (catalog/generated.json, written by generate.py) for the
+# label mutation-generated: its CI sample (the catalog's "ci_sample" ids) by
+# default, all of it with -DTRANSFORMS_MUTATION_GENERATED=all, none with OFF.
+set(TRANSFORMS_MUTATION_GENERATED sample CACHE STRING
+  "Generated mutants built for the label mutation-generated: sample (the CI sample), all, or OFF")
+set_property(CACHE TRANSFORMS_MUTATION_GENERATED PROPERTY STRINGS sample all OFF)
 set(mutation_catalog ${CMAKE_CURRENT_SOURCE_DIR}/catalog/mutation.json)
+set(generated_catalog ${CMAKE_CURRENT_SOURCE_DIR}/catalog/generated.json)
+set(generated_stale)
 file(GLOB catalogs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/catalog/*.json)
 foreach(catalog IN LISTS catalogs)
-  transforms_apply_mutant_catalog(${catalog} entries)
-  if(catalog STREQUAL mutation_catalog)
+  if(catalog STREQUAL generated_catalog)
+    transforms_apply_mutant_catalog(${catalog} entries generated_stale)
+  else()
+    transforms_apply_mutant_catalog(${catalog} entries)
+  endif()
+  if(catalog STREQUAL generated_catalog AND TRANSFORMS_MUTATION_GENERATED)
+    set(wanted)
+    if(TRANSFORMS_MUTATION_GENERATED STREQUAL "sample")
+      file(READ ${catalog} document)
+      string(JSON count LENGTH "${document}" ci_sample)
+      math(EXPR last "${count} - 1")
+      foreach(i RANGE ${last})
+        string(JSON id GET "${document}" ci_sample ${i})
+        list(APPEND wanted ${id})
+      endforeach()
+    endif()
+    foreach(entry IN LISTS entries)
+      string(REPLACE "|" ";" entry "${entry}")
+      list(GET entry 0 id)
+      list(GET entry 1 file)
+      list(GET entry 2 copy)
+      if(NOT wanted OR id IN_LIST wanted)
+        transforms_add_mutant(${id} FILE ${file} SOURCE ${copy} SET generated NO_PROGRAMS)
+      endif()
+    endforeach()
+  elseif(catalog STREQUAL mutation_catalog)
     foreach(entry IN LISTS entries)
       string(REPLACE "|" ";" entry "${entry}")
       list(GET entry 0 id)
@@ -113,10 +146,16 @@ function(_mutation_mutant_json out id suites)
     list(APPEND relative_sources ${relative})
   endforeach()
   _mutation_json_string(quoted_id "${id}")
+  get_target_property(recompiled transforms_mutant_${tag} TRANSFORMS_MUTANT_RECOMPILED)
+  if(NOT recompiled)
+    set(recompiled)
+  endif()
   _mutation_json_array(sources_json ${relative_sources})
+  _mutation_json_array(recompiled_json ${recompiled})
   set(object "{}")
   string(JSON object SET "${object}" id "${quoted_id}")
   string(JSON object SET "${object}" sources "${sources_json}")
+  string(JSON object SET "${object}" recompiled "${recompiled_json}")
   set(suite_map "{}")
   set(targets ${all_mutant_targets})
   foreach(pair IN LISTS executables)
@@ -137,35 +176,63 @@ function(_mutation_mutant_json out id suites)
 endfunction()
 
 get_property(suites GLOBAL PROPERTY TRANSFORMS_MUTATION_SUITES)
-get_property(mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS)
 set(suite_objects)
 foreach(suite IN LISTS suites)
   _mutation_suite_json(object ${suite})
   list(APPEND suite_objects "${object}")
 endforeach()
-set(all_mutant_targets)
-set(mutant_objects)
-foreach(id IN LISTS mutants)
-  _mutation_mutant_json(object ${id} "${suites}")
-  list(APPEND mutant_objects "${object}")
-endforeach()
 # (An array of n objects set one by one would re-parse the growing document n
 # times; joined once, it is parsed once.)
 list(JOIN suite_objects "," suite_objects)
-list(JOIN mutant_objects "," mutant_objects)
-_mutation_json_string(catalog_json "${mutation_catalog}")
-_mutation_json_string(output_json "${CMAKE_CURRENT_BINARY_DIR}/results")
-_mutation_json_string(scene_json "$<TARGET_FILE:mutation_scene>")
-_mutation_json_array(measurements_json quat_convention compose_order point_vs_frame)
-set(manifest_json "{}")
-string(JSON manifest_json SET "${manifest_json}" catalog "${catalog_json}")
-string(JSON manifest_json SET "${manifest_json}" output_dir "${output_json}")
-string(JSON manifest_json SET "${manifest_json}" scene "${scene_json}")
-string(JSON manifest_json SET "${manifest_json}" scene_measurements "${measurements_json}")
-string(JSON manifest_json SET "${manifest_json}" suites "[${suite_objects}]")
-string(JSON manifest_json SET "${manifest_json}" mutants "[${mutant_objects}]")
+
+# Writes <manifest> for the driver: the catalog, the suites, the built mutants
+# IDS (their executables appended to <targets_var>), results in <output_dir>;
+# STALE: the "<id>|<problem>" entries left out (listed in the report).
+function(_mutation_write_manifest manifest catalog output_dir targets_var)
+  cmake_parse_arguments(ARG "" "" "IDS;STALE" ${ARGN})
+  set(all_mutant_targets)
+  set(mutant_objects)
+  foreach(id IN LISTS ARG_IDS)
+    _mutation_mutant_json(object ${id} "${suites}")
+    list(APPEND mutant_objects "${object}")
+  endforeach()
+  list(JOIN mutant_objects "," mutant_objects)
+  set(stale_objects)
+  foreach(item IN LISTS ARG_STALE)
+    string(FIND "${item}" "|" bar)
+    string(SUBSTRING "${item}" 0 ${bar} id)
+    math(EXPR bar "${bar} + 1")
+    string(SUBSTRING "${item}" ${bar} -1 problem)
+    _mutation_json_string(id_json "${id}")
+    _mutation_json_string(problem_json "${problem}")
+    list(APPEND stale_objects "{\"id\": ${id_json}, \"problem\": ${problem_json}}")
+  endforeach()
+  list(JOIN stale_objects "," stale_objects)
+  _mutation_json_string(catalog_json "${catalog}")
+  _mutation_json_string(output_json "${output_dir}")
+  _mutation_json_string(scene_json "$<TARGET_FILE:mutation_scene>")
+  _mutation_json_array(measurements_json quat_convention compose_order point_vs_frame)
+  set(manifest_json "{}")
+  string(JSON manifest_json SET "${manifest_json}" catalog "${catalog_json}")
+  string(JSON manifest_json SET "${manifest_json}" output_dir "${output_json}")
+  string(JSON manifest_json SET "${manifest_json}" scene "${scene_json}")
+  string(JSON manifest_json SET "${manifest_json}" scene_measurements "${measurements_json}")
+  string(JSON manifest_json SET "${manifest_json}" suites "[${suite_objects}]")
+  string(JSON manifest_json SET "${manifest_json}" mutants "[${mutant_objects}]")
+  string(JSON manifest_json SET "${manifest_json}" stale "[${stale_objects}]")
+  file(GENERATE OUTPUT ${manifest} CONTENT "${manifest_json}\n")
+  set(${targets_var} ${all_mutant_targets} PARENT_SCOPE)
+endfunction()
+
+get_property(mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS)
 set(manifest ${CMAKE_CURRENT_BINARY_DIR}/manifest.json)
-file(GENERATE OUTPUT ${manifest} CONTENT "${manifest_json}\n")
+_mutation_write_manifest(${manifest} ${mutation_catalog} ${CMAKE_CURRENT_BINARY_DIR}/results
+  all_mutant_targets IDS ${mutants})
+get_property(generated_mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS_generated)
+set(generated_manifest ${CMAKE_CURRENT_BINARY_DIR}/manifest-generated.json)
+_mutation_write_manifest(${generated_manifest} ${generated_catalog}
+  ${CMAKE_CURRENT_BINARY_DIR}/results-generated generated_mutant_targets
+  IDS ${generated_mutants} STALE ${generated_stale})
 
 # --- the driver's self-test: fake suites that fail, crash and hang on purpose ---
 add_executable(mutation_fake_suite EXCLUDE_FROM_ALL selftest/fake_suite.cc)
@@ -216,6 +283,24 @@ add_test(NAME mutation_driver_selftest
           -P ${CMAKE_CURRENT_SOURCE_DIR}/selftest/check_selftest.cmake)
 set_tests_properties(mutation_driver_selftest PROPERTIES LABELS mutation
   FIXTURES_REQUIRED transforms_mutation_build TIMEOUT 120)
+
+# --- the generated set (label mutation-generated) ---------------------------------
+# No signatures: each mutant is killed (a check fails, or a suite crashes or
+# hangs) or survives; the driver fails if a mutant survives that the catalog
+# does not mark "equivalent" (with its reason), and reports which labels and
+# suites killed each.
+add_custom_target(transforms_mutation_generated_all)
+add_dependencies(transforms_mutation_generated_all mutation_driver mutation_scene ${suites}
+  ${generated_mutant_targets})
+add_test(NAME mutation_generated_build
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target transforms_mutation_generated_all
+          --parallel ${TRANSFORMS_MUTATION_JOBS})
+set_tests_properties(mutation_generated_build PROPERTIES LABELS mutation-generated
+  FIXTURES_SETUP transforms_mutation_generated_build RUN_SERIAL TRUE TIMEOUT 3600)
+add_test(NAME mutation_generated_suite
+  COMMAND mutation_driver --manifest ${generated_manifest} --jobs ${TRANSFORMS_MUTATION_JOBS})
+set_tests_properties(mutation_generated_suite PROPERTIES LABELS mutation-generated
+  FIXTURES_REQUIRED transforms_mutation_generated_build RUN_SERIAL TRUE TIMEOUT 3600)
 
 # --- the demo's --break against the catalog (mutant data, so tested here) ------
 add_executable(mutation_demo_break_test demo_break_test.cc)

@@ -2,7 +2,7 @@
 # transforms.mutant_catalog/1, described in README.md) and applying its
 # entries to build-tree copies of the library's files.
 #
-#   transforms_apply_mutant_catalog(<catalog.json> <out-var>)
+#   transforms_apply_mutant_catalog(<catalog.json> <out-var> [<stale-var>])
 #
 # checks every entry of the file (an id used once in the whole catalog, a file
 # of the project, a `find` text that occurs in it exactly once; anything else
@@ -11,6 +11,10 @@
 # reconfigure rebuilds nothing), and sets <out-var> to the list of
 # "<id>|<file>|<copy>" triples, one per entry. The catalog file and every file
 # an entry names become configure dependencies: editing one re-checks them all.
+# With <stale-var> (the generated set: `python3 mutants/generate.py` rewrites
+# it, so an edit of lib/ by anyone must not stop the configure), an entry whose
+# text is not found exactly once is left out with a warning and listed in
+# <stale-var> as "<id>|<problem>" instead.
 
 # <out> = the string member <key> of the JSON object <entry>; an error naming
 # <where> if it is missing or not a string.
@@ -23,18 +27,29 @@ function(_mutant_catalog_string out entry key where)
   set(${out} "${value}" PARENT_SCOPE)
 endfunction()
 
-# Writes <copy>: <original> with its one occurrence of <find> replaced.
+# Writes <copy>: <original> with its one occurrence of <find> replaced. If
+# <stale_out> is given, a text not found exactly once sets it to the problem
+# (and writes nothing) instead of stopping the configure.
 function(_mutant_catalog_write_copy where original find replace copy)
+  set(stale_out ${ARGN})
   file(READ ${original} text)
   string(FIND "${text}" "${find}" first)
   string(FIND "${text}" "${find}" last REVERSE)
+  set(problem)
   if(first EQUAL -1)
-    message(FATAL_ERROR "${where}: its \"find\" text does not occur in ${original} (was the code "
-                        "changed? update the entry in the same commit):\n${find}")
+    set(problem "its \"find\" text does not occur in ${original} (was the code changed? update "
+                "the entry in the same commit)")
+  elseif(NOT first EQUAL last)
+    set(problem "its \"find\" text occurs more than once in ${original}; make it longer so that "
+                "it names one place")
   endif()
-  if(NOT first EQUAL last)
-    message(FATAL_ERROR "${where}: its \"find\" text occurs more than once in ${original}; "
-                        "make it longer so that it names one place:\n${find}")
+  if(problem)
+    string(JOIN "" problem ${problem})
+    if(stale_out)
+      set(${stale_out} "${problem}" PARENT_SCOPE)
+      return()
+    endif()
+    message(FATAL_ERROR "${where}: ${problem}:\n${find}")
   endif()
   string(LENGTH "${find}" length)
   math(EXPR rest "${first} + ${length}")
@@ -46,6 +61,8 @@ function(_mutant_catalog_write_copy where original find replace copy)
 endfunction()
 
 function(transforms_apply_mutant_catalog catalog out)
+  set(stale_var ${ARGN})
+  set(stale)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${catalog})
   file(READ ${catalog} document)
   get_filename_component(name ${catalog} NAME)
@@ -83,10 +100,24 @@ function(transforms_apply_mutant_catalog catalog out)
       endif()
       set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${original})
       set(copy ${CMAKE_CURRENT_BINARY_DIR}/${id}/${file})
-      _mutant_catalog_write_copy("${where}" ${original} "${find}" "${replace}" ${copy})
+      if(stale_var)
+        set(problem)
+        _mutant_catalog_write_copy("${where}" ${original} "${find}" "${replace}" ${copy} problem)
+        if(problem)
+          message(WARNING "${where} is stale, left out (regenerate: python3 mutants/generate.py): "
+                          "${problem}")
+          list(APPEND stale "${id}|${problem}")
+          continue()
+        endif()
+      else()
+        _mutant_catalog_write_copy("${where}" ${original} "${find}" "${replace}" ${copy})
+      endif()
       list(APPEND triples "${id}|${original}|${copy}")
     endforeach()
   endif()
   set_property(GLOBAL PROPERTY TRANSFORMS_MUTANT_CATALOG_IDS "${seen}")
   set(${out} "${triples}" PARENT_SCOPE)
+  if(stale_var)
+    set(${stale_var} "${stale}" PARENT_SCOPE)
+  endif()
 endfunction()

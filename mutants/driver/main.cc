@@ -45,6 +45,7 @@ struct ManifestSuite {
 struct ManifestMutant {
   std::string id;
   std::vector<std::string> sources;
+  std::vector<std::string> recompiled;  // what a header mutant compiled again
   std::map<std::string, std::filesystem::path> suites;
   std::filesystem::path scene;
 };
@@ -56,6 +57,7 @@ struct Manifest {
   std::filesystem::path scene;
   std::vector<ManifestSuite> suites;
   std::vector<ManifestMutant> mutants;
+  std::vector<StaleEntry> stale;  // catalog entries left out (their text was not found)
 };
 
 Manifest load_manifest(const std::filesystem::path& path) {
@@ -66,7 +68,7 @@ Manifest load_manifest(const std::filesystem::path& path) {
   Manifest m;
   m.catalog = j.at("catalog").get<std::string>();
   m.output_dir = j.at("output_dir").get<std::string>();
-  m.scene = j.at("scene").get<std::string>();
+  m.scene = j.value("scene", "");
   m.scene_measurements = j.at("scene_measurements").get<std::vector<std::string>>();
   for (const auto& s : j.at("suites")) {
     ManifestSuite suite{s.at("name").get<std::string>(),
@@ -88,9 +90,12 @@ Manifest load_manifest(const std::filesystem::path& path) {
     mutant.sources = x.at("sources").get<std::vector<std::string>>();
     for (const auto& [suite, exe] : x.at("suites").items())
       mutant.suites[suite] = exe.get<std::string>();
-    mutant.scene = x.at("scene").get<std::string>();
+    mutant.scene = x.value("scene", "");
+    mutant.recompiled = x.value("recompiled", std::vector<std::string>());
     m.mutants.push_back(std::move(mutant));
   }
+  for (const auto& x : j.value("stale", nlohmann::json::array()))
+    m.stale.push_back({x.at("id").get<std::string>(), x.at("problem").get<std::string>()});
   return m;
 }
 
@@ -259,6 +264,7 @@ void run_baseline(Run& run) {
     });
   }
   run_all(tasks, o.jobs);
+  if (run.manifest.scene.empty()) return;  // a set without scene figures (generated)
   run.report.baseline_scene = run_scene(run.manifest.scene, run.out / "baseline",
                                         o.baseline_time_limit, run.scene_detail, run.scene_seconds);
 }
@@ -283,6 +289,7 @@ void judge_baseline(Run& run) {
       report.baseline_problems.push_back(suite.name + " ran no test");
     }
   }
+  if (run.manifest.scene.empty()) return;
   if (!report.baseline_scene.is_object()) {
     report.baseline_problems.push_back("the scene program failed: " + run.scene_detail);
     return;
@@ -310,6 +317,7 @@ void run_mutants(Run& run, const std::vector<const ManifestMutant*>& selected) {
     MutantReport& r = run.report.mutants[i];
     r.signature = *signature_of.at(m.id);
     r.sources = m.sources;
+    r.recompiled = m.recompiled;
     for (const ManifestSuite& suite : run.manifest.suites) {
       const auto exe = m.suites.find(suite.name);
       if (exe == m.suites.end()) continue;
@@ -322,6 +330,7 @@ void run_mutants(Run& run, const std::vector<const ManifestMutant*>& selected) {
         r.suites[suite.name] = std::move(result);
       });
     }
+    if (m.scene.empty()) continue;
     const double scene_limit = std::max(o.time_factor * run.scene_seconds, o.min_time_limit);
     tasks.push_back([&run, &m, &r, scene_limit] {
       std::string detail;
@@ -393,6 +402,8 @@ int prepare(Run& run, int argc, char** argv) {
   report.time_factor = o.time_factor;
   report.min_time_limit = o.min_time_limit;
   report.jobs = o.jobs;
+  report.set = run.signatures.set;
+  report.stale = run.manifest.stale;
   for (const ManifestSuite& suite : run.manifest.suites)
     report.suites.push_back({suite.name, suite.label});
   return 0;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -95,7 +96,41 @@ nlohmann::ordered_json suite_json(const SuiteRun& run) {
   return out;
 }
 
+bool kills(const SuiteRun& run) {
+  return run.status == SuiteStatus::kFailed || run.status == SuiteStatus::kCrashed ||
+         run.status == SuiteStatus::kHung;
+}
+
+// label -> how many mutants it kills, and how many only it kills.
+struct LabelKills {
+  std::map<std::string, int> any, alone;
+};
+
+LabelKills label_kills(const RunReport& report) {
+  LabelKills k;
+  for (const MutantReport& m : report.mutants) {
+    const std::vector<std::string> labels = killing_labels(report, m);
+    for (const std::string& label : labels) ++k.any[label];
+    if (labels.size() == 1) ++k.alone[labels.front()];
+  }
+  return k;
+}
+
 }  // namespace
+
+std::vector<std::string> killing_labels(const RunReport& report, const MutantReport& m) {
+  std::vector<std::string> result;
+  for (const std::string& label : labels_of(report)) {
+    for (const SuiteInfo& suite : report.suites) {
+      const auto found = m.suites.find(suite.name);
+      if (suite.label == label && found != m.suites.end() && kills(found->second)) {
+        result.push_back(label);
+        break;
+      }
+    }
+  }
+  return result;
+}
 
 Score score_of(const RunReport& report) {
   Score s;
@@ -124,6 +159,7 @@ bool passed(const RunReport& report) {
 nlohmann::ordered_json to_json(const RunReport& report) {
   nlohmann::ordered_json out;
   out["schema"] = "transforms.kill_matrix/1";
+  out["set"] = report.set;
   out["passed"] = passed(report);
   out["command"] = report.command;
   out["rc_params"] = report.rc_params;
@@ -152,6 +188,17 @@ nlohmann::ordered_json to_json(const RunReport& report) {
   out["score"] = {{"mutants", s.total}, {"killed", s.killed},     {"crashed", s.crashed},
                   {"hung", s.hung},     {"survived", s.survived}, {"equivalent", s.equivalent},
                   {"score", s.score}};
+  const LabelKills by_label = label_kills(report);
+  nlohmann::ordered_json labels = nlohmann::ordered_json::object();
+  for (const std::string& label : labels_of(report)) {
+    labels[label] = {{"kills", by_label.any.count(label) ? by_label.any.at(label) : 0},
+                     {"kills_alone", by_label.alone.count(label) ? by_label.alone.at(label) : 0}};
+  }
+  out["labels"] = labels;
+  nlohmann::ordered_json stale = nlohmann::ordered_json::array();
+  for (const StaleEntry& entry : report.stale)
+    stale.push_back({{"id", entry.id}, {"problem", entry.problem}});
+  out["stale"] = stale;
 
   nlohmann::ordered_json mutants = nlohmann::ordered_json::array();
   nlohmann::ordered_json matrix = nlohmann::ordered_json::object();
@@ -162,6 +209,7 @@ nlohmann::ordered_json to_json(const RunReport& report) {
     entry["kind"] = m.signature.kind;
     entry["bug"] = m.signature.bug;
     entry["sources"] = m.sources;
+    if (!m.recompiled.empty()) entry["recompiled"] = m.recompiled;
     entry["expect"] = m.signature.expect;
     entry["outcome"] = m.evaluation.outcome;
     entry["signature_ok"] = m.evaluation.problems.empty();
@@ -180,6 +228,13 @@ nlohmann::ordered_json to_json(const RunReport& report) {
       entry["magnitude"] = magnitude;
     }
     entry["scene"] = m.scene;
+    entry["killed_by_labels"] = killing_labels(report, m);
+    nlohmann::ordered_json killed_by_suites = nlohmann::ordered_json::array();
+    for (const SuiteInfo& suite : report.suites) {
+      const auto found = m.suites.find(suite.name);
+      if (found != m.suites.end() && kills(found->second)) killed_by_suites.push_back(suite.name);
+    }
+    entry["killed_by_suites"] = killed_by_suites;
     nlohmann::ordered_json per_suite = nlohmann::ordered_json::object();
     nlohmann::ordered_json row = nlohmann::ordered_json::object();
     for (const SuiteInfo& suite : report.suites) {
@@ -219,6 +274,23 @@ std::string to_markdown(const RunReport& report) {
      << s.survived << " survived; " << s.equivalent << " equivalent, not counted).\n\n";
 
   const std::vector<std::string> labels = labels_of(report);
+  const LabelKills by_label = label_kills(report);
+  md << "Kills per label (a mutant killed by a label's suites; *alone*: by no other label):\n\n"
+     << "| label | kills | kills alone |\n|---|---:|---:|\n";
+  for (const std::string& label : labels) {
+    md << "| " << label << " | " << (by_label.any.count(label) ? by_label.any.at(label) : 0)
+       << " | " << (by_label.alone.count(label) ? by_label.alone.at(label) : 0) << " |\n";
+  }
+  if (!report.stale.empty()) {
+    md << "\n"
+       << report.stale.size()
+       << " catalog entries left out, stale (their text is no longer found; regenerate with "
+          "`python3 mutants/generate.py`): ";
+    for (std::size_t i = 0; i < report.stale.size(); ++i)
+      md << (i ? ", " : "") << report.stale[i].id;
+    md << ".\n";
+  }
+  md << "\n";
   md << "Cells: number of failing checks per label (`.`: none failed, the mutant survived that "
         "label).\n\n";
   md << "| mutant | kind | file |";
@@ -269,6 +341,7 @@ std::string to_markdown(const RunReport& report) {
     if (!any_note) md << "\nNot killed, or not as documented:\n\n";
     any_note = true;
     md << "- **" << m.signature.id << "** (" << m.evaluation.outcome << ")";
+    if (m.signature.generated) md << " " << m.signature.file << ", " << m.signature.bug;
     if (!m.signature.reason.empty()) md << ": " << m.signature.reason;
     md << "\n";
     for (const std::string& problem : m.evaluation.problems)

@@ -20,9 +20,16 @@ struct SuiteInfo {
   std::string label;
 };
 
+/// A catalog entry left out of the run because its text is no longer found.
+struct StaleEntry {
+  std::string id;
+  std::string problem;
+};
+
 struct MutantReport {
   Signature signature;
-  std::vector<std::string> sources;  // the library files its definition guards
+  std::vector<std::string> sources;     // the library file it mutates
+  std::vector<std::string> recompiled;  // a header mutant: what was compiled again
   std::map<std::string, SuiteRun> suites;
   nlohmann::json scene;  // null if the scene program failed
   std::string scene_detail;
@@ -30,6 +37,8 @@ struct MutantReport {
 };
 
 struct RunReport {
+  std::string set;  // the catalog's set ("mutation", "generated")
+  std::vector<StaleEntry> stale;
   std::string command;
   std::string rc_params;
   double time_factor = 0.0;
@@ -50,6 +59,9 @@ struct Score {
   double score = 0.0;
 };
 Score score_of(const RunReport& report);
+
+/// The labels (in report order) with a failing, crashing or hanging check for m.
+std::vector<std::string> killing_labels(const RunReport& report, const MutantReport& m);
 
 /// True if the baseline is green and every mutant matches its signature.
 bool passed(const RunReport& report);

@@ -58,13 +58,31 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
                              ": \"schema\" must be \"transforms.mutant_catalog/1\"");
   }
   SignatureFile result;
-  result.scene_baseline_tolerance = file.at("scene").at("baseline_tolerance").get<double>();
+  result.set = file.value("set", "");
+  const bool generated = result.set == "generated";
+  if (!generated)
+    result.scene_baseline_tolerance = file.at("scene").at("baseline_tolerance").get<double>();
   std::set<std::string> ids;
   for (const auto& entry : file.at("mutants")) {
     Signature s;
     s.id = required_string(entry, "id", "a mutant");
     const std::string where = "mutant " + s.id;
     if (!ids.insert(s.id).second) throw std::runtime_error(where + " is listed twice");
+    if (generated) {
+      s.generated = true;
+      s.allow_crash = true;
+      s.file = required_string(entry, "file", where);
+      required_string(entry, "find", where);
+      s.bug = required_string(entry, "bug", where);
+      s.kind = entry.value("operator", "generated");
+      s.expect = entry.value("expect", "killed");
+      if (s.expect != "killed" && s.expect != "equivalent" && s.expect != "survives")
+        throw std::runtime_error(where + ": expect is killed, equivalent or survives");
+      if (s.expect != "killed")
+        s.reason = required_string(entry, "reason", where + " (expect " + s.expect + ")");
+      result.mutants.push_back(std::move(s));
+      continue;
+    }
     s.file = required_string(entry, "file", where);
     required_string(entry, "find", where);  // applied by mutants/catalog.cmake
     if (!entry.contains("replace") || !entry.at("replace").is_string())
@@ -141,6 +159,22 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states,
     e.outcome = signature.expect == "equivalent" ? "equivalent" : "survived";
   }
 
+  if (signature.generated) {
+    // A crash or a hang is a kill here (a memory-safety mutant under ASan);
+    // only a suite that could not be run at all stays a problem.
+    e.problems.clear();
+    for (const std::string& suite : suite_errors)
+      e.problems.push_back("suite " + suite + " could not be run or read");
+    if (signature.expect == "killed" && !e.detected) {
+      e.problems.push_back(
+          "survived: every check passed (kill it with a new check, or mark it "
+          "\"equivalent\" in the catalog with its reason)");
+    } else if (signature.expect != "killed" && e.detected) {
+      e.problems.push_back("documented as " + signature.expect + " (" + signature.reason +
+                           "), but detected -- update the catalog");
+    }
+    return e;
+  }
   const auto state_of = [&states](const std::string& name) {
     const auto found = states.find(name);
     return found == states.end() ? std::optional<TestState>()

@@ -38,9 +38,14 @@ struct Signature {
   std::optional<Magnitude> magnitude;
   nlohmann::json scene = nlohmann::json::object();  // exact facts the scene must report
   bool allow_crash = false;
+  // A generated entry (set "generated"): no signature; any failing, crashing
+  // or hanging check kills it, and only "survived" against expect "killed" (or
+  // "detected" against "equivalent"/"survives") is a problem.
+  bool generated = false;
 };
 
 struct SignatureFile {
+  std::string set;  // "mutation", "generated", ...
   std::vector<Signature> mutants;
   double scene_baseline_tolerance = 0.0;  // every scene figure of the real toolkit is below this
 };

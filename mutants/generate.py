@@ -1,0 +1,409 @@
+#!/usr/bin/env python3
+"""Writes the generated mutant catalog (set "generated", mutants/catalog/generated.json).
+
+Every source and header of lib/ (lib/src/*.cc, *.h, *.inc, lib/include/transforms/**) is
+scanned for mutation sites outside comments, strings and preprocessor lines:
+
+  arith      a binary + - * / (or += -= *= /=) turned into its counterpart
+  relational < <= > >= == != turned into a neighbour (in a for header: kind "bound")
+  logical    && <-> ||
+  negation   a ! or a unary minus dropped
+  constant   a numeric literal changed (an integer n -> n + 1, a float x -> 2x, 0 -> 1)
+  swap       a component or index read from its neighbour (.x -> .y, [0] -> [1], ...)
+  statement  an expression statement (assignment, call, single-line if) removed
+  string     a string literal's last character dropped (error names, messages, formats)
+  call       an .inverse() / .conjugate() / .normalized() dropped, or a.compose(b) -> b.compose(a)
+
+A seeded sample (--seed, printed) of --count sites is drawn, every file getting its share
+(at least one); with --check-build, each drawn mutant is first compiled with -fsyntax-only
+(the command the build uses for that file, or for a file that includes the header) and a
+mutant that does not compile is replaced by the next draw. Each entry's `find` is the
+mutated line, widened by whole lines until it occurs exactly once in its file, as
+mutants/catalog.cmake requires. Entries marked "equivalent" (or "survives") in the
+existing catalog keep that mark and reason when the same mutation is drawn again.
+
+  python3 mutants/generate.py --seed 17 --count 240 --check-build build/release
+
+Deterministic: the same seed, count and tree give the same catalog, byte for byte.
+"""
+import argparse
+import json
+import os
+import random
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_OUT = ROOT / "mutants" / "catalog" / "generated.json"
+
+
+def lib_files():
+    files = sorted((ROOT / "lib" / "src").glob("*.cc"))
+    files += sorted((ROOT / "lib" / "src").glob("*.h"))
+    files += sorted((ROOT / "lib" / "src").glob("*.inc"))
+    files += sorted((ROOT / "lib" / "include" / "transforms").rglob("*.h"))
+    return [f.relative_to(ROOT).as_posix() for f in files]
+
+
+def code_mask(text):
+    """text with comments, string/char literals and preprocessor lines blanked (same length)."""
+    out = list(text)
+    i, n = 0, len(text)
+    line_start = True
+    while i < n:
+        c = text[i]
+        if line_start and c == "#" or (line_start and c in " \t" and text[i:].lstrip(" \t").startswith("#")):
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            while j > 0 and text[j - 1] == "\\" and j < n:  # continued macro lines
+                j2 = text.find("\n", j + 1)
+                j = n if j2 < 0 else j2
+            for k in range(i, j):
+                out[k] = " "
+            i = j
+            continue
+        if text.startswith("//", i):
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            for k in range(i, j):
+                out[k] = " "
+            i = j
+            continue
+        if text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            for k in range(i, j):
+                if out[k] != "\n":
+                    out[k] = " "
+            i = j
+            continue
+        if c == '"' or (c == "'" and not (i > 0 and text[i - 1].isalnum())):
+            j = i + 1
+            while j < n and text[j] != c:
+                j += 2 if text[j] == "\\" else 1
+            for k in range(i + 1, min(j, n)):
+                out[k] = " "
+            i = j + 1
+            line_start = False
+            continue
+        line_start = c == "\n" or (line_start and c in " \t")
+        i += 1
+    return "".join(out)
+
+
+BINARY = {" + ": " - ", " - ": " + ", " * ": " / ", " / ": " * ",
+          " += ": " -= ", " -= ": " += ", " *= ": " /= ", " /= ": " *= "}
+RELATIONAL = {" < ": " <= ", " <= ": " < ", " > ": " >= ", " >= ": " > ", " == ": " != ",
+              " != ": " == "}
+LOGICAL = {" && ": " || ", " || ": " && "}
+COMPONENT = {"w": "x", "x": "y", "y": "z", "z": "x"}
+NUMBER = re.compile(r"(?<![\w.])(0x[0-9a-fA-F.]+p[+-]?\d+|\d+\.\d*(?:e[+-]?\d+)?|\d+e[+-]?\d+|\d+)(?![\w.])")
+UNARY_MINUS = re.compile(r"(?:(?<=[(\[{,?:=!])|(?<=[(\[{,?:=] )|(?<=return ))-(?=[\w(.])")
+NOT = re.compile(r"!(?!=)")
+MEMBER = re.compile(r"(?<=[\w)\]])\.([wxyz])\b(?!\s*\()")
+INDEX = re.compile(r"(?<=[\w)\]])\[([0-3])\]")
+STATEMENT = re.compile(
+    r"^\s*(?:[a-z_]\w*(?:\.\w+|\[[^\]]*\])*\s(?:=|\+=|-=|\*=|/=)\s.*;"  # assignment
+    r"|(?:[A-Za-z_][\w:]*)\(.*\);"  # call
+    r"|if \(.*\) (?:return|continue|break)\b.*;)\s*$")
+
+
+def changed_number(literal):
+    if literal.lower().startswith("0x"):
+        mantissa, exponent = literal.lower().split("p")
+        return f"{mantissa}p{int(exponent) + 1:+d}"
+    if re.fullmatch(r"\d+", literal):
+        return str(int(literal) + 1)
+    value = float(literal)
+    if value == 0.0:
+        return "1.0"
+    mantissa, _, exponent = literal.lower().partition("e")
+    doubled = repr(float(mantissa) * 2)
+    return doubled + (("e" + exponent) if exponent else "")
+
+
+def sites(path, text, mask):
+    """Every mutation site: (offset, length, replacement, kind, description)."""
+    found = []
+    line_of = lambda offset: text.count("\n", 0, offset) + 1
+
+    def in_for_header(offset):
+        start = text.rfind("\n", 0, offset) + 1
+        return re.match(r"\s*for \(", mask[start:offset + 1]) is not None
+
+    for table, kind in ((BINARY, "arith"), (RELATIONAL, "relational"), (LOGICAL, "logical")):
+        for op, repl in table.items():
+            for m in re.finditer(re.escape(op), mask):
+                k = kind
+                if kind == "relational" and in_for_header(m.start()):
+                    k = "bound"
+                found.append((m.start(), len(op), repl, k, f"'{op.strip()}' -> '{repl.strip()}'"))
+    for m in NOT.finditer(mask):
+        found.append((m.start(), 1, "", "negation", "'!' dropped"))
+    for m in UNARY_MINUS.finditer(mask):
+        found.append((m.start(), 1, "", "negation", "unary '-' dropped"))
+    for m in NUMBER.finditer(mask):
+        repl = changed_number(m.group(1))
+        found.append((m.start(), len(m.group(1)), repl, "constant", f"{m.group(1)} -> {repl}"))
+    for m in MEMBER.finditer(mask):
+        c = m.group(1)
+        found.append((m.start(1), 1, COMPONENT[c], "swap", f".{c} -> .{COMPONENT[c]}"))
+    for m in INDEX.finditer(mask):
+        i = int(m.group(1))
+        j = (i + 1) % 3 if i < 3 else 0
+        found.append((m.start(1), 1, str(j), "swap", f"[{i}] -> [{j}]"))
+    for m in re.finditer(r'"( +)"', mask):
+        start, end = m.start(1), m.end(1)
+        literal = text[start:end]
+        if len(literal) >= 2 and not literal.endswith("\\"):
+            found.append((end - 1, 1, "", "string", f'"{literal[:30]}" loses its last character'))
+    for m in re.finditer(r"\.(inverse|conjugate|normalized)\(\)", mask):
+        found.append((m.start(), m.end() - m.start(), "", "call", f".{m.group(1)}() dropped"))
+    for m in re.finditer(r"([\w.]+)\.compose\(([\w.]+(?:\(\))?)\)", mask):
+        a, b = m.group(1), m.group(2)
+        found.append((m.start(), m.end() - m.start(), f"{b}.compose({a})", "call",
+                      f"{a}.compose({b}) -> {b}.compose({a})"))
+    offset = 0
+    for line in mask.splitlines(keepends=True):
+        if STATEMENT.match(line) and line.rstrip().endswith(";") and "{" not in line:
+            body = line.rstrip("\n")
+            start = offset + len(body) - len(body.lstrip())
+            found.append((start, len(body.strip()), "", "statement",
+                          f"statement '{text[start:start + len(body.strip())][:60]}' removed"))
+        offset += len(line)
+    found.sort(key=lambda s: (s[0], s[3], s[2]))
+    return [(o, n, r, k, d, line_of(o)) for o, n, r, k, d in found]
+
+
+def unique_context(text, offset, length):
+    """(start, end) of whole lines around [offset, offset+length) occurring once in text."""
+    start = text.rfind("\n", 0, offset) + 1
+    end = text.find("\n", offset + length)
+    end = len(text) if end < 0 else end + 1
+    while text.count(text[start:end]) > 1:
+        if start > 0:
+            start = text.rfind("\n", 0, start - 1) + 1
+        if end < len(text) and text.count(text[start:end]) > 1:
+            e = text.find("\n", end)
+            end = len(text) if e < 0 else e + 1
+    return start, end
+
+
+class BuildChecker:
+    """Compiles a mutated file with -fsyntax-only, with the flags the build uses."""
+
+    def __init__(self, build_dir):
+        self.build_dir = Path(build_dir).resolve()
+        with open(self.build_dir / "compile_commands.json") as f:
+            self.commands = json.load(f)
+        self.by_file = {}
+        for c in self.commands:
+            self.by_file.setdefault(os.path.realpath(c["file"]), c)
+        self.tmp = Path(tempfile.mkdtemp(prefix="transforms-generate-"))
+
+    def _command(self, entry):
+        args = entry.get("arguments") or shlex.split(entry["command"])
+        out = []
+        skip = False
+        for a in args:
+            if skip:
+                skip = False
+                continue
+            if a in ("-o", "-MF", "-MT", "-MQ"):
+                skip = True
+                continue
+            if a in ("-c", "-MD", "-MMD") or a == entry["file"] or a.startswith("-fdiagnostics"):
+                continue
+            out.append(a)
+        return out
+
+    def _includer(self, rel):
+        """A compile-command entry whose source includes `rel` (a header), preferring lib/."""
+        name = Path(rel).name
+        public = rel.startswith("lib/include/")
+        needle = ("transforms/" + rel.split("lib/include/transforms/")[1]) if public else name
+        best = None
+        for path, entry in sorted(self.by_file.items()):
+            if not path.startswith(str(ROOT)):
+                continue
+            try:
+                src = Path(path).read_text()
+            except OSError:
+                continue
+            if f'"{needle}"' in src or f"<{needle}>" in src:
+                rank = 0 if "/lib/src/" in path else 1 if "/lib/test/" in path else 2
+                if best is None or rank < best[0]:
+                    best = (rank, path, entry)
+        return best
+
+    def compiles(self, rel, mutated):
+        work = Path(tempfile.mkdtemp(dir=self.tmp))
+        if rel.endswith(".cc"):
+            entry = self.by_file.get(str(ROOT / rel))
+            if entry is None:
+                return True  # not compiled in this build: nothing to check against
+            copy = work / Path(rel).name
+            copy.write_text(mutated)
+            args = self._command(entry) + ["-iquote", str((ROOT / rel).parent), "-fsyntax-only",
+                                           str(copy)]
+        else:
+            found = self._includer(rel)
+            if found is None:
+                found = None
+                # A header no translation unit includes: compile it alone.
+                entry = next(iter(self.by_file.values()))
+                copy = work / "include_alone.cc"
+            else:
+                _, source, entry = found
+                copy = None
+            if rel.startswith("lib/include/"):
+                header = work / "include" / rel[len("lib/include/"):]
+                header.parent.mkdir(parents=True, exist_ok=True)
+                header.write_text(mutated)
+                extra = ["-I", str(work / "include")]
+                if copy is not None:
+                    copy.write_text(f'#include "{rel[len("lib/include/"):]}"\n')
+                    source = str(copy)
+            else:
+                # A private header: the includer and the lib/src headers copied next to it.
+                for h in (ROOT / "lib" / "src").iterdir():
+                    if h.suffix in (".h", ".inc"):
+                        (work / h.name).write_text(h.read_text())
+                (work / Path(rel).name).write_text(mutated)
+                if copy is None:
+                    copy = work / Path(source).name
+                    copy.write_text(Path(source).read_text())
+                else:
+                    copy.write_text(f'#include "{Path(rel).name}"\n')
+                source = str(copy)
+                extra = []
+            args = self._command(entry)
+            args = args[:1] + extra + args[1:] + ["-fsyntax-only", source]
+        r = subprocess.run(args, cwd=entry["directory"], stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+        return r.returncode == 0
+
+
+def stem_of(rel):
+    return re.sub(r"[^a-z0-9]+", "-", Path(rel).name.lower()).strip("-")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--seed", type=int, default=17)
+    parser.add_argument("--count", type=int, default=160,
+                        help="mutants of lib/src (sources and private headers)")
+    parser.add_argument("--header-count", type=int, default=13,
+                        help="mutants of the public headers (each recompiles the suites that "
+                             "include it: ~30 source mutants' worth, see mutants/README.md)")
+    parser.add_argument("--sample", type=int, default=36,
+                        help="lib/src mutants in the CI sample (the catalog's ci_sample)")
+    parser.add_argument("--sample-headers", type=int, default=1,
+                        help="public-header mutants in the CI sample")
+    parser.add_argument("--check-build", help="a configured build dir: drop mutants that do not compile")
+    parser.add_argument("--output", default=str(DEFAULT_OUT))
+    args = parser.parse_args()
+    print(f"generate.py: seed {args.seed}, count {args.count} + {args.header_count} public-header, "
+          f"CI sample {args.sample} + {args.sample_headers}", flush=True)
+
+    previous = {}
+    if Path(args.output).exists():
+        for e in json.loads(Path(args.output).read_text()).get("mutants", []):
+            previous[(e["file"], e["find"], e["replace"])] = e
+
+    per_file = {}
+    texts = {}
+    for rel in lib_files():
+        text = (ROOT / rel).read_text()
+        texts[rel] = text
+        per_file[rel] = sites(rel, text, code_mask(text))
+    total_sites = sum(len(s) for s in per_file.values())
+    rng = random.Random(args.seed)
+    files = [f for f in per_file if per_file[f]]
+    quota = {}
+    for group, count in ((lambda f: not f.startswith("lib/include/"), args.count),
+                         (lambda f: f.startswith("lib/include/"), args.header_count)):
+        members = [f for f in files if group(f)]
+        # Every file its share: at least one (while the count lasts: the least
+        # mutable files first, the big ones get more below), the rest in
+        # proportion to its sites.
+        members.sort(key=lambda f: (len(per_file[f]), f))
+        for f in members:
+            quota[f] = 1 if len([g for g in members if quota.get(g)]) < count else 0
+        remaining = count - sum(quota[f] for f in members)
+        group_sites = sum(len(per_file[f]) for f in members)
+        for f in members:
+            quota[f] += int(remaining * len(per_file[f]) / group_sites)
+        leftover = count - sum(quota[f] for f in members)
+        for f in rng.sample(members, k=min(max(leftover, 0), len(members))):
+            quota[f] += 1
+
+    checker = BuildChecker(args.check_build) if args.check_build else None
+    entries, stillborn = [], 0
+    for rel in files:
+        order = list(range(len(per_file[rel])))
+        rng.shuffle(order)
+        taken = 0
+        text = texts[rel]
+        used_ids = set()
+        for index in order:
+            if taken >= quota[rel]:
+                break
+            offset, length, repl, kind, description, line = per_file[rel][index]
+            mutated = text[:offset] + repl + text[offset + length:]
+            if mutated == text:
+                continue
+            if checker and not checker.compiles(rel, mutated):
+                stillborn += 1
+                continue
+            start, end = unique_context(text, offset, length)
+            find = text[start:end]
+            replace = text[start:offset] + repl + text[offset + length:end]
+            ident = f"g-{stem_of(rel)}-{line}-{kind}"
+            k = 1
+            while f"{ident}-{k}" in used_ids:
+                k += 1
+            ident = f"{ident}-{k}"
+            used_ids.add(ident)
+            entry = {"id": ident, "file": rel, "find": find, "replace": replace,
+                     "bug": f"{kind}: {description} (line {line})", "operator": kind}
+            old = previous.get((rel, find, replace))
+            if old and old.get("expect") in ("equivalent", "survives"):
+                entry["expect"] = old["expect"]
+                entry["reason"] = old["reason"]
+            entries.append(entry)
+            taken += 1
+    # The CI sample: drawn with the same generator, so fixed by the seed.
+    sources = sorted(e["id"] for e in entries if not e["file"].startswith("lib/include/"))
+    headers = sorted(e["id"] for e in entries if e["file"].startswith("lib/include/"))
+    ci_sample = sorted(rng.sample(sources, k=min(args.sample, len(sources))) +
+                       rng.sample(headers, k=min(args.sample_headers, len(headers))))
+    catalog = {
+        "schema": "transforms.mutant_catalog/1",
+        "set": "generated",
+        "note": (f"Generated by `python3 mutants/generate.py --seed {args.seed} --count {args.count} "
+                 f"--header-count {args.header_count} --sample {args.sample} "
+                 f"--sample-headers {args.sample_headers}"
+                 f"{' --check-build <build>' if checker else ''}` from {total_sites} sites in "
+                 f"{len(files)} files of lib/ (do not edit by hand except expect/reason: they are "
+                 "kept on regeneration). No signatures: the driver reports killed / survived and "
+                 "which labels and suites killed each (mutants/README.md)."),
+        "seed": args.seed,
+        "ci_sample": ci_sample,
+        "mutants": entries,
+    }
+    Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
+    kinds = {}
+    for e in entries:
+        kinds[e["operator"]] = kinds.get(e["operator"], 0) + 1
+    print(f"generate.py: {len(entries)} mutants from {total_sites} sites in {len(files)} files "
+          f"({stillborn} drawn ones did not compile and were skipped); by operator: "
+          + ", ".join(f"{k} {v}" for k, v in sorted(kinds.items())) + f"; written {args.output}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
