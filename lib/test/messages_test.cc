@@ -1,0 +1,114 @@
+// What the library prints: every Error's stable name, and each checked
+// function's message word for word, with its input written in the documented
+// order ([w, x, y, z] for a quaternion, (x, y, z) for a vector). The inputs
+// are distinct in every component (and one non-finite), so a printer writing
+// two components in the wrong order, or dropping one, changes the text.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "transforms/transforms.h"
+
+namespace transforms {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(ErrorNameTest, EveryCodeHasItsStableName) {
+  const std::vector<std::pair<ErrorCode, std::string>> names = {
+      {ErrorCode::kZeroNorm, "zero_norm"},
+      {ErrorCode::kNonFinite, "non_finite"},
+      {ErrorCode::kNotUnit, "not_unit"},
+      {ErrorCode::kNotOrthonormal, "not_orthonormal"},
+      {ErrorCode::kReflection, "reflection"},
+      {ErrorCode::kBadSequence, "bad_sequence"},
+      {ErrorCode::kEmpty, "empty"},
+      {ErrorCode::kBadWeight, "bad_weight"},
+      {ErrorCode::kSizeMismatch, "size_mismatch"},
+      {ErrorCode::kNotUnique, "not_unique"},
+  };
+  for (const auto& [code, name] : names) EXPECT_EQ(to_string(code), name);
+}
+
+TEST(ErrorMessageTest, NormalizeCheckedPrintsTheQuaternionInWxyzOrder) {
+  const auto r = normalize_checked(Quaternion{kNaN, 1.5, -2.25, 3.0});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(r.error().message,
+            "normalize_checked: quaternion [nan, 1.5, -2.25, 3] has a non-finite component");
+  const auto zero = normalize_checked(Quaternion{1e-300, -2e-300, 3e-300, -4e-300});
+  ASSERT_FALSE(zero);
+  EXPECT_EQ(zero.error().code, ErrorCode::kZeroNorm);
+  EXPECT_EQ(zero.error().message,
+            "normalize_checked: quaternion [1e-300, -2.0000000000000001e-300, "
+            "3.0000000000000002e-300, -4.0000000000000001e-300] is too small to normalize (norm "
+            "below 1e-15)");
+}
+
+TEST(ErrorMessageTest, Normalize3CheckedPrintsTheVectorInXyzOrder) {
+  const auto r = normalize3_checked(Vec3{0.5, kInf, -0.25});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(r.error().message,
+            "normalize3_checked: vector (0.5, inf, -0.25) has a non-finite component");
+  const auto zero = normalize3_checked(Vec3{0.0, 0.0, 0.0});
+  ASSERT_FALSE(zero);
+  EXPECT_EQ(zero.error().code, ErrorCode::kZeroNorm);
+  EXPECT_EQ(zero.error().message,
+            "normalize3_checked: vector (0, 0, 0) is too short to normalize (norm below 1e-15)");
+}
+
+TEST(ErrorMessageTest, FrameMakeCheckedNamesTranslationAndRotation) {
+  const auto t = Frame::make_checked(Quaternion::identity(), Vec3{1.0, 2.0, kNaN});
+  ASSERT_FALSE(t);
+  EXPECT_EQ(t.error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(t.error().message,
+            "Frame::make_checked: translation (1, 2, nan) has a non-finite component");
+  const auto q = Frame::make_checked(Quaternion{0.0, 0.0, 0.0, 0.0}, Vec3{1.0, 2.0, 3.0});
+  ASSERT_FALSE(q);
+  EXPECT_EQ(q.error().code, ErrorCode::kZeroNorm);
+  EXPECT_EQ(q.error().message,
+            "Frame::make_checked: rotation: normalize_checked: quaternion [0, 0, 0, 0] is too "
+            "small to normalize (norm below 1e-15)");
+}
+
+TEST(ErrorMessageTest, QuatToEulerCheckedPrintsTheQuaternion) {
+  const EulerSequence zyx = EulerSequence::parse("ZYX").value();
+  const auto r = quat_to_euler_checked(Quaternion{2.0, 0.5, -0.25, 0.125}, zyx);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kNotUnit);
+  EXPECT_EQ(r.error().message,
+            "quat_to_euler_checked: quaternion [2, 0.5, -0.25, 0.125] is not unit (| |q| - 1 | > "
+            "1e-9)");
+  const auto n = quat_to_euler_checked(Quaternion{1.0, 0.5, kNaN, 0.125}, zyx);
+  ASSERT_FALSE(n);
+  EXPECT_EQ(n.error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(n.error().message,
+            "quat_to_euler_checked: quaternion [1, 0.5, nan, 0.125] has a non-finite component");
+}
+
+TEST(ErrorMessageTest, FrameExpCheckedPrintsBothHalvesOfTheTwist) {
+  const auto r = frame_exp_checked(Twist{Vec3{0.5, 0.25, 0.125}, Vec3{1.0, kNaN, 3.0}});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(r.error().message,
+            "frame_exp_checked: twist rotation (0.5, 0.25, 0.125), translation (1, nan, 3) has a "
+            "non-finite component");
+}
+
+TEST(ErrorMessageTest, QuatMeanCheckedNamesTheQuaternionAndItsIndex) {
+  const std::vector<Quaternion> rotations = {Quaternion::identity(),
+                                             Quaternion{2.0, 0.5, -0.25, 0.125}};
+  const auto r = quat_mean_checked(rotations);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kNotUnit);
+  EXPECT_NE(r.error().message.find("[2, 0.5, -0.25, 0.125] is not unit"), std::string::npos)
+      << r.error().message;
+}
+
+}  // namespace
+}  // namespace transforms
