@@ -165,7 +165,7 @@ endfunction()
 # global property TRANSFORMS_MUTANTS (SET mutation, the default) or
 # TRANSFORMS_MUTANTS_<SET>.
 function(transforms_add_mutant id)
-  cmake_parse_arguments(ARG "NO_PROGRAMS" "FILE;SOURCE;SET" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_PROGRAMS;SHARED" "FILE;SOURCE;SET" "" ${ARGN})
   if(NOT ARG_SOURCE)
     message(FATAL_ERROR "transforms_add_mutant(${id}): SOURCE <the mutated copy> is required")
   endif()
@@ -224,7 +224,23 @@ function(transforms_add_mutant id)
   else()
     set(shipped "$<TARGET_OBJECTS:transforms>")
   endif()
-  add_library(${library} STATIC EXCLUDE_FROM_ALL ${compile} "${shipped}")
+  # SHARED (not for a public header, whose inline code lives in the suites):
+  # the mutant toolkit is libtransforms_mutable.so in its own folder, and the
+  # suites are the ones transforms_add_shared_suites linked once against that
+  # name; LD_LIBRARY_PATH picks the mutant at run time. A mutant then costs
+  # one compile and one small link, not one link per suite.
+  set(shared FALSE)
+  if(ARG_SHARED AND NOT header_include)
+    set(shared TRUE)
+  endif()
+  if(shared)
+    add_library(${library} SHARED EXCLUDE_FROM_ALL ${compile} "${shipped}")
+    set_target_properties(${library} PROPERTIES OUTPUT_NAME transforms_mutable
+      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${id}
+      TRANSFORMS_MUTANT_LIBRARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/${id})
+  else()
+    add_library(${library} STATIC EXCLUDE_FROM_ALL ${compile} "${shipped}")
+  endif()
   # Compiled exactly as the shipped library; the copy's own folder holds no
   # private header, so FILE's folder (lib/src) is searched for them.
   if(header_include)
@@ -235,6 +251,12 @@ function(transforms_add_mutant id)
     PRIVATE ${PROJECT_SOURCE_DIR}/lib/src $<TARGET_PROPERTY:transforms,INCLUDE_DIRECTORIES>)
   target_compile_definitions(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_DEFINITIONS>)
   target_compile_options(${library} PRIVATE $<TARGET_PROPERTY:transforms,COMPILE_OPTIONS>)
+  # A generated mutant is broken on purpose: what the compiler warns about
+  # (e.g. a removed assignment leaving a variable maybe-uninitialized, which
+  # only the optimizer sees) is part of the bug, not a reason not to build it.
+  if(ARG_SET STREQUAL "generated")
+    target_compile_options(${library} PRIVATE -Wno-error)
+  endif()
   target_compile_features(${library} PUBLIC cxx_std_20)
   target_link_libraries(${library} PUBLIC $<TARGET_PROPERTY:transforms,INTERFACE_LINK_LIBRARIES>)
   get_target_property(pic transforms POSITION_INDEPENDENT_CODE)
@@ -248,10 +270,21 @@ function(transforms_add_mutant id)
   if(NOT ARG_NO_PROGRAMS)
     get_property(programs GLOBAL PROPERTY TRANSFORMS_MUTATION_PROGRAMS)
   endif()
+  if(shared)
+    foreach(base IN LISTS suites)
+      set_property(TARGET ${library} APPEND PROPERTY TRANSFORMS_MUTANT_EXECUTABLES
+        "${base}=${base}__shared")
+    endforeach()
+    set(suites)
+    set(programs)
+  endif()
   foreach(base IN LISTS suites programs)
     set(objects ${base}_objects)
     if(header_include)
       _transforms_mutant_objects(objects ${base} ${tag} ${ARG_FILE} ${header_include})
+      if(ARG_SET STREQUAL "generated" AND TARGET ${objects} AND NOT objects STREQUAL "${base}_objects")
+        target_compile_options(${objects} PRIVATE -Wno-error)
+      endif()
       if(NOT objects STREQUAL "${base}_objects")
         list(APPEND recompiled ${base})
       endif()
@@ -264,6 +297,32 @@ function(transforms_add_mutant id)
   else()
     set_property(GLOBAL APPEND PROPERTY TRANSFORMS_MUTANTS_${ARG_SET} ${id})
   endif()
+endfunction()
+
+# transforms_add_shared_suites(<dir>): the shipped toolkit's objects as the
+# shared library <dir>/libtransforms_mutable.so (target
+# transforms_mutable_baseline), and every suite of TRANSFORMS_MUTATION_SUITES
+# linked once against it as <suite>__shared (in <dir>, no RPATH: run it with
+# LD_LIBRARY_PATH=<dir>, or a mutant's folder; see transforms_add_mutant's
+# SHARED). The shared library comes first on the link line, so the static
+# toolkit that other libraries (adapters, oracles) depend on is never pulled in.
+function(transforms_add_shared_suites dir)
+  add_library(transforms_mutable_baseline SHARED EXCLUDE_FROM_ALL $<TARGET_OBJECTS:transforms>)
+  set_target_properties(transforms_mutable_baseline PROPERTIES OUTPUT_NAME transforms_mutable
+    LIBRARY_OUTPUT_DIRECTORY ${dir})
+  get_property(suites GLOBAL PROPERTY TRANSFORMS_MUTATION_SUITES)
+  foreach(base IN LISTS suites)
+    set(exe ${base}__shared)
+    add_executable(${exe} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:${base}_objects>)
+    get_target_property(libraries ${base} LINK_LIBRARIES)
+    list(REMOVE_ITEM libraries transforms::transforms transforms)
+    target_link_libraries(${exe} PRIVATE transforms_mutable_baseline ${libraries})
+    if(TRANSFORMS_MUTANT_LINK_OPTIONS)
+      target_link_options(${exe} PRIVATE ${TRANSFORMS_MUTANT_LINK_OPTIONS})
+    endif()
+    set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${dir} OUTPUT_NAME ${base}
+      SKIP_BUILD_RPATH TRUE)
+  endforeach()
 endfunction()
 
 # The project folders a quoted or angled include is looked up in, besides the

@@ -40,8 +40,14 @@ transforms_add_mutation_program(mutation_scene scene.cc
 set(TRANSFORMS_MUTATION_GENERATED sample CACHE STRING
   "Generated mutants built for the label mutation-generated: sample (the CI sample), all, or OFF")
 set_property(CACHE TRANSFORMS_MUTATION_GENERATED PROPERTY STRINGS sample all OFF)
+set(TRANSFORMS_MUTATION_GENERATED_IDS "" CACHE STRING
+  "If set, exactly these generated mutants are built (ci/sanitize.sh's Debug + ASan pass)")
 set(mutation_catalog ${CMAKE_CURRENT_SOURCE_DIR}/catalog/mutation.json)
 set(generated_catalog ${CMAKE_CURRENT_SOURCE_DIR}/catalog/generated.json)
+# The generated set's suites, linked once against the toolkit as a shared
+# library; its source mutants swap that library (see transforms_add_mutant).
+set(shared_dir ${CMAKE_CURRENT_BINARY_DIR}/shared)
+transforms_add_shared_suites(${shared_dir})
 set(generated_stale)
 file(GLOB catalogs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/catalog/*.json)
 foreach(catalog IN LISTS catalogs)
@@ -51,8 +57,8 @@ foreach(catalog IN LISTS catalogs)
     transforms_apply_mutant_catalog(${catalog} entries)
   endif()
   if(catalog STREQUAL generated_catalog AND TRANSFORMS_MUTATION_GENERATED)
-    set(wanted)
-    if(TRANSFORMS_MUTATION_GENERATED STREQUAL "sample")
+    set(wanted ${TRANSFORMS_MUTATION_GENERATED_IDS})
+    if(NOT wanted AND TRANSFORMS_MUTATION_GENERATED STREQUAL "sample")
       file(READ ${catalog} document)
       string(JSON count LENGTH "${document}" ci_sample)
       math(EXPR last "${count} - 1")
@@ -67,7 +73,7 @@ foreach(catalog IN LISTS catalogs)
       list(GET entry 1 file)
       list(GET entry 2 copy)
       if(NOT wanted OR id IN_LIST wanted)
-        transforms_add_mutant(${id} FILE ${file} SOURCE ${copy} SET generated NO_PROGRAMS)
+        transforms_add_mutant(${id} FILE ${file} SOURCE ${copy} SET generated NO_PROGRAMS SHARED)
       endif()
     endforeach()
   elseif(catalog STREQUAL mutation_catalog)
@@ -113,15 +119,22 @@ function(_mutation_json_array out)
   set(${out} "${array}" PARENT_SCOPE)
 endfunction()
 
-# <out> = the object {"name", "label", "executable", "environment"} of a suite.
+# <out> = the object {"name", "label", "executable", "environment"} of a suite;
+# with a 3rd argument <dir>, of its shared-library twin (<suite>__shared, run
+# with LD_LIBRARY_PATH=<dir>).
 function(_mutation_suite_json out suite)
   get_target_property(label ${suite} TRANSFORMS_SUITE_LABEL)
   get_target_property(environment ${suite} TRANSFORMS_SUITE_ENVIRONMENT)
   if(NOT environment)
     set(environment)
   endif()
+  set(exe ${suite})
+  if(ARGN)
+    set(exe ${suite}__shared)
+    list(APPEND environment "LD_LIBRARY_PATH=${ARGN}")
+  endif()
   set(object "{}")
-  foreach(pair IN ITEMS "name=${suite}" "label=${label}" "executable=$<TARGET_FILE:${suite}>")
+  foreach(pair IN ITEMS "name=${suite}" "label=${label}" "executable=$<TARGET_FILE:${exe}>")
     string(FIND "${pair}" "=" equals)
     string(SUBSTRING "${pair}" 0 ${equals} key)
     math(EXPR equals "${equals} + 1")
@@ -146,6 +159,7 @@ function(_mutation_mutant_json out id suites)
     list(APPEND relative_sources ${relative})
   endforeach()
   _mutation_json_string(quoted_id "${id}")
+  set(targets ${all_mutant_targets})
   get_target_property(recompiled transforms_mutant_${tag} TRANSFORMS_MUTANT_RECOMPILED)
   if(NOT recompiled)
     set(recompiled)
@@ -156,8 +170,14 @@ function(_mutation_mutant_json out id suites)
   string(JSON object SET "${object}" id "${quoted_id}")
   string(JSON object SET "${object}" sources "${sources_json}")
   string(JSON object SET "${object}" recompiled "${recompiled_json}")
+  get_target_property(library_dir transforms_mutant_${tag} TRANSFORMS_MUTANT_LIBRARY_DIR)
+  if(library_dir)
+    # A shared-library mutant: its suites are the shared twins, run with it first.
+    _mutation_json_array(environment_json "LD_LIBRARY_PATH=${library_dir}")
+    string(JSON object SET "${object}" environment "${environment_json}")
+    set(targets ${targets} transforms_mutant_${tag})
+  endif()
   set(suite_map "{}")
-  set(targets ${all_mutant_targets})
   foreach(pair IN LISTS executables)
     string(REPLACE "=" ";" pair "${pair}")
     list(GET pair 0 base)
@@ -184,12 +204,23 @@ endforeach()
 # (An array of n objects set one by one would re-parse the growing document n
 # times; joined once, it is parsed once.)
 list(JOIN suite_objects "," suite_objects)
+set(shared_suite_objects)
+set(shared_suite_targets transforms_mutable_baseline)
+foreach(suite IN LISTS suites)
+  _mutation_suite_json(object ${suite} ${shared_dir})
+  list(APPEND shared_suite_objects "${object}")
+  list(APPEND shared_suite_targets ${suite}__shared)
+endforeach()
+list(JOIN shared_suite_objects "," shared_suite_objects)
 
 # Writes <manifest> for the driver: the catalog, the suites, the built mutants
 # IDS (their executables appended to <targets_var>), results in <output_dir>;
 # STALE: the "<id>|<problem>" entries left out (listed in the report).
 function(_mutation_write_manifest manifest catalog output_dir targets_var)
-  cmake_parse_arguments(ARG "" "" "IDS;STALE" ${ARGN})
+  cmake_parse_arguments(ARG "SHARED_SUITES;NO_SCENE" "" "IDS;STALE" ${ARGN})
+  if(ARG_SHARED_SUITES)
+    set(suite_objects "${shared_suite_objects}")
+  endif()
   set(all_mutant_targets)
   set(mutant_objects)
   foreach(id IN LISTS ARG_IDS)
@@ -211,6 +242,9 @@ function(_mutation_write_manifest manifest catalog output_dir targets_var)
   _mutation_json_string(catalog_json "${catalog}")
   _mutation_json_string(output_json "${output_dir}")
   _mutation_json_string(scene_json "$<TARGET_FILE:mutation_scene>")
+  if(ARG_NO_SCENE)
+    set(scene_json "\"\"")
+  endif()
   _mutation_json_array(measurements_json quat_convention compose_order point_vs_frame)
   set(manifest_json "{}")
   string(JSON manifest_json SET "${manifest_json}" catalog "${catalog_json}")
@@ -220,6 +254,20 @@ function(_mutation_write_manifest manifest catalog output_dir targets_var)
   string(JSON manifest_json SET "${manifest_json}" suites "[${suite_objects}]")
   string(JSON manifest_json SET "${manifest_json}" mutants "[${mutant_objects}]")
   string(JSON manifest_json SET "${manifest_json}" stale "[${stale_objects}]")
+  # Whether the toolkit keeps its Debug checks (no NDEBUG): Debug-only
+  # generated mutants run only then.
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" config)
+  if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${config}}" MATCHES "-DNDEBUG")
+    set(debug_checks false)
+  else()
+    set(debug_checks true)
+  endif()
+  string(JSON manifest_json SET "${manifest_json}" debug_checks ${debug_checks})
+  if(TRANSFORMS_SANITIZE MATCHES "address")
+    string(JSON manifest_json SET "${manifest_json}" sanitized true)
+  else()
+    string(JSON manifest_json SET "${manifest_json}" sanitized false)
+  endif()
   file(GENERATE OUTPUT ${manifest} CONTENT "${manifest_json}\n")
   set(${targets_var} ${all_mutant_targets} PARENT_SCOPE)
 endfunction()
@@ -231,7 +279,7 @@ _mutation_write_manifest(${manifest} ${mutation_catalog} ${CMAKE_CURRENT_BINARY_
 get_property(generated_mutants GLOBAL PROPERTY TRANSFORMS_MUTANTS_generated)
 set(generated_manifest ${CMAKE_CURRENT_BINARY_DIR}/manifest-generated.json)
 _mutation_write_manifest(${generated_manifest} ${generated_catalog}
-  ${CMAKE_CURRENT_BINARY_DIR}/results-generated generated_mutant_targets
+  ${CMAKE_CURRENT_BINARY_DIR}/results-generated generated_mutant_targets SHARED_SUITES NO_SCENE
   IDS ${generated_mutants} STALE ${generated_stale})
 
 # --- the driver's self-test: fake suites that fail, crash and hang on purpose ---
@@ -290,7 +338,7 @@ set_tests_properties(mutation_driver_selftest PROPERTIES LABELS mutation
 # does not mark "equivalent" (with its reason), and reports which labels and
 # suites killed each.
 add_custom_target(transforms_mutation_generated_all)
-add_dependencies(transforms_mutation_generated_all mutation_driver mutation_scene ${suites}
+add_dependencies(transforms_mutation_generated_all mutation_driver ${shared_suite_targets}
   ${generated_mutant_targets})
 add_test(NAME mutation_generated_build
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target transforms_mutation_generated_all

@@ -288,6 +288,54 @@ class BuildChecker:
         return r.returncode == 0
 
 
+def debug_only_lines(rel, text):
+    """Line numbers (1-based) of code that exists only with the Debug checks on:
+    inside #ifndef NDEBUG, a TRANSFORMS_ASSERT_* line, or all of assert.cc."""
+    lines = text.splitlines()
+    if rel == "lib/src/assert.cc":
+        return set(range(1, len(lines) + 1))
+    result, stack = set(), []
+    for number, line in enumerate(lines, 1):
+        s = line.strip()
+        if s.startswith("#if"):
+            stack.append(s.startswith("#ifndef NDEBUG") or s == "#if !defined(NDEBUG)")
+        elif s.startswith("#else") and stack:
+            stack[-1] = False
+        elif s.startswith("#endif") and stack:
+            stack.pop()
+        if any(stack) or "TRANSFORMS_ASSERT_UNIT" in line:
+            result.add(number)
+    return result
+
+
+def mark_debug_only(entry, text):
+    """Sets entry["debug_only"] if every line its replacement changes is Debug-only."""
+    start = text.index(entry["find"])
+    first = text.count("\n", 0, start) + 1
+    find, replace = entry["find"].splitlines(), entry["replace"].splitlines()
+    changed = {first + i for i, line in enumerate(find) if i >= len(replace) or replace[i] != line}
+    if changed and changed <= debug_only_lines(entry["file"], text):
+        entry["debug_only"] = True
+    else:
+        entry.pop("debug_only", None)
+
+
+def draw_sample(entries, args):
+    """The CI sample: its own seeded draw (so it can be redrawn alone, --resample).
+    Public-header mutants recompile the suites that include the header; all but
+    those of detail/ reach every suite through transforms.h, so the sample's
+    header mutants come from detail/ when there are any there."""
+    rng = random.Random(f"{args.seed}-ci-sample")
+    sources = sorted(e["id"] for e in entries if not e["file"].startswith("lib/include/"))
+    headers = sorted(e["id"] for e in entries if e["file"].startswith("lib/include/"))
+    narrow = [i for i in headers
+              if next(e for e in entries if e["id"] == i)["file"].startswith(
+                  "lib/include/transforms/detail/")]
+    pool = narrow or headers
+    return sorted(rng.sample(sources, k=min(args.sample, len(sources))) +
+                  rng.sample(pool, k=min(args.sample_headers, len(pool))))
+
+
 def stem_of(rel):
     return re.sub(r"[^a-z0-9]+", "-", Path(rel).name.lower()).strip("-")
 
@@ -300,13 +348,28 @@ def main():
     parser.add_argument("--header-count", type=int, default=13,
                         help="mutants of the public headers (each recompiles the suites that "
                              "include it: ~30 source mutants' worth, see mutants/README.md)")
-    parser.add_argument("--sample", type=int, default=36,
+    parser.add_argument("--sample", type=int, default=40,
                         help="lib/src mutants in the CI sample (the catalog's ci_sample)")
     parser.add_argument("--sample-headers", type=int, default=1,
                         help="public-header mutants in the CI sample")
     parser.add_argument("--check-build", help="a configured build dir: drop mutants that do not compile")
     parser.add_argument("--output", default=str(DEFAULT_OUT))
+    parser.add_argument("--resample", action="store_true",
+                        help="only redraw the existing catalog's ci_sample")
     args = parser.parse_args()
+    if args.resample:
+        catalog = json.loads(Path(args.output).read_text())
+        for entry in catalog["mutants"]:
+            text = (ROOT / entry["file"]).read_text()
+            if text.count(entry["find"]) == 1:
+                mark_debug_only(entry, text)
+        catalog["ci_sample"] = draw_sample(catalog["mutants"], args)
+        note = catalog["note"]
+        catalog["note"] = re.sub(r"--sample \d+ --sample-headers \d+",
+                                 f"--sample {args.sample} --sample-headers {args.sample_headers}", note)
+        Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
+        print(f"generate.py: seed {args.seed}: ci_sample redrawn, {len(catalog['ci_sample'])} ids")
+        return 0
     print(f"generate.py: seed {args.seed}, count {args.count} + {args.header_count} public-header, "
           f"CI sample {args.sample} + {args.sample_headers}", flush=True)
 
@@ -371,17 +434,17 @@ def main():
             used_ids.add(ident)
             entry = {"id": ident, "file": rel, "find": find, "replace": replace,
                      "bug": f"{kind}: {description} (line {line})", "operator": kind}
+            mark_debug_only(entry, text)
             old = previous.get((rel, find, replace))
             if old and old.get("expect") in ("equivalent", "survives"):
                 entry["expect"] = old["expect"]
                 entry["reason"] = old["reason"]
+            if old and old.get("needs_sanitizer"):
+                entry["needs_sanitizer"] = True
+                entry["reason"] = old["reason"]
             entries.append(entry)
             taken += 1
-    # The CI sample: drawn with the same generator, so fixed by the seed.
-    sources = sorted(e["id"] for e in entries if not e["file"].startswith("lib/include/"))
-    headers = sorted(e["id"] for e in entries if e["file"].startswith("lib/include/"))
-    ci_sample = sorted(rng.sample(sources, k=min(args.sample, len(sources))) +
-                       rng.sample(headers, k=min(args.sample_headers, len(headers))))
+    ci_sample = draw_sample(entries, args)
     catalog = {
         "schema": "transforms.mutant_catalog/1",
         "set": "generated",

@@ -1,5 +1,6 @@
 #include "transforms/average.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -40,6 +41,32 @@ TEST(QuatMeanTest, WeightsPull) {
 }
 
 TEST(QuatMeanTest, EmptyIsIdentity) { EXPECT_EQ(quat_mean({}), Quaternion::identity()); }
+
+// Weights are any non-negative numbers with a positive sum: below one each and
+// in sum is fine, and tiny ones too (the uniqueness test is relative to the
+// total weight, so scaling every weight changes nothing).
+TEST(QuatMeanCheckedTest, SmallWeightsAreWeights) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(pi / 2)};
+  for (const double w : {0.25, 1e-5, 1e-12}) {
+    const std::vector<double> weights{w, w};
+    const auto mean = quat_mean_checked(q, weights);
+    ASSERT_TRUE(mean) << "weights " << w << ": " << mean.error().message;
+    expect_near(mean.value(), yaw_quaternion(pi / 4), kMeanTol);
+  }
+}
+
+// A non-finite component anywhere is kNonFinite (not a unit-norm failure).
+TEST(QuatMeanCheckedTest, NonFiniteInAnyComponent) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < 4; ++k) {
+    std::array<double, 4> c{0.5, 0.5, 0.5, 0.5};
+    c[static_cast<std::size_t>(k)] = nan;
+    const std::vector<Quaternion> q{Quaternion::identity(), from_wxyz(c)};
+    const auto mean = quat_mean_checked(q);
+    ASSERT_FALSE(mean) << "component " << k;
+    EXPECT_EQ(mean.error().code, ErrorCode::kNonFinite) << "component " << k;
+  }
+}
 
 TEST(QuatMeanCheckedTest, NamesTheProblem) {
   const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};

@@ -436,7 +436,50 @@ TEST_P(RotateVectorsTest, PartialOverlapThrows) {
   for (double b : buffer) EXPECT_EQ(b, 1.0);  // nothing written
 }
 
+// Arrays that touch but do not overlap (one buffer, input then output) are
+// allowed: an overlap test with <= would reject them.
+TEST_P(RotateVectorsTest, AdjacentArraysAreNotAnOverlap) {
+  std::vector<double> buffer(8, 0.0);
+  const std::span<double> whole(buffer);
+  for (std::size_t i = 0; i < 4; ++i) buffer[i] = static_cast<double>(i + 1);
+  std::vector<double> y(4, 0.0), z(4, 0.0), oy(4, 0.0), oz(4, 0.0);
+  const Vec3ArraysConstView in{whole.subspan(0, 4), y, z};
+  const Vec3ArraysView out{whole.subspan(4, 4), oy, oz};
+  rotate_vectors(Quaternion::identity(), in, out);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(buffer[4 + i], buffer[i]);
+  std::vector<Vec3> aos(8, Vec3{1.0, 2.0, 3.0});
+  const std::span<Vec3> all(aos);
+  rotate_vectors(yaw_quaternion(0.5), all.subspan(0, 4), all.subspan(4, 4));
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(aos[4 + i], rotate_vector_fast(yaw_quaternion(0.5), aos[i]));
+}
+
 // --- many pairs -----------------------------------------------------------------
+
+// Every element is written, the first and the last too: outputs start as NaN
+// and must end as each pair's own rotation (rotate_vector_fast, to rounding).
+TEST_P(RotatePairsTest, EveryElementIsWritten) {
+  constexpr std::size_t kN = 5;
+  std::vector<Quaternion> qs;
+  std::vector<Vec3> vs;
+  for (std::size_t i = 0; i < kN; ++i) {
+    qs.push_back(axis_angle_to_quat(normalize3(Vec3{1.0, static_cast<double>(i), 2.0}),
+                                    0.3 + static_cast<double>(i)));
+    vs.push_back(Vec3{1.0 + static_cast<double>(i), -2.0, 0.5});
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Vec3> out(kN, Vec3{nan, nan, nan});
+  rotate_pairs(qs, vs, out);
+  const QuaternionArrays q_soa = QuaternionArrays::from_quaternions(qs);
+  const Vec3Arrays v_soa = Vec3Arrays::from_vec3s(vs);
+  Vec3Arrays out_soa = Vec3Arrays::from_vec3s(out);
+  rotate_pairs(q_soa.view(), v_soa.view(), out_soa.view());
+  for (std::size_t i = 0; i < kN; ++i) {
+    const Vec3 expected = rotate_vector_fast(qs[i], vs[i]);
+    testing::expect_near(out[i], expected, kAgreementTol * norm(vs[i]));
+    testing::expect_near(out_soa.get(i), expected, kAgreementTol * norm(vs[i]));
+  }
+}
 
 TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
   const Cases c = make_cases(300);
@@ -506,6 +549,10 @@ TEST_P(RotatePairsTest, BadArgumentsThrow) {
   std::vector<Quaternion> qs(4);
   std::vector<Vec3> vs(4), outs(2);
   expect_invalid_argument([&] { rotate_pairs(qs, vs, outs); }, "out has 2 elements but q has 4");
+  // Each array by its own name.
+  Vec3Arrays short_v(3);
+  expect_invalid_argument([&] { rotate_pairs(q.view(), short_v.view(), out.view()); },
+                          "rotate_pairs: v.x has 3 elements but q.w has 4");
 }
 
 // --- the containers ---------------------------------------------------------------

@@ -5,6 +5,7 @@
 // two components in the wrong order, or dropping one, changes the text.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -108,6 +109,25 @@ TEST(ErrorMessageTest, QuatMeanCheckedNamesTheQuaternionAndItsIndex) {
   EXPECT_EQ(r.error().code, ErrorCode::kNotUnit);
   EXPECT_NE(r.error().message.find("[2, 0.5, -0.25, 0.125] is not unit"), std::string::npos)
       << r.error().message;
+}
+
+TEST(ErrorMessageTest, EulerSequenceParseSaysWhatASequenceIs) {
+  const auto r = EulerSequence::parse("XXY");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kBadSequence);
+  EXPECT_EQ(r.error().message,
+            "EulerSequence::parse: 'XXY' is not an Euler sequence (three of X, Y, Z all uppercase "
+            "for intrinsic or all lowercase for extrinsic, no axis twice in a row)");
+}
+
+TEST(ErrorMessageTest, NearestRotationCheckedPrintsTheMatrixRowMajor) {
+  const Mat3 m = Mat3::from_row_major(std::array<double, 9>{1, 2, 3, 4, 5, 6, 7, 8, kNaN});
+  const auto r = nearest_rotation_checked(m);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
+  EXPECT_EQ(r.error().message,
+            "nearest_rotation_checked: matrix [[1, 2, 3], [4, 5, 6], [7, 8, nan]] has a non-finite "
+            "entry");
 }
 
 }  // namespace

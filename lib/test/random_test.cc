@@ -43,6 +43,30 @@ TEST(RandomUnitQuaternionTest, UniformOverRotations) {
   }
 }
 
+// The draws are pinned: seed 2024's first outputs, computed once and kept here
+// (the header promises the same quaternions for a seed on every platform: only
+// the generator's raw bits and our own arithmetic; the sin/cos/sqrt of the
+// platform's libm may move the last bits, hence kUnitTol for the quaternions).
+TEST(RandomUnitQuaternionTest, SeedGivesPinnedQuaternions) {
+  std::mt19937_64 generator(2024);
+  testing::expect_near(random_unit_quaternion(generator),
+                       Quaternion{-0x1.3ae5e71aba665p-4, -0x1.3225c61b3d073p-1,
+                                  0x1.616892fcf20b3p-3, 0x1.8ed375b5fc2c6p-1},
+                       testing::kUnitTol);
+  testing::expect_near(random_unit_quaternion(generator),
+                       Quaternion{0x1.78cd2c21ab938p-2, 0x1.041248f2938ddp-5, 0x1.a16d767bb0ebep-1,
+                                  0x1.c8ae178205eb3p-2},
+                       testing::kUnitTol);
+}
+
+// "From the generator's top 53 bits", exactly: seed 2024's first raw output
+// is 11302035004393361974; its top 53 bits times 2^-53 is this double.
+TEST(UniformUnitIntervalTest, TopFiftyThreeBitsExactly) {
+  std::mt19937_64 raw(2024), generator(2024);
+  ASSERT_EQ(raw(), 11302035004393361974u);
+  EXPECT_EQ(uniform_unit_interval(generator), 0x1.39b1c9e957cb2p-1);
+}
+
 TEST(UniformUnitIntervalTest, InRange) {
   std::mt19937_64 generator(1);
   for (int i = 0; i < 10000; ++i) {

@@ -1,5 +1,6 @@
 #include "transforms/vector.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,25 @@ TEST(Vec3Test, CrossIsRightHanded) {
   EXPECT_EQ(cross(Vec3{1, 0, 0}, Vec3{0, 1, 0}), (Vec3{0, 0, 1}));
   EXPECT_EQ(cross(Vec3{0, 1, 0}, Vec3{0, 0, 1}), (Vec3{1, 0, 0}));
   EXPECT_EQ(cross(Vec3{0, 0, 1}, Vec3{1, 0, 0}), (Vec3{0, 1, 0}));
+}
+
+// Every inline operator, component by component, on distinct components (so a
+// component read from its neighbour, or a sign or an operator swapped, shows).
+TEST(Vec3Test, InlineOperatorsComponentwise) {
+  const Vec3 a{1.0, 2.0, 4.0};
+  const Vec3 b{8.0, 16.0, 32.0};
+  EXPECT_EQ(a + b, (Vec3{9.0, 18.0, 36.0}));
+  EXPECT_EQ(b - a, (Vec3{7.0, 14.0, 28.0}));
+  EXPECT_EQ(-a, (Vec3{-1.0, -2.0, -4.0}));
+  EXPECT_EQ(0.5 * b, (Vec3{4.0, 8.0, 16.0}));
+  EXPECT_EQ(b * 0.5, (Vec3{4.0, 8.0, 16.0}));
+  EXPECT_EQ(dot(a, b), 8.0 + 32.0 + 128.0);
+  EXPECT_EQ(cross(a, b),
+            (Vec3{2.0 * 32.0 - 4.0 * 16.0, 4.0 * 8.0 - 1.0 * 32.0, 1.0 * 16.0 - 2.0 * 8.0}));
+  EXPECT_EQ(cross(Vec3{1.0, 2.0, 3.0}, Vec3{4.0, 5.0, 7.0}), (Vec3{-1.0, 5.0, -3.0}));
+  const std::array<double, 3> xyz{3.0, 5.0, 7.0};
+  EXPECT_EQ(Vec3::from_array(xyz), (Vec3{3.0, 5.0, 7.0}));
+  EXPECT_EQ((Vec3{3.0, 5.0, 7.0}.to_array()), xyz);
 }
 
 TEST(Vec3Test, DotAndNorm) {

@@ -46,6 +46,8 @@ struct ManifestMutant {
   std::string id;
   std::vector<std::string> sources;
   std::vector<std::string> recompiled;  // what a header mutant compiled again
+  // Set over each suite's own (a shared-library mutant: LD_LIBRARY_PATH).
+  std::map<std::string, std::string> environment;
   std::map<std::string, std::filesystem::path> suites;
   std::filesystem::path scene;
 };
@@ -58,6 +60,8 @@ struct Manifest {
   std::vector<ManifestSuite> suites;
   std::vector<ManifestMutant> mutants;
   std::vector<StaleEntry> stale;  // catalog entries left out (their text was not found)
+  bool debug_checks = true;       // the toolkit was built without NDEBUG
+  bool sanitized = false;         // ... and with AddressSanitizer
 };
 
 Manifest load_manifest(const std::filesystem::path& path) {
@@ -92,8 +96,17 @@ Manifest load_manifest(const std::filesystem::path& path) {
       mutant.suites[suite] = exe.get<std::string>();
     mutant.scene = x.value("scene", "");
     mutant.recompiled = x.value("recompiled", std::vector<std::string>());
+    for (const auto& assignment : x.value("environment", nlohmann::json::array())) {
+      const std::string text = assignment.get<std::string>();
+      const auto equals = text.find('=');
+      if (equals == std::string::npos)
+        throw std::runtime_error("mutant " + mutant.id + ": bad environment " + text);
+      mutant.environment[text.substr(0, equals)] = text.substr(equals + 1);
+    }
     m.mutants.push_back(std::move(mutant));
   }
+  m.debug_checks = j.value("debug_checks", true);
+  m.sanitized = j.value("sanitized", false);
   for (const auto& x : j.value("stale", nlohmann::json::array()))
     m.stale.push_back({x.at("id").get<std::string>(), x.at("problem").get<std::string>()});
   return m;
@@ -323,9 +336,11 @@ void run_mutants(Run& run, const std::vector<const ManifestMutant*>& selected) {
       if (exe == m.suites.end()) continue;
       const double limit =
           std::max(o.time_factor * run.report.baseline[suite.name].seconds, o.min_time_limit);
-      tasks.push_back([&run, &m, &r, suite, limit, exe_path = exe->second] {
-        SuiteRun result = run_suite(
-            {suite.name, exe_path, suite.environment, run.out / m.id, limit, run.output_limit});
+      std::map<std::string, std::string> environment = suite.environment;
+      for (const auto& [key, value] : m.environment) environment[key] = value;
+      tasks.push_back([&run, &m, &r, suite, limit, environment, exe_path = exe->second] {
+        SuiteRun result =
+            run_suite({suite.name, exe_path, environment, run.out / m.id, limit, run.output_limit});
         std::lock_guard<std::mutex> lock(run.mutex);
         r.suites[suite.name] = std::move(result);
       });
@@ -438,10 +453,20 @@ int run(int argc, char** argv) {
       universe.push_back(suite.name + "/" + test.name);
   }
   std::vector<const ManifestMutant*> selected;
+  std::set<std::string> debug_only;
+  for (const Signature& s : run.signatures.mutants) {
+    if ((s.debug_only && !run.manifest.debug_checks) ||
+        (s.needs_sanitizer && !run.manifest.sanitized))
+      debug_only.insert(s.id);
+  }
   for (const ManifestMutant& m : run.manifest.mutants) {
     const auto& only = run.options.only;
-    if (only.empty() || std::find(only.begin(), only.end(), m.id) != only.end())
-      selected.push_back(&m);
+    if (!only.empty() && std::find(only.begin(), only.end(), m.id) == only.end()) continue;
+    if (debug_only.count(m.id)) {
+      run.report.debug_only_skipped.push_back(m.id);
+      continue;
+    }
+    selected.push_back(&m);
   }
   run_mutants(run, selected);
   judge_mutants(run, universe);

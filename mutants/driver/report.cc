@@ -199,6 +199,7 @@ nlohmann::ordered_json to_json(const RunReport& report) {
   for (const StaleEntry& entry : report.stale)
     stale.push_back({{"id", entry.id}, {"problem", entry.problem}});
   out["stale"] = stale;
+  out["debug_only_skipped"] = report.debug_only_skipped;
 
   nlohmann::ordered_json mutants = nlohmann::ordered_json::array();
   nlohmann::ordered_json matrix = nlohmann::ordered_json::object();
@@ -288,6 +289,15 @@ std::string to_markdown(const RunReport& report) {
           "`python3 mutants/generate.py`): ";
     for (std::size_t i = 0; i < report.stale.size(); ++i)
       md << (i ? ", " : "") << report.stale[i].id;
+    md << ".\n";
+  }
+  if (!report.debug_only_skipped.empty()) {
+    md << "\n"
+       << report.debug_only_skipped.size()
+       << " mutants not run: Debug-only or sanitizer-only, and this build has no Debug checks "
+          "or no sanitizers (ci/sanitize.sh's Debug + ASan/UBSan pass runs them): ";
+    for (std::size_t i = 0; i < report.debug_only_skipped.size(); ++i)
+      md << (i ? ", " : "") << report.debug_only_skipped[i];
     md << ".\n";
   }
   md << "\n";

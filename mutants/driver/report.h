@@ -39,6 +39,8 @@ struct MutantReport {
 struct RunReport {
   std::string set;  // the catalog's set ("mutation", "generated")
   std::vector<StaleEntry> stale;
+  // Debug-only mutants left out because this build compiles the Debug checks out.
+  std::vector<std::string> debug_only_skipped;
   std::string command;
   std::string rc_params;
   double time_factor = 0.0;

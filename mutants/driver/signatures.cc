@@ -75,6 +75,10 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
       required_string(entry, "find", where);
       s.bug = required_string(entry, "bug", where);
       s.kind = entry.value("operator", "generated");
+      s.debug_only = entry.value("debug_only", false);
+      s.needs_sanitizer = entry.value("needs_sanitizer", false);
+      if (s.needs_sanitizer)
+        s.reason = required_string(entry, "reason", where + " (needs_sanitizer)");
       s.expect = entry.value("expect", "killed");
       if (s.expect != "killed" && s.expect != "equivalent" && s.expect != "survives")
         throw std::runtime_error(where + ": expect is killed, equivalent or survives");

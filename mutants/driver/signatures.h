@@ -42,6 +42,8 @@ struct Signature {
   // or hanging check kills it, and only "survived" against expect "killed" (or
   // "detected" against "equivalent"/"survives") is a problem.
   bool generated = false;
+  bool debug_only = false;       // a generated mutant of code compiled only without NDEBUG
+  bool needs_sanitizer = false;  // its bug (out of bounds) shows only under ASan/UBSan
 };
 
 struct SignatureFile {
