@@ -22,6 +22,7 @@ packages=(
   chromium chromium-driver python3-selenium  # the browser tests (label browser)
   clang-14 libclang-rt-14-dev  # the second compiler (ci/sanitize.sh), libFuzzer (ci/fuzz.sh), their sanitizer runtimes
   llvm-14                      # ... llvm-symbolizer for their reports, and the llvm-ar etc. CMake picks
+  gcovr                        # line and branch coverage of lib/ (ci/coverage.sh)
 )
 
 if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The README's main job: installs what is missing, builds (Release), runs the
-# whole harness label by label (unit, property, differential, mutation, check,
-# demo, bench, browser), runs transforms_check on our own library and the
-# chapter's demo, writes its live figure, and ends with a summary a person can
-# read at a glance (summary.txt) and the same as a page (report.html). Exits
-# non-zero if any suite failed.
+# whole harness label by label (unit, property, differential, mutation,
+# mutation-generated, check, demo, bench, browser), measures lib/'s coverage
+# (ci/coverage.sh, its own Debug build), runs transforms_check on our own
+# library and the chapter's demo, writes its live figure, and ends with a
+# summary a person can read at a glance (summary.txt) and the same as a page
+# (report.html). Exits non-zero if any suite failed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
@@ -19,7 +20,7 @@ mkdir -p "$harness"
 suites="$harness/suites.tsv"
 : >"$suites"
 failed=0
-for label in unit property differential mutation check demo bench browser; do
+for label in unit property differential mutation mutation-generated check demo bench browser; do
   log="$harness/ctest-$label.log"
   start=$(date +%s%N)
   status=PASS
@@ -59,9 +60,17 @@ fi
 "$build_dir/differential/check/transforms_check" --lib "$build_dir/differential/check/libtransforms_check_toolkit.so" \
   --json "$harness/check.json" >"$harness/check.txt" || failed=1
 
+# Line and branch coverage of lib/ from the unit, property and differential
+# labels (build/coverage).
+coverage_dir="${TRANSFORMS_COVERAGE_BUILD_DIR:-$root/build/coverage}"
+TRANSFORMS_COVERAGE_BUILD_DIR="$coverage_dir" bash "$root/ci/coverage.sh" >"$harness/coverage.log" 2>&1 ||
+  { echo "main: coverage FAILED, log $harness/coverage.log"; tail -n 30 "$harness/coverage.log"; failed=1; }
+
 inputs=(--suites "$suites"
         --differential "$build_dir/differential/reports"
         --kill-matrix "$build_dir/mutants/results/kill_matrix.json"
+        --generated-kill-matrix "$build_dir/mutants/results-generated/kill_matrix.json"
+        --coverage "$coverage_dir/coverage/summary.json"
         --demo "$harness/demo/metrics.json")
 "$build_dir/ci/transforms_harness_summary" "${inputs[@]}" --check "$harness/check.json" | tee "$harness/summary.txt" || failed=1
 # The same numbers from the same files, as a page.

@@ -5,8 +5,13 @@
 # UndefinedBehaviorSanitizer, in build/clang. Runs the unit, property,
 # differential, demo and bench labels there; any sanitizer report aborts its
 # test, which fails (ci/clang.sh: the compiler, sanitizers and options shared
-# with ci/fuzz.sh). The mutation label is left out; the bench label only proves
-# the benchmarks run.
+# with ci/fuzz.sh). The hand-written mutation label is left out (it tests the
+# tests, in Release); the bench label only proves the benchmarks run.
+#
+# The mutation suite's Debug + ASan/UBSan pass: the generated mutants of the
+# CI sample that only this build can kill (Debug-only code, out-of-bounds
+# mutants, and the batch code, whose bounds a Release run does not watch) are
+# built here and must each be killed by the unit suites (death tests, ASan).
 #
 # Then the demo's --smoke metrics.json of this build must be byte-identical to
 # the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release, as
@@ -18,8 +23,22 @@ gcc_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
 jobs="${TRANSFORMS_JOBS:-$(nproc)}"
 
 clang_prepare strict_string_checks=1
-bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}"
+debug_mutants="$(python3 -c '
+import json, sys
+c = json.load(open(sys.argv[1]))
+sample = set(c["ci_sample"])
+print(";".join(e["id"] for e in c["mutants"] if e["id"] in sample and
+               (e.get("debug_only") or e.get("needs_sanitizer") or
+                e["file"].startswith("lib/src/batch"))))' \
+  "$root/mutants/catalog/generated.json")"
+# (The later -D wins: the mutants are built here, those only.)
+bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" -DTRANSFORMS_BUILD_MUTANTS=ON \
+  -DTRANSFORMS_MUTATION_GENERATED_IDS="$debug_mutants"
 ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
+
+cmake --build "$build_dir" --target transforms_mutation_generated_all --parallel "$jobs"
+"$build_dir/mutants/mutation_driver" --manifest "$build_dir/mutants/manifest-generated.json" \
+  --jobs "$jobs" --suites 'unit_*' --output-dir "$build_dir/mutants/results-debug"
 
 if [ -f "$gcc_dir/build.ninja" ]; then
   cmake --build "$gcc_dir" --target transforms_demo >/dev/null

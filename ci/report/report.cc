@@ -252,6 +252,62 @@ std::string mutation_section(const fs::path& path, bool& ok) {
   return html + "</section>\n";
 }
 
+// The generated mutants: score, kills per label (and alone), the survivors.
+std::string generated_section(const fs::path& path, bool& ok) {
+  std::string html =
+      "<section id=\"generated\">\n<h2>Generated mutants (mutants/generate.py over lib/)</h2>\n";
+  const auto matrix = harness::read_json(path);
+  if (!matrix) {
+    ok = false;
+    return html + missing("kill_matrix.json", path) + "</section>\n";
+  }
+  const json& score = (*matrix)["score"];
+  const int caught = score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0);
+  const int countable = score.value("mutants", 0) - score.value("equivalent", 0);
+  html += "<table id=\"generated-score\"><tr><th>mutation score</th>" +
+          number("generated-caught", caught, std::to_string(caught)) + "<td>of</td>" +
+          number("generated-countable", countable, std::to_string(countable)) +
+          number("generated-value", score.value("score", 0.0),
+                 fixed(100.0 * score.value("score", 0.0), 1) + "%") +
+          text_cell("generated-suite", matrix->value("passed", false) ? "suite passed" : "FAILED") +
+          "</tr></table>\n<table id=\"generated-labels\"><tr><th>label</th><th>kills</th>"
+          "<th>kills alone</th></tr>\n";
+  for (const auto& [label, kills] : (*matrix)["labels"].items()) {
+    html += "<tr><th>" + escape(label) + "</th>" +
+            number("generated-" + id_of(label) + "-kills", kills.value("kills", 0),
+                   std::to_string(kills.value("kills", 0))) +
+            number("generated-" + id_of(label) + "-alone", kills.value("kills_alone", 0),
+                   std::to_string(kills.value("kills_alone", 0))) +
+            "</tr>\n";
+  }
+  html += "</table>\n";
+  for (const json& m : matrix->value("mutants", json::array())) {
+    if (m.value("outcome", "") == "survived")
+      html += "<p class=\"fail\">survived: " + escape(m.value("id", "?")) + " (" +
+              escape(m.value("bug", "?")) + ")</p>\n";
+  }
+  return html + "</section>\n";
+}
+
+// lib/'s line and branch coverage (gcovr's JSON summary, ci/coverage.sh).
+std::string coverage_section(const fs::path& path, bool& ok) {
+  std::string html = "<section id=\"coverage\">\n<h2>Coverage of lib/ (gcovr)</h2>\n";
+  const auto summary = harness::read_json(path);
+  if (!summary) {
+    ok = false;
+    return html + missing("summary.json", path) + "</section>\n";
+  }
+  const double lines = summary->value("line_percent", 0.0);
+  const double branches = summary->value("branch_percent", 0.0);
+  html +=
+      "<table id=\"coverage-table\"><tr><th>lines</th>" +
+      number("coverage-lines", lines, fixed(lines, 1) + "%") + "<td>goal 98%</td></tr>" +
+      "<tr><th>branches</th>" + number("coverage-branches", branches, fixed(branches, 1) + "%") +
+      "<td>goal 95%</td></tr></table>\n<p>From the unit, property and differential labels "
+      "(Debug, --coverage); every uncovered line with its reason: lib/results/coverage.md.</p>\n";
+  return html + "</section>\n";
+}
+
 std::string demo_section(const fs::path& path, bool& ok) {
   std::string html =
       "<section id=\"demo\">\n<h2>Demo (transforms_demo, the chapter's scene)</h2>\n";
@@ -288,11 +344,15 @@ std::string demo_section(const fs::path& path, bool& ok) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Writes the harness's results as one HTML page (the text summary's numbers)."};
-  std::string out, suites, differential, kill_matrix, demo, bench_plot, live_figure;
+  std::string out, suites, differential, kill_matrix, generated_kill_matrix, coverage, demo,
+      bench_plot, live_figure;
   app.add_option("--out", out, "the HTML file to write")->required();
   app.add_option("--suites", suites, "suites.tsv written by ci/main.sh")->required();
   app.add_option("--differential", differential, "folder of differential report JSON files");
   app.add_option("--kill-matrix", kill_matrix, "the mutation suite's kill_matrix.json");
+  app.add_option("--generated-kill-matrix", generated_kill_matrix,
+                 "the generated mutants' kill_matrix.json (label mutation-generated)");
+  app.add_option("--coverage", coverage, "gcovr's JSON summary of lib/ (ci/coverage.sh)");
   app.add_option("--demo", demo, "the demo's metrics.json (its transforms.svg beside it)");
   app.add_option("--bench-plot", bench_plot, "the benchmark's throughput plot (SVG)");
   app.add_option("--live-figure", live_figure, "link to the live figure, relative to the page");
@@ -302,6 +362,8 @@ int main(int argc, char** argv) {
   std::string body = suites_section(suites, ok);
   if (!differential.empty()) body += differential_section(differential, ok);
   if (!kill_matrix.empty()) body += mutation_section(kill_matrix, ok);
+  if (!generated_kill_matrix.empty()) body += generated_section(generated_kill_matrix, ok);
+  if (!coverage.empty()) body += coverage_section(coverage, ok);
   if (!bench_plot.empty()) {
     body += "<section id=\"bench\">\n<h2>Benchmark: throughput against N</h2>\n<p>From " +
             escape(bench_plot) + ".</p>\n" +

@@ -153,6 +153,55 @@ bool print_mutation(const fs::path& path) {
   return true;
 }
 
+// The generated mutants (label mutation-generated): the score, and how many
+// each label kills, and kills alone.
+bool print_generated_mutation(const fs::path& path) {
+  const auto matrix = harness::read_json(path);
+  if (!matrix) {
+    std::cerr << "summary: cannot read the generated kill matrix " << path << "\n";
+    return false;
+  }
+  const json& score = (*matrix)["score"];
+  std::cout << "Generated mutants (mutants/generate.py over lib/; no signatures)\n";
+  std::cout << "  mutation score "
+            << score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0) << "/"
+            << score.value("mutants", 0) - score.value("equivalent", 0) << " ("
+            << fixed(100.0 * score.value("score", 0.0), 1) << "%), " << score.value("survived", 0)
+            << " survived, " << score.value("equivalent", 0) << " equivalent, "
+            << (*matrix)["stale"].size() << " stale; suite "
+            << (matrix->value("passed", false) ? "passed" : "FAILED") << "\n";
+  for (const auto& [label, kills] : (*matrix)["labels"].items()) {
+    std::printf("  %-14s kills %4d, alone %4d\n", label.c_str(), kills.value("kills", 0),
+                kills.value("kills_alone", 0));
+  }
+  for (const json& m : (*matrix)["mutants"]) {
+    if (m.value("outcome", "") == "survived")
+      std::printf("  survived: %s (%s)\n", m.value("id", "?").c_str(), m.value("bug", "?").c_str());
+  }
+  return true;
+}
+
+// lib/'s line and branch coverage (gcovr's JSON summary, ci/coverage.sh).
+bool print_coverage(const fs::path& path) {
+  const auto summary = harness::read_json(path);
+  if (!summary) {
+    std::cerr << "summary: cannot read the coverage summary " << path << "\n";
+    return false;
+  }
+  constexpr double kLineGoal = 98.0, kBranchGoal = 95.0;  // issue 17's goals
+  const double lines = summary->value("line_percent", 0.0);
+  const double branches = summary->value("branch_percent", 0.0);
+  std::cout << "Coverage of lib/ (gcovr; unit, property and differential labels, Debug)\n";
+  std::cout << "  lines " << fixed(lines, 1) << "% (" << summary->value("line_covered", 0) << "/"
+            << summary->value("line_total", 0) << ", goal " << kLineGoal
+            << "%: " << (lines >= kLineGoal ? "met" : "MISSED") << "), branches "
+            << fixed(branches, 1) << "% (" << summary->value("branch_covered", 0) << "/"
+            << summary->value("branch_total", 0) << ", goal " << kBranchGoal
+            << "%: " << (branches >= kBranchGoal ? "met" : "MISSED")
+            << "); each uncovered line with its reason: lib/results/coverage.md\n";
+  return true;
+}
+
 bool print_demo(const fs::path& path) {
   const auto metrics = harness::read_json(path);
   if (!metrics) {
@@ -212,10 +261,13 @@ bool print_check(const fs::path& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Prints the whole harness's results on one screen."};
-  std::string suites, differential, kill_matrix, demo;
+  std::string suites, differential, kill_matrix, generated_kill_matrix, coverage, demo;
   app.add_option("--suites", suites, "suites.tsv written by ci/main.sh")->required();
   app.add_option("--differential", differential, "folder of differential report JSON files");
   app.add_option("--kill-matrix", kill_matrix, "the mutation suite's kill_matrix.json");
+  app.add_option("--generated-kill-matrix", generated_kill_matrix,
+                 "the generated mutants' kill_matrix.json (label mutation-generated)");
+  app.add_option("--coverage", coverage, "gcovr's JSON summary of lib/ (ci/coverage.sh)");
   app.add_option("--demo", demo, "the demo's metrics.json");
   std::string check;
   app.add_option("--check", check, "transforms_check's JSON report on our own library");
@@ -231,6 +283,14 @@ int main(int argc, char** argv) {
   if (!kill_matrix.empty()) {
     std::cout << rule() << "\n";
     ok = print_mutation(kill_matrix) && ok;
+  }
+  if (!generated_kill_matrix.empty()) {
+    std::cout << rule() << "\n";
+    ok = print_generated_mutation(generated_kill_matrix) && ok;
+  }
+  if (!coverage.empty()) {
+    std::cout << rule() << "\n";
+    ok = print_coverage(coverage) && ok;
   }
   if (!demo.empty()) {
     std::cout << rule() << "\n";
