@@ -22,6 +22,8 @@ def main():
     parser.add_argument("--reasons", required=True)
     parser.add_argument("--out", required=True)
     parser.add_argument("--results-file", help="also write the Markdown here")
+    parser.add_argument("--labels", default="`unit`, `property` and `differential`",
+                        help="the labels that ran, as the file should say")
     args = parser.parse_args()
 
     coverage = json.loads(Path(args.coverage).read_text())
@@ -32,8 +34,8 @@ def main():
 
     md = ["## Coverage of lib/ (gcovr)", ""]
     md.append("Made by `bash ci/coverage.sh --results-file lib/results/coverage.md`: a GCC Debug "
-              "build with `--coverage`, the `unit`, `property` and `differential` labels, gcovr "
-              "with `--exclude-throw-branches --exclude-unreachable-branches`.")
+              "build with `--coverage`, the " + args.labels + " labels, gcovr with "
+              "`--exclude-throw-branches --exclude-unreachable-branches`.")
     md.append("")
     lines_pct = summary["line_percent"]
     branch_pct = summary["branch_percent"]
@@ -45,9 +47,10 @@ def main():
     md.append("")
     md.append("| file | lines | branches |")
     md.append("|---|---:|---:|")
+    pct = lambda v: "-" if v is None else f"{v:.1f}%"  # gcovr: None for no lines/branches
     for f in sorted(summary["files"], key=lambda f: f["filename"]):
-        md.append(f"| {f['filename']} | {f['line_percent']:.1f}% ({f['line_covered']}/"
-                  f"{f['line_total']}) | {f['branch_percent']:.1f}% ({f['branch_covered']}/"
+        md.append(f"| {f['filename']} | {pct(f['line_percent'])} ({f['line_covered']}/"
+                  f"{f['line_total']}) | {pct(f['branch_percent'])} ({f['branch_covered']}/"
                   f"{f['branch_total']}) |")
     md.append("")
     md.append("Uncovered lines, and lines with an uncovered branch, with the reason:")

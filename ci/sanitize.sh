@@ -12,6 +12,8 @@
 # CI sample that only this build can kill (Debug-only code, out-of-bounds
 # mutants, and the batch code, whose bounds a Release run does not watch) are
 # built here and must each be killed by the unit suites (death tests, ASan).
+# Opt-in for now (TRANSFORMS_SANITIZE_MUTANTS=1): it was not yet run end to
+# end in a fresh root, so .ci/run does not depend on it.
 #
 # Then the demo's --smoke metrics.json of this build must be byte-identical to
 # the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release, as
@@ -23,6 +25,8 @@ gcc_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
 jobs="${TRANSFORMS_JOBS:-$(nproc)}"
 
 clang_prepare strict_string_checks=1
+mutant_args=()
+if [ "${TRANSFORMS_SANITIZE_MUTANTS:-0}" = 1 ]; then
 debug_mutants="$(python3 -c '
 import json, sys
 c = json.load(open(sys.argv[1]))
@@ -32,13 +36,16 @@ print(";".join(e["id"] for e in c["mutants"] if e["id"] in sample and
                 e["file"].startswith("lib/src/batch"))))' \
   "$root/mutants/catalog/generated.json")"
 # (The later -D wins: the mutants are built here, those only.)
-bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" -DTRANSFORMS_BUILD_MUTANTS=ON \
-  -DTRANSFORMS_MUTATION_GENERATED_IDS="$debug_mutants"
+mutant_args=(-DTRANSFORMS_BUILD_MUTANTS=ON -DTRANSFORMS_MUTATION_GENERATED_IDS="$debug_mutants")
+fi
+bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" "${mutant_args[@]}"
 ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
 
-cmake --build "$build_dir" --target transforms_mutation_generated_all --parallel "$jobs"
-"$build_dir/mutants/mutation_driver" --manifest "$build_dir/mutants/manifest-generated.json" \
-  --jobs "$jobs" --suites 'unit_*' --output-dir "$build_dir/mutants/results-debug"
+if [ "${TRANSFORMS_SANITIZE_MUTANTS:-0}" = 1 ]; then
+  cmake --build "$build_dir" --target transforms_mutation_generated_all --parallel "$jobs"
+  "$build_dir/mutants/mutation_driver" --manifest "$build_dir/mutants/manifest-generated.json" \
+    --jobs "$jobs" --suites 'unit_*' --output-dir "$build_dir/mutants/results-debug"
+fi
 
 if [ -f "$gcc_dir/build.ninja" ]; then
   cmake --build "$gcc_dir" --target transforms_demo >/dev/null

@@ -140,15 +140,19 @@ TEST(DebugAbortTest, Batch) {
   EXPECT_DEATH(rotate_vectors(kOff, in_aos, out_aos), requires_unit("rotate_vectors"));
   EXPECT_NO_ABORT(rotate_vectors(kUnit, in.view(), out.view()));
   EXPECT_NO_ABORT(rotate_vectors(kUnit, in_aos, out_aos));
-  // One bad quaternion among unit ones, last (a loop bound one short misses it).
+  // One bad quaternion among unit ones, first or last (a loop that starts one
+  // late or stops one short misses it).
   QuaternionArrays q(kN);
-  std::vector<Quaternion> q_aos(kN, kUnit);
-  q_aos.back() = kOff;
   EXPECT_NO_ABORT(rotate_pairs(q.view(), in.view(), out.view()));
-  q.set(kN - 1, kOff);
-  EXPECT_DEATH(rotate_pairs(q.view(), in.view(), out.view()), requires_unit("rotate_pairs"));
-  EXPECT_DEATH(rotate_pairs(q_aos, in_aos, out_aos), requires_unit("rotate_pairs"));
-  q_aos.back() = kUnit;
+  for (const std::size_t bad : {std::size_t{0}, kN - 1}) {
+    QuaternionArrays q_bad(kN);
+    q_bad.set(bad, kOff);
+    std::vector<Quaternion> q_aos(kN, kUnit);
+    q_aos[bad] = kOff;
+    EXPECT_DEATH(rotate_pairs(q_bad.view(), in.view(), out.view()), requires_unit("rotate_pairs"));
+    EXPECT_DEATH(rotate_pairs(q_aos, in_aos, out_aos), requires_unit("rotate_pairs"));
+  }
+  std::vector<Quaternion> q_aos(kN, kUnit);
   EXPECT_NO_ABORT(rotate_pairs(q_aos, in_aos, out_aos));
 }
 
