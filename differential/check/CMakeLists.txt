@@ -119,6 +119,11 @@ endfunction()
 # --- the checker on known implementations (label check) ---------------------------
 transforms_check_expect(check_toolkit STATUS 0 REGEX "diagnosis: correct" "result: CORRECT"
   COMMAND --lib $<TARGET_FILE:transforms_check_toolkit>)
+# laws.md names every law of the property suite and only checks the checker runs.
+add_test(NAME check_laws_table
+  COMMAND ${TRANSFORMS_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/laws_table.py ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:transforms_check> $<TARGET_FILE:transforms_check_toolkit>)
+set_tests_properties(check_laws_table PROPERTIES LABELS check)
 
 # Implementations that are not our toolkit.
 function(transforms_check_add_test_library name)

@@ -163,6 +163,11 @@ double max_abs_of(const double* x, int n) {
   return m;
 }
 
+// max_abs_of skips a NaN (std::max keeps its first argument): this does not.
+bool all_finite(const double* x, int n) {
+  return std::all_of(x, x + n, [](double v) { return std::isfinite(v); });
+}
+
 // The scale of one sample's answer, for allowed(): the length of what is
 // rotated or moved, the product of the factors' sizes, else the answer's own
 // size (at least 1 for unit-scale results).
@@ -233,7 +238,7 @@ class Judge {
   void add(int sample, const std::string& family, const std::string& inputs, const double* got,
            const double* expected, int n, double error, double bound) {
     ++result_.samples;
-    const bool non_finite = std::isnan(error) || !std::isfinite(max_abs_of(got, n));
+    const bool non_finite = std::isnan(error) || !all_finite(got, n);
     const bool bad = non_finite || error > bound;
     const double ratio = non_finite ? std::numeric_limits<double>::infinity() : error / bound;
     if (bad) {
@@ -1011,7 +1016,7 @@ void to_vel_identity_zero(Implementation& impl, const RunOptions& o, Judge& judg
       },
       [&](int, const double* got, Numbers& e, double&) {
         e = {0, 0, 0};
-        return max_abs_of(got, 3);
+        return max_diff(got, e.data(), 3);
       },
       1.0);
 }
