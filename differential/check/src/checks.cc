@@ -361,6 +361,11 @@ struct LawSpec {
 
 Quaternion quat_of(const double* x) { return {x[0], x[1], x[2], x[3]}; }
 Vec3 vec_of(const double* x) { return {x[0], x[1], x[2]}; }
+Mat3 mat_of(const double* x) {
+  Mat3 r;
+  for (int k = 0; k < 9; ++k) r(k / 3, k % 3) = x[k];
+  return r;
+}
 
 // Calls f on `inputs`; false (and the judge told) if the call failed.
 bool call_into(Implementation& impl, const FunctionSpec& f, const Numbers& inputs, int count,
@@ -493,14 +498,9 @@ void matrix_multiplicative(Implementation& impl, const RunOptions& o, Judge& jud
       },
       judge, ok);
   if (!ok) return;
-  const auto mat = [](const double* x) {
-    Mat3 r;
-    for (int k = 0; k < 9; ++k) r(k / 3, k % 3) = x[k];
-    return r;
-  };
   for (int i = 0; i < batch.count; ++i) {
     const double* base = m.data() + 27 * i;
-    const Mat3 product = reference::product(mat(base), mat(base + 9));
+    const Mat3 product = reference::product(mat_of(base), mat_of(base + 9));
     Numbers expected;
     put(expected, product);
     // Two products' rounding on each side.
@@ -801,18 +801,13 @@ void normalize3_accepts_finite_nonzero(Implementation& impl, const RunOptions& o
 // a b = rows of a times columns of b, our product (Mat3.ProductMatchesRowsTimesColumns).
 void mat3_rows_times_columns(Implementation& impl, const RunOptions& o, Judge& judge) {
   const FunctionSpec& f = *find_function("mat3_product");
-  const auto mat = [](const double* x) {
-    Mat3 r;
-    for (int k = 0; k < 9; ++k) r(k / 3, k % 3) = x[k];
-    return r;
-  };
   single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [&](const double* in, const double* got, Numbers& e, double& scale) {
-                    const Mat3 want = reference::product(mat(in), mat(in + 9));
+                  [](const double* in, const double* got, Numbers& e, double& scale) {
+                    const Mat3 want = reference::product(mat_of(in), mat_of(in + 9));
                     e.clear();
                     put(e, want);
                     scale = 3.0 * max_abs_of(in, 9) * max_abs_of(in + 9, 9);
-                    return reference::max_abs_diff(mat(got), want);
+                    return reference::max_abs_diff(mat_of(got), want);
                   });
 }
 
@@ -821,8 +816,7 @@ void matrix_to_quat_inverts(Implementation& impl, const RunOptions& o, Judge& ju
   const FunctionSpec& f = *find_function("matrix_to_quat");
   single_call_law(impl, o, judge, f, make_batch(f, o),
                   [](const double* in, const double* got, Numbers& e, double& scale) {
-                    Mat3 want;
-                    for (int k = 0; k < 9; ++k) want(k / 3, k % 3) = in[k];
+                    const Mat3 want = mat_of(in);
                     const Mat3 back = reference::matrix_of(quat_of(got));
                     e.assign(in, in + 9);
                     scale = kTwoRoundings;  // the answer's rounding, then our matrix's
@@ -834,11 +828,7 @@ void matrix_to_quat_inverts(Implementation& impl, const RunOptions& o, Judge& ju
 void transpose_undoes_rotation(Implementation& impl, const RunOptions& o, Judge& judge) {
   const FunctionSpec& f = *find_function("rotate_by_matrix_transpose");
   const Batch batch = make_batch(f, o);
-  const auto mat = [&](int i) {
-    Mat3 r;
-    for (int k = 0; k < 9; ++k) r(k / 3, k % 3) = batch.at(i)[k];
-    return r;
-  };
+  const auto mat = [&](int i) { return mat_of(batch.at(i)); };
   derived_law(
       impl, judge, f, batch, 1,
       [&](int i, Numbers& in) {
@@ -1264,8 +1254,7 @@ const std::vector<LawSpec>& laws() {
          const FunctionSpec& f = *find_function("quat_to_matrix");
          single_call_law(impl, o, j, f, make_batch(f, o),
                          [](const double*, const double* got, Numbers& e, double&) {
-                           Mat3 m;
-                           for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = got[k];
+                           const Mat3 m = mat_of(got);
                            const Mat3 mmt = reference::product(m, reference::transposed(m));
                            e = {1, 0, 0, 0, 1, 0, 0, 0, 1};
                            Mat3 identity;
