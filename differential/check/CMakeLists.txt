@@ -229,6 +229,10 @@ add_test(NAME check_exercise1_predict COMMAND ${CMAKE_COMMAND} -DSTATUS=0
   "-DREGEX_0=same final rotation: yes" "-DREGEX_1=same place: no \\(${_compose_gap_re} m apart" "-DREGEX_2=answer: B"
   -P ${TRANSFORMS_CHECK_EXPECT} -- $<TARGET_FILE:ex1_predict_compose_order>)
 set_tests_properties(check_exercise1_predict PROPERTIES LABELS check TIMEOUT 60)
+add_test(NAME check_exercise1_predict_python COMMAND ${CMAKE_COMMAND} -DSTATUS=0
+  "-DREGEX_0=same final rotation: yes" "-DREGEX_1=same place: no \\(${_compose_gap_re} m apart" "-DREGEX_2=answer: B"
+  -P ${TRANSFORMS_CHECK_EXPECT} -- ${TRANSFORMS_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exercises/ex1_predict_compose_order.py)
+set_tests_properties(check_exercise1_predict_python PROPERTIES LABELS check TIMEOUT 60)
 # 2. bug-hunt: quat-convention until fixed.
 transforms_check_add_exercise(ex2_bughunt ${_exercises}/ex2_bughunt_quat_convention.cc)
 transforms_check_expect(check_exercise2_starter STATUS 1 REGEX "diagnosis: quat-convention \\("
