@@ -50,7 +50,7 @@ mkdir -p "$out"
 if [ "$quick" -eq 1 ]; then
   run_args="--benchmark_min_time=0.005 --benchmark_repetitions=1"
 else
-  run_args="--benchmark_min_time=0.05 --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true"
+  run_args="--benchmark_min_time=0.05 --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true"
 fi
 
 tmp=$(mktemp -d)
