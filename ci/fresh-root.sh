@@ -11,6 +11,15 @@
 # machine's apt sources name, read now. Every run works in a new copy of it
 # (cp -a) with /proc, /sys, /dev, /dev/pts and a private /dev/shm mounted, and
 # always unmounts and deletes the copy when it ends, failed or not.
+#
+# Downloaded packages are kept between runs in $TRANSFORMS_CI_CACHE/apt-archives
+# (the .deb files only, nothing installed): each run starts with them
+# hard-linked into the copy's /var/cache/apt/archives, and afterwards the
+# cache becomes exactly the .debs that run had (so it never grows with old
+# versions). The proof is unchanged: the copy still has nothing installed, and
+# ci/install-deps.sh still runs apt-get update and installs every package; apt
+# takes a cached .deb only if its SHA-256 matches the signed index it just
+# fetched, and downloads it otherwise. TRANSFORMS_CI_APT_CACHE=0: no reuse.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 [ $# -gt 0 ] || { echo "usage: ci/fresh-root.sh '<step>'..." >&2; exit 2; }
@@ -78,6 +87,8 @@ flock 9 # one maker of the base at a time; runs copy it concurrently afterwards
 flock -u 9
 
 run="$(mktemp -d "$cache/run.XXXXXX")"
+debs="$cache/apt-archives"
+reuse_debs() { [ "${TRANSFORMS_CI_APT_CACHE:-1}" = 1 ]; }
 # Everything mounted under the copy, deepest first, read from /proc/mounts
 # (not from a list kept as we go: a signal between a mount and its record
 # would leave that mount behind).
@@ -108,6 +119,18 @@ cleanup() {
     (cd "$run/src" && find build -type d -name screenshots -prune \
       -exec cp -a --parents {} "$root/build/fresh-root/" \;)
   fi
+  if reuse_debs && [ -d "$run/var/cache/apt/archives" ]; then
+    # (Under the lock: one run replaces the cache at a time; hard links, so
+    # a run that is still copying from the old one keeps its files.)
+    flock 9
+    rm -rf "$debs.new" "$debs.old"
+    mkdir "$debs.new"
+    find "$run/var/cache/apt/archives" -maxdepth 1 -name '*.deb' -exec ln {} "$debs.new/" \;
+    [ ! -d "$debs" ] || mv "$debs" "$debs.old"
+    mv "$debs.new" "$debs" && rm -rf "$debs.old"
+    say "kept $(find "$debs" -name '*.deb' | wc -l) downloaded packages in $debs"
+    flock -u 9
+  fi
   for m in $(mounted); do
     umount "$m" 2>/dev/null || umount -l "$m" || say "could not unmount $m"
   done
@@ -120,6 +143,13 @@ mnt() { mount "${@:2}" "$run/$1"; } # mnt <target in the copy> <mount args...>
 
 say "copying $base to $run"
 cp -a "$base/." "$run/"
+if reuse_debs && [ -d "$debs" ]; then
+  flock 9
+  say "reusing $(find "$debs" -name '*.deb' | wc -l) downloaded packages from $debs"
+  # (-n: the few .debs debootstrap left in the base stay its own.)
+  cp -a -l -n "$debs/." "$run/var/cache/apt/archives/"
+  flock -u 9
+fi
 mnt proc -t proc proc
 mnt sys -t sysfs -o ro sysfs
 mnt dev --bind /dev
