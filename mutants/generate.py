@@ -52,6 +52,12 @@ def lib_files():
 def code_mask(text):
     """text with comments, string/char literals and preprocessor lines blanked (same length)."""
     out = list(text)
+
+    def blank(start, end, keep_newlines=False):
+        for k in range(start, end):
+            if not (keep_newlines and out[k] == "\n"):
+                out[k] = " "
+
     i, n = 0, len(text)
     line_start = True
     while i < n:
@@ -62,31 +68,26 @@ def code_mask(text):
             while j > 0 and text[j - 1] == "\\" and j < n:  # continued macro lines
                 j2 = text.find("\n", j + 1)
                 j = n if j2 < 0 else j2
-            for k in range(i, j):
-                out[k] = " "
+            blank(i, j)
             i = j
             continue
         if text.startswith("//", i):
             j = text.find("\n", i)
             j = n if j < 0 else j
-            for k in range(i, j):
-                out[k] = " "
+            blank(i, j)
             i = j
             continue
         if text.startswith("/*", i):
             j = text.find("*/", i + 2)
             j = n if j < 0 else j + 2
-            for k in range(i, j):
-                if out[k] != "\n":
-                    out[k] = " "
+            blank(i, j, keep_newlines=True)
             i = j
             continue
         if c == '"' or (c == "'" and not (i > 0 and text[i - 1].isalnum())):
             j = i + 1
             while j < n and text[j] != c:
                 j += 2 if text[j] == "\\" else 1
-            for k in range(i + 1, min(j, n)):
-                out[k] = " "
+            blank(i + 1, min(j, n))
             i = j + 1
             line_start = False
             continue
@@ -126,8 +127,57 @@ def changed_number(literal):
     return doubled + (("e" + exponent) if exponent else "")
 
 
+def _token(op, repl):
+    return lambda m, text: (m.start(), len(op), repl, f"'{op.strip()}' -> '{repl.strip()}'")
+
+
+def _in_group(repl, describe):
+    """Replaces group 1 of the match by repl(its text); describe(old, new) names the change."""
+    def mutate(m, text):
+        new = repl(m.group(1))
+        return m.start(1), len(m.group(1)), new, describe(m.group(1), new)
+    return mutate
+
+
+def _dropped(what):
+    return lambda m, text: (m.start(), m.end() - m.start(), "", what(m))
+
+
+def _string_shortened(m, text):
+    start, end = m.start(1), m.end(1)
+    literal = text[start:end]
+    if len(literal) < 2 or literal.endswith("\\"):
+        return None
+    return end - 1, 1, "", f'"{literal[:30]}" loses its last character'
+
+
+def _compose_swapped(m, text):
+    a, b = m.group(1), m.group(2)
+    return m.start(), m.end() - m.start(), f"{b}.compose({a})", f"{a}.compose({b}) -> {b}.compose({a})"
+
+
+# The operator families, one row each: (kind, pattern over the code mask, mutate), where
+# mutate(match, text) gives (offset, length, replacement, description), or None to skip
+# the site. The order of the rows is the order sites are listed in before sorting.
+OPERATORS = (
+    [("arith", re.compile(re.escape(op)), _token(op, repl)) for op, repl in BINARY.items()] +
+    [("relational", re.compile(re.escape(op)), _token(op, repl)) for op, repl in RELATIONAL.items()] +
+    [("logical", re.compile(re.escape(op)), _token(op, repl)) for op, repl in LOGICAL.items()] + [
+        ("negation", NOT, _dropped(lambda m: "'!' dropped")),
+        ("negation", UNARY_MINUS, _dropped(lambda m: "unary '-' dropped")),
+        ("constant", NUMBER, _in_group(changed_number, lambda old, new: f"{old} -> {new}")),
+        ("swap", MEMBER, _in_group(COMPONENT.get, lambda old, new: f".{old} -> .{new}")),
+        ("swap", INDEX, _in_group(lambda i: str((int(i) + 1) % 3 if int(i) < 3 else 0),
+                                  lambda old, new: f"[{old}] -> [{new}]")),
+        ("string", re.compile(r'"( +)"'), _string_shortened),
+        ("call", re.compile(r"\.(inverse|conjugate|normalized)\(\)"),
+         _dropped(lambda m: f".{m.group(1)}() dropped")),
+        ("call", re.compile(r"([\w.]+)\.compose\(([\w.]+(?:\(\))?)\)"), _compose_swapped),
+    ])
+
+
 def sites(path, text, mask):
-    """Every mutation site: (offset, length, replacement, kind, description)."""
+    """Every mutation site: (offset, length, replacement, kind, description, line)."""
     found = []
     line_of = lambda offset: text.count("\n", 0, offset) + 1
 
@@ -135,38 +185,14 @@ def sites(path, text, mask):
         start = text.rfind("\n", 0, offset) + 1
         return re.match(r"\s*for \(", mask[start:offset + 1]) is not None
 
-    for table, kind in ((BINARY, "arith"), (RELATIONAL, "relational"), (LOGICAL, "logical")):
-        for op, repl in table.items():
-            for m in re.finditer(re.escape(op), mask):
-                k = kind
-                if kind == "relational" and in_for_header(m.start()):
-                    k = "bound"
-                found.append((m.start(), len(op), repl, k, f"'{op.strip()}' -> '{repl.strip()}'"))
-    for m in NOT.finditer(mask):
-        found.append((m.start(), 1, "", "negation", "'!' dropped"))
-    for m in UNARY_MINUS.finditer(mask):
-        found.append((m.start(), 1, "", "negation", "unary '-' dropped"))
-    for m in NUMBER.finditer(mask):
-        repl = changed_number(m.group(1))
-        found.append((m.start(), len(m.group(1)), repl, "constant", f"{m.group(1)} -> {repl}"))
-    for m in MEMBER.finditer(mask):
-        c = m.group(1)
-        found.append((m.start(1), 1, COMPONENT[c], "swap", f".{c} -> .{COMPONENT[c]}"))
-    for m in INDEX.finditer(mask):
-        i = int(m.group(1))
-        j = (i + 1) % 3 if i < 3 else 0
-        found.append((m.start(1), 1, str(j), "swap", f"[{i}] -> [{j}]"))
-    for m in re.finditer(r'"( +)"', mask):
-        start, end = m.start(1), m.end(1)
-        literal = text[start:end]
-        if len(literal) >= 2 and not literal.endswith("\\"):
-            found.append((end - 1, 1, "", "string", f'"{literal[:30]}" loses its last character'))
-    for m in re.finditer(r"\.(inverse|conjugate|normalized)\(\)", mask):
-        found.append((m.start(), m.end() - m.start(), "", "call", f".{m.group(1)}() dropped"))
-    for m in re.finditer(r"([\w.]+)\.compose\(([\w.]+(?:\(\))?)\)", mask):
-        a, b = m.group(1), m.group(2)
-        found.append((m.start(), m.end() - m.start(), f"{b}.compose({a})", "call",
-                      f"{a}.compose({b}) -> {b}.compose({a})"))
+    for kind, pattern, mutate in OPERATORS:
+        for m in pattern.finditer(mask):
+            site = mutate(m, text)
+            if site is None:
+                continue
+            offset, length, repl, description = site
+            k = "bound" if kind == "relational" and in_for_header(offset) else kind
+            found.append((offset, length, repl, k, description))
     offset = 0
     for line in mask.splitlines(keepends=True):
         if STATEMENT.match(line) and line.rstrip().endswith(";") and "{" not in line:
