@@ -3,7 +3,7 @@
 # ci/consumer.sh against `cmake --install`, not as part of this build.
 add_library(transforms_harness_results STATIC summary/results.cc)
 target_include_directories(transforms_harness_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/summary)
-target_link_libraries(transforms_harness_results PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(transforms_harness_results PUBLIC nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 transforms_set_warnings(transforms_harness_results)
 
 add_executable(transforms_harness_summary summary/summary.cc)

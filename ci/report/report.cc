@@ -124,257 +124,302 @@ std::string picture(const std::string& id, const fs::path& path, const std::stri
          base64(svg) + "\">\n";
 }
 
-std::string suites_section(const fs::path& path, bool& ok) {
-  std::string html = "<section id=\"suites\">\n<h2>Suites (ctest labels)</h2>\n";
-  const auto suites = harness::read_suites(path);
-  if (!suites) {
+// A section: its heading, then `body` (the page's sections all have this shape).
+std::string section(const std::string& id, const std::string& title, const std::string& body) {
+  return "<section id=\"" + id + "\">\n<h2>" + title + "</h2>\n" + body + "</section>\n";
+}
+
+// A section's body from what was read of its input: write(*input), or, if
+// the input could not be read, the "not available" line (and ok = false).
+template <class Input, class Write>
+std::string body_of(const std::optional<Input>& input, const std::string& what,
+                    const fs::path& path, bool& ok, Write write) {
+  if (!input) {
     ok = false;
-    return html + missing("suites.tsv", path) + "</section>\n";
+    return missing(what, path);
   }
-  html +=
-      "<table>\n<tr><th>label</th><th>result</th><th>passed</th><th>tests</th>"
-      "<th>seconds</th></tr>\n";
-  bool all_pass = true;
-  for (const harness::SuiteLine& s : *suites) {
-    all_pass = all_pass && s.status == "PASS";
-    const std::string id = "suite-" + id_of(s.label);
-    html += "<tr><th scope=\"row\">" + escape(s.label) + "</th>" +
-            text_cell(id + "-status", s.status, s.status == "PASS" ? "pass" : "fail") +
-            number(id + "-passed", s.passed, std::to_string(s.passed)) +
-            number(id + "-total", s.total, std::to_string(s.total)) +
-            number(id + "-seconds", s.seconds, fixed(s.seconds, 1)) + "</tr>\n";
+  return write(*input);
+}
+
+// A table's header cells, one <th> per name.
+std::string head(const std::vector<std::string>& names) {
+  std::string html;
+  for (const std::string& name : names) html += "<th>" + escape(name) + "</th>";
+  return html;
+}
+
+// One row: its name (the row's header cell) and its cells, already HTML; an
+// id for the row when the browser test looks it up.
+struct Row {
+  std::string name, cells, id;
+};
+
+// The one table writer: <table attributes>, the header row `header` (HTML
+// cells; none if empty), then a <tr> per row.
+std::string table(const std::string& attributes, const std::string& header,
+                  const std::vector<Row>& rows) {
+  std::string html = "<table" + (attributes.empty() ? "" : " " + attributes) + ">\n";
+  if (!header.empty()) html += "<tr>" + header + "</tr>\n";
+  for (const Row& row : rows) {
+    html += (row.id.empty() ? "<tr>" : "<tr id=\"" + row.id + "\">") + "<th scope=\"row\">" +
+            escape(row.name) + "</th>" + row.cells + "</tr>\n";
   }
-  html += "</table>\n<p id=\"suites-verdict\">" +
-          std::string(all_pass ? "every suite passed" : "SOME SUITE FAILED") + "</p>\n";
-  return html + "</section>\n";
+  return html + "</table>\n";
+}
+
+// A whole-number cell.
+std::string count_cell(const std::string& id, int value) {
+  return number(id, value, std::to_string(value));
+}
+
+std::string pass_cell(const std::string& id, bool pass, const std::string& yes,
+                      const std::string& no) {
+  return text_cell(id, pass ? yes : no, pass ? "pass" : "fail");
+}
+
+std::string suites_section(const fs::path& path, bool& ok) {
+  const auto suites = harness::read_suites(path);
+  return section(
+      "suites", "Suites (ctest labels)",
+      body_of(suites, "suites.tsv", path, ok, [](const std::vector<harness::SuiteLine>& lines) {
+        std::vector<Row> rows;
+        bool all_pass = true;
+        for (const harness::SuiteLine& s : lines) {
+          all_pass = all_pass && s.status == "PASS";
+          const std::string id = "suite-" + id_of(s.label);
+          rows.push_back(
+              {s.label,
+               text_cell(id + "-status", s.status, s.status == "PASS" ? "pass" : "fail") +
+                   count_cell(id + "-passed", s.passed) + count_cell(id + "-total", s.total) +
+                   number(id + "-seconds", s.seconds, fixed(s.seconds, 1)),
+               ""});
+        }
+        return table("", head({"label", "result", "passed", "tests", "seconds"}), rows) +
+               "<p id=\"suites-verdict\">" +
+               std::string(all_pass ? "every suite passed" : "SOME SUITE FAILED") + "</p>\n";
+      }));
+}
+
+// The error as a share of its bound, as a bar (the full width is the bound).
+std::string bar(double fraction_of_bound, bool passed) {
+  constexpr double kBarWidth = 160.0;
+  const double share = std::clamp(fraction_of_bound, 0.0, 1.0);
+  return "<td><svg class=\"bar\" width=\"" + fixed(kBarWidth, 0) +
+         "\" height=\"12\" role=\"img\" aria-label=\"error against its bound\"><rect width=\"" +
+         fixed(kBarWidth, 0) + "\" height=\"12\" fill=\"#eee\" stroke=\"#999\"/><rect " +
+         "width=\"" + fixed(share * kBarWidth, 2) + "\" height=\"12\" fill=\"" +
+         (passed ? "#4a90d9" : "#c62828") + "\"/></svg></td>";
 }
 
 std::string differential_section(const fs::path& dir, bool& ok) {
-  std::string html =
-      "<section id=\"differential\">\n<h2>Differential: each function against an independent "
-      "implementation</h2>\n<p>At each function's closest case: its error and what the bound "
-      "allows at that input's scale; the bar is the error as a share of the bound (the full "
-      "width).</p>\n";
-  const auto rows = harness::read_comparisons(dir);
-  if (!rows) {
-    ok = false;
-    return html + missing("differential reports", dir) + "</section>\n";
+  const auto comparisons = harness::read_comparisons(dir);
+  return section(
+      "differential", "Differential: each function against an independent implementation",
+      "<p>At each function's closest case: its error and what the bound allows at that input's "
+      "scale; the bar is the error as a share of the bound (the full width).</p>\n" +
+          body_of(comparisons, "differential reports", dir, ok,
+                  [](const std::vector<harness::Comparison>& all) {
+                    std::vector<Row> rows;
+                    for (const harness::Comparison& row : all) {
+                      const std::string id = "diff-" + id_of(row.library) + "-" + id_of(row.name);
+                      rows.push_back(
+                          {row.name,
+                           "<td>" + escape(row.library) + "</td><td>" + escape(row.oracle) +
+                               "</td>" +
+                               number(id + "-samples", static_cast<double>(row.samples),
+                                      std::to_string(row.samples)) +
+                               number(id + "-error", row.error(), sci(row.error())) +
+                               number(id + "-allowed", row.allowed(), sci(row.allowed())) +
+                               number(id + "-fraction", row.fraction_of_bound,
+                                      fixed(100.0 * row.fraction_of_bound, 0) + "%") +
+                               bar(row.fraction_of_bound, row.passed) +
+                               pass_cell(id + "-passed", row.passed, "within bound", "FAILED"),
+                           id});
+                    }
+                    return table("",
+                                 head({"function", "library", "oracle", "samples", "error",
+                                       "allowed", "share of bound", "", "result"}),
+                                 rows);
+                  }));
+}
+
+// A score's cells: caught "of" countable, the score, ids under `prefix`.
+std::string score_cells(const std::string& prefix, const harness::MutationScore& s) {
+  return count_cell(prefix + "-caught", s.caught) + "<td>of</td>" +
+         count_cell(prefix + "-countable", s.countable) +
+         number(prefix + "-value", s.score, fixed(100.0 * s.score, 1) + "%");
+}
+
+std::string suite_cell(const std::string& id, const harness::MutationScore& s) {
+  return text_cell(id, s.passed ? "suite passed" : "FAILED");
+}
+
+// The grid's cell of one mutant against one suite: K killed, . survived.
+std::string grid_cell(const json& cells, const std::string& mutant, const std::string& suite) {
+  const std::string cell = cells.contains(mutant) && cells[mutant].contains(suite)
+                               ? cells[mutant][suite].get<std::string>()
+                               : "";
+  return "<td id=\"cell-" + id_of(mutant) + "--" + id_of(suite) + "\" class=\"cell " +
+         escape(cell) + "\" title=\"" + escape(mutant + " x " + suite + ": " + cell) + "\">" +
+         (cell == "killed"     ? "K"
+          : cell == "survived" ? "."
+                               : escape(cell)) +
+         "</td>";
+}
+
+std::string kill_matrix(const json& matrix) {
+  std::vector<std::string> suites;
+  std::string header =
+      head({"mutant", "kind", "outcome", "signature", "error on the chapter's scene (m)"});
+  for (const json& suite : matrix.value("suites", json::array())) {
+    suites.push_back(suite.value("name", "?"));
+    header += "<th class=\"suite\"><span>" + escape(suites.back()) + "</span></th>";
   }
-  html +=
-      "<table>\n<tr><th>function</th><th>library</th><th>oracle</th><th>samples</th>"
-      "<th>error</th><th>allowed</th><th>share of bound</th><th></th><th>result</th></tr>\n";
-  constexpr double kBarWidth = 160.0;
-  for (const harness::Comparison& row : *rows) {
-    const std::string id = "diff-" + id_of(row.library) + "-" + id_of(row.name);
-    const double share = std::clamp(row.fraction_of_bound, 0.0, 1.0);
-    html += "<tr id=\"" + id + "\"><th scope=\"row\">" + escape(row.name) + "</th><td>" +
-            escape(row.library) + "</td><td>" + escape(row.oracle) + "</td>" +
-            number(id + "-samples", static_cast<double>(row.samples), std::to_string(row.samples)) +
-            number(id + "-error", row.error(), sci(row.error())) +
-            number(id + "-allowed", row.allowed(), sci(row.allowed())) +
-            number(id + "-fraction", row.fraction_of_bound,
-                   fixed(100.0 * row.fraction_of_bound, 0) + "%") +
-            "<td><svg class=\"bar\" width=\"" + fixed(kBarWidth, 0) +
-            "\" height=\"12\" role=\"img\" aria-label=\"error against its bound\"><rect width=\"" +
-            fixed(kBarWidth, 0) + "\" height=\"12\" fill=\"#eee\" stroke=\"#999\"/><rect " +
-            "width=\"" + fixed(share * kBarWidth, 2) + "\" height=\"12\" fill=\"" +
-            (row.passed ? "#4a90d9" : "#c62828") + "\"/></svg></td>" +
-            text_cell(id + "-passed", row.passed ? "within bound" : "FAILED",
-                      row.passed ? "pass" : "fail") +
-            "</tr>\n";
+  const json& cells = matrix.value("matrix", json::object());
+  std::vector<Row> rows;
+  for (const json& m : matrix.value("mutants", json::array())) {
+    const std::string mutant = m.value("id", "?");
+    const std::string id = "mutant-" + id_of(mutant);
+    std::string html =
+        "<td>" + escape(m.value("kind", "?")) + "</td>" +
+        text_cell(id + "-outcome", m.value("outcome", "?")) +
+        pass_cell(id + "-signature", m.value("signature_ok", false), "matches", "MISMATCH");
+    const auto error = harness::chapter_scene_error(m);
+    html += error ? number(id + "-scene-error", *error, fixed(*error, 4)) : "<td></td>";
+    for (const std::string& suite : suites) html += grid_cell(cells, mutant, suite);
+    rows.push_back({mutant, html, ""});
   }
-  return html + "</table>\n</section>\n";
+  const harness::MutationScore s = harness::mutation_score(matrix);
+  return table("class=\"grid\"", header, rows) +
+         "<p>K: the suite failed against the mutant (killed it); .: it passed "
+         "(the mutant survived it).</p>\n" +
+         table("id=\"score\"", "",
+               {{"mutation score", score_cells("score", s), ""},
+                {"survived",
+                 count_cell("score-survived", s.survived) + "<td>equivalent</td>" +
+                     count_cell("score-equivalent", s.equivalent) + suite_cell("score-suite", s),
+                 ""}});
 }
 
 std::string mutation_section(const fs::path& path, bool& ok) {
-  std::string html =
-      "<section id=\"kill-matrix\">\n<h2>Kill matrix: bugs compiled in on purpose, each must be "
-      "caught</h2>\n";
-  const auto matrix = harness::read_json(path);
-  if (!matrix) {
-    ok = false;
-    return html + missing("kill_matrix.json", path) + "</section>\n";
-  }
-  std::vector<std::string> suites;
-  for (const json& suite : matrix->value("suites", json::array()))
-    suites.push_back(suite.value("name", "?"));
-  html +=
-      "<table class=\"grid\">\n<tr><th>mutant</th><th>kind</th><th>outcome</th>"
-      "<th>signature</th><th>error on the chapter's scene (m)</th>";
-  for (const std::string& suite : suites)
-    html += "<th class=\"suite\"><span>" + escape(suite) + "</span></th>";
-  html += "</tr>\n";
-  const json& cells = (*matrix)["matrix"];
-  for (const json& m : matrix->value("mutants", json::array())) {
-    const std::string mutant = m.value("id", "?");
-    const std::string id = "mutant-" + id_of(mutant);
-    const bool signature_ok = m.value("signature_ok", false);
-    html += "<tr><th scope=\"row\">" + escape(mutant) + "</th><td>" + escape(m.value("kind", "?")) +
-            "</td>" + text_cell(id + "-outcome", m.value("outcome", "?")) +
-            text_cell(id + "-signature", signature_ok ? "matches" : "MISMATCH",
-                      signature_ok ? "pass" : "fail");
-    if (const auto error = harness::chapter_scene_error(m)) {
-      html += number(id + "-scene-error", *error, fixed(*error, 4));
-    } else {
-      html += "<td></td>";
-    }
-    for (const std::string& suite : suites) {
-      const std::string cell = cells.contains(mutant) && cells[mutant].contains(suite)
-                                   ? cells[mutant][suite].get<std::string>()
-                                   : "";
-      html += "<td id=\"cell-" + id_of(mutant) + "--" + id_of(suite) + "\" class=\"cell " +
-              escape(cell) + "\" title=\"" + escape(mutant + " x " + suite + ": " + cell) + "\">" +
-              (cell == "killed"     ? "K"
-               : cell == "survived" ? "."
-                                    : escape(cell)) +
-              "</td>";
-    }
-    html += "</tr>\n";
-  }
-  const json& score = (*matrix)["score"];
-  const int caught = score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0);
-  const int countable = score.value("mutants", 0) - score.value("equivalent", 0);
-  html +=
-      "</table>\n<p>K: the suite failed against the mutant (killed it); .: it passed "
-      "(the mutant survived it).</p>\n<table id=\"score\"><tr><th>mutation score</th>" +
-      number("score-caught", caught, std::to_string(caught)) + "<td>of</td>" +
-      number("score-countable", countable, std::to_string(countable)) +
-      number("score-value", score.value("score", 0.0),
-             fixed(100.0 * score.value("score", 0.0), 1) + "%") +
-      "</tr><tr><th>survived</th>" +
-      number("score-survived", score.value("survived", 0),
-             std::to_string(score.value("survived", 0))) +
-      "<td>equivalent</td>" +
-      number("score-equivalent", score.value("equivalent", 0),
-             std::to_string(score.value("equivalent", 0))) +
-      text_cell("score-suite", matrix->value("passed", false) ? "suite passed" : "FAILED") +
-      "</tr></table>\n";
-  return html + "</section>\n";
+  return section("kill-matrix", "Kill matrix: bugs compiled in on purpose, each must be caught",
+                 body_of(harness::read_json(path), "kill_matrix.json", path, ok, kill_matrix));
 }
 
 // The generated mutants: score, kills per label (and alone), the survivors.
-std::string generated_section(const fs::path& path, bool& ok) {
+std::string generated_mutants(const json& matrix) {
+  const harness::MutationScore s = harness::mutation_score(matrix);
+  std::vector<Row> labels;
+  const json& by_label = matrix.value("labels", json::object());
+  for (const auto& [label, kills] : by_label.items()) {
+    const std::string id = "generated-" + id_of(label);
+    labels.push_back({label,
+                      count_cell(id + "-kills", kills.value("kills", 0)) +
+                          count_cell(id + "-alone", kills.value("kills_alone", 0)),
+                      ""});
+  }
   std::string html =
-      "<section id=\"generated\">\n<h2>Generated mutants (mutants/generate.py over lib/)</h2>\n";
-  const auto matrix = harness::read_json(path);
-  if (!matrix) {
-    ok = false;
-    return html + missing("kill_matrix.json", path) + "</section>\n";
-  }
-  const json& score = (*matrix)["score"];
-  const int caught = score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0);
-  const int countable = score.value("mutants", 0) - score.value("equivalent", 0);
-  html += "<table id=\"generated-score\"><tr><th>mutation score</th>" +
-          number("generated-caught", caught, std::to_string(caught)) + "<td>of</td>" +
-          number("generated-countable", countable, std::to_string(countable)) +
-          number("generated-value", score.value("score", 0.0),
-                 fixed(100.0 * score.value("score", 0.0), 1) + "%") +
-          text_cell("generated-suite", matrix->value("passed", false) ? "suite passed" : "FAILED") +
-          "</tr></table>\n<table id=\"generated-labels\"><tr><th>label</th><th>kills</th>"
-          "<th>kills alone</th></tr>\n";
-  for (const auto& [label, kills] : (*matrix)["labels"].items()) {
-    html += "<tr><th>" + escape(label) + "</th>" +
-            number("generated-" + id_of(label) + "-kills", kills.value("kills", 0),
-                   std::to_string(kills.value("kills", 0))) +
-            number("generated-" + id_of(label) + "-alone", kills.value("kills_alone", 0),
-                   std::to_string(kills.value("kills_alone", 0))) +
-            "</tr>\n";
-  }
-  html += "</table>\n";
-  for (const json& m : matrix->value("mutants", json::array())) {
+      table("id=\"generated-score\"", "",
+            {{"mutation score", score_cells("generated", s) + suite_cell("generated-suite", s),
+              ""}}) +
+      table("id=\"generated-labels\"", head({"label", "kills", "kills alone"}), labels);
+  for (const json& m : matrix.value("mutants", json::array())) {
     if (m.value("outcome", "") == "survived")
       html += "<p class=\"fail\">survived: " + escape(m.value("id", "?")) + " (" +
               escape(m.value("bug", "?")) + ")</p>\n";
   }
-  return html + "</section>\n";
+  return html;
+}
+
+std::string generated_section(const fs::path& path, bool& ok) {
+  return section(
+      "generated", "Generated mutants (mutants/generate.py over lib/)",
+      body_of(harness::read_json(path), "kill_matrix.json", path, ok, generated_mutants));
 }
 
 // lib/'s line and branch coverage (gcovr's JSON summary, ci/coverage.sh).
 std::string coverage_section(const fs::path& path, bool& ok) {
-  std::string html = "<section id=\"coverage\">\n<h2>Coverage of lib/ (gcovr)</h2>\n";
-  const auto summary = harness::read_json(path);
-  if (!summary) {
-    ok = false;
-    return html + missing("summary.json", path) + "</section>\n";
-  }
-  const double lines = summary->value("line_percent", 0.0);
-  const double branches = summary->value("branch_percent", 0.0);
-  html +=
-      "<table id=\"coverage-table\"><tr><th>lines</th>" +
-      number("coverage-lines", lines, fixed(lines, 1) + "%") + "<td>goal 98%</td></tr>" +
-      "<tr><th>branches</th>" + number("coverage-branches", branches, fixed(branches, 1) + "%") +
-      "<td>goal 95%</td></tr></table>\n<p>From the unit, property and differential labels "
-      "(Debug, --coverage); every uncovered line with its reason: lib/results/coverage.md.</p>\n";
-  return html + "</section>\n";
+  return section(
+      "coverage", "Coverage of lib/ (gcovr)",
+      body_of(harness::read_json(path), "summary.json", path, ok, [](const json& summary) {
+        const double lines = summary.value("line_percent", 0.0);
+        const double branches = summary.value("branch_percent", 0.0);
+        return table("id=\"coverage-table\"", "",
+                     {{"lines",
+                       number("coverage-lines", lines, fixed(lines, 1) + "%") + "<td>goal 98%</td>",
+                       ""},
+                      {"branches",
+                       number("coverage-branches", branches, fixed(branches, 1) + "%") +
+                           "<td>goal 95%</td>",
+                       ""}}) +
+               "<p>From the unit, property and differential labels (Debug, --coverage); every "
+               "uncovered line with its reason: lib/results/coverage.md.</p>\n";
+      }));
 }
 
-std::string demo_section(const fs::path& path, bool& ok) {
-  std::string html =
-      "<section id=\"demo\">\n<h2>Demo (transforms_demo, the chapter's scene)</h2>\n";
-  const auto metrics = harness::read_json(path);
-  if (!metrics) {
-    ok = false;
-    return html + missing("the demo's metrics.json", path) + "</section>\n";
-  }
-  html += "<table>\n";
+// The demo's answers: the pusher's coordinates and the residuals.
+std::string demo_numbers(const json& metrics) {
+  std::vector<Row> rows;
   for (const char* key : {"pusher_in_tee", "pusher_recovered"}) {
-    const json& v = (*metrics)[key];
-    html += std::string("<tr><th scope=\"row\">") + key + " (m)</th>";
+    const json& v = metrics.value(key, json::array());
+    std::string cells;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const double x = v[i].get<double>();
-      html += number("demo-" + id_of(key) + "-" + std::to_string(i), x, fixed(x, 4));
+      cells += number("demo-" + id_of(key) + "-" + std::to_string(i), x, fixed(x, 4));
     }
-    html += "</tr>\n";
+    rows.push_back({std::string(key) + " (m)", cells, ""});
   }
   for (const char* key : {"quat_multiply_max_err", "quat_to_matrix_max_err",
                           "rotate_vector_max_err", "frame_roundtrip_max_err"}) {
-    const double x = metrics->value(key, -1.0);
-    html += std::string("<tr><th scope=\"row\">") + key + "</th>" +
-            number("demo-" + id_of(key), x, full(x)) + "</tr>\n";
+    const double x = metrics.value(key, -1.0);
+    rows.push_back({key, number("demo-" + id_of(key), x, full(x)), ""});
   }
-  html += "</table>\n<p>Residuals against mju_* are rounded to 6 decimals in metrics.json (seed " +
-          std::to_string(metrics->value("seed", 0)) + ", " +
-          std::to_string(metrics->value("samples", 0)) + " samples).</p>\n";
-  html += picture("demo-picture", path.parent_path() / "transforms.svg",
-                  "the demo's picture, transforms.svg", ok);
-  return html + "</section>\n";
+  return table("", "", rows) +
+         "<p>Residuals against mju_* are rounded to 6 decimals in metrics.json (seed " +
+         std::to_string(metrics.value("seed", 0)) + ", " +
+         std::to_string(metrics.value("samples", 0)) + " samples).</p>\n";
+}
+
+std::string demo_section(const fs::path& path, bool& ok) {
+  const auto metrics = harness::read_json(path);
+  std::string body = body_of(metrics, "the demo's metrics.json", path, ok, demo_numbers);
+  if (metrics) {
+    body += picture("demo-picture", path.parent_path() / "transforms.svg",
+                    "the demo's picture, transforms.svg", ok);
+  }
+  return section("demo", "Demo (transforms_demo, the chapter's scene)", body);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Writes the harness's results as one HTML page (the text summary's numbers)."};
-  std::string out, suites, differential, kill_matrix, generated_kill_matrix, coverage, demo,
-      bench_plot, live_figure;
+  std::string out, bench_plot, live_figure;
+  harness::ResultFiles files;
   app.add_option("--out", out, "the HTML file to write")->required();
-  app.add_option("--suites", suites, "suites.tsv written by ci/main.sh")->required();
-  app.add_option("--differential", differential, "folder of differential report JSON files");
-  app.add_option("--kill-matrix", kill_matrix, "the mutation suite's kill_matrix.json");
-  app.add_option("--generated-kill-matrix", generated_kill_matrix,
-                 "the generated mutants' kill_matrix.json (label mutation-generated)");
-  app.add_option("--coverage", coverage, "gcovr's JSON summary of lib/ (ci/coverage.sh)");
-  app.add_option("--demo", demo, "the demo's metrics.json (its transforms.svg beside it)");
+  harness::add_result_options(app, files);
   app.add_option("--bench-plot", bench_plot, "the benchmark's throughput plot (SVG)");
   app.add_option("--live-figure", live_figure, "link to the live figure, relative to the page");
   CLI11_PARSE(app, argc, argv);
 
   bool ok = true;
-  std::string body = suites_section(suites, ok);
-  if (!differential.empty()) body += differential_section(differential, ok);
-  if (!kill_matrix.empty()) body += mutation_section(kill_matrix, ok);
-  if (!generated_kill_matrix.empty()) body += generated_section(generated_kill_matrix, ok);
-  if (!coverage.empty()) body += coverage_section(coverage, ok);
+  std::string body = suites_section(files.suites, ok);
+  if (!files.differential.empty()) body += differential_section(files.differential, ok);
+  if (!files.kill_matrix.empty()) body += mutation_section(files.kill_matrix, ok);
+  if (!files.generated_kill_matrix.empty())
+    body += generated_section(files.generated_kill_matrix, ok);
+  if (!files.coverage.empty()) body += coverage_section(files.coverage, ok);
   if (!bench_plot.empty()) {
-    body += "<section id=\"bench\">\n<h2>Benchmark: throughput against N</h2>\n<p>From " +
-            escape(bench_plot) + ".</p>\n" +
-            picture("bench-plot", bench_plot, "the benchmark's plot", ok) + "</section>\n";
+    body += section("bench", "Benchmark: throughput against N",
+                    "<p>From " + escape(bench_plot) + ".</p>\n" +
+                        picture("bench-plot", bench_plot, "the benchmark's plot", ok));
   }
-  if (!demo.empty()) body += demo_section(demo, ok);
+  if (!files.demo.empty()) body += demo_section(files.demo, ok);
   if (!live_figure.empty()) {
-    body += "<section id=\"live\">\n<h2>The live figure</h2>\n<p><a id=\"live-link\" href=\"" +
-            escape(live_figure) +
-            "\">The chapter's \"See it work\": drag the tee frame, watch the pusher's "
-            "coordinates</a> (the toolkit compiled to WebAssembly).</p>\n</section>\n";
+    body += section("live", "The live figure",
+                    "<p><a id=\"live-link\" href=\"" + escape(live_figure) +
+                        "\">The chapter's \"See it work\": drag the tee frame, watch the pusher's "
+                        "coordinates</a> (the toolkit compiled to WebAssembly).</p>\n");
   }
 
   const std::string page =

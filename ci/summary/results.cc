@@ -5,10 +5,22 @@
 #include <iostream>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
+
 namespace transforms::harness {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+void add_result_options(CLI::App& app, ResultFiles& files) {
+  app.add_option("--suites", files.suites, "suites.tsv written by ci/main.sh")->required();
+  app.add_option("--differential", files.differential, "folder of differential report JSON files");
+  app.add_option("--kill-matrix", files.kill_matrix, "the mutation suite's kill_matrix.json");
+  app.add_option("--generated-kill-matrix", files.generated_kill_matrix,
+                 "the generated mutants' kill_matrix.json (label mutation-generated)");
+  app.add_option("--coverage", files.coverage, "gcovr's JSON summary of lib/ (ci/coverage.sh)");
+  app.add_option("--demo", files.demo, "the demo's metrics.json (its transforms.svg beside it)");
+}
 
 std::optional<json> read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -86,6 +98,18 @@ std::optional<std::vector<Comparison>> read_comparisons(const fs::path& dir) {
     return std::nullopt;
   }
   return rows;
+}
+
+MutationScore mutation_score(const json& matrix) {
+  const json& score = matrix.value("score", json::object());
+  MutationScore s;
+  s.caught = score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0);
+  s.equivalent = score.value("equivalent", 0);
+  s.countable = score.value("mutants", 0) - s.equivalent;
+  s.survived = score.value("survived", 0);
+  s.score = score.value("score", 0.0);
+  s.passed = matrix.value("passed", false);
+  return s;
 }
 
 std::optional<double> chapter_scene_error(const json& mutant) {

@@ -10,7 +10,21 @@
 
 #include <nlohmann/json.hpp>
 
+namespace CLI {
+class App;
+}
+
 namespace transforms::harness {
+
+/// Where the suites left what both readers read (ci/main.sh passes the same
+/// files to both).
+struct ResultFiles {
+  std::string suites, differential, kill_matrix, generated_kill_matrix, coverage, demo;
+};
+
+/// Declares the options of ResultFiles on `app`: --suites (required),
+/// --differential, --kill-matrix, --generated-kill-matrix, --coverage, --demo.
+void add_result_options(CLI::App& app, ResultFiles& files);
 
 /// The file parsed as JSON, or nothing (a message on stderr) if it is missing
 /// or not JSON.
@@ -49,6 +63,17 @@ struct Comparison {
 /// kept; in the order first met. Nothing (a message on stderr) if there is no
 /// folder or no comparison.
 std::optional<std::vector<Comparison>> read_comparisons(const std::filesystem::path& dir);
+
+/// A kill matrix's score (kill_matrix.json's "score" and "passed").
+struct MutationScore {
+  int caught = 0;     ///< killed, crashed or hung
+  int countable = 0;  ///< every mutant but the equivalent ones
+  int survived = 0;
+  int equivalent = 0;
+  double score = 0.0;  ///< caught / countable, as the driver computed it
+  bool passed = false;
+};
+MutationScore mutation_score(const nlohmann::json& matrix);
 
 /// A chapter mutant's error on the chapter's scene (kill_matrix.json's
 /// mutants[i].scene, the key named after the mutant), if it has one.

@@ -127,13 +127,23 @@ bool print_differential(const fs::path& dir) {
   return true;
 }
 
+// One input file's JSON, or nothing (and a message naming `what` and the file).
+std::optional<json> read_input(const fs::path& path, const char* what) {
+  auto input = harness::read_json(path);
+  if (!input) std::cerr << "summary: cannot read " << what << " " << path << "\n";
+  return input;
+}
+
+// "mutation score 25/25 (100.0%), 0 survived, 0 equivalent" and what `more` adds.
+void print_score(const harness::MutationScore& s, const std::string& more) {
+  std::cout << "  mutation score " << s.caught << "/" << s.countable << " ("
+            << fixed(100.0 * s.score, 1) << "%), " << s.survived << " survived, " << s.equivalent
+            << " equivalent" << more << "; suite " << (s.passed ? "passed" : "FAILED") << "\n";
+}
+
 bool print_mutation(const fs::path& path) {
-  const auto matrix = harness::read_json(path);
-  if (!matrix) {
-    std::cerr << "summary: cannot read the kill matrix " << path << "\n";
-    return false;
-  }
-  const json& score = (*matrix)["score"];
+  const auto matrix = read_input(path, "the kill matrix");
+  if (!matrix) return false;
   std::cout << "Mutation suite (bugs compiled in on purpose; each must be caught)\n";
   std::printf("  %-30s %-8s %-10s %s\n", "mutant", "kind", "outcome", "signature");
   for (const json& m : (*matrix)["mutants"]) {
@@ -144,32 +154,18 @@ bool print_mutation(const fs::path& path) {
                 m.value("kind", "?").c_str(), m.value("outcome", "?").c_str(),
                 m.value("signature_ok", false) ? "matches" : "MISMATCH", extra.c_str());
   }
-  std::cout << "  mutation score "
-            << score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0) << "/"
-            << score.value("mutants", 0) - score.value("equivalent", 0) << " ("
-            << fixed(100.0 * score.value("score", 0.0), 1) << "%), " << score.value("survived", 0)
-            << " survived, " << score.value("equivalent", 0) << " equivalent; suite "
-            << (matrix->value("passed", false) ? "passed" : "FAILED") << "\n";
+  print_score(harness::mutation_score(*matrix), "");
   return true;
 }
 
 // The generated mutants (label mutation-generated): the score, and how many
 // each label kills, and kills alone.
 bool print_generated_mutation(const fs::path& path) {
-  const auto matrix = harness::read_json(path);
-  if (!matrix) {
-    std::cerr << "summary: cannot read the generated kill matrix " << path << "\n";
-    return false;
-  }
-  const json& score = (*matrix)["score"];
+  const auto matrix = read_input(path, "the generated kill matrix");
+  if (!matrix) return false;
   std::cout << "Generated mutants (mutants/generate.py over lib/; no signatures)\n";
-  std::cout << "  mutation score "
-            << score.value("killed", 0) + score.value("crashed", 0) + score.value("hung", 0) << "/"
-            << score.value("mutants", 0) - score.value("equivalent", 0) << " ("
-            << fixed(100.0 * score.value("score", 0.0), 1) << "%), " << score.value("survived", 0)
-            << " survived, " << score.value("equivalent", 0) << " equivalent, "
-            << (*matrix)["stale"].size() << " stale; suite "
-            << (matrix->value("passed", false) ? "passed" : "FAILED") << "\n";
+  print_score(harness::mutation_score(*matrix),
+              ", " + std::to_string((*matrix)["stale"].size()) + " stale");
   for (const auto& [label, kills] : (*matrix)["labels"].items()) {
     std::printf("  %-14s kills %4d, alone %4d\n", label.c_str(), kills.value("kills", 0),
                 kills.value("kills_alone", 0));
@@ -183,11 +179,8 @@ bool print_generated_mutation(const fs::path& path) {
 
 // lib/'s line and branch coverage (gcovr's JSON summary, ci/coverage.sh).
 bool print_coverage(const fs::path& path) {
-  const auto summary = harness::read_json(path);
-  if (!summary) {
-    std::cerr << "summary: cannot read the coverage summary " << path << "\n";
-    return false;
-  }
+  const auto summary = read_input(path, "the coverage summary");
+  if (!summary) return false;
   constexpr double kLineGoal = 98.0, kBranchGoal = 95.0;  // issue 17's goals
   const double lines = summary->value("line_percent", 0.0);
   const double branches = summary->value("branch_percent", 0.0);
@@ -203,11 +196,8 @@ bool print_coverage(const fs::path& path) {
 }
 
 bool print_demo(const fs::path& path) {
-  const auto metrics = harness::read_json(path);
-  if (!metrics) {
-    std::cerr << "summary: cannot read the demo's " << path << "\n";
-    return false;
-  }
+  const auto metrics = read_input(path, "the demo's");
+  if (!metrics) return false;
   const auto vec = [](const json& v) {
     std::string out = "[";
     for (std::size_t i = 0; i < v.size(); ++i)
@@ -227,78 +217,51 @@ bool print_demo(const fs::path& path) {
   return true;
 }
 
-}  // namespace
-
 // transforms_check's run on our own library (its JSON report, schema
 // transforms.check/1): the verdict, the diagnosis line, the counts, the time.
 bool print_check(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "summary: cannot read " << path << "\n";
-    return false;
-  }
-  json report;
-  try {
-    report = json::parse(in);
-  } catch (const std::exception& e) {
-    std::cerr << "summary: " << path << ": " << e.what() << "\n";
-    return false;
-  }
+  const auto report = read_input(path, "transforms_check's report");
+  if (!report) return false;
   int passed = 0, failed = 0, skipped = 0;
-  for (const json& check : report.at("checks")) {
+  for (const json& check : report->at("checks")) {
     const std::string outcome = check.at("outcome").get<std::string>();
     outcome == "pass" ? ++passed : outcome == "not provided" ? ++skipped : ++failed;
   }
   std::cout << "transforms_check on our own library ("
-            << report.at("implementation").get<std::string>() << ")\n  "
-            << (report.at("passed").get<bool>() ? "CORRECT" : "WRONG") << ": " << passed
+            << report->at("implementation").get<std::string>() << ")\n  "
+            << (report->at("passed").get<bool>() ? "CORRECT" : "WRONG") << ": " << passed
             << " checks passed, " << failed << " failed, " << skipped << " not provided; "
-            << fixed(report.at("seconds").get<double>(), 1) << " s\n  "
-            << report.at("diagnosis").at("line").get<std::string>()
-            << "\n  replay: " << report.at("replay").get<std::string>() << "\n";
+            << fixed(report->at("seconds").get<double>(), 1) << " s\n  "
+            << report->at("diagnosis").at("line").get<std::string>()
+            << "\n  replay: " << report->at("replay").get<std::string>() << "\n";
   return true;
 }
 
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"Prints the whole harness's results on one screen."};
-  std::string suites, differential, kill_matrix, generated_kill_matrix, coverage, demo;
-  app.add_option("--suites", suites, "suites.tsv written by ci/main.sh")->required();
-  app.add_option("--differential", differential, "folder of differential report JSON files");
-  app.add_option("--kill-matrix", kill_matrix, "the mutation suite's kill_matrix.json");
-  app.add_option("--generated-kill-matrix", generated_kill_matrix,
-                 "the generated mutants' kill_matrix.json (label mutation-generated)");
-  app.add_option("--coverage", coverage, "gcovr's JSON summary of lib/ (ci/coverage.sh)");
-  app.add_option("--demo", demo, "the demo's metrics.json");
+  harness::ResultFiles files;
+  harness::add_result_options(app, files);
   std::string check;
   app.add_option("--check", check, "transforms_check's JSON report on our own library");
   CLI11_PARSE(app, argc, argv);
 
-  bool ok = true;
+  // The sections after the suites, in order; one not given is left out.
+  const std::pair<const std::string&, bool (*)(const fs::path&)> sections[] = {
+      {files.differential, print_differential},
+      {files.kill_matrix, print_mutation},
+      {files.generated_kill_matrix, print_generated_mutation},
+      {files.coverage, print_coverage},
+      {files.demo, print_demo},
+      {check, print_check},
+  };
   std::cout << rule() << "\ntransforms: harness summary\n" << rule() << "\n";
-  ok = print_suites(suites) && ok;
-  if (!differential.empty()) {
+  bool ok = print_suites(files.suites);
+  for (const auto& [path, print] : sections) {
+    if (path.empty()) continue;
     std::cout << rule() << "\n";
-    ok = print_differential(differential) && ok;
-  }
-  if (!kill_matrix.empty()) {
-    std::cout << rule() << "\n";
-    ok = print_mutation(kill_matrix) && ok;
-  }
-  if (!generated_kill_matrix.empty()) {
-    std::cout << rule() << "\n";
-    ok = print_generated_mutation(generated_kill_matrix) && ok;
-  }
-  if (!coverage.empty()) {
-    std::cout << rule() << "\n";
-    ok = print_coverage(coverage) && ok;
-  }
-  if (!demo.empty()) {
-    std::cout << rule() << "\n";
-    ok = print_demo(demo) && ok;
-  }
-  if (!check.empty()) {
-    std::cout << rule() << "\n";
-    ok = print_check(check) && ok;
+    ok = print(path) && ok;
   }
   std::cout << rule() << "\n";
   return ok ? 0 : 2;
