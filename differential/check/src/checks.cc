@@ -7,6 +7,8 @@
 #include <functional>
 #include <numbers>
 
+#include "judge.h"
+#include "laws.h"
 #include "oracle.h"
 #include "transforms_diff/samples.h"
 #include "transforms_reference/arithmetic.h"
@@ -33,22 +35,6 @@ std::string_view to_string(Outcome outcome) {
 
 namespace {
 
-using Numbers = std::vector<double>;
-constexpr double kHalf = std::numbers::sqrt2 / 2.0;
-
-// The simplest inputs, fed first (so the first counterexample is a readable
-// one): the identity, quarter turns about x, y, z, a half turn about z, a
-// third of a turn about the cube diagonal; axis vectors and (1, 2, 3).
-constexpr std::array<std::array<double, 4>, 6> kFixedQuats = {{{1, 0, 0, 0},
-                                                               {kHalf, kHalf, 0, 0},
-                                                               {kHalf, 0, kHalf, 0},
-                                                               {kHalf, 0, 0, kHalf},
-                                                               {0, 0, 0, 1},
-                                                               {0.5, 0.5, 0.5, 0.5}}};
-constexpr std::array<std::array<double, 3>, 4> kFixedVecs = {
-    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 2, 3}}};
-constexpr int kFixedCount = static_cast<int>(kFixedQuats.size());
-
 std::string number_text(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
@@ -57,6 +43,14 @@ std::string number_text(double x) {
   return std::string(buffer, end);
 }
 
+// max_abs_of skips a NaN (std::max keeps its first argument): this does not.
+bool all_finite(const double* x, int n) {
+  return std::all_of(x, x + n, [](double v) { return std::isfinite(v); });
+}
+
+}  // namespace
+
+// --- what the comparisons and the laws share (judge.h) -------------------------
 std::string array_text(const double* x, int n) {
   std::string text = "[";
   for (int i = 0; i < n; ++i) text += (i ? ", " : "") + number_text(x[i]);
@@ -80,6 +74,84 @@ void put(Numbers& out, const Mat3& m) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out.push_back(m(r, c));
 }
+double max_abs_of(const double* x, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) m = std::max(m, std::fabs(x[i]));
+  return m;
+}
+
+double max_diff(const double* a, const double* b, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double d = std::fabs(a[i] - b[i]);
+    if (std::isnan(d)) return d;
+    m = std::max(m, d);
+  }
+  return m;
+}
+
+Judge::Judge(std::string name, const FunctionSpec& f, std::string against) {
+  result_.name = std::move(name);
+  result_.function = std::string(f.name);
+  result_.against = std::move(against);
+  result_.outcome = Outcome::kPass;
+}
+
+void Judge::add(int sample, const std::string& family, const std::string& inputs, const double* got,
+                const double* expected, int n, double error, double bound) {
+  ++result_.samples;
+  const bool non_finite = std::isnan(error) || !all_finite(got, n);
+  const bool bad = non_finite || error > bound;
+  const double ratio = non_finite ? std::numeric_limits<double>::infinity() : error / bound;
+  if (bad) {
+    ++result_.failures;
+    if (non_finite)
+      result_.outcome = Outcome::kNonFinite;
+    else if (result_.outcome == Outcome::kPass)
+      result_.outcome = Outcome::kFail;
+  }
+  if (!bad && result_.worst && ratio <= worst_ratio_) return;
+  Counterexample c{static_cast<std::uint64_t>(sample),
+                   family,
+                   inputs,
+                   array_text(got, n),
+                   array_text(expected, n),
+                   error,
+                   bound};
+  if (bad && !result_.first) result_.first = c;
+  if (!result_.worst || ratio > worst_ratio_) {
+    worst_ratio_ = ratio;
+    result_.worst = c;
+    result_.worst_error = error;
+    result_.worst_allowed = bound;
+  }
+}
+
+void Judge::call_failed(const CallResult& call) {
+  result_.outcome = call.kind == CallResult::Kind::kNotProvided ? Outcome::kNotProvided
+                    : call.kind == CallResult::Kind::kCrashed   ? Outcome::kCrashed
+                    : call.kind == CallResult::Kind::kTimedOut  ? Outcome::kTimedOut
+                                                                : Outcome::kMalformed;
+  result_.message = call.message;
+}
+
+namespace {
+
+constexpr double kHalf = std::numbers::sqrt2 / 2.0;
+
+// The simplest inputs, fed first (so the first counterexample is a readable
+// one): the identity, quarter turns about x, y, z, a half turn about z, a
+// third of a turn about the cube diagonal; axis vectors and (1, 2, 3).
+constexpr std::array<std::array<double, 4>, 6> kFixedQuats = {{{1, 0, 0, 0},
+                                                               {kHalf, kHalf, 0, 0},
+                                                               {kHalf, 0, kHalf, 0},
+                                                               {kHalf, 0, 0, kHalf},
+                                                               {0, 0, 0, 1},
+                                                               {0.5, 0.5, 0.5, 0.5}}};
+constexpr std::array<std::array<double, 3>, 4> kFixedVecs = {
+    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 2, 3}}};
+constexpr int kFixedCount = static_cast<int>(kFixedQuats.size());
+
 Quaternion quat_at(const std::array<double, 4>& a) { return {a[0], a[1], a[2], a[3]}; }
 Vec3 vec_at(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
@@ -157,17 +229,6 @@ std::string draw(const FunctionSpec& f, std::uint64_t seed, int i, Numbers& out)
   return std::string(diff::to_string(s.family()));
 }
 
-double max_abs_of(const double* x, int n) {
-  double m = 0.0;
-  for (int i = 0; i < n; ++i) m = std::max(m, std::fabs(x[i]));
-  return m;
-}
-
-// max_abs_of skips a NaN (std::max keeps its first argument): this does not.
-bool all_finite(const double* x, int n) {
-  return std::all_of(x, x + n, [](double v) { return std::isfinite(v); });
-}
-
 // The scale of one sample's answer, for allowed(): the length of what is
 // rotated or moved, the product of the factors' sizes, else the answer's own
 // size (at least 1 for unit-scale results).
@@ -226,85 +287,6 @@ bool skip_comparison(const FunctionSpec& f, const double* in, const double* got,
   return false;
 }
 
-// Accumulates one check's samples.
-class Judge {
- public:
-  Judge(std::string name, const FunctionSpec& f, std::string against) {
-    result_.name = std::move(name);
-    result_.function = std::string(f.name);
-    result_.against = std::move(against);
-    result_.outcome = Outcome::kPass;
-  }
-  void add(int sample, const std::string& family, const std::string& inputs, const double* got,
-           const double* expected, int n, double error, double bound) {
-    ++result_.samples;
-    const bool non_finite = std::isnan(error) || !all_finite(got, n);
-    const bool bad = non_finite || error > bound;
-    const double ratio = non_finite ? std::numeric_limits<double>::infinity() : error / bound;
-    if (bad) {
-      ++result_.failures;
-      if (non_finite)
-        result_.outcome = Outcome::kNonFinite;
-      else if (result_.outcome == Outcome::kPass)
-        result_.outcome = Outcome::kFail;
-    }
-    if (!bad && result_.worst && ratio <= worst_ratio_) return;
-    Counterexample c{static_cast<std::uint64_t>(sample),
-                     family,
-                     inputs,
-                     array_text(got, n),
-                     array_text(expected, n),
-                     error,
-                     bound};
-    if (bad && !result_.first) result_.first = c;
-    if (!result_.worst || ratio > worst_ratio_) {
-      worst_ratio_ = ratio;
-      result_.worst = c;
-      result_.worst_error = error;
-      result_.worst_allowed = bound;
-    }
-  }
-  void call_failed(const CallResult& call) {
-    result_.outcome = call.kind == CallResult::Kind::kNotProvided ? Outcome::kNotProvided
-                      : call.kind == CallResult::Kind::kCrashed   ? Outcome::kCrashed
-                      : call.kind == CallResult::Kind::kTimedOut  ? Outcome::kTimedOut
-                                                                  : Outcome::kMalformed;
-    result_.message = call.message;
-  }
-  CheckResult take() { return std::move(result_); }
-
- private:
-  CheckResult result_;
-  double worst_ratio_ = -1.0;
-};
-
-double max_diff(const double* a, const double* b, int n) {
-  double m = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double d = std::fabs(a[i] - b[i]);
-    if (std::isnan(d)) return d;
-    m = std::max(m, d);
-  }
-  return m;
-}
-
-// A batch: the inputs of `count` samples of f, their families and texts.
-struct Batch {
-  const FunctionSpec* f;
-  Numbers inputs;
-  std::vector<std::string> families;
-  int count = 0;
-  const double* at(int i) const {
-    return inputs.data() + static_cast<std::ptrdiff_t>(i) * f->input_size();
-  }
-};
-
-Batch make_batch(const FunctionSpec& f, const RunOptions& options) {
-  Batch b{&f, {}, {}, options.samples};
-  for (int i = 0; i < b.count; ++i) b.families.push_back(draw(f, options.seed, i, b.inputs));
-  return b;
-}
-
 // --- the comparisons: one batch per function, every part checked ----------------
 void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& options,
              std::vector<CheckResult>& results) {
@@ -347,1069 +329,18 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
   for (Judge& j : judges) results.push_back(j.take());
 }
 
-// --- the laws ---------------------------------------------------------------------
-// Each law exercises one function of the implementation; anything else it
-// needs is the reference layer's arithmetic (reference/arithmetic.h).
-using Law = std::function<void(Implementation&, const RunOptions&, Judge&)>;
-
-struct LawSpec {
-  const char* function;
-  const char* name;  ///< the check's name after "<function>."
-  const char* what;
-  Law law;
-};
-
-Quaternion quat_of(const double* x) { return {x[0], x[1], x[2], x[3]}; }
-Vec3 vec_of(const double* x) { return {x[0], x[1], x[2]}; }
-Mat3 mat_of(const double* x) {
-  Mat3 r;
-  for (int k = 0; k < 9; ++k) r(k / 3, k % 3) = x[k];
-  return r;
-}
-
-// Calls f on `inputs`; false (and the judge told) if the call failed.
-bool call_into(Implementation& impl, const FunctionSpec& f, const Numbers& inputs, int count,
-               Judge& judge, Numbers& values) {
-  const CallResult call = impl.call(f, inputs, count);
-  if (call.kind != CallResult::Kind::kOk) {
-    judge.call_failed(call);
-    return false;
-  }
-  values = call.values;
-  return true;
-}
-
-// (a b) c = a (b c), for the quaternion product or for frames.
-void associative(Implementation& impl, const RunOptions& options, Judge& judge,
-                 const FunctionSpec& f) {
-  const int width_in = f.input_size(), half = width_in / 2, width_out = f.output_size();
-  const Batch ab = make_batch(f, options);
-  RunOptions shifted = options;
-  shifted.seed = options.seed + 1;  // c: another draw of the same families
-  const Batch cc = make_batch(f, shifted);
-  Numbers abv, bcv, left, right, in_ab_c, in_a_bc, in_bc;
-  for (int i = 0; i < ab.count; ++i) {
-    in_bc.insert(in_bc.end(), ab.at(i) + half, ab.at(i) + width_in);
-    in_bc.insert(in_bc.end(), cc.at(i), cc.at(i) + half);
-  }
-  if (!call_into(impl, f, ab.inputs, ab.count, judge, abv) ||
-      !call_into(impl, f, in_bc, ab.count, judge, bcv))
-    return;
-  for (int i = 0; i < ab.count; ++i) {
-    in_ab_c.insert(in_ab_c.end(), abv.begin() + i * width_out, abv.begin() + (i + 1) * width_out);
-    in_ab_c.insert(in_ab_c.end(), cc.at(i), cc.at(i) + half);
-    in_a_bc.insert(in_a_bc.end(), ab.at(i), ab.at(i) + half);
-    in_a_bc.insert(in_a_bc.end(), bcv.begin() + i * width_out, bcv.begin() + (i + 1) * width_out);
-  }
-  if (!call_into(impl, f, in_ab_c, ab.count, judge, left) ||
-      !call_into(impl, f, in_a_bc, ab.count, judge, right))
-    return;
-  for (int i = 0; i < ab.count; ++i) {
-    const double* l = left.data() + i * width_out;
-    const double* r = right.data() + i * width_out;
-    // The frames' translations set the scale (a rotation is unit: at least 1).
-    double scale = 1.0;
-    if (f.name == "frame_compose") {
-      scale = std::max(
-          {scale, max_abs_of(ab.at(i), 3), max_abs_of(ab.at(i) + 7, 3), max_abs_of(cc.at(i), 3)});
-    }
-    // Three products on each side: twice the single product's allowance.
-    judge.add(i, ab.families[static_cast<std::size_t>(i)],
-              inputs_text(f, ab.at(i)) + ", c = " + array_text(cc.at(i), half), l, r, width_out,
-              max_diff(l, r, width_out), 2 * allowed(3 * scale));
-  }
-}
-
-// Runs f on its own batch and judges each answer with `expect`, which gets the
-// inputs and the answer and returns (expected, error): for laws of one call.
-using Expectation =
-    std::function<double(const double* in, const double* got, Numbers& expected, double& scale)>;
-void single_call_law(Implementation& impl, const RunOptions& options, Judge& judge,
-                     const FunctionSpec& f, const Batch& batch, const Expectation& expect) {
-  Numbers values;
-  if (!call_into(impl, f, batch.inputs, batch.count, judge, values)) return;
-  const int width = f.output_size();
-  Numbers expected;
-  for (int i = 0; i < batch.count; ++i) {
-    const double* got = values.data() + i * width;
-    expected.clear();
-    double scale = 1.0;
-    const double error = expect(batch.at(i), got, expected, scale);
-    if (std::isnan(error) && expected.empty()) continue;  // not judged by this law
-    judge.add(i, batch.families[static_cast<std::size_t>(i)], inputs_text(f, batch.at(i)), got,
-              expected.empty() ? got : expected.data(),
-              static_cast<int>(expected.empty() ? width : expected.size()), error, allowed(scale));
-  }
-  (void)options;
-}
-
-// Laws that feed the implementation inputs built from a batch's samples:
-// `build` appends, for sample i, the inputs of one call of f; the answers
-// come back in the same order, `per_sample` calls per sample.
-Numbers derived_call(Implementation& impl, const FunctionSpec& f, const Batch& batch,
-                     int per_sample, const std::function<void(int, Numbers&)>& build, Judge& judge,
-                     bool& ok) {
-  Numbers inputs, values;
-  for (int i = 0; i < batch.count; ++i) build(i, inputs);
-  ok = call_into(impl, f, inputs, batch.count * per_sample, judge, values);
-  return values;
-}
-
-void put_raw(Numbers& out, const double* x, int n) { out.insert(out.end(), x, x + n); }
-
-// q 1 = 1 q = q.
-void multiply_identity(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_multiply");
-  const Batch batch = make_batch(f, o);
-  const double one[4] = {1, 0, 0, 0};
-  bool ok = false;
-  const Numbers v = derived_call(
-      impl, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 4);
-        put_raw(in, one, 4);
-        put_raw(in, one, 4);
-        put_raw(in, batch.at(i), 4);
-      },
-      judge, ok);
-  if (!ok) return;
-  for (int i = 0; i < batch.count; ++i) {
-    const double* q = batch.at(i);
-    const double error =
-        std::max(max_diff(v.data() + 8 * i, q, 4), max_diff(v.data() + 8 * i + 4, q, 4));
-    judge.add(i, batch.families[static_cast<std::size_t>(i)], inputs_text(f, q), v.data() + 8 * i,
-              q, 4, error, allowed(1.0));
-  }
-}
-
-// M(a b) = M(a) M(b), the product a b in our arithmetic.
-void matrix_multiplicative(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_to_matrix");
-  RunOptions pairs = o;
-  const Batch batch =
-      make_batch(*find_function("quat_multiply"), pairs);  // (a, b) pairs of its families
-  bool ok = false;
-  const Numbers m = derived_call(
-      impl, f, batch, 3,
-      [&](int i, Numbers& in) {
-        const double* ab = batch.at(i);
-        put_raw(in, ab, 8);
-        put(in, reference::hamilton(quat_of(ab), quat_of(ab + 4)));
-      },
-      judge, ok);
-  if (!ok) return;
-  for (int i = 0; i < batch.count; ++i) {
-    const double* base = m.data() + 27 * i;
-    const Mat3 product = reference::product(mat_of(base), mat_of(base + 9));
-    Numbers expected;
-    put(expected, product);
-    // Two products' rounding on each side.
-    judge.add(i, batch.families[static_cast<std::size_t>(i)],
-              "a = " + array_text(batch.at(i), 4) + ", b = " + array_text(batch.at(i) + 4, 4),
-              base + 18, expected.data(), 9, max_diff(base + 18, expected.data(), 9),
-              2 * allowed(1.0));
-  }
-}
-
-// rotate(a b, v) = rotate(a, rotate(b, v)), the product a b in our arithmetic.
-void rotate_composes(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("rotate_vector");
-  const Batch batch = make_batch(f, o);  // (a, v)
-  RunOptions other = o;
-  other.seed = o.seed + 1;
-  const Batch second = make_batch(f, other);  // b
-  bool ok = false;
-  const Numbers first = derived_call(
-      impl, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put(in, reference::hamilton(quat_of(batch.at(i)), quat_of(second.at(i))));
-        put_raw(in, batch.at(i) + 4, 3);
-        put_raw(in, second.at(i), 4);
-        put_raw(in, batch.at(i) + 4, 3);
-      },
-      judge, ok);
-  if (!ok) return;
-  const Numbers outer = derived_call(
-      impl, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 4);
-        put_raw(in, first.data() + 6 * i + 3, 3);
-      },
-      judge, ok);
-  if (!ok) return;
-  for (int i = 0; i < batch.count; ++i) {
-    const double* direct = first.data() + 6 * i;
-    const double* nested = outer.data() + 3 * i;
-    judge.add(i, batch.families[static_cast<std::size_t>(i)],
-              inputs_text(f, batch.at(i)) + ", b = " + array_text(second.at(i), 4), direct, nested,
-              3, max_diff(direct, nested, 3), 2 * allowed(max_abs_of(batch.at(i) + 4, 3)));
-  }
-}
-
-// --- the rest of the property suite's laws (properties/*_properties.cc) ----------
-// The table of which law of the suite is which check, and which do not apply
-// to the ABI, is laws.md. Each law below exercises one function of the
-// implementation; the other operations it needs are ours.
-
-/// A law that chains two roundings of the implementation's (an answer fed
-/// back to it, or an answer and one operation of ours on the same scale)
-/// allows twice a comparison's tolerance; one that sums three products of
-/// answers (a determinant, a cross product) three times.
-constexpr double kTwoRoundings = 2.0;
-constexpr double kThreeRoundings = 3.0;
-
-/// Angles for the exp/log laws: up to a half turn, short of it by this much so
-/// the short way is unique (log(exp(r)) wraps at |r| = pi).
-constexpr double kShortOfHalfTurn = 1e-6;
-
-Vec3 cross_of(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-Vec3 plus(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-// Our frame arithmetic on (translation, rotation): R(q) p + t, composition, inverse.
-Vec3 moved(const Vec3& t, const Quaternion& q, const Vec3& p) {
-  return plus(reference::times(reference::matrix_of(q), p), t);
-}
-void put_frame(Numbers& out, const Vec3& t, const Quaternion& q) {
-  put(out, t);
-  put(out, q);
-}
-void put_inverse_frame(Numbers& out, const Vec3& t, const Quaternion& q) {
-  put(out,
-      reference::scaled(reference::times(reference::transposed(reference::matrix_of(q)), t), -1.0));
-  put(out, reference::conjugated(q));
-}
-// exp(r): the turn by |r| about r / |r| (the identity for r = 0).
-Quaternion exp_of(const Vec3& r) {
-  const double angle = reference::safe_length(r);
-  if (angle == 0.0) return {1, 0, 0, 0};
-  return reference::turn(reference::unit(r), angle);
-}
-
-// Judges the answers of f to inputs derived from `batch` (whose function
-// names the inputs shown): `build` appends sample i's inputs of `calls`
-// calls of f; `error` gets sample i and its answers, fills the expected
-// numbers and the scale, and returns the error (NaN with nothing expected:
-// not judged); the bound is factor * allowed(scale).
-using SampleError =
-    std::function<double(int i, const double* answers, Numbers& expected, double& scale)>;
-void derived_law(Implementation& impl, Judge& judge, const FunctionSpec& f, const Batch& batch,
-                 int calls, const std::function<void(int, Numbers&)>& build,
-                 const SampleError& error, double factor) {
-  bool ok = false;
-  const Numbers v = derived_call(impl, f, batch, calls, build, judge, ok);
-  if (!ok) return;
-  const int width = calls * f.output_size();
-  Numbers expected;
-  for (int i = 0; i < batch.count; ++i) {
-    const double* got = v.data() + static_cast<std::ptrdiff_t>(i) * width;
-    expected.clear();
-    double scale = 1.0;
-    const double e = error(i, got, expected, scale);
-    if (std::isnan(e) && expected.empty()) continue;
-    judge.add(i, batch.families[static_cast<std::size_t>(i)], inputs_text(*batch.f, batch.at(i)),
-              got, expected.empty() ? got : expected.data(),
-              static_cast<int>(expected.empty() ? width : expected.size()), e,
-              factor * allowed(scale));
-  }
-}
-
-// A Sampler of its own for a law's extra draws.
-diff::Sampler law_sampler(const RunOptions& o, const char* law, int i) {
-  return diff::Sampler(o.seed, diff::stream_id(std::string("check/law/") + law),
-                       static_cast<std::uint64_t>(i));
-}
-
-void fill(Numbers& e, const double* x, int n) { e.assign(x, x + n); }
-
-// |a b| = 1 (QuatMultiply.PreservesUnitNorm).
-void multiply_keeps_unit(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_multiply");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double*, const double* got, Numbers& e, double&) {
-                    e = {1.0};
-                    return std::fabs(reference::length(quat_of(got)) - 1.0);
-                  });
-}
-
-// rotate(q*, rotate(q, v)) = v, q* ours (QuatConjugate.UndoesRotation).
-void rotate_conjugate_undoes(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("rotate_vector");
-  const Batch batch = make_batch(f, o);
-  bool ok = false;
-  const Numbers once = derived_call(
-      impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 7); }, judge, ok);
-  if (!ok) return;
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put(in, reference::conjugated(quat_of(batch.at(i))));
-        put_raw(in, once.data() + 3 * i, 3);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        fill(e, batch.at(i) + 4, 3);
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return max_diff(got, e.data(), 3);
-      },
-      kTwoRoundings);
-}
-
-// rotate(-q, v) = rotate(q, v) (RotateVector.SameForAntipodes).
-void rotate_same_for_antipodes(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("rotate_vector");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 7);
-        put(in, reference::negated(quat_of(batch.at(i))));
-        put_raw(in, batch.at(i) + 4, 3);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        fill(e, got, 3);
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return max_diff(got, got + 3, 3);
-      },
-      1.0);
-}
-
-// A unit second vector w for the bilinear laws (so |v| alone sets the scale).
-Vec3 second_vector(const RunOptions& o, const char* law, int i) {
-  return law_sampler(o, law, i).unit_vector();
-}
-
-// (q v) . (q w) = v . w (RotateVector.PreservesDotProduct).
-void rotate_keeps_dot(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("rotate_vector");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 7);
-        put_raw(in, batch.at(i), 4);
-        put(in, second_vector(o, "rotate_vector.keeps_dot", i));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const double want =
-            reference::dot(vec_of(batch.at(i) + 4), second_vector(o, "rotate_vector.keeps_dot", i));
-        e = {want};
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return std::fabs(reference::dot(vec_of(got), vec_of(got + 3)) - want);
-      },
-      kThreeRoundings);
-}
-
-// (q v) x (q w) = q (v x w), v x w ours (RotateVector.PreservesCrossProduct).
-void rotate_keeps_cross(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("rotate_vector");
-  const Batch batch = make_batch(f, o);
-  const auto w = [&](int i) { return second_vector(o, "rotate_vector.keeps_cross", i); };
-  derived_law(
-      impl, judge, f, batch, 3,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 7);
-        put_raw(in, batch.at(i), 4);
-        put(in, w(i));
-        put_raw(in, batch.at(i), 4);
-        put(in, cross_of(vec_of(batch.at(i) + 4), w(i)));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const Vec3 c = cross_of(vec_of(got), vec_of(got + 3));
-        e = {got[6], got[7], got[8]};
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return reference::max_abs_diff(c, vec_of(got + 6));
-      },
-      kThreeRoundings);
-}
-
-// det M(q) = 1 (QuatToMatrix.HasDeterminantOne).
-void matrix_determinant_one(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_to_matrix");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double*, const double* m, Numbers& e, double& scale) {
-                    const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) -
-                                       m[1] * (m[3] * m[8] - m[5] * m[6]) +
-                                       m[2] * (m[3] * m[7] - m[4] * m[6]);
-                    e = {1.0};
-                    scale = kThreeRoundings;  // three products of unit-scale entries
-                    return std::fabs(det - 1.0);
-                  });
-}
-
-// M(-q) = M(q) (QuatToMatrix.SameForAntipodes).
-void matrix_same_for_antipodes(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_to_matrix");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 4);
-        put(in, reference::negated(quat_of(batch.at(i))));
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        fill(e, got, 9);
-        return max_diff(got, got + 9, 9);
-      },
-      1.0);
-}
-
-// normalize(q) is unit and along q (Normalize.ReturnsUnitAlongInput).
-void normalize_unit_along_input(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_normalize");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double&) {
-                    const Quaternion along = reference::unit(quat_of(in));
-                    e.clear();
-                    put(e, along);
-                    return std::max(std::fabs(reference::length(quat_of(got)) - 1.0),
-                                    reference::max_abs_diff(quat_of(got), along));
-                  });
-}
-
-// normalize(normalize(q)) = normalize(q) (Normalize.IsIdempotent).
-void normalize_idempotent(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_normalize");
-  const Batch batch = make_batch(f, o);
-  bool ok = false;
-  const Numbers once = derived_call(
-      impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 4); }, judge, ok);
-  if (!ok) return;
-  derived_law(
-      impl, judge, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, once.data() + 4 * i, 4); },
-      [&](int i, const double* got, Numbers& e, double&) {
-        fill(e, once.data() + 4 * i, 4);
-        return max_diff(got, e.data(), 4);
-      },
-      kTwoRoundings);
-}
-
-// status 0 and res = v / |v| for a finite nonzero v (Normalize3Checked.AcceptsFiniteNonzero).
-void normalize3_accepts_finite_nonzero(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("normalize3_checked");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double&) {
-                    const Vec3 v = vec_of(in);
-                    if (!std::isfinite(reference::safe_length(v)) || reference::max_abs(v) == 0.0)
-                      return std::numeric_limits<double>::quiet_NaN();  // the rejects law's
-                    const Vec3 u = reference::unit(v);
-                    e = {0.0, u.x, u.y, u.z};
-                    if (got[0] != 0.0) return 1.0;  // refused a usable vector
-                    return reference::max_abs_diff(vec_of(got + 1), u);
-                  });
-}
-
-// a b = rows of a times columns of b, our product (Mat3.ProductMatchesRowsTimesColumns).
-void mat3_rows_times_columns(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("mat3_product");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double& scale) {
-                    const Mat3 want = reference::product(mat_of(in), mat_of(in + 9));
-                    e.clear();
-                    put(e, want);
-                    scale = 3.0 * max_abs_of(in, 9) * max_abs_of(in + 9, 9);
-                    return reference::max_abs_diff(mat_of(got), want);
-                  });
-}
-
-// M(matrix_to_quat(M)) = M, M(q) ours (MatrixToQuat.InvertsQuatToMatrix).
-void matrix_to_quat_inverts(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("matrix_to_quat");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double& scale) {
-                    const Mat3 want = mat_of(in);
-                    const Mat3 back = reference::matrix_of(quat_of(got));
-                    e.assign(in, in + 9);
-                    scale = kTwoRoundings;  // the answer's rounding, then our matrix's
-                    return reference::max_abs_diff(back, want);
-                  });
-}
-
-// R^T (R v) = v, R v ours (RotateByMatrixTranspose.UndoesRotateByMatrix).
-void transpose_undoes_rotation(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("rotate_by_matrix_transpose");
-  const Batch batch = make_batch(f, o);
-  const auto mat = [&](int i) { return mat_of(batch.at(i)); };
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 9);
-        put(in, reference::times(mat(i), vec_of(batch.at(i) + 9)));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        fill(e, batch.at(i) + 9, 3);
-        scale = max_abs_of(batch.at(i) + 9, 3);
-        return max_diff(got, e.data(), 3);
-      },
-      kTwoRoundings);
-}
-
-// q(n, a) q(n, b) = q(n, a + b), the product ours (AxisAngleToQuat.AddsAnglesAboutOneAxis).
-void axis_angle_adds_angles(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("axis_angle_to_quat");
-  const Batch batch = make_batch(f, o);
-  const auto b = [&](int i) { return law_sampler(o, "axis_angle_to_quat.adds", i).angle(); };
-  derived_law(
-      impl, judge, f, batch, 3,
-      [&](int i, Numbers& in) {
-        // The fixed cases' (1, 2, 3) is no unit axis: ours made unit.
-        const Vec3 n = reference::unit(vec_of(batch.at(i)));
-        const double a = batch.at(i)[3];
-        put(in, n);
-        in.push_back(a);
-        put(in, n);
-        in.push_back(b(i));
-        put(in, n);
-        in.push_back(a + b(i));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const Quaternion sum = reference::hamilton(quat_of(got), quat_of(got + 4));
-        fill(e, got + 8, 4);
-        // sin and cos lose |angle| x eps to argument reduction.
-        scale = 1.0 + std::fabs(batch.at(i)[3]) + std::fabs(b(i));
-        return reference::rotation_diff(sum, quat_of(got + 8));
-      },
-      kThreeRoundings);
-}
-
-// q(n, 0) = identity (AxisAngleToQuat.ZeroAngleIsExactlyTheIdentity; the ABI
-// does not promise bit for bit).
-void axis_angle_zero_is_identity(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("axis_angle_to_quat");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 3);
-        in.push_back(0.0);
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        e = {1, 0, 0, 0};
-        return reference::max_abs_diff(quat_of(got), Quaternion{1, 0, 0, 0});
-      },
-      1.0);
-}
-
-// quat_z_to_vec(s z) = identity for any s > 0 (QuatZToVec.AlongZIsExactlyIdentityOrHalfTurnAboutX;
-// the half turn for -z is judged by turns_z_onto_v: any half turn is right).
-void z_to_vec_along_z(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_z_to_vec");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        const double s = max_abs_of(batch.at(i), 3);
-        put(in, Vec3{0.0, 0.0, s > 0.0 ? s : 1.0});
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        e = {1, 0, 0, 0};
-        return reference::rotation_diff(quat_of(got), Quaternion{1, 0, 0, 0});
-      },
-      1.0);
-}
-
-// A rotation vector r with |r| in [0, pi), for the exp/log laws.
-Vec3 rotation_vector(const RunOptions& o, const char* law, int i) {
-  diff::Sampler s = law_sampler(o, law, i);
-  const Vec3 axis = s.axis();
-  return reference::scaled(axis, s.uniform(0.0, std::numbers::pi - kShortOfHalfTurn));
-}
-
-// log(-q) = log(q) (QuatLog.SameForAntipodes; w = 0 has two right answers).
-void log_same_for_antipodes(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_log");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 4);
-        put(in, reference::negated(quat_of(batch.at(i))));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        if (batch.at(i)[0] == 0.0) return std::numeric_limits<double>::quiet_NaN();
-        fill(e, got, 3);
-        scale = std::numbers::pi;
-        return max_diff(got, got + 3, 3);
-      },
-      1.0);
-}
-
-// log(exp(r)) = r, exp ours (QuatExp.LogInvertsExp).
-void log_inverts_exp(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_log");
-  const Batch batch = make_batch(f, o);
-  const auto r = [&](int i) { return rotation_vector(o, "quat_log.inverts_exp", i); };
-  derived_law(
-      impl, judge, f, batch, 1, [&](int i, Numbers& in) { put(in, exp_of(r(i))); },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        e.clear();
-        put(e, r(i));
-        scale = std::numbers::pi;
-        return reference::max_abs_diff(vec_of(got), r(i));
-      },
-      kTwoRoundings);
-}
-
-// exp(log(q)) = q up to sign, exp ours (QuatLog.ExpInvertsLog).
-void exp_inverts_log(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_log");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double& scale) {
-                    e.assign(in, in + 4);
-                    scale = kTwoRoundings;
-                    return reference::rotation_diff(exp_of(vec_of(got)), quat_of(in));
-                  });
-}
-
-// quat_to_vel(exp(r), dt) = r / dt, exp ours (QuatToVel.InvertsExp).
-void to_vel_inverts_exp(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_to_vel");
-  const Batch batch = make_batch(f, o);
-  const auto r = [&](int i) { return rotation_vector(o, "quat_to_vel.inverts_exp", i); };
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put(in, exp_of(r(i)));
-        in.push_back(batch.at(i)[4]);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const Vec3 want = reference::scaled(r(i), 1.0 / batch.at(i)[4]);
-        e.clear();
-        put(e, want);
-        scale = std::numbers::pi / std::fabs(batch.at(i)[4]);
-        return reference::max_abs_diff(vec_of(got), want);
-      },
-      kTwoRoundings);
-}
-
-// |quat_to_vel(q, dt)| |dt| <= pi (QuatToVel.NeverTurnsMoreThanHalfATurn).
-void to_vel_at_most_half_turn(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_to_vel");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double& scale) {
-                    const double turned = reference::safe_length(vec_of(got)) * std::fabs(in[4]);
-                    e = {std::numbers::pi};
-                    scale = std::numbers::pi;
-                    return std::max(0.0, turned - std::numbers::pi);
-                  });
-}
-
-// quat_to_vel(identity, dt) = 0 (QuatToVel.IdentityIsExactlyZero; the ABI
-// does not promise bit for bit).
-void to_vel_identity_zero(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("quat_to_vel");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put(in, Quaternion{1, 0, 0, 0});
-        in.push_back(batch.at(i)[4]);
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        e = {0, 0, 0};
-        return max_diff(got, e.data(), 3);
-      },
-      1.0);
-}
-
-// sub_quat(qb exp(r), qb) = r, the product and exp ours (SubQuat.InvertsExpOnTheRight).
-void sub_quat_inverts_exp(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("sub_quat");
-  const Batch batch = make_batch(f, o);
-  const auto r = [&](int i) { return rotation_vector(o, "sub_quat.inverts_exp", i); };
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        const Quaternion qb = quat_of(batch.at(i) + 4);
-        put(in, reference::hamilton(qb, exp_of(r(i))));
-        put(in, qb);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        e.clear();
-        put(e, r(i));
-        scale = std::numbers::pi;
-        return reference::max_abs_diff(vec_of(got), r(i));
-      },
-      kThreeRoundings);
-}
-
-// q . dq = 0 (DerivQuat.IsTangentToTheUnitSphere) and |dq| = |w| / 2
-// (DerivQuat.NormIsHalfTheAngularSpeed).
-void deriv_tangent(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("deriv_quat");
-  single_call_law(
-      impl, o, judge, f, make_batch(f, o),
-      [](const double* in, const double* got, Numbers& e, double& scale) {
-        e = {0.0};
-        scale = max_abs_of(in + 4, 3);
-        return std::fabs(in[0] * got[0] + in[1] * got[1] + in[2] * got[2] + in[3] * got[3]);
-      });
-}
-void deriv_half_speed(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("deriv_quat");
-  single_call_law(impl, o, judge, f, make_batch(f, o),
-                  [](const double* in, const double* got, Numbers& e, double& scale) {
-                    const double want = reference::safe_length(vec_of(in + 4)) / 2.0;
-                    e = {want};
-                    scale = max_abs_of(in + 4, 3);
-                    return std::fabs(reference::safe_length(quat_of(got)) - want);
-                  });
-}
-
-// d(a, -b) = d(a, b) (AngularDistance.SameForAntipodes).
-void distance_same_for_antipodes(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("angular_distance");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 8);
-        put_raw(in, batch.at(i), 4);
-        put(in, reference::negated(quat_of(batch.at(i) + 4)));
-      },
-      [&](int, const double* got, Numbers& e, double& scale) {
-        e = {got[0]};
-        scale = std::numbers::pi;
-        return std::fabs(got[1] - got[0]);
-      },
-      1.0);
-}
-
-// d(c a, c b) = d(a, b), c a and c b ours (AngularDistance.InvariantUnderCommonRotation).
-void distance_invariant(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("angular_distance");
-  const Batch batch = make_batch(f, o);
-  const auto c = [&](int i) {
-    return law_sampler(o, "angular_distance.invariant", i).uniform_rotation();
-  };
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 8);
-        put(in, reference::hamilton(c(i), quat_of(batch.at(i))));
-        put(in, reference::hamilton(c(i), quat_of(batch.at(i) + 4)));
-      },
-      [&](int, const double* got, Numbers& e, double& scale) {
-        e = {got[0]};
-        scale = std::numbers::pi;
-        return std::fabs(got[1] - got[0]);
-      },
-      kThreeRoundings);
-}
-
-// f^-1 . f = identity, the composition ours (Frame.InverseComposeIsIdentity).
-void inverse_undoes_on_the_left(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("frame_inverse");
-  single_call_law(
-      impl, o, judge, f, make_batch(f, o),
-      [](const double* in, const double* got, Numbers& e, double& scale) {
-        const Vec3 t = moved(vec_of(got), quat_of(got + 3), vec_of(in));
-        const Quaternion q = reference::hamilton(quat_of(got + 3), quat_of(in + 3));
-        e = {t.x, t.y, t.z};
-        scale = std::max(1.0, max_abs_of(in, 3));
-        return std::max(reference::max_abs(t), reference::rotation_diff(q, Quaternion{1, 0, 0, 0}));
-      });
-}
-
-// (a b)^-1 = b^-1 a^-1, a b and the outer composition ours
-// (Frame.InverseOfComposeIsReversedInverses).
-void inverse_reverses_compose(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("frame_inverse");
-  const Batch batch = make_batch(*find_function("frame_compose"), o);  // (a, b) pairs
-  const auto frame = [&](int i, int k) {
-    const double* x = batch.at(i) + 7 * k;
-    return std::pair{vec_of(x), quat_of(x + 3)};
-  };
-  derived_law(
-      impl, judge, f, batch, 3,
-      [&](int i, Numbers& in) {
-        const auto [ta, qa] = frame(i, 0);
-        const auto [tb, qb] = frame(i, 1);
-        put_frame(in, moved(ta, qa, tb), reference::hamilton(qa, qb));
-        put_frame(in, ta, qa);
-        put_frame(in, tb, qb);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        // b^-1 a^-1 = (R_b^-1 t_a^-1 + t_b^-1, q_b^-1 q_a^-1)
-        const Vec3 t = moved(vec_of(got + 14), quat_of(got + 17), vec_of(got + 7));
-        const Quaternion q = reference::hamilton(quat_of(got + 17), quat_of(got + 10));
-        e.clear();
-        put_frame(e, t, q);
-        scale = std::max({1.0, max_abs_of(batch.at(i), 3), max_abs_of(batch.at(i) + 7, 3)});
-        return std::max(reference::max_abs_diff(vec_of(got), t),
-                        reference::rotation_diff(quat_of(got + 3), q));
-      },
-      kThreeRoundings);
-}
-
-// (a b) p = a (b p), transforming ours (Frame.ComposeActsInOrder).
-void compose_acts_in_order(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("frame_compose");
-  const Batch batch = make_batch(f, o);
-  const auto p = [&](int i) { return law_sampler(o, "frame_compose.acts_in_order", i).vector(); };
-  derived_law(
-      impl, judge, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 14); },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const double* in = batch.at(i);
-        const Vec3 nested =
-            moved(vec_of(in), quat_of(in + 3), moved(vec_of(in + 7), quat_of(in + 10), p(i)));
-        const Vec3 direct = moved(vec_of(got), quat_of(got + 3), p(i));
-        e = {nested.x, nested.y, nested.z};
-        scale = std::max({1.0, max_abs_of(in, 3), max_abs_of(in + 7, 3), reference::max_abs(p(i))});
-        return reference::max_abs_diff(direct, nested);
-      },
-      kThreeRoundings);
-}
-
-// The rotation of a b is that of b a for two yaws (Frame.YawCompositionsShareTheirRotation).
-void compose_yaws_share_rotation(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("frame_compose");
-  const Batch batch = make_batch(f, o);
-  const auto yaw = [&](int i, int k) {
-    return reference::turn(Vec3{0, 0, 1}, batch.at(i)[3 + 7 * k] * std::numbers::pi);
-  };
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 3);
-        put(in, yaw(i, 0));
-        put_raw(in, batch.at(i) + 7, 3);
-        put(in, yaw(i, 1));
-        put_raw(in, batch.at(i) + 7, 3);
-        put(in, yaw(i, 1));
-        put_raw(in, batch.at(i), 3);
-        put(in, yaw(i, 0));
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        fill(e, got + 10, 4);
-        return reference::rotation_diff(quat_of(got + 3), quat_of(got + 10));
-      },
-      kTwoRoundings);
-}
-
-// T(f^-1, T(f, p)) = p, f^-1 ours (Frame.TransformPointRoundTrips).
-void transform_point_round_trips(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("frame_transform_point");
-  const Batch batch = make_batch(f, o);
-  bool ok = false;
-  const Numbers once = derived_call(
-      impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 10); }, judge, ok);
-  if (!ok) return;
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_inverse_frame(in, vec_of(batch.at(i)), quat_of(batch.at(i) + 3));
-        put_raw(in, once.data() + 3 * i, 3);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        fill(e, batch.at(i) + 7, 3);
-        scale = std::max(max_abs_of(batch.at(i), 3), max_abs_of(batch.at(i) + 7, 3));
-        return max_diff(got, e.data(), 3);
-      },
-      kThreeRoundings);
-}
-
-// T^-1(f, T(f, p)) = p, T ours (Frame.InverseTransformPointMatchesInverse, on
-// points of b, so it does not repeat the comparison).
-void inverse_point_undoes_transform(Implementation& impl, const RunOptions& o, Judge& judge) {
-  const FunctionSpec& f = *find_function("frame_inverse_transform_point");
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        const double* x = batch.at(i);
-        put_raw(in, x, 7);
-        put(in, moved(vec_of(x), quat_of(x + 3), vec_of(x + 7)));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        fill(e, batch.at(i) + 7, 3);
-        scale = std::max(max_abs_of(batch.at(i), 3), max_abs_of(batch.at(i) + 7, 3));
-        return max_diff(got, e.data(), 3);
-      },
-      kThreeRoundings);
-}
-
-const std::vector<LawSpec>& laws() {
-  static const std::vector<LawSpec> all = {
-      {"quat_multiply", "associative", "(a b) c = a (b c)",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         associative(impl, o, j, *find_function("quat_multiply"));
-       }},
-      {"quat_multiply", "identity", "q 1 = 1 q = q", multiply_identity},
-      {"quat_to_matrix", "multiplicative", "M(a b) = M(a) M(b) (a b and the matrix product ours)",
-       matrix_multiplicative},
-      {"rotate_vector", "composes", "rotate(a b, v) = rotate(a, rotate(b, v)) (a b ours)",
-       rotate_composes},
-      {"quat_conjugate", "inverts", "q q* = identity (our product)",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("quat_conjugate");
-         single_call_law(impl, o, j, f, make_batch(f, o),
-                         [](const double* in, const double* got, Numbers& e, double&) {
-                           const Quaternion p = reference::hamilton(quat_of(in), quat_of(got));
-                           e = {1, 0, 0, 0};
-                           return reference::max_abs_diff(p, Quaternion{1, 0, 0, 0});
-                         });
-       }},
-      {"quat_to_matrix", "is_rotation", "M M^T = I (our product)",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("quat_to_matrix");
-         single_call_law(impl, o, j, f, make_batch(f, o),
-                         [](const double*, const double* got, Numbers& e, double&) {
-                           const Mat3 m = mat_of(got);
-                           const Mat3 mmt = reference::product(m, reference::transposed(m));
-                           e = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-                           Mat3 identity;
-                           for (int k = 0; k < 9; ++k)
-                             identity(k / 3, k % 3) = e[static_cast<std::size_t>(k)];
-                           e.clear();
-                           put(e, mmt);
-                           return reference::max_abs_diff(mmt, identity);
-                         });
-       }},
-      {"rotate_vector", "keeps_length", "|q v q*| = |v|",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("rotate_vector");
-         single_call_law(impl, o, j, f, make_batch(f, o),
-                         [](const double* in, const double* got, Numbers& e, double& scale) {
-                           const double want = reference::safe_length(vec_of(in + 4));
-                           const double have = reference::safe_length(vec_of(got));
-                           scale = std::max(want, 1e-300);
-                           e = {want};
-                           return std::fabs(have - want);
-                         });
-       }},
-      {"frame_compose", "associative", "(a b) c = a (b c)",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         associative(impl, o, j, *find_function("frame_compose"));
-       }},
-      {"frame_inverse", "undoes", "f . f^-1 = identity (our arithmetic)",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("frame_inverse");
-         single_call_law(
-             impl, o, j, f, make_batch(f, o),
-             [](const double* in, const double* got, Numbers& e, double& scale) {
-               // f . g = (R_f t_g + t_f, q_f q_g) must be the identity frame.
-               const Quaternion q = quat_of(in + 3);
-               const Vec3 t = reference::times(reference::matrix_of(q), vec_of(got));
-               const Vec3 translation{t.x + in[0], t.y + in[1], t.z + in[2]};
-               const Quaternion rotation = reference::hamilton(q, quat_of(got + 3));
-               e = {translation.x, translation.y, translation.z};
-               scale = std::max(1.0, max_abs_of(in, 3));  // the rotation's residual is unit-scale
-               return std::max(reference::max_abs(translation),
-                               reference::rotation_diff(rotation, Quaternion{1, 0, 0, 0}));
-             });
-       }},
-      {"matrix_to_quat", "unit_for_drifted", "a unit answer for a slightly non-orthonormal matrix",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("matrix_to_quat");
-         Batch batch = make_batch(f, o);
-         // Drift every entry by up to 1e-6 (a matrix integrated for a while).
-         for (int i = 0; i < batch.count; ++i) {
-           diff::Rng rng(o.seed, diff::stream_id("check/matrix_to_quat/drift"),
-                         static_cast<std::uint64_t>(i));
-           for (int k = 0; k < 9; ++k)
-             batch.inputs[static_cast<std::size_t>(i * 9 + k)] += 1e-6 * (2 * rng.uniform01() - 1);
-         }
-         single_call_law(impl, o, j, f, batch,
-                         [](const double*, const double* got, Numbers& e, double&) {
-                           e = {1.0};
-                           return std::fabs(reference::length(quat_of(got)) - 1.0);
-                         });
-       }},
-      {"normalize3_checked", "rejects_zero_and_non_finite",
-       "status != 0 exactly for a zero or non-finite v",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("normalize3_checked");
-         single_call_law(impl, o, j, f, make_batch(f, o),
-                         [](const double* in, const double* got, Numbers& e, double&) {
-                           const bool finite =
-                               std::isfinite(in[0]) && std::isfinite(in[1]) && std::isfinite(in[2]);
-                           const bool reject =
-                               !finite || (in[0] == 0.0 && in[1] == 0.0 && in[2] == 0.0);
-                           e = {reject ? 1.0 : 0.0};
-                           const bool rejected = got[0] != 0.0;
-                           return rejected == reject ? 0.0 : 1.0;
-                         });
-       }},
-      {"quat_z_to_vec", "turns_z_onto_v", "mju_rotVecQuat(+z, q) = v / |v|",
-       [](Implementation& impl, const RunOptions& o, Judge& j) {
-         const FunctionSpec& f = *find_function("quat_z_to_vec");
-         single_call_law(impl, o, j, f, make_batch(f, o),
-                         [](const double* in, const double* got, Numbers& e, double&) {
-                           const Vec3 z{0, 0, 1};
-                           const Vec3 turned =
-                               reference::times(reference::matrix_of(quat_of(got)), z);
-                           const Vec3 want = reference::unit(vec_of(in));
-                           e = {want.x, want.y, want.z};
-                           return std::max(reference::max_abs_diff(turned, want),
-                                           std::fabs(reference::length(quat_of(got)) - 1.0));
-                         });
-       }},
-      // The rest of the property suite's laws (laws.md maps them).
-      {"quat_multiply", "keeps_unit", "|a b| = 1", multiply_keeps_unit},
-      {"rotate_vector", "conjugate_undoes", "rotate(q*, rotate(q, v)) = v (q* ours)",
-       rotate_conjugate_undoes},
-      {"rotate_vector", "same_for_antipodes", "rotate(-q, v) = rotate(q, v)",
-       rotate_same_for_antipodes},
-      {"rotate_vector", "keeps_dot", "(q v) . (q w) = v . w", rotate_keeps_dot},
-      {"rotate_vector", "keeps_cross", "(q v) x (q w) = q (v x w) (v x w ours)",
-       rotate_keeps_cross},
-      {"quat_to_matrix", "determinant_one", "det M = 1", matrix_determinant_one},
-      {"quat_to_matrix", "same_for_antipodes", "M(-q) = M(q)", matrix_same_for_antipodes},
-      {"quat_normalize", "unit_along_input", "|n| = 1, n = q / |q| (ours)",
-       normalize_unit_along_input},
-      {"quat_normalize", "idempotent", "normalize(normalize(q)) = normalize(q)",
-       normalize_idempotent},
-      {"normalize3_checked", "accepts_finite_nonzero",
-       "status 0 and v / |v| for a finite nonzero v", normalize3_accepts_finite_nonzero},
-      {"mat3_product", "rows_times_columns", "a b = rows of a times columns of b (ours)",
-       mat3_rows_times_columns},
-      {"matrix_to_quat", "inverts_quat_to_matrix", "M(matrix_to_quat(M)) = M (M(q) ours)",
-       matrix_to_quat_inverts},
-      {"rotate_by_matrix_transpose", "undoes_rotation", "R^T (R v) = v (R v ours)",
-       transpose_undoes_rotation},
-      {"axis_angle_to_quat", "adds_angles", "q(n, a) q(n, b) = q(n, a + b) (product ours)",
-       axis_angle_adds_angles},
-      {"axis_angle_to_quat", "zero_angle_identity", "q(n, 0) = identity",
-       axis_angle_zero_is_identity},
-      {"quat_z_to_vec", "along_z_identity", "quat_z_to_vec(s z) = identity for s > 0",
-       z_to_vec_along_z},
-      {"quat_log", "same_for_antipodes", "log(-q) = log(q)", log_same_for_antipodes},
-      {"quat_log", "inverts_exp", "log(exp(r)) = r for |r| < pi (exp ours)", log_inverts_exp},
-      {"quat_log", "exp_inverts", "exp(log(q)) = q up to sign (exp ours)", exp_inverts_log},
-      {"quat_to_vel", "inverts_exp", "quat_to_vel(exp(r), dt) = r / dt (exp ours)",
-       to_vel_inverts_exp},
-      {"quat_to_vel", "at_most_half_turn", "|quat_to_vel(q, dt)| |dt| <= pi",
-       to_vel_at_most_half_turn},
-      {"quat_to_vel", "identity_zero", "quat_to_vel(identity, dt) = 0", to_vel_identity_zero},
-      {"sub_quat", "inverts_exp", "sub_quat(qb exp(r), qb) = r (product, exp ours)",
-       sub_quat_inverts_exp},
-      {"deriv_quat", "tangent", "q . dq = 0", deriv_tangent},
-      {"deriv_quat", "half_speed", "|dq| = |w| / 2", deriv_half_speed},
-      {"angular_distance", "same_for_antipodes", "d(a, -b) = d(a, b)", distance_same_for_antipodes},
-      {"angular_distance", "invariant", "d(c a, c b) = d(a, b) (c a, c b ours)",
-       distance_invariant},
-      {"frame_inverse", "undoes_on_the_left", "f^-1 . f = identity (our arithmetic)",
-       inverse_undoes_on_the_left},
-      {"frame_inverse", "reverses_compose", "(a b)^-1 = b^-1 a^-1 (compositions ours)",
-       inverse_reverses_compose},
-      {"frame_compose", "acts_in_order", "(a b) p = a (b p) (transforms ours)",
-       compose_acts_in_order},
-      {"frame_compose", "yaws_share_rotation", "rotation of a b = of b a for two yaws",
-       compose_yaws_share_rotation},
-      {"frame_transform_point", "round_trips", "T(f^-1, T(f, p)) = p (f^-1 ours)",
-       transform_point_round_trips},
-      {"frame_inverse_transform_point", "undoes_transform_point", "T^-1(f, T(f, p)) = p (T ours)",
-       inverse_point_undoes_transform},
-  };
-  return all;
-}
-
 bool selected(const RunOptions& options, std::string_view function) {
   return options.only.empty() ||
          std::find(options.only.begin(), options.only.end(), function) != options.only.end();
 }
 
 }  // namespace
+
+Batch make_batch(const FunctionSpec& f, const RunOptions& options) {
+  Batch b{&f, {}, {}, options.samples};
+  for (int i = 0; i < b.count; ++i) b.families.push_back(draw(f, options.seed, i, b.inputs));
+  return b;
+}
 
 std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& options) {
   std::vector<CheckResult> results;
@@ -1422,7 +353,7 @@ std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& opti
       if (!impl.provides(f.name)) {
         judge.call_failed(CallResult{CallResult::Kind::kNotProvided, {}, "not provided"});
       } else {
-        law.law(impl, options, judge);
+        law.law(impl, options, f, judge);
       }
       results.push_back(judge.take());
     }
