@@ -64,6 +64,20 @@ struct Manifest {
   bool sanitized = false;         // ... and with AddressSanitizer
 };
 
+// A manifest entry's "environment": NAME=VALUE strings, as a map; `owner`
+// ("suite unit", "mutant quat-convention") names the entry in the error.
+std::map<std::string, std::string> environment_of(const nlohmann::json& entry,
+                                                  const std::string& owner) {
+  std::map<std::string, std::string> environment;
+  for (const auto& assignment : entry.value("environment", nlohmann::json::array())) {
+    const std::string text = assignment.get<std::string>();
+    const auto equals = text.find('=');
+    if (equals == std::string::npos) throw std::runtime_error(owner + ": bad environment " + text);
+    environment[text.substr(0, equals)] = text.substr(equals + 1);
+  }
+  return environment;
+}
+
 Manifest load_manifest(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read manifest " + path.string());
@@ -79,13 +93,7 @@ Manifest load_manifest(const std::filesystem::path& path) {
                         s.at("label").get<std::string>(),
                         s.at("executable").get<std::string>(),
                         {}};
-    for (const auto& assignment : s.value("environment", nlohmann::json::array())) {
-      const std::string text = assignment.get<std::string>();
-      const auto equals = text.find('=');
-      if (equals == std::string::npos)
-        throw std::runtime_error("suite " + suite.name + ": bad environment " + text);
-      suite.environment[text.substr(0, equals)] = text.substr(equals + 1);
-    }
+    suite.environment = environment_of(s, "suite " + suite.name);
     m.suites.push_back(std::move(suite));
   }
   for (const auto& x : j.at("mutants")) {
@@ -96,13 +104,7 @@ Manifest load_manifest(const std::filesystem::path& path) {
       mutant.suites[suite] = exe.get<std::string>();
     mutant.scene = x.value("scene", "");
     mutant.recompiled = x.value("recompiled", std::vector<std::string>());
-    for (const auto& assignment : x.value("environment", nlohmann::json::array())) {
-      const std::string text = assignment.get<std::string>();
-      const auto equals = text.find('=');
-      if (equals == std::string::npos)
-        throw std::runtime_error("mutant " + mutant.id + ": bad environment " + text);
-      mutant.environment[text.substr(0, equals)] = text.substr(equals + 1);
-    }
+    mutant.environment = environment_of(x, "mutant " + mutant.id);
     m.mutants.push_back(std::move(mutant));
   }
   m.debug_checks = j.value("debug_checks", true);

@@ -116,6 +116,19 @@ LabelKills label_kills(const RunReport& report) {
   return k;
 }
 
+// "a, b, c".
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (std::size_t i = 0; i < items.size(); ++i) text += (i ? ", " : "") + items[i];
+  return text;
+}
+
+// "\n<n> <what>: a, b, c.\n", nothing for an empty list.
+void write_list(std::ostream& md, const std::vector<std::string>& ids, const std::string& what) {
+  if (ids.empty()) return;
+  md << "\n" << ids.size() << " " << what << ": " << joined(ids) << ".\n";
+}
+
 }  // namespace
 
 std::vector<std::string> killing_labels(const RunReport& report, const MutantReport& m) {
@@ -282,24 +295,14 @@ std::string to_markdown(const RunReport& report) {
     md << "| " << label << " | " << (by_label.any.count(label) ? by_label.any.at(label) : 0)
        << " | " << (by_label.alone.count(label) ? by_label.alone.at(label) : 0) << " |\n";
   }
-  if (!report.stale.empty()) {
-    md << "\n"
-       << report.stale.size()
-       << " catalog entries left out, stale (their text is no longer found; regenerate with "
-          "`python3 mutants/generate.py`): ";
-    for (std::size_t i = 0; i < report.stale.size(); ++i)
-      md << (i ? ", " : "") << report.stale[i].id;
-    md << ".\n";
-  }
-  if (!report.debug_only_skipped.empty()) {
-    md << "\n"
-       << report.debug_only_skipped.size()
-       << " mutants not run: Debug-only or sanitizer-only, and this build has no Debug checks "
-          "or no sanitizers (ci/sanitize.sh's Debug + ASan/UBSan pass runs them): ";
-    for (std::size_t i = 0; i < report.debug_only_skipped.size(); ++i)
-      md << (i ? ", " : "") << report.debug_only_skipped[i];
-    md << ".\n";
-  }
+  std::vector<std::string> stale;
+  for (const StaleEntry& entry : report.stale) stale.push_back(entry.id);
+  write_list(md, stale,
+             "catalog entries left out, stale (their text is no longer found; regenerate with "
+             "`python3 mutants/generate.py`)");
+  write_list(md, report.debug_only_skipped,
+             "mutants not run: Debug-only or sanitizer-only, and this build has no Debug checks "
+             "or no sanitizers (ci/sanitize.sh's Debug + ASan/UBSan pass runs them)");
   md << "\n";
   md << "Cells: number of failing checks per label (`.`: none failed, the mutant survived that "
         "label).\n\n";
@@ -310,9 +313,10 @@ std::string to_markdown(const RunReport& report) {
   md << "---|---|---:|\n";
   for (const MutantReport& m : report.mutants) {
     md << "| " << m.signature.id << " | " << m.signature.kind << " | ";
-    for (std::size_t i = 0; i < m.sources.size(); ++i) {
-      md << (i ? ", " : "") << std::filesystem::path(m.sources[i]).filename().string();
-    }
+    std::vector<std::string> files;
+    for (const std::string& source : m.sources)
+      files.push_back(std::filesystem::path(source).filename().string());
+    md << joined(files);
     md << " |";
     for (const std::string& label : labels) {
       int failing = 0;
