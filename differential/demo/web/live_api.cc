@@ -13,6 +13,7 @@
 //   live_drag_*         the translation follows the pointer from where it was grabbed
 // The pusher never moves (it is fixed in the world); only live_place moves it.
 #include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <numbers>
 #include <string>
@@ -47,15 +48,17 @@ void append_number(std::string& out, double x) {
   out += buffer;
 }
 
-void append_vec(std::string& out, const Vec3& v) {
+// "[a,b,c]": the numbers as a JSON array.
+void append_numbers(std::string& out, std::initializer_list<double> numbers) {
   out += '[';
-  append_number(out, v.x);
-  out += ',';
-  append_number(out, v.y);
-  out += ',';
-  append_number(out, v.z);
+  for (const double x : numbers) {
+    if (out.back() != '[') out += ',';
+    append_number(out, x);
+  }
   out += ']';
 }
+
+void append_vec(std::string& out, const Vec3& v) { append_numbers(out, {v.x, v.y, v.z}); }
 
 void append_key(std::string& out, const char* key) {
   if (out.back() != '{') out += ',';
@@ -169,15 +172,7 @@ const char* live_readout() {
   append_field(out, "yaw_degrees", yaw_degrees(world_from_tee.rotation()));
   const Quaternion& q = world_from_tee.rotation();
   append_key(out, "quaternion_wxyz");
-  out += '[';
-  append_number(out, q.w);
-  out += ',';
-  append_number(out, q.x);
-  out += ',';
-  append_number(out, q.y);
-  out += ',';
-  append_number(out, q.z);
-  out += ']';
+  append_numbers(out, {q.w, q.x, q.y, q.z});
   append_key(out, "arrow_tips");
   append_arrow_tips(out, q, world_from_tee.translation());
   append_field(out, "long_axis_tip", long_axis_world + world_from_tee.translation());
