@@ -1,5 +1,6 @@
 #include "options.h"
 
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <cmath>
@@ -41,9 +42,11 @@ std::optional<std::uint64_t> parse_decimal(std::string_view text) {
   return value;
 }
 
-// Exactly `count` comma-separated finite decimal numbers, or nothing.
-std::optional<std::vector<double>> parse_numbers(std::string_view text, std::size_t count) {
-  std::vector<double> values;
+// Exactly N comma-separated finite decimal numbers, or nothing.
+template <std::size_t N>
+std::optional<std::array<double, N>> parse_numbers(std::string_view text) {
+  std::array<double, N> values{};
+  std::size_t count = 0;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
@@ -55,11 +58,12 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text, std::siz
         !std::isfinite(value)) {
       return std::nullopt;
     }
-    values.push_back(value);
+    if (count == N) return std::nullopt;  // too many
+    values[count++] = value;
     if (comma == std::string_view::npos) break;
     begin = comma + 1;
   }
-  if (values.size() != count) return std::nullopt;
+  if (count != N) return std::nullopt;
   return values;
 }
 
@@ -86,6 +90,17 @@ std::string one_line(const std::string& text) {
 ParseExit fail(std::ostream& err, const std::string& what) {
   err << kProgram << ": error: " << one_line(what) << '\n';
   return ParseExit{kExitBadInput};
+}
+
+// An option of N numbers: left unset if not given, else its N numbers; false
+// (and "<expected>, got '<text>'" on err) if it is not N finite numbers.
+template <std::size_t N>
+bool read_numbers(const CLI::Option& option, const std::string& text, const std::string& expected,
+                  std::optional<std::array<double, N>>& value, std::ostream& err) {
+  if (option.count() == 0) return true;
+  value = parse_numbers<N>(text);
+  if (!value) fail(err, expected + ", got '" + text + "'");
+  return value.has_value();
 }
 
 }  // namespace
@@ -215,25 +230,14 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
   options.out = out_text;
   options.write_svg = !no_svg;
 
-  if (tee_pose_option->count() > 0) {
-    const auto pose = parse_numbers(tee_pose_text, 3);
-    if (!pose) {
-      return fail(err,
-                  "--tee-pose: expected three finite decimal numbers X,Y,DEG (metres, "
-                  "metres, degrees), e.g. 0.100,-0.040,26, got '" +
-                      tee_pose_text + "'");
-    }
-    options.tee_pose = std::array<double, 3>{(*pose)[0], (*pose)[1], (*pose)[2]};
-  }
-  if (pusher_option->count() > 0) {
-    const auto pusher = parse_numbers(pusher_text, 2);
-    if (!pusher) {
-      return fail(err,
-                  "--pusher: expected two finite decimal numbers X,Y (metres), e.g. "
-                  "0.220,0.120, got '" +
-                      pusher_text + "'");
-    }
-    options.pusher = std::array<double, 2>{(*pusher)[0], (*pusher)[1]};
+  if (!read_numbers(*tee_pose_option, tee_pose_text,
+                    "--tee-pose: expected three finite decimal numbers X,Y,DEG (metres, metres, "
+                    "degrees), e.g. 0.100,-0.040,26",
+                    options.tee_pose, err) ||
+      !read_numbers(*pusher_option, pusher_text,
+                    "--pusher: expected two finite decimal numbers X,Y (metres), e.g. 0.220,0.120",
+                    options.pusher, err)) {
+    return ParseExit{kExitBadInput};
   }
   return options;
 }
