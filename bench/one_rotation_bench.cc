@@ -15,6 +15,7 @@
 
 #include "bench_data.h"
 #include "plain_loops.h"
+#include "timed_loop.h"
 
 namespace transforms::bench {
 namespace {
@@ -27,61 +28,48 @@ void sweep(benchmark::internal::Benchmark* b) {
   for (int n = 128; n <= static_cast<int>(kMaxVectors); n *= 2) b->Arg(n);
 }
 
-std::size_t vectors_of(const benchmark::State& state) {
-  return static_cast<std::size_t>(state.range(0));
-}
-
-void finish(benchmark::State& state) {
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
-}
-
 Quaternion the_rotation() { return inputs().rotations[0]; }
+
+// Each pass begins with the rotation through DoNotOptimize, so that an inlined
+// path cannot hoist what it builds from it (the matrix) out of the timed loop.
 
 // --- our scalar functions, one out-of-line call per vector ----------------------------
 
-void BM_RotateVectorPerVector(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
+// pass(q, vectors, out, n): one pass over the first n vectors with our rotation q.
+template <class Pass>
+void our_vectors(benchmark::State& state, Pass pass) {
+  const std::size_t n = items_of(state);
   const auto& v = inputs().vectors;
   std::vector<Vec3> out(n);
   Quaternion q = the_rotation();
-  for (auto _ : state) {
+  timed_passes(state, out.data(), [&] {
     benchmark::DoNotOptimize(q);
+    pass(q, v, out, n);
+  });
+}
+
+void BM_RotateVectorPerVector(benchmark::State& state) {
+  our_vectors(state, [](const Quaternion& q, const std::vector<Vec3>& v, std::vector<Vec3>& out,
+                        std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) out[i] = rotate_vector(q, v[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  });
 }
 BENCHMARK(BM_RotateVectorPerVector)->Apply(sweep);
 
 void BM_RotateVectorFastPerVector(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
-  const auto& v = inputs().vectors;
-  std::vector<Vec3> out(n);
-  Quaternion q = the_rotation();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
+  our_vectors(state, [](const Quaternion& q, const std::vector<Vec3>& v, std::vector<Vec3>& out,
+                        std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) out[i] = rotate_vector_fast(q, v[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  });
 }
 BENCHMARK(BM_RotateVectorFastPerVector)->Apply(sweep);
 
 void BM_QuatToMatrixOnceThenRotate(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
-  const auto& v = inputs().vectors;
-  std::vector<Vec3> out(n);
-  Quaternion q = the_rotation();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
+  our_vectors(state, [](const Quaternion& q, const std::vector<Vec3>& v, std::vector<Vec3>& out,
+                        std::size_t n) {
     const Mat3 r = quat_to_matrix(q);
     for (std::size_t i = 0; i < n; ++i) out[i] = rotate_by_matrix(r, v[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  });
 }
 BENCHMARK(BM_QuatToMatrixOnceThenRotate)->Apply(sweep);
 
@@ -101,36 +89,38 @@ const MujocoVectors& mujoco_vectors() {
   return data;
 }
 
-void BM_MjuRotVecQuatPerVector(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
+// pass(quat, vectors, out, n): one pass over the first n vectors with MuJoCo's quat.
+template <class Pass>
+void mujoco_vectors_pass(benchmark::State& state, Pass pass) {
+  const std::size_t n = items_of(state);
   const auto& in = mujoco_vectors();
   std::array<mjtNum, 4> quat = in.quat;
   std::vector<std::array<mjtNum, 3>> out(n);
-  for (auto _ : state) {
+  timed_passes(state, out.data(), [&] {
     benchmark::DoNotOptimize(quat);
-    for (std::size_t i = 0; i < n; ++i)
-      mju_rotVecQuat(out[i].data(), in.vecs[i].data(), quat.data());
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+    pass(quat.data(), in.vecs, out, n);
+  });
+}
+
+using MjVectors = std::vector<std::array<mjtNum, 3>>;
+
+void BM_MjuRotVecQuatPerVector(benchmark::State& state) {
+  mujoco_vectors_pass(state,
+                      [](const mjtNum* quat, const MjVectors& v, MjVectors& out, std::size_t n) {
+                        for (std::size_t i = 0; i < n; ++i)
+                          mju_rotVecQuat(out[i].data(), v[i].data(), quat);
+                      });
 }
 BENCHMARK(BM_MjuRotVecQuatPerVector)->Apply(sweep);
 
 void BM_MjuQuat2MatOnceThenRotVecMat(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
-  const auto& in = mujoco_vectors();
-  std::array<mjtNum, 4> quat = in.quat;
-  std::vector<std::array<mjtNum, 3>> out(n);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(quat);
-    mjtNum mat[9];
-    mju_quat2Mat(mat, quat.data());
-    for (std::size_t i = 0; i < n; ++i) mju_rotVecMat(out[i].data(), in.vecs[i].data(), mat);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  mujoco_vectors_pass(state,
+                      [](const mjtNum* quat, const MjVectors& v, MjVectors& out, std::size_t n) {
+                        mjtNum mat[9];
+                        mju_quat2Mat(mat, quat);
+                        for (std::size_t i = 0; i < n; ++i)
+                          mju_rotVecMat(out[i].data(), v[i].data(), mat);
+                      });
 }
 BENCHMARK(BM_MjuQuat2MatOnceThenRotVecMat)->Apply(sweep);
 
@@ -145,118 +135,88 @@ Eigen::Matrix3Xd eigen_vectors(std::size_t n) {
   return m;
 }
 
-Eigen::Quaterniond eigen_rotation() {
-  const Quaternion q = the_rotation();
-  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);  // scalar-first constructor
+// out = product(R, V) each pass, R built from the quaternion in the pass.
+template <class Product>
+void eigen_product(benchmark::State& state, Product product) {
+  const Eigen::Matrix3Xd v = eigen_vectors(items_of(state));
+  Eigen::Matrix3Xd out =
+      Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
+  const Quaternion ours = the_rotation();
+  Eigen::Quaterniond q(ours.w, ours.x, ours.y, ours.z);  // scalar-first constructor
+  timed_passes(state, out.data(), [&] {
+    benchmark::DoNotOptimize(q);
+    const Eigen::Matrix3d r = q.toRotationMatrix();
+    product(r, v, out);
+  });
 }
 
 // The baseline: R * V, Eigen's general matrix product.
 void BM_EigenMatrixProduct(benchmark::State& state) {
-  const Eigen::Matrix3Xd v = eigen_vectors(vectors_of(state));
-  Eigen::Matrix3Xd out =
-      Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
-  Eigen::Quaterniond q = eigen_rotation();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    const Eigen::Matrix3d r = q.toRotationMatrix();
-    out.noalias() = r * v;
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  eigen_product(state, [](const Eigen::Matrix3d& r, const Eigen::Matrix3Xd& v,
+                          Eigen::Matrix3Xd& out) { out.noalias() = r * v; });
 }
 BENCHMARK(BM_EigenMatrixProduct)->Apply(sweep);
 
 // Eigen's coefficient-wise product, which suits a 3 x 3 left factor better
 // than its general product; reported so that Eigen's best is on the table.
 void BM_EigenLazyProduct(benchmark::State& state) {
-  const Eigen::Matrix3Xd v = eigen_vectors(vectors_of(state));
-  Eigen::Matrix3Xd out =
-      Eigen::Matrix3Xd::Zero(3, v.cols());  // touched here, not in the first timed iteration
-  Eigen::Quaterniond q = eigen_rotation();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    const Eigen::Matrix3d r = q.toRotationMatrix();
-    out.noalias() = r.lazyProduct(v);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  eigen_product(state, [](const Eigen::Matrix3d& r, const Eigen::Matrix3Xd& v,
+                          Eigen::Matrix3Xd& out) { out.noalias() = r.lazyProduct(v); });
 }
 BENCHMARK(BM_EigenLazyProduct)->Apply(sweep);
 
-// --- the reference: a plain struct-of-arrays loop, inline ---------------------------
+// --- struct of arrays: the plain loop and our batch API ------------------------------
 
-void BM_PlainSoaLoop(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
-  const Vec3Arrays v = vectors_soa(n);
-  Vec3Arrays out(n);
-  const auto in = v.view();
-  const auto o = out.view();
-  Quaternion q = the_rotation();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    plain_matrix_loop(quat_to_matrix(q), n, in.x.data(), in.y.data(), in.z.data(), o.x.data(),
-                      o.y.data(), o.z.data());
-    benchmark::DoNotOptimize(o.x.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
-}
-BENCHMARK(BM_PlainSoaLoop)->Apply(sweep);
-
-// The same loop compiled with -march=native (plain_native.cc), in every build:
-// the "plain native SoA loop".
-void BM_PlainSoaLoopNative(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
-  const Vec3Arrays v = vectors_soa(n);
-  Vec3Arrays out(n);
-  const auto in = v.view();
-  const auto o = out.view();
-  Quaternion q = the_rotation();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    plain_matrix_loop<kNative>(quat_to_matrix(q), n, in.x.data(), in.y.data(), in.z.data(),
-                               o.x.data(), o.y.data(), o.z.data());
-    benchmark::DoNotOptimize(o.x.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
-}
-BENCHMARK(BM_PlainSoaLoopNative)->Apply(sweep);
-
-// --- our batch API -----------------------------------------------------------------
-
-template <BatchMethod kMethod>
-void rotate_vectors_soa(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
+// pass(q, in, out): one pass over the first n vectors as a struct of arrays.
+template <class Pass>
+void soa_vectors(benchmark::State& state, Pass pass) {
+  const std::size_t n = items_of(state);
   const Vec3Arrays v = vectors_soa(n);
   Vec3Arrays out(n);
   const Vec3ArraysConstView in_view = v.view();
   const Vec3ArraysView out_view = out.view();
   Quaternion q = the_rotation();
-  for (auto _ : state) {
+  timed_passes(state, out_view.x.data(), [&] {
     benchmark::DoNotOptimize(q);
-    rotate_vectors(q, in_view, out_view, kMethod);
-    benchmark::DoNotOptimize(out_view.x.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+    pass(q, in_view, out_view);
+  });
+}
+
+// The reference: a plain loop, no call, no checks (kNative: the same loop
+// compiled with -march=native, plain_native.cc, in every build: the issue's
+// "plain native SoA loop").
+template <int kBuild>
+void plain_vectors(benchmark::State& state) {
+  soa_vectors(state,
+              [](const Quaternion& q, const Vec3ArraysConstView& in, const Vec3ArraysView& o) {
+                plain_matrix_loop<kBuild>(quat_to_matrix(q), in.x.size(), in.x.data(), in.y.data(),
+                                          in.z.data(), o.x.data(), o.y.data(), o.z.data());
+              });
+}
+
+void BM_PlainSoaLoop(benchmark::State& state) { plain_vectors<kWithBenchFlags>(state); }
+BENCHMARK(BM_PlainSoaLoop)->Apply(sweep);
+
+void BM_PlainSoaLoopNative(benchmark::State& state) { plain_vectors<kNative>(state); }
+BENCHMARK(BM_PlainSoaLoopNative)->Apply(sweep);
+
+// Our batch API.
+template <BatchMethod kMethod>
+void rotate_vectors_soa(benchmark::State& state) {
+  soa_vectors(state, [](const Quaternion& q, const Vec3ArraysConstView& in,
+                        const Vec3ArraysView& out) { rotate_vectors(q, in, out, kMethod); });
 }
 
 template <BatchMethod kMethod>
 void rotate_vectors_aos(benchmark::State& state) {
-  const std::size_t n = vectors_of(state);
+  const std::size_t n = items_of(state);
   const std::span<const Vec3> v(inputs().vectors.data(), n);
   std::vector<Vec3> out(n);
   Quaternion q = the_rotation();
-  for (auto _ : state) {
+  timed_passes(state, out.data(), [&] {
     benchmark::DoNotOptimize(q);
     rotate_vectors(q, v, out, kMethod);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  });
 }
 
 void BM_RotateVectorsSoa(benchmark::State& state) { rotate_vectors_soa<BatchMethod::kAuto>(state); }

@@ -17,71 +17,50 @@
 
 #include "bench_data.h"
 #include "plain_loops.h"
+#include "timed_loop.h"
 
 namespace transforms::bench {
 namespace {
-
-void finish(benchmark::State& state) {
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
-}
-
-std::size_t pairs_of(const benchmark::State& state) {
-  return static_cast<std::size_t>(state.range(0));
-}
 
 void stream_lengths(benchmark::internal::Benchmark* b) {
   b->Arg(256)->Arg(static_cast<int>(kMaxPairs));
 }
 
-// Each loop writes n results, then DoNotOptimize/ClobberMemory make them
-// observable, so nothing is hoisted out of the timed loop or thrown away.
+// --- our scalar functions, one out-of-line call per pair ------------------------------
+
+// out[i] = rotate(rotation i, vector i) over the first n pairs.
+template <class Rotate>
+void our_pairs(benchmark::State& state, Rotate rotate) {
+  const std::size_t n = items_of(state);
+  const auto& in = inputs();
+  std::vector<Vec3> out(n);
+  timed_passes(state, out.data(), [&] {
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotate(in.rotations[i], in.vectors[i]);
+  });
+}
 
 // The chapter's sandwich: q (0, v) q*, two Hamilton products.
 void BM_RotateVector(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
-  const auto& in = inputs();
-  std::vector<Vec3> out(n);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotate_vector(in.rotations[i], in.vectors[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  our_pairs(state, [](const Quaternion& q, const Vec3& v) { return rotate_vector(q, v); });
 }
 BENCHMARK(BM_RotateVector)->Apply(stream_lengths);
 
 // Two cross products: v + 2 u x (u x v + w v).
 void BM_RotateVectorFast(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
-  const auto& in = inputs();
-  std::vector<Vec3> out(n);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = rotate_vector_fast(in.rotations[i], in.vectors[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  our_pairs(state, [](const Quaternion& q, const Vec3& v) { return rotate_vector_fast(q, v); });
 }
 BENCHMARK(BM_RotateVectorFast)->Apply(stream_lengths);
 
 // A matrix built for each vector, used once.
 void BM_QuatToMatrixThenRotate(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
-  const auto& in = inputs();
-  std::vector<Vec3> out(n);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) {
-      out[i] = rotate_by_matrix(quat_to_matrix(in.rotations[i]), in.vectors[i]);
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  our_pairs(state, [](const Quaternion& q, const Vec3& v) {
+    return rotate_by_matrix(quat_to_matrix(q), v);
+  });
 }
 BENCHMARK(BM_QuatToMatrixThenRotate)->Apply(stream_lengths);
 
-// MuJoCo's own arrays, called directly rather than through the differential
-// adapter, so that the adapter's std::array copies are not charged to MuJoCo.
+// --- MuJoCo's own arrays, called directly rather than through the differential
+// adapter, so that the adapter's std::array copies are not charged to MuJoCo ----------
 struct MujocoInputs {
   std::vector<std::array<mjtNum, 4>> quats;  // [w, x, y, z], as to_wxyz
   std::vector<std::array<mjtNum, 3>> vecs;
@@ -99,39 +78,36 @@ const MujocoInputs& mujoco_inputs() {
   return data;
 }
 
-void BM_MjuRotVecQuat(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
+// rotate(res, vec, quat) for each of the first n pairs, res MuJoCo's output argument.
+template <class Rotate>
+void mujoco_pairs(benchmark::State& state, Rotate rotate) {
+  const std::size_t n = items_of(state);
   const auto& in = mujoco_inputs();
   std::vector<std::array<mjtNum, 3>> out(n);
-  for (auto _ : state) {
+  timed_passes(state, out.data(), [&] {
     for (std::size_t i = 0; i < n; ++i)
-      mju_rotVecQuat(out[i].data(), in.vecs[i].data(), in.quats[i].data());
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+      rotate(out[i].data(), in.vecs[i].data(), in.quats[i].data());
+  });
+}
+
+void BM_MjuRotVecQuat(benchmark::State& state) {
+  mujoco_pairs(state, [](mjtNum* res, const mjtNum* vec, const mjtNum* quat) {
+    mju_rotVecQuat(res, vec, quat);
+  });
 }
 BENCHMARK(BM_MjuRotVecQuat)->Apply(stream_lengths);
 
 void BM_MjuQuat2MatRotVecMat(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
-  const auto& in = mujoco_inputs();
-  std::vector<std::array<mjtNum, 3>> out(n);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) {
-      mjtNum mat[9];
-      mju_quat2Mat(mat, in.quats[i].data());
-      mju_rotVecMat(out[i].data(), in.vecs[i].data(), mat);
-    }
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  mujoco_pairs(state, [](mjtNum* res, const mjtNum* vec, const mjtNum* quat) {
+    mjtNum mat[9];
+    mju_quat2Mat(mat, quat);
+    mju_rotVecMat(res, vec, mat);
+  });
 }
 BENCHMARK(BM_MjuQuat2MatRotVecMat)->Apply(stream_lengths);
 
-// Eigen: Quaterniond's (w, x, y, z) constructor is scalar first; it stores
-// [x, y, z, w], which is why nothing here copies coeffs() by position.
+// --- Eigen: Quaterniond's (w, x, y, z) constructor is scalar first; it stores
+// [x, y, z, w], which is why nothing here copies coeffs() by position -----------------
 struct EigenInputs {
   std::vector<Eigen::Quaterniond> quats;
   std::vector<Eigen::Vector3d> vecs;
@@ -151,37 +127,35 @@ const EigenInputs& eigen_inputs() {
   return data;
 }
 
-void BM_EigenQuatTimesVec(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
+// out[i] = rotate(quaternion i, vector i) over the first n pairs.
+template <class Rotate>
+void eigen_pairs(benchmark::State& state, Rotate rotate) {
+  const std::size_t n = items_of(state);
   const auto& in = eigen_inputs();
   std::vector<Eigen::Vector3d> out(n,
                                    Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i] * in.vecs[i];
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  timed_passes(state, out.data(), [&] {
+    for (std::size_t i = 0; i < n; ++i) out[i] = rotate(in.quats[i], in.vecs[i]);
+  });
+}
+
+void BM_EigenQuatTimesVec(benchmark::State& state) {
+  eigen_pairs(state, [](const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
+    return Eigen::Vector3d(q * v);
+  });
 }
 BENCHMARK(BM_EigenQuatTimesVec)->Apply(stream_lengths);
 
 void BM_EigenToRotationMatrixTimesVec(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
-  const auto& in = eigen_inputs();
-  std::vector<Eigen::Vector3d> out(n,
-                                   Eigen::Vector3d::Zero());  // Vector3d() leaves memory untouched
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = in.quats[i].toRotationMatrix() * in.vecs[i];
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  eigen_pairs(state, [](const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
+    return Eigen::Vector3d(q.toRotationMatrix() * v);
+  });
 }
 BENCHMARK(BM_EigenToRotationMatrixTimesVec)->Apply(stream_lengths);
 
-// Our batch API, struct of arrays (the fast layout) and arrays of structs.
+// --- our batch API, struct of arrays (the fast layout) and arrays of structs ----------
 void BM_RotatePairsSoa(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
+  const std::size_t n = items_of(state);
   const QuaternionArrays q =
       QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
   const Vec3Arrays v = vectors_soa(n);
@@ -189,32 +163,24 @@ void BM_RotatePairsSoa(benchmark::State& state) {
   const QuaternionArraysConstView q_view = q.view();
   const Vec3ArraysConstView v_view = v.view();
   const Vec3ArraysView out_view = out.view();
-  for (auto _ : state) {
-    rotate_pairs(q_view, v_view, out_view);
-    benchmark::DoNotOptimize(out_view.x.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  timed_passes(state, out_view.x.data(), [&] { rotate_pairs(q_view, v_view, out_view); });
 }
 BENCHMARK(BM_RotatePairsSoa)->Apply(stream_lengths);
 
 void BM_RotatePairsAos(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
+  const std::size_t n = items_of(state);
   const std::span<const Quaternion> q(inputs().rotations.data(), n);
   const std::span<const Vec3> v(inputs().vectors.data(), n);
   std::vector<Vec3> out(n);
-  for (auto _ : state) {
-    rotate_pairs(q, v, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  timed_passes(state, out.data(), [&] { rotate_pairs(q, v, out); });
 }
 BENCHMARK(BM_RotatePairsAos)->Apply(stream_lengths);
 
-// The reference: the same arithmetic inline, no call, no checks.
-void BM_PlainPairsLoopSoa(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
+// --- the reference: the same arithmetic inline, no call, no checks -------------------
+// (kNative: the same loop compiled with -march=native, plain_native.cc, in every build.)
+template <int kBuild>
+void plain_pairs(benchmark::State& state) {
+  const std::size_t n = items_of(state);
   const QuaternionArrays q =
       QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
   const Vec3Arrays v = vectors_soa(n);
@@ -222,34 +188,16 @@ void BM_PlainPairsLoopSoa(benchmark::State& state) {
   const auto qv = q.view();
   const auto vv = v.view();
   const auto ov = out.view();
-  for (auto _ : state) {
-    plain_pairs_loop(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(),
-                     vv.y.data(), vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
-    benchmark::DoNotOptimize(ov.x.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
+  timed_passes(state, ov.x.data(), [&] {
+    plain_pairs_loop<kBuild>(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(),
+                             vv.y.data(), vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
+  });
 }
+
+void BM_PlainPairsLoopSoa(benchmark::State& state) { plain_pairs<kWithBenchFlags>(state); }
 BENCHMARK(BM_PlainPairsLoopSoa)->Apply(stream_lengths);
 
-// The same loop compiled with -march=native (plain_native.cc), in every build.
-void BM_PlainPairsLoopSoaNative(benchmark::State& state) {
-  const std::size_t n = pairs_of(state);
-  const QuaternionArrays q =
-      QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
-  const Vec3Arrays v = vectors_soa(n);
-  Vec3Arrays out(n);
-  const auto qv = q.view();
-  const auto vv = v.view();
-  const auto ov = out.view();
-  for (auto _ : state) {
-    plain_pairs_loop<kNative>(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(),
-                              vv.y.data(), vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
-    benchmark::DoNotOptimize(ov.x.data());
-    benchmark::ClobberMemory();
-  }
-  finish(state);
-}
+void BM_PlainPairsLoopSoaNative(benchmark::State& state) { plain_pairs<kNative>(state); }
 BENCHMARK(BM_PlainPairsLoopSoaNative)->Apply(stream_lengths);
 
 // rotate_pairs with each batch kernel this CPU runs, forced
