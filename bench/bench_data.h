@@ -3,6 +3,7 @@
 // benchmarked function takes.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <random>
@@ -41,6 +42,27 @@ inline const Inputs& inputs() {
       d.vectors.push_back(Vec3{2.0 * uniform_unit_interval(rng) - 1.0,
                                2.0 * uniform_unit_interval(rng) - 1.0,
                                2.0 * uniform_unit_interval(rng) - 1.0});
+    }
+    return d;
+  }();
+  return data;
+}
+
+/// inputs() in MuJoCo's own layout, for calling mju_* directly rather than
+/// through the differential adapter (whose std::array copies would be charged
+/// to MuJoCo): quaternions [w, x, y, z] as to_wxyz, vectors as arrays (mjtNum
+/// is double).
+struct MujocoInputs {
+  std::vector<std::array<double, 4>> quats;
+  std::vector<std::array<double, 3>> vecs;
+};
+
+inline const MujocoInputs& mujoco_inputs() {
+  static const MujocoInputs data = [] {
+    MujocoInputs d;
+    for (std::size_t i = 0; i < kMaxVectors; ++i) {
+      d.quats.push_back(to_wxyz(inputs().rotations[i]));
+      d.vecs.push_back(inputs().vectors[i].to_array());
     }
     return d;
   }();

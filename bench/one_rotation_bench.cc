@@ -73,28 +73,14 @@ void BM_QuatToMatrixOnceThenRotate(benchmark::State& state) {
 }
 BENCHMARK(BM_QuatToMatrixOnceThenRotate)->Apply(sweep);
 
-// --- MuJoCo, called directly on its own arrays --------------------------------------
-
-struct MujocoVectors {
-  std::array<mjtNum, 4> quat;
-  std::vector<std::array<mjtNum, 3>> vecs;
-};
-
-const MujocoVectors& mujoco_vectors() {
-  static const MujocoVectors data = [] {
-    MujocoVectors d{to_wxyz(the_rotation()), {}};
-    for (const Vec3& v : inputs().vectors) d.vecs.push_back(v.to_array());
-    return d;
-  }();
-  return data;
-}
+// --- MuJoCo, called directly on its own arrays (mujoco_inputs) ----------------------
 
 // pass(quat, vectors, out, n): one pass over the first n vectors with MuJoCo's quat.
 template <class Pass>
 void mujoco_vectors_pass(benchmark::State& state, Pass pass) {
   const std::size_t n = items_of(state);
-  const auto& in = mujoco_vectors();
-  std::array<mjtNum, 4> quat = in.quat;
+  const auto& in = mujoco_inputs();
+  std::array<mjtNum, 4> quat = in.quats[0];  // the_rotation()
   std::vector<std::array<mjtNum, 3>> out(n);
   timed_passes(state, out.data(), [&] {
     benchmark::DoNotOptimize(quat);

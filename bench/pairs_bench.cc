@@ -59,24 +59,7 @@ void BM_QuatToMatrixThenRotate(benchmark::State& state) {
 }
 BENCHMARK(BM_QuatToMatrixThenRotate)->Apply(stream_lengths);
 
-// --- MuJoCo's own arrays, called directly rather than through the differential
-// adapter, so that the adapter's std::array copies are not charged to MuJoCo ----------
-struct MujocoInputs {
-  std::vector<std::array<mjtNum, 4>> quats;  // [w, x, y, z], as to_wxyz
-  std::vector<std::array<mjtNum, 3>> vecs;
-};
-
-const MujocoInputs& mujoco_inputs() {
-  static const MujocoInputs data = [] {
-    MujocoInputs d;
-    for (std::size_t i = 0; i < kMaxPairs; ++i) {
-      d.quats.push_back(to_wxyz(inputs().rotations[i]));
-      d.vecs.push_back(inputs().vectors[i].to_array());
-    }
-    return d;
-  }();
-  return data;
-}
+// --- MuJoCo, called directly on its own arrays (mujoco_inputs) ----------------------
 
 // rotate(res, vec, quat) for each of the first n pairs, res MuJoCo's output argument.
 template <class Rotate>
