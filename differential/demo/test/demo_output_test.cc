@@ -58,6 +58,18 @@ void expect_refused(const Completed& done, const std::string& what) {
   EXPECT_NE(done.err.find(what), std::string::npos) << "'" << what << "' not in: " << done.err;
 }
 
+// A smoke run into `dir`/out (old outputs planted) under a file size limit
+// of `bytes`: refused ("File too large"), the old outputs intact.
+void expect_refused_under_size_limit(const fs::path& dir, unsigned long long bytes) {
+  const fs::path out = dir / "out";
+  plant_old_outputs(out);
+  RunOptions options;
+  options.file_size_limit = bytes;
+  const Completed done = run_command(kDemo, {"--smoke", "--out", out.string()}, dir, options);
+  expect_refused(done, "File too large");
+  expect_old_outputs_intact(out);
+}
+
 // --- C1: a failure at write time prints nothing ------------------------------
 
 // A tmpfs of kTmpfsBytes, mounted for the test's lifetime, or nothing.
@@ -107,29 +119,15 @@ TEST(Output, FullDiskFailsBeforeStdoutAndKeepsTheOldOutputs) {
     // size limit instead; Output.FileSizeLimit... below runs it too.
     std::printf("[ full disk: mount(tmpfs) not available, ulimit -f instead ]\n");
     RecordProperty("full_disk", "ulimit -f");
-    const fs::path out = scratch.path() / "out";
-    plant_old_outputs(out);
-    RunOptions options;
-    options.file_size_limit = 1024;
-    const Completed done =
-        run_command(kDemo, {"--smoke", "--out", out.string()}, scratch.path(), options);
-    expect_refused(done, "File too large");
-    expect_old_outputs_intact(out);
+    expect_refused_under_size_limit(scratch.path(), 1024);
   }
 }
 
 TEST(Output, FileSizeLimitFailsBeforeStdoutAndKeepsTheOldOutputs) {
   ScratchDirectory scratch;
-  const fs::path out = scratch.path() / "out";
-  plant_old_outputs(out);
   // metrics.json (under 1 KiB) fits, transforms.svg does not: the first file
   // is staged, the second fails, neither replaces its old one.
-  RunOptions options;
-  options.file_size_limit = 2048;
-  const Completed done =
-      run_command(kDemo, {"--smoke", "--out", out.string()}, scratch.path(), options);
-  expect_refused(done, "File too large");
-  expect_old_outputs_intact(out);
+  expect_refused_under_size_limit(scratch.path(), 2048);
 }
 
 // --- unwritable names ----------------------------------------------------------
