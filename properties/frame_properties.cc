@@ -36,38 +36,30 @@ constexpr double kFrameTranslationTol = 16 * kEps;
 /// different order: a few ulps apart.
 constexpr double kComposeRotationTol = 3 * kEps;
 
-/// Translations of yaw frames composed both ways, relative to |t_a| + |t_b|,
-/// that agree mathematically (e.g. a zero yaw and parallel translations)
-/// agree to a few ulps; a gap above this is a genuine one.
-constexpr double kCommuteTranslationTol = 64 * kEps;
-
 Frame frame_of(const YawFrame& f) { return Frame(yaw_quaternion(f.yaw.radians()), f.translation); }
-
-std::string frame_token(const Frame& f) { return Text<Frame>::token(f); }
 
 // ---- inverse --------------------------------------------------------------------------
 
+/// `frame`, named `what` (a composition with an inverse), is the identity: its
+/// rotation up to sign, and its translation relative to `scale`, the length of
+/// the translation that was undone.
+void require_identity(const std::string& what, const Frame& frame, double scale) {
+  REQUIRE_WITHIN("rotation of " + what + ", max |q -+ identity|",
+                 rotation_diff(frame.rotation(), Quaternion::identity()), kFrameRotationTol,
+                 [&] { return what + " = " + frame_token(frame); });
+  REQUIRE_WITHIN("translation of " + what + ", max |t|", max_abs_diff(frame.translation(), Vec3{}),
+                 kFrameTranslationTol * scale, [&] { return what + " = " + frame_token(frame); });
+}
+
 // Cannot catch compose and inverse wrong consistently.
 TRANSFORMS_PROPERTY(Frame, ComposeWithInverseIsIdentity, (const Frame& a_from_b)) {
-  const Frame a_from_a = a_from_b.compose(a_from_b.inverse());
-  const double scale = length(a_from_b.translation());
-  REQUIRE_WITHIN("rotation of a o a^-1, max |q -+ identity|",
-                 rotation_diff(a_from_a.rotation(), Quaternion::identity()), kFrameRotationTol,
-                 [&] { return "a o a^-1 = " + frame_token(a_from_a); });
-  REQUIRE_WITHIN("translation of a o a^-1, max |t|", max_abs_diff(a_from_a.translation(), Vec3{}),
-                 kFrameTranslationTol * scale,
-                 [&] { return "a o a^-1 = " + frame_token(a_from_a); });
+  require_identity("a o a^-1", a_from_b.compose(a_from_b.inverse()),
+                   length(a_from_b.translation()));
 }
 
 TRANSFORMS_PROPERTY(Frame, InverseComposeIsIdentity, (const Frame& a_from_b)) {
-  const Frame b_from_b = a_from_b.inverse().compose(a_from_b);
-  const double scale = length(a_from_b.translation());
-  REQUIRE_WITHIN("rotation of a^-1 o a, max |q -+ identity|",
-                 rotation_diff(b_from_b.rotation(), Quaternion::identity()), kFrameRotationTol,
-                 [&] { return "a^-1 o a = " + frame_token(b_from_b); });
-  REQUIRE_WITHIN("translation of a^-1 o a, max |t|", max_abs_diff(b_from_b.translation(), Vec3{}),
-                 kFrameTranslationTol * scale,
-                 [&] { return "a^-1 o a = " + frame_token(b_from_b); });
+  require_identity("a^-1 o a", a_from_b.inverse().compose(a_from_b),
+                   length(a_from_b.translation()));
 }
 
 // ---- points -------------------------------------------------------------------------
@@ -166,7 +158,9 @@ TRANSFORMS_WITNESS(Frame, NotCommutativeEvenForYaws, (const YawFrame& a, const Y
                   quaternion_token(ba.rotation()));
   }
   const double gap = max_abs_diff(ab.translation(), ba.translation());
-  if (gap > kCommuteTranslationTol * (length(a.translation) + length(b.translation))) {
+  // Relative to |t_a| + |t_b|: translations that agree mathematically (a zero
+  // yaw and parallel translations) agree to a few ulps of them.
+  if (gap > kGenuineGap * (length(a.translation) + length(b.translation))) {
     witness("rotations identical bit for bit, translations differ by up to " + number_token(gap) +
             ": a o b has t = " + vector_token(ab.translation()) +
             ", b o a has t = " + vector_token(ba.translation()));
@@ -196,28 +190,20 @@ TEST(FrameChapterCase, ComposeOrderMovesOnlyTheTranslation) {
 
 TRANSFORMS_PROPERTY(Frame, MakeCheckedRejectsBadInput, (const BadFrameInput& input)) {
   const Result<Frame> got = Frame::make_checked(input.rotation, input.translation);
-  require(!got.ok(), [&] { return "accepted, returning " + frame_token(got.value()); });
   // The translation is checked first; a bad rotation passes on normalize_checked's code.
   const ErrorCode expected = !all_finite(input.translation) || !all_finite(input.rotation)
                                  ? ErrorCode::kNonFinite
                                  : ErrorCode::kZeroNorm;
-  require(got.error().code == expected, [&] {
-    return "error code " + std::string(to_string(got.error().code)) + ", expected " +
-           std::string(to_string(expected)) + " (message: " + got.error().message + ")";
-  });
-  require(got.error().message.rfind("Frame::make_checked", 0) == 0,
-          [&] { return "the message does not name Frame::make_checked: " + got.error().message; });
+  require_rejected(got, expected, "Frame::make_checked", frame_token);
 }
 
 TRANSFORMS_PROPERTY(Frame, MakeCheckedAcceptsUsableInput, (const UsableFrameInput& input)) {
-  const Result<Frame> got = Frame::make_checked(input.rotation, input.translation);
-  require(got.ok(), [&] { return "rejected: " + got.error().message; });
-  require(got.value().translation() == input.translation,
-          [&] { return "translation changed to " + vector_token(got.value().translation()); });
+  const Frame got = require_accepted(Frame::make_checked(input.rotation, input.translation));
+  require(got.translation() == input.translation,
+          [&] { return "translation changed to " + vector_token(got.translation()); });
   const Quaternion expected = scaled(input.rotation, 1.0 / safe_length(input.rotation));
-  REQUIRE_WITHIN("max |rotation - q / |q||", max_abs_diff(got.value().rotation(), expected),
-                 kNormalizeTol,
-                 [&] { return "rotation = " + quaternion_token(got.value().rotation()); });
+  REQUIRE_WITHIN("max |rotation - q / |q||", max_abs_diff(got.rotation(), expected), kNormalizeTol,
+                 [&] { return "rotation = " + quaternion_token(got.rotation()); });
 }
 
 }  // namespace

@@ -34,10 +34,6 @@ constexpr double kConjugateRoundTripTol = 12 * kEps;
 /// product: ~6 eps between the two sides.
 constexpr double kAssociativeTol = 6 * kEps;
 
-/// Products of commuting rotations (same axis) agree to a few ulps; a
-/// difference above this is a genuine failure to commute, not rounding.
-constexpr double kCommuteTol = 64 * kEps;
-
 /// normalize(normalize(q)) against normalize(q): the second pass divides a
 /// quaternion of norm 1 +- 2.5 eps by its norm (itself ~1.5 eps off),
 /// moving each component by up to ~4 eps.
@@ -88,7 +84,7 @@ TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Qua
   const Quaternion ab = quat_multiply(a, b);
   const Quaternion ba = quat_multiply(b, a);
   const double gap = max_abs_diff(ab, ba);
-  if (gap > kCommuteTol) {
+  if (gap > kGenuineGap) {
     witness("a b = " + quaternion_token(ab) + " but b a = " + quaternion_token(ba) + " (max gap " +
             number_token(gap) + ")");
   }
@@ -173,23 +169,15 @@ TRANSFORMS_PROPERTY(Normalize, UnitAlongAnyFiniteQuaternion, (const FullRangeQua
 // Cannot check the message's wording beyond its prefix.
 TRANSFORMS_PROPERTY(NormalizeChecked, RejectsZeroAndNonFinite, (const BadQuaternion& input)) {
   const Result<Quaternion> got = normalize_checked(input.q);
-  require(!got.ok(), [&] { return "accepted, returning " + quaternion_token(got.value()); });
   const ErrorCode expected = all_finite(input.q) ? ErrorCode::kZeroNorm : ErrorCode::kNonFinite;
-  require(got.error().code == expected, [&] {
-    return "error code " + std::string(to_string(got.error().code)) + ", expected " +
-           std::string(to_string(expected)) + " (message: " + got.error().message + ")";
-  });
-  require(got.error().message.rfind("normalize_checked", 0) == 0,
-          [&] { return "the message does not name normalize_checked: " + got.error().message; });
+  require_rejected(got, expected, "normalize_checked", quaternion_token);
 }
 
 TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuaternion& input)) {
-  const Result<Quaternion> got = normalize_checked(input.q);
-  require(got.ok(), [&] { return "rejected: " + got.error().message; });
+  const Quaternion got = require_accepted(normalize_checked(input.q));
   const Quaternion expected = scaled(input.q, 1.0 / safe_length(input.q));
-  REQUIRE_WITHIN("max |normalize_checked(q) - q / |q||", max_abs_diff(got.value(), expected),
-                 kNormalizeTol,
-                 [&] { return "normalize_checked(q) = " + quaternion_token(got.value()); });
+  REQUIRE_WITHIN("max |normalize_checked(q) - q / |q||", max_abs_diff(got, expected), kNormalizeTol,
+                 [&] { return "normalize_checked(q) = " + quaternion_token(got); });
 }
 
 // ---- the canonical sign ------------------------------------------------------------------

@@ -237,19 +237,24 @@ TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis,
                  });
 }
 
-// Cannot check that the turn is the shortest one (nor above 1e300, or below 1e-14:
-// TurnsZOntoAnyFiniteDirection).
-TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input)) {
-  const Quaternion q = quat_z_to_vec(input.v);
+/// q = quat_z_to_vec(v) for a usable v: unit, and turning +z onto v / |v|.
+void require_turns_z_onto(const Vec3& v, const Quaternion& q) {
   require_unit("quat_z_to_vec(v)", q);
   const Vec3 turned = rotate_vector(q, kZ);
-  const Vec3 direction = unit(input.v);
+  const Vec3 direction = unit(v);
   REQUIRE_WITHIN("max |rotate(quat_z_to_vec(v), +z) - v / |v||", max_abs_diff(turned, direction),
                  kZToVecTol, [&] {
                    return "quat_z_to_vec(v) = " + quaternion_token(q) +
                           "\nturned +z = " + vector_token(turned) +
                           "\nv / |v|   = " + vector_token(direction);
                  });
+}
+
+// Cannot check that the turn is the shortest one (nor above 1e300, or below 1e-14:
+// TurnsZOntoAnyFiniteDirection).
+TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input)) {
+  const Quaternion q = quat_z_to_vec(input.v);
+  require_turns_z_onto(input.v, q);
 }
 
 // ---- the whole double range and the exact values the docs promise (issue 15) --------
@@ -282,15 +287,7 @@ TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoAnyFiniteDirection, (const FullRangeVe
     return;
   }
   if (n < kUsableNormMin) return;
-  require_unit("quat_z_to_vec(v)", q);
-  const Vec3 turned = rotate_vector(q, kZ);
-  const Vec3 direction = unit(input.v);
-  REQUIRE_WITHIN("max |rotate(quat_z_to_vec(v), +z) - v / |v||", max_abs_diff(turned, direction),
-                 kZToVecTol, [&] {
-                   return "quat_z_to_vec(v) = " + quaternion_token(q) +
-                          "\nturned +z = " + vector_token(turned) +
-                          "\nv / |v|   = " + vector_token(direction);
-                 });
+  require_turns_z_onto(input.v, q);
 }
 
 // quat_z_to_vec's doc: v anti-parallel to +z gives the half turn about +x,

@@ -39,10 +39,6 @@ double frame_diff(const Frame& a, const Frame& b) {
                   max_abs_diff(a.translation(), b.translation()));
 }
 
-std::string frame_token(const Frame& f) {
-  return "{" + quaternion_token(f.rotation()) + ", " + vector_token(f.translation()) + "}";
-}
-
 /// 1 / (pi - angle of the rotation from a to b), at most 1e6: the
 /// conditioning of log near a half turn.
 double half_turn_conditioning(const Frame& a, const Frame& b) {

@@ -75,23 +75,15 @@ TRANSFORMS_PROPERTY(Normalize3, DirectionOfAnyFiniteVector, (const FullRangeVec3
 
 TRANSFORMS_PROPERTY(Normalize3Checked, RejectsZeroAndNonFinite, (const BadVec3& input)) {
   const Result<Vec3> got = normalize3_checked(input.v);
-  require(!got.ok(), [&] { return "accepted, returning " + vector_token(got.value()); });
   const ErrorCode expected = all_finite(input.v) ? ErrorCode::kZeroNorm : ErrorCode::kNonFinite;
-  require(got.error().code == expected, [&] {
-    return "error code " + std::string(to_string(got.error().code)) + ", expected " +
-           std::string(to_string(expected)) + " (message: " + got.error().message + ")";
-  });
-  require(got.error().message.rfind("normalize3_checked", 0) == 0,
-          [&] { return "the message does not name normalize3_checked: " + got.error().message; });
+  require_rejected(got, expected, "normalize3_checked", vector_token);
 }
 
 TRANSFORMS_PROPERTY(Normalize3Checked, AcceptsFiniteNonzero, (const UsableVec3& input)) {
-  const Result<Vec3> got = normalize3_checked(input.v);
-  require(got.ok(), [&] { return "rejected: " + got.error().message; });
+  const Vec3 got = require_accepted(normalize3_checked(input.v));
   const Vec3 expected = (1.0 / safe_length(input.v)) * input.v;
-  REQUIRE_WITHIN("max |normalize3_checked(v) - v / |v||", max_abs_diff(got.value(), expected),
-                 kNormalizeTol,
-                 [&] { return "normalize3_checked(v) = " + vector_token(got.value()); });
+  REQUIRE_WITHIN("max |normalize3_checked(v) - v / |v||", max_abs_diff(got, expected),
+                 kNormalizeTol, [&] { return "normalize3_checked(v) = " + vector_token(got); });
 }
 
 }  // namespace

@@ -17,11 +17,14 @@ inline rc::Gen<Frame> frames() {
       [](const std::tuple<Quaternion, Vec3>& t) { return Frame(std::get<0>(t), std::get<1>(t)); });
 }
 
+/// A frame's token: {[w, x, y, z], (x, y, z)}, its rotation and its translation.
+inline std::string frame_token(const Frame& f) {
+  return pair_token(quaternion_token(f.rotation()), vector_token(f.translation()));
+}
+
 template <>
 struct Text<Frame> {
-  static std::string token(const Frame& f) {
-    return pair_token(quaternion_token(f.rotation()), vector_token(f.translation()));
-  }
+  static std::string token(const Frame& f) { return frame_token(f); }
   static Frame read(Reader& in) {
     const auto [q, t] = read_pair(in, read_unit_quaternion, Text<Vec3>::read);
     return Frame(q, t);

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "codec.h"
+#include "transforms/result.h"
 #include "transforms/tolerances.h"
 #include "transforms_reference/arithmetic.h"
 
@@ -53,6 +54,11 @@ inline constexpr std::string_view kNotAWitness = "not a witness: ";
 
 /// For TRANSFORMS_WITNESS bodies: the claim is refuted by this case.
 [[noreturn]] inline void witness(const std::string& what) { fail("witness: " + what); }
+
+/// For witness searches against a claim of equality (a b == b a): results
+/// that agree mathematically agree to a few ulps of the numbers involved, so a
+/// gap above this many of them is a genuine one, not rounding.
+inline constexpr double kGenuineGap = 64 * kEps;
 
 /// For TRANSFORMS_WITNESS bodies: this case breaks the claim for the wrong reason.
 [[noreturn]] inline void not_a_witness(const std::string& why) {
@@ -107,6 +113,29 @@ void require_within(std::string_view what, double error, double tolerance,
 template <class Why>
 void require(bool ok, Why why) {
   if (!ok) fail(why());
+}
+
+/// For a checked function given input it must reject: fails the case unless
+/// `got` is an error with code `expected` whose message starts with the
+/// function's name `who`. `token` prints a value that was returned instead.
+template <class T, class Token>
+void require_rejected(const Result<T>& got, ErrorCode expected, std::string_view who, Token token) {
+  require(!got.ok(), [&] { return "accepted, returning " + token(got.value()); });
+  require(got.error().code == expected, [&] {
+    return "error code " + std::string(to_string(got.error().code)) + ", expected " +
+           std::string(to_string(expected)) + " (message: " + got.error().message + ")";
+  });
+  require(got.error().message.rfind(who, 0) == 0, [&] {
+    return "the message does not name " + std::string(who) + ": " + got.error().message;
+  });
+}
+
+/// For a checked function given input it must accept: fails the case unless
+/// `got` holds a value, and returns it.
+template <class T>
+const T& require_accepted(const Result<T>& got) {
+  require(got.ok(), [&] { return "rejected: " + got.error().message; });
+  return got.value();
 }
 
 // ---- distances and algebra, in our own arithmetic (the reference layer's) -----------
