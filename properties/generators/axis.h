@@ -35,6 +35,15 @@ inline rc::Gen<Axis> axes() {
   });
 }
 
+/// Vectors along a generated axis (above) with a length drawn by `lengths`,
+/// axis and length shrinking on their own.
+template <class Wrapper>
+rc::Gen<Wrapper> scaled_axes(rc::Gen<double> lengths) {
+  return rc::gen::map(
+      rc::gen::tuple(axes(), std::move(lengths)),
+      [](const std::tuple<Axis, double>& t) { return Wrapper{std::get<1>(t) * std::get<0>(t).n}; });
+}
+
 template <>
 struct Text<Axis> {
   static std::string token(const Axis& a) { return vector_token(a.n); }

@@ -97,12 +97,7 @@ inline std::vector<EulerInput> plainer_euler_inputs(const EulerInput& e) {
 }
 
 inline rc::Gen<EulerInput> euler_inputs() {
-  return rc::Gen<EulerInput>([](const rc::Random& random, int /*size*/) {
-    Bits bits(random);
-    return rc::shrinkable::shrinkRecur(draw_euler_input(bits), [](const EulerInput& e) {
-      return rc::seq::fromContainer(plainer_euler_inputs(e));
-    });
-  });
+  return drawn_and_shrunk<EulerInput>(draw_euler_input, plainer_euler_inputs);
 }
 
 /// Token: {ZYX, (first, second, third)}.

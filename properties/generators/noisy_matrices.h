@@ -46,10 +46,7 @@ inline NoisyMatrix draw_noisy_matrix(Bits& bits) {
 }
 
 inline rc::Gen<NoisyMatrix> noisy_matrices() {
-  return rc::Gen<NoisyMatrix>([](const rc::Random& random, int /*size*/) {
-    Bits bits(random);
-    return rc::shrinkable::just(draw_noisy_matrix(bits));
-  });
+  return drawn_unshrunk<NoisyMatrix>(draw_noisy_matrix);
 }
 
 /// Token: {[q], noise row-major (9 numbers)}.

@@ -139,6 +139,17 @@ rc::Gen<T> drawn_and_shrunk(Draw draw, Plainer plainer) {
   });
 }
 
+/// A generator of T that draws with `draw(Bits&)` (one Bits per value) and
+/// does not shrink: for composite values whose parts have no plainer form that
+/// keeps them what they are (a set of rotations, a matrix and its noise).
+template <class T, class Draw>
+rc::Gen<T> drawn_unshrunk(Draw draw) {
+  return rc::Gen<T>([draw](const rc::Random& random, int /*size*/) {
+    Bits bits(random);
+    return rc::shrinkable::just(static_cast<T>(draw(bits)));
+  });
+}
+
 /// A generator of doubles that draws with `draw(Bits&)` and shrinks to plainer
 /// numbers that satisfy `keep`.
 template <class Draw, class Keep>

@@ -44,10 +44,7 @@ inline RotationSet draw_rotation_set(Bits& bits) {
 }
 
 inline rc::Gen<RotationSet> rotation_sets() {
-  return rc::Gen<RotationSet>([](const rc::Random& random, int /*size*/) {
-    Bits bits(random);
-    return rc::shrinkable::just(draw_rotation_set(bits));
-  });
+  return drawn_unshrunk<RotationSet>(draw_rotation_set);
 }
 
 /// Token: {[q0], [q1], ...; w0, w1, ...} (no ';' part without weights).

@@ -26,10 +26,7 @@ inline rc::Gen<TinyRotationVector> tiny_rotation_vectors() {
   const auto draw = [](Bits& bits) {
     return bits.log_uniform(kTinyAngleMinExp10, std::log10(kTinyAngleMax));
   };
-  return rc::gen::map(rc::gen::tuple(axes(), plain_shrinking_doubles(draw, is_tiny_angle)),
-                      [](const std::tuple<Axis, double>& t) {
-                        return TinyRotationVector{std::get<1>(t) * std::get<0>(t).n};
-                      });
+  return scaled_axes<TinyRotationVector>(plain_shrinking_doubles(draw, is_tiny_angle));
 }
 
 template <>

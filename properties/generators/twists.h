@@ -54,12 +54,10 @@ inline std::vector<TwistInput> plainer_twists(const TwistInput& t) {
 }
 
 inline rc::Gen<TwistInput> twist_inputs() {
-  return rc::Gen<TwistInput>([](const rc::Random& random, int /*size*/) {
-    Bits bits(random);
-    const TwistInput t{Twist{draw_twist_rotation(bits), draw_twist_translation(bits)}};
-    return rc::shrinkable::shrinkRecur(
-        t, [](const TwistInput& x) { return rc::seq::fromContainer(plainer_twists(x)); });
-  });
+  const auto draw = [](Bits& bits) {
+    return TwistInput{Twist{draw_twist_rotation(bits), draw_twist_translation(bits)}};
+  };
+  return drawn_and_shrunk<TwistInput>(draw, plainer_twists);
 }
 
 /// Two twists that commute ([xi1, xi2] = 0): multiples a xi, b xi of one
@@ -83,21 +81,14 @@ inline CommutingTwists draw_commuting_twists(Bits& bits) {
 }
 
 inline rc::Gen<CommutingTwists> commuting_twists() {
-  return rc::Gen<CommutingTwists>([](const rc::Random& random, int /*size*/) {
-    Bits bits(random);
-    return rc::shrinkable::just(draw_commuting_twists(bits));
-  });
+  return drawn_unshrunk<CommutingTwists>(draw_commuting_twists);
 }
 
 inline std::string twist_token(const Twist& t) {
-  return "{" + vector_token(t.rotation) + ", " + vector_token(t.translation) + "}";
+  return pair_token(vector_token(t.rotation), vector_token(t.translation));
 }
 inline Twist read_twist(Reader& in) {
-  in.expect('{');
-  const Vec3 r = read_vector(in);
-  in.expect(',');
-  const Vec3 u = read_vector(in);
-  in.expect('}');
+  const auto [r, u] = read_pair(in, read_vector, read_vector);
   return Twist{r, u};
 }
 
@@ -120,14 +111,10 @@ struct Text<TwistInput> {
 template <>
 struct Text<CommutingTwists> {
   static std::string token(const CommutingTwists& c) {
-    return "{" + twist_token(c.first) + ", " + twist_token(c.second) + "}";
+    return pair_token(twist_token(c.first), twist_token(c.second));
   }
   static CommutingTwists read(Reader& in) {
-    in.expect('{');
-    const Twist a = read_twist(in);
-    in.expect(',');
-    const Twist b = read_twist(in);
-    in.expect('}');
+    const auto [a, b] = read_pair(in, read_twist, read_twist);
     return {a, b};
   }
   static std::string describe(const CommutingTwists&) { return ""; }

@@ -18,11 +18,7 @@ struct UsableVec3 {
 };
 
 inline rc::Gen<UsableVec3> usable_vectors() {
-  return rc::gen::map(
-      rc::gen::tuple(axes(), doubles_in(draw_usable_norm, kUsableNormMin, kUsableNormMax)),
-      [](const std::tuple<Axis, double>& t) {
-        return UsableVec3{std::get<1>(t) * std::get<0>(t).n};
-      });
+  return scaled_axes<UsableVec3>(doubles_in(draw_usable_norm, kUsableNormMin, kUsableNormMax));
 }
 
 template <>
