@@ -3,17 +3,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <vector>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 // An eigenvector of a sum of a few outer products, normalized: a few ulps.
 constexpr double kMeanTol = 16 * kUnitTol;

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -21,10 +20,6 @@ namespace transforms {
 void PrintTo(BatchKernel kernel, std::ostream* os) { *os << batch_kernel_name(kernel); }
 
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
@@ -481,15 +476,25 @@ TEST_P(RotatePairsTest, EveryElementIsWritten) {
   }
 }
 
-TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
-  const Cases c = make_cases(300);
+// rotate_pairs of the cases' pairs with `method`, in both layouts.
+struct PairsRotated {
+  Vec3Arrays soa;
+  std::vector<Vec3> aos;
+};
+
+PairsRotated rotate_pairs_both_layouts(const Cases& c, BatchMethod method) {
   const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
   const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
-  Vec3Arrays out(v.size());
-  std::vector<Vec3> out_aos(v.size());
-  rotate_pairs(q.view(), v.view(), out.view());
-  rotate_pairs(c.rotations, c.vectors, out_aos);
-  for (std::size_t i = 0; i < v.size(); ++i) {
+  PairsRotated out{Vec3Arrays(v.size()), std::vector<Vec3>(v.size())};
+  rotate_pairs(q.view(), v.view(), out.soa.view(), method);
+  rotate_pairs(c.rotations, c.vectors, out.aos, method);
+  return out;
+}
+
+TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
+  const Cases c = make_cases(300);
+  const auto [out, out_aos] = rotate_pairs_both_layouts(c, BatchMethod::kAuto);
+  for (std::size_t i = 0; i < c.vectors.size(); ++i) {
     if (HasFailure()) return;  // stop at the first failure (see above)
     const double scale = norm(c.vectors[i]);
     expect_same_bits_unless_contracted(out.get(i), rotate_vector_fast(c.rotations[i], c.vectors[i]),
@@ -503,13 +508,8 @@ TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
 
 TEST_P(RotatePairsTest, MatrixMethodAgreesToRounding) {
   const Cases c = make_cases(300);
-  const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
-  const Vec3Arrays v = Vec3Arrays::from_vec3s(c.vectors);
-  Vec3Arrays out(v.size());
-  std::vector<Vec3> out_aos(v.size());
-  rotate_pairs(q.view(), v.view(), out.view(), BatchMethod::kMatrix);
-  rotate_pairs(c.rotations, c.vectors, out_aos, BatchMethod::kMatrix);
-  for (std::size_t i = 0; i < v.size(); ++i) {
+  const auto [out, out_aos] = rotate_pairs_both_layouts(c, BatchMethod::kMatrix);
+  for (std::size_t i = 0; i < c.vectors.size(); ++i) {
     if (HasFailure()) return;  // stop at the first failure (see above)
     const Vec3 expected = rotate_by_matrix(quat_to_matrix(c.rotations[i]), c.vectors[i]);
     expect_same_bits_unless_contracted(out.get(i), expected, norm(c.vectors[i]));

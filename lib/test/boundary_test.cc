@@ -13,9 +13,6 @@
 namespace transforms {
 namespace {
 
-using testing::expect_near;
-using testing::kUnitTol;
-
 TEST(KMinNormBoundaryTest, NormalizeKeepsTheDirectionAtKMinNormItself) {
   // A single nonzero component: its norm is exactly |component|.
   ASSERT_EQ(quat_norm(Quaternion{0.0, kMinNorm, 0.0, 0.0}), kMinNorm);

@@ -2,16 +2,11 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 // Two Hamilton products of turns from sin/cos: a few ulps per component.
 constexpr double kComposeTol = 4 * kUnitTol;

@@ -2,16 +2,11 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 // The chapter's scene: the tee turned 0.9 rad about z at (0.12, -0.05, 0), the
 // pusher at (0.20, 0.10, 0) in world.

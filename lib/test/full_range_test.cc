@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <limits>
 #include <new>
-#include <numbers>
 #include <stdexcept>
 
 #include "expect.h"
@@ -16,9 +15,6 @@
 
 namespace transforms {
 namespace {
-
-using testing::expect_near;
-using testing::kUnitTol;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // A norm computed by scaling and a 3- or 4-term sum of squares is within a

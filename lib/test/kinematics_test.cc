@@ -1,16 +1,11 @@
 #include "transforms/kinematics.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 TEST(MulQuatAxisTest, IsProductWithPureQuaternion) {
   const Quaternion q = normalize(Quaternion{0.3, -0.1, 0.8, 0.2});

@@ -1,16 +1,11 @@
 #include "transforms/lie.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 TEST(QuatExpTest, MatchesAxisAngle) {
   const Vec3 axis = normalize3(Vec3{1, -2, 2});

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "expect.h"
 #include "transforms/transforms.h"
 
 namespace transforms {
@@ -36,69 +37,52 @@ TEST(ErrorNameTest, EveryCodeHasItsStableName) {
 }
 
 TEST(ErrorMessageTest, NormalizeCheckedPrintsTheQuaternionInWxyzOrder) {
-  const auto r = normalize_checked(Quaternion{kNaN, 1.5, -2.25, 3.0});
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(r.error().message,
-            "normalize_checked: quaternion [nan, 1.5, -2.25, 3] has a non-finite component");
-  const auto zero = normalize_checked(Quaternion{1e-300, -2e-300, 3e-300, -4e-300});
-  ASSERT_FALSE(zero);
-  EXPECT_EQ(zero.error().code, ErrorCode::kZeroNorm);
-  EXPECT_EQ(zero.error().message,
-            "normalize_checked: quaternion [1e-300, -2.0000000000000001e-300, "
-            "3.0000000000000002e-300, -4.0000000000000001e-300] is too small to normalize (norm "
-            "below 1e-15)");
+  EXPECT_TRUE(testing::is_error(
+      normalize_checked(Quaternion{kNaN, 1.5, -2.25, 3.0}), ErrorCode::kNonFinite,
+      "normalize_checked: quaternion [nan, 1.5, -2.25, 3] has a non-finite component"));
+  EXPECT_TRUE(testing::is_error(
+      normalize_checked(Quaternion{1e-300, -2e-300, 3e-300, -4e-300}), ErrorCode::kZeroNorm,
+      "normalize_checked: quaternion [1e-300, -2.0000000000000001e-300, "
+      "3.0000000000000002e-300, -4.0000000000000001e-300] is too small to normalize (norm "
+      "below 1e-15)"));
 }
 
 TEST(ErrorMessageTest, Normalize3CheckedPrintsTheVectorInXyzOrder) {
-  const auto r = normalize3_checked(Vec3{0.5, kInf, -0.25});
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(r.error().message,
-            "normalize3_checked: vector (0.5, inf, -0.25) has a non-finite component");
-  const auto zero = normalize3_checked(Vec3{0.0, 0.0, 0.0});
-  ASSERT_FALSE(zero);
-  EXPECT_EQ(zero.error().code, ErrorCode::kZeroNorm);
-  EXPECT_EQ(zero.error().message,
-            "normalize3_checked: vector (0, 0, 0) is too short to normalize (norm below 1e-15)");
+  EXPECT_TRUE(
+      testing::is_error(normalize3_checked(Vec3{0.5, kInf, -0.25}), ErrorCode::kNonFinite,
+                        "normalize3_checked: vector (0.5, inf, -0.25) has a non-finite component"));
+  EXPECT_TRUE(testing::is_error(
+      normalize3_checked(Vec3{0.0, 0.0, 0.0}), ErrorCode::kZeroNorm,
+      "normalize3_checked: vector (0, 0, 0) is too short to normalize (norm below 1e-15)"));
 }
 
 TEST(ErrorMessageTest, FrameMakeCheckedNamesTranslationAndRotation) {
-  const auto t = Frame::make_checked(Quaternion::identity(), Vec3{1.0, 2.0, kNaN});
-  ASSERT_FALSE(t);
-  EXPECT_EQ(t.error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(t.error().message,
-            "Frame::make_checked: translation (1, 2, nan) has a non-finite component");
-  const auto q = Frame::make_checked(Quaternion{0.0, 0.0, 0.0, 0.0}, Vec3{1.0, 2.0, 3.0});
-  ASSERT_FALSE(q);
-  EXPECT_EQ(q.error().code, ErrorCode::kZeroNorm);
-  EXPECT_EQ(q.error().message,
-            "Frame::make_checked: rotation: normalize_checked: quaternion [0, 0, 0, 0] is too "
-            "small to normalize (norm below 1e-15)");
+  EXPECT_TRUE(testing::is_error(
+      Frame::make_checked(Quaternion::identity(), Vec3{1.0, 2.0, kNaN}), ErrorCode::kNonFinite,
+      "Frame::make_checked: translation (1, 2, nan) has a non-finite component"));
+  EXPECT_TRUE(testing::is_error(
+      Frame::make_checked(Quaternion{0.0, 0.0, 0.0, 0.0}, Vec3{1.0, 2.0, 3.0}),
+      ErrorCode::kZeroNorm,
+      "Frame::make_checked: rotation: normalize_checked: quaternion [0, 0, 0, 0] is too "
+      "small to normalize (norm below 1e-15)"));
 }
 
 TEST(ErrorMessageTest, QuatToEulerCheckedPrintsTheQuaternion) {
   const EulerSequence zyx = EulerSequence::parse("ZYX").value();
-  const auto r = quat_to_euler_checked(Quaternion{2.0, 0.5, -0.25, 0.125}, zyx);
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, ErrorCode::kNotUnit);
-  EXPECT_EQ(r.error().message,
-            "quat_to_euler_checked: quaternion [2, 0.5, -0.25, 0.125] is not unit (| |q| - 1 | > "
-            "1e-9)");
-  const auto n = quat_to_euler_checked(Quaternion{1.0, 0.5, kNaN, 0.125}, zyx);
-  ASSERT_FALSE(n);
-  EXPECT_EQ(n.error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(n.error().message,
-            "quat_to_euler_checked: quaternion [1, 0.5, nan, 0.125] has a non-finite component");
+  EXPECT_TRUE(testing::is_error(
+      quat_to_euler_checked(Quaternion{2.0, 0.5, -0.25, 0.125}, zyx), ErrorCode::kNotUnit,
+      "quat_to_euler_checked: quaternion [2, 0.5, -0.25, 0.125] is not unit (| |q| - 1 | > "
+      "1e-9)"));
+  EXPECT_TRUE(testing::is_error(
+      quat_to_euler_checked(Quaternion{1.0, 0.5, kNaN, 0.125}, zyx), ErrorCode::kNonFinite,
+      "quat_to_euler_checked: quaternion [1, 0.5, nan, 0.125] has a non-finite component"));
 }
 
 TEST(ErrorMessageTest, FrameExpCheckedPrintsBothHalvesOfTheTwist) {
-  const auto r = frame_exp_checked(Twist{Vec3{0.5, 0.25, 0.125}, Vec3{1.0, kNaN, 3.0}});
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(r.error().message,
-            "frame_exp_checked: twist rotation (0.5, 0.25, 0.125), translation (1, nan, 3) has a "
-            "non-finite component");
+  EXPECT_TRUE(testing::is_error(
+      frame_exp_checked(Twist{Vec3{0.5, 0.25, 0.125}, Vec3{1.0, kNaN, 3.0}}), ErrorCode::kNonFinite,
+      "frame_exp_checked: twist rotation (0.5, 0.25, 0.125), translation (1, nan, 3) has a "
+      "non-finite component"));
 }
 
 TEST(ErrorMessageTest, QuatMeanCheckedNamesTheQuaternionAndItsIndex) {
@@ -112,22 +96,18 @@ TEST(ErrorMessageTest, QuatMeanCheckedNamesTheQuaternionAndItsIndex) {
 }
 
 TEST(ErrorMessageTest, EulerSequenceParseSaysWhatASequenceIs) {
-  const auto r = EulerSequence::parse("XXY");
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, ErrorCode::kBadSequence);
-  EXPECT_EQ(r.error().message,
-            "EulerSequence::parse: 'XXY' is not an Euler sequence (three of X, Y, Z all uppercase "
-            "for intrinsic or all lowercase for extrinsic, no axis twice in a row)");
+  EXPECT_TRUE(testing::is_error(
+      EulerSequence::parse("XXY"), ErrorCode::kBadSequence,
+      "EulerSequence::parse: 'XXY' is not an Euler sequence (three of X, Y, Z all uppercase "
+      "for intrinsic or all lowercase for extrinsic, no axis twice in a row)"));
 }
 
 TEST(ErrorMessageTest, NearestRotationCheckedPrintsTheMatrixRowMajor) {
   const Mat3 m = Mat3::from_row_major(std::array<double, 9>{1, 2, 3, 4, 5, 6, 7, 8, kNaN});
-  const auto r = nearest_rotation_checked(m);
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, ErrorCode::kNonFinite);
-  EXPECT_EQ(r.error().message,
-            "nearest_rotation_checked: matrix [[1, 2, 3], [4, 5, 6], [7, 8, nan]] has a non-finite "
-            "entry");
+  EXPECT_TRUE(testing::is_error(
+      nearest_rotation_checked(m), ErrorCode::kNonFinite,
+      "nearest_rotation_checked: matrix [[1, 2, 3], [4, 5, 6], [7, 8, nan]] has a non-finite "
+      "entry"));
 }
 
 }  // namespace

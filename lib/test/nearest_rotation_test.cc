@@ -8,9 +8,6 @@
 namespace transforms {
 namespace {
 
-using testing::expect_near;
-using testing::kUnitTol;
-
 // Jacobi's eigenvector and a normalization: a few ulps per component.
 constexpr double kEigenTol = 8 * kUnitTol;
 

@@ -8,9 +8,6 @@
 namespace transforms {
 namespace {
 
-using testing::expect_near;
-using testing::kUnitTol;
-
 constexpr Quaternion kI{0, 1, 0, 0};
 constexpr Quaternion kJ{0, 0, 1, 0};
 constexpr Quaternion kK{0, 0, 0, 1};

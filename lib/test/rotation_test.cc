@@ -1,16 +1,11 @@
 #include "transforms/rotation.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 const double kSqrtHalf = std::sqrt(0.5);
 

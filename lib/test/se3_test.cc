@@ -2,16 +2,11 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "expect.h"
 
 namespace transforms {
 namespace {
-
-using std::numbers::pi;
-using testing::expect_near;
-using testing::kUnitTol;
 
 // exp or log of a unit-scale twist: sin/cos, a cross product or two and a sum,
 // each a few ulps of |upsilon| <= ~3.

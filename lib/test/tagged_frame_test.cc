@@ -8,9 +8,6 @@
 namespace transforms {
 namespace {
 
-using testing::expect_near;
-using testing::kUnitTol;
-
 struct World {};
 struct Tee {};
 struct Pusher {};

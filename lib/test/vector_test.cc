@@ -9,9 +9,6 @@
 namespace transforms {
 namespace {
 
-using testing::expect_near;
-using testing::kUnitTol;
-
 TEST(Vec3Test, CrossIsRightHanded) {
   EXPECT_EQ(cross(Vec3{1, 0, 0}, Vec3{0, 1, 0}), (Vec3{0, 0, 1}));
   EXPECT_EQ(cross(Vec3{0, 1, 0}, Vec3{0, 0, 1}), (Vec3{1, 0, 0}));
