@@ -41,8 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                "quat_integrate with vel = 0 is not normalize(q)");
   } else if (finite(q) && finite(vel) && std::isfinite(scale) && quat_norm(q) >= kMinNorm &&
              std::isfinite(scale * norm(vel))) {
-    FUZZ_CHECK(finite(integrated) && std::fabs(quat_norm(integrated) - 1.0) <= 8 * kEps,
-               "quat_integrate is not unit");
+    FUZZ_CHECK(made_unit(integrated), "quat_integrate is not unit");
     // The turn itself, against exp of the rotation vector: both are
     // rotations by angle |scale vel| about vel / |vel|.
     const double angle = scale * norm(vel);

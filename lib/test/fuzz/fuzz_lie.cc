@@ -26,8 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Vec3 r = in.vec3();
   if (finite(r)) {
     const Quaternion q = quat_exp(r);
-    FUZZ_CHECK(finite(q) && std::fabs(quat_norm(q) - 1.0) <= 8 * kEps,
-               "quat_exp(%.17g, %.17g, %.17g) is not unit", r.x, r.y, r.z);
+    FUZZ_CHECK(made_unit(q), "quat_exp(%.17g, %.17g, %.17g) is not unit", r.x, r.y, r.z);
     const double angle = norm(r);
     if (angle < kWellBelowPi) {
       const Vec3 back = quat_log(q);

@@ -1,5 +1,6 @@
 // quaternion.h and vector.h: norms, normalization (plain and checked),
 // canonical form, products. Every bit pattern is an input.
+#include <optional>
 #include <random>
 
 #include "fuzz_support.h"
@@ -11,8 +12,6 @@ namespace {
 // a sqrt, an exact power-of-two scaling): 4 eps relative, 8 to be safe
 // against the bound's own rounding.
 constexpr double kNormRel = 8 * kEps;
-// |normalize(q)| - 1 for a finite q: a division and the norm's rounding.
-constexpr double kUnitRel = 8 * kEps;
 
 template <class T>
 void check_norm(double n, const T& v, const char* what) {
@@ -28,48 +27,51 @@ void check_norm(double n, const T& v, const char* what) {
   FUZZ_CHECK(m == 0 || n > 0, "%s underflowed to 0 for a nonzero input (largest %.17g)", what, m);
 }
 
-void check_normalize(const Quaternion& q) {
-  const Result<Quaternion> checked = normalize_checked(q);
-  const double n = quat_norm(q);
-  if (!finite(q)) {
-    FUZZ_CHECK(!checked && checked.error().code == ErrorCode::kNonFinite,
-               "normalize_checked accepted a non-finite quaternion");
-    return;
+// normalize_checked against normalize, or normalize3_checked against
+// normalize3 (`checked_name`, `checked`, `plain`), on any input v: a
+// non-finite v rejected as kNonFinite; a tiny one as kZeroNorm, the plain
+// form giving `tiny_result`; any other accepted, the plain form unit.
+// Returns the normalized v, or nothing when v is rejected.
+template <class T, class Checked, class Plain>
+std::optional<T> check_normalization(const T& v, const char* checked_name, Checked checked,
+                                     Plain plain, const T& tiny_result) {
+  const Result<T> got = checked(v);
+  const double n = norm_of(v);
+  if (!finite(v)) {
+    FUZZ_CHECK(!got && got.error().code == ErrorCode::kNonFinite, "%s accepted a non-finite input",
+               checked_name);
+    return std::nullopt;
   }
   if (n < kMinNorm) {
-    FUZZ_CHECK(!checked && checked.error().code == ErrorCode::kZeroNorm,
-               "normalize_checked accepted |q| = %.17g < kMinNorm", n);
-    FUZZ_CHECK(normalize(q) == Quaternion::identity(), "normalize of a tiny q is not the identity");
-    return;
+    FUZZ_CHECK(!got && got.error().code == ErrorCode::kZeroNorm,
+               "%s accepted a norm of %.17g < kMinNorm", checked_name, n);
+    FUZZ_CHECK(plain(v) == tiny_result, "the plain form of %s is not its tiny-input answer",
+               checked_name);
+    return std::nullopt;
   }
-  FUZZ_CHECK(checked.ok(), "normalize_checked rejected a usable q (|q| = %.17g)", n);
-  const Quaternion u = normalize(q);
-  FUZZ_CHECK(finite(u) && std::fabs(quat_norm(u) - 1.0) <= kUnitRel,
-             "normalize(q) is not unit: |q| = %.17g, |result| - 1 = %.3g", n, quat_norm(u) - 1.0);
-  FUZZ_CHECK(checked.value() == u, "normalize_checked and normalize differ");
-  FUZZ_CHECK(is_unit(u), "is_unit rejects normalize(q)");
-  const Quaternion c = canonical(u);
-  FUZZ_CHECK(c.w >= 0.0 && (c == u || c == quat_negate(u)), "canonical is not +-q with w >= 0");
+  FUZZ_CHECK(got.ok(), "%s rejected a usable input (norm %.17g)", checked_name, n);
+  const T u = plain(v);
+  FUZZ_CHECK(finite(u) && std::fabs(norm_of(u) - 1.0) <= kMadeUnitTol,
+             "the plain form of %s is not unit: norm %.17g in, |result| - 1 = %.3g", checked_name,
+             n, norm_of(u) - 1.0);
+  return u;
+}
+
+void check_normalize(const Quaternion& q) {
+  const auto u = check_normalization(
+      q, "normalize_checked", [](const Quaternion& x) { return normalize_checked(x); },
+      [](const Quaternion& x) { return normalize(x); }, Quaternion::identity());
+  if (!u) return;
+  FUZZ_CHECK(normalize_checked(q).value() == *u, "normalize_checked and normalize differ");
+  FUZZ_CHECK(is_unit(*u), "is_unit rejects normalize(q)");
+  const Quaternion c = canonical(*u);
+  FUZZ_CHECK(c.w >= 0.0 && (c == *u || c == quat_negate(*u)), "canonical is not +-q with w >= 0");
 }
 
 void check_normalize3(const Vec3& v) {
-  const Result<Vec3> checked = normalize3_checked(v);
-  const double n = norm(v);
-  if (!finite(v)) {
-    FUZZ_CHECK(!checked && checked.error().code == ErrorCode::kNonFinite,
-               "normalize3_checked accepted a non-finite vector");
-    return;
-  }
-  if (n < kMinNorm) {
-    FUZZ_CHECK(!checked && checked.error().code == ErrorCode::kZeroNorm,
-               "normalize3_checked accepted |v| = %.17g < kMinNorm", n);
-    FUZZ_CHECK(normalize3(v) == (Vec3{1.0, 0.0, 0.0}), "normalize3 of a tiny v is not +x");
-    return;
-  }
-  FUZZ_CHECK(checked.ok(), "normalize3_checked rejected a usable v (|v| = %.17g)", n);
-  const Vec3 u = normalize3(v);
-  FUZZ_CHECK(finite(u) && std::fabs(norm(u) - 1.0) <= kUnitRel,
-             "normalize3(v) is not unit: |v| = %.17g, |result| - 1 = %.3g", n, norm(u) - 1.0);
+  check_normalization(
+      v, "normalize3_checked", [](const Vec3& x) { return normalize3_checked(x); },
+      [](const Vec3& x) { return normalize3(x); }, Vec3{1.0, 0.0, 0.0});
 }
 
 }  // namespace

@@ -18,8 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Vec3 v = in.vec3();
   if (finite(v)) {
     const Quaternion q = quat_z_to_vec(v);
-    FUZZ_CHECK(finite(q) && std::fabs(quat_norm(q) - 1.0) <= 8 * kEps,
-               "quat_z_to_vec(%.17g, %.17g, %.17g) is not unit", v.x, v.y, v.z);
+    FUZZ_CHECK(made_unit(q), "quat_z_to_vec(%.17g, %.17g, %.17g) is not unit", v.x, v.y, v.z);
     if (norm(v) >= kMinNorm) {
       const Vec3 z_turned = rotate_vector_fast(q, Vec3{0.0, 0.0, 1.0});
       const double err = max_abs_diff(z_turned, normalize3(v));
@@ -61,7 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double angle = in.real();
   if (finite(axis) && std::isfinite(angle)) {
     const Quaternion aa = axis_angle_to_quat(axis, angle);
-    FUZZ_CHECK(std::fabs(quat_norm(aa) - 1.0) <= 8 * kEps, "axis_angle_to_quat is not unit");
+    FUZZ_CHECK(made_unit(aa), "axis_angle_to_quat is not unit");
   }
   return 0;
 }

@@ -19,6 +19,12 @@
 namespace transforms::fuzz {
 
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// | |q| - 1 | for what a function makes unit, from any usable input:
+/// normalized at the end (a norm and a division), or the cos and sin of a half
+/// angle times a unit axis: a few roundings, 8 eps.
+inline constexpr double kMadeUnitTol = 8 * kEps;
+
 /// Results of subnormal size are only absolutely accurate: each operation may
 /// round to the subnormal grid (denorm_min apart). 16 steps cover the few
 /// operations of any one result here.
@@ -100,6 +106,11 @@ inline bool finite(const Vec3& v) {
 inline bool finite(const Quaternion& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
+/// Finite and unit to kMadeUnitTol.
+inline bool made_unit(const Quaternion& q) {
+  return finite(q) && std::fabs(quat_norm(q) - 1.0) <= kMadeUnitTol;
+}
+
 inline double max_abs(const Vec3& v) {
   return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
 }
@@ -111,6 +122,9 @@ inline double max_abs_diff(const Vec3& a, const Vec3& b) { return max_abs(a - b)
 inline double max_abs_diff(const Quaternion& a, const Quaternion& b) {
   return max_abs(Quaternion{a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z});
 }
+inline double norm_of(const Vec3& v) { return norm(v); }
+inline double norm_of(const Quaternion& q) { return quat_norm(q); }
+
 /// The same rotation up to sign (q and -q).
 inline double rotation_diff(const Quaternion& a, const Quaternion& b) {
   return std::fmin(max_abs_diff(a, b), max_abs_diff(a, quat_negate(b)));
