@@ -289,10 +289,63 @@ double expect_equal(const Mat3& want, const double* got, Numbers& e) {
   return reference::max_abs_diff(mat_of(got), want);
 }
 
-// A Sampler of its own for a law's extra draws.
-diff::Sampler law_sampler(const RunOptions& o, const char* law, int i) {
-  return diff::Sampler(o.seed, diff::stream_id(std::string("check/law/") + law),
-                       static_cast<std::uint64_t>(i));
+// One sample of a law's batch, as a derived law's parts see it: its index,
+// its inputs (batch.at(i)) and the run's options (for the law's own draws).
+struct LawSample {
+  int i;
+  const double* x;
+  const RunOptions& o;
+  const double* first = nullptr;  ///< fed_back: f's answer to x
+};
+
+// A law of `calls` calls of f per sample of f's own batch (derived_law):
+// build appends sample s's inputs, error judges its answers.
+using BuildInputs = std::function<void(const LawSample& s, Numbers& in)>;
+using JudgeAnswers = std::function<double(const LawSample& s, const double* answers,
+                                          Numbers& expected, double& scale)>;
+Law derived(int calls, BuildInputs build, JudgeAnswers error, double factor) {
+  return [=](Implementation& impl, const RunOptions& o, const FunctionSpec& f, Judge& judge) {
+    const Batch batch = make_batch(f, o);
+    derived_law(
+        impl, judge, f, batch, calls,
+        [&](int i, Numbers& in) {
+          build(LawSample{i, batch.at(i), o}, in);
+        },
+        [&](int i, const double* got, Numbers& e, double& scale) {
+          return error(LawSample{i, batch.at(i), o}, got, e, scale);
+        },
+        factor);
+  };
+}
+
+// A law that feeds f's answer back: f on its own batch as drawn, then one
+// call per sample whose inputs build makes from the sample and that first
+// answer (s.first); error judges the second answer.
+Law fed_back(BuildInputs build, JudgeAnswers error, double factor) {
+  return [=](Implementation& impl, const RunOptions& o, const FunctionSpec& f, Judge& judge) {
+    const Batch batch = make_batch(f, o);
+    bool ok = false;
+    const Numbers once = derived_call(
+        impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), f.input_size()); },
+        judge, ok);
+    if (!ok) return;
+    const auto sample = [&](int i) {
+      return LawSample{i, batch.at(i), o,
+                       once.data() + static_cast<std::ptrdiff_t>(i) * f.output_size()};
+    };
+    derived_law(
+        impl, judge, f, batch, 1, [&](int i, Numbers& in) { build(sample(i), in); },
+        [&](int i, const double* got, Numbers& e, double& scale) {
+          return error(sample(i), got, e, scale);
+        },
+        factor);
+  };
+}
+
+// A Sampler of its own for a law's extra draws, from (seed, "check/law/<law>", i).
+diff::Sampler law_sampler(const LawSample& s, const char* law) {
+  return diff::Sampler(s.o.seed, diff::stream_id(std::string("check/law/") + law),
+                       static_cast<std::uint64_t>(s.i));
 }
 
 void fill(Numbers& e, const double* x, int n) { e.assign(x, x + n); }
@@ -304,92 +357,71 @@ double multiply_keeps_unit(const double*, const double* got, Numbers& e, double&
 }
 
 // rotate(q*, rotate(q, v)) = v, q* ours (QuatConjugate.UndoesRotation).
-void rotate_conjugate_undoes(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                             Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  bool ok = false;
-  const Numbers once = derived_call(
-      impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 7); }, judge, ok);
-  if (!ok) return;
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put(in, reference::conjugated(quat_of(batch.at(i))));
-        put_raw(in, once.data() + 3 * i, 3);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return expect_equal(Shape::kVec3, batch.at(i) + 4, got, e);
-      },
-      kTwoRoundings);
-}
+const Law rotate_conjugate_undoes = fed_back(
+    [](const LawSample& s, Numbers& in) {
+      put(in, reference::conjugated(quat_of(s.x)));
+      put_raw(in, s.first, 3);
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = max_abs_of(s.x + 4, 3);
+      return expect_equal(Shape::kVec3, s.x + 4, got, e);
+    },
+    kTwoRoundings);
 
 // rotate(-q, v) = rotate(q, v) (RotateVector.SameForAntipodes).
-void rotate_same_for_antipodes(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                               Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 7);
-        put(in, reference::negated(quat_of(batch.at(i))));
-        put_raw(in, batch.at(i) + 4, 3);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return expect_equal(Shape::kVec3, got, got + 3, e);
-      },
-      1.0);
-}
+const Law rotate_same_for_antipodes = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 7);
+      put(in, reference::negated(quat_of(s.x)));
+      put_raw(in, s.x + 4, 3);
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = max_abs_of(s.x + 4, 3);
+      return expect_equal(Shape::kVec3, got, got + 3, e);
+    },
+    1.0);
 
 // A unit second vector w for the bilinear laws (so |v| alone sets the scale).
-Vec3 second_vector(const RunOptions& o, const char* law, int i) {
-  return law_sampler(o, law, i).unit_vector();
+Vec3 second_vector(const LawSample& s, const char* law) {
+  return law_sampler(s, law).unit_vector();
 }
 
 // (q v) . (q w) = v . w (RotateVector.PreservesDotProduct).
-void rotate_keeps_dot(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                      Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 7);
-        put_raw(in, batch.at(i), 4);
-        put(in, second_vector(o, "rotate_vector.keeps_dot", i));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const double want =
-            reference::dot(vec_of(batch.at(i) + 4), second_vector(o, "rotate_vector.keeps_dot", i));
-        e = {want};
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return std::fabs(reference::dot(vec_of(got), vec_of(got + 3)) - want);
-      },
-      kThreeRoundings);
-}
+const Law rotate_keeps_dot = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 7);
+      put_raw(in, s.x, 4);
+      put(in, second_vector(s, "rotate_vector.keeps_dot"));
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      const double want =
+          reference::dot(vec_of(s.x + 4), second_vector(s, "rotate_vector.keeps_dot"));
+      e = {want};
+      scale = max_abs_of(s.x + 4, 3);
+      return std::fabs(reference::dot(vec_of(got), vec_of(got + 3)) - want);
+    },
+    kThreeRoundings);
 
 // (q v) x (q w) = q (v x w), v x w ours (RotateVector.PreservesCrossProduct).
-void rotate_keeps_cross(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                        Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto w = [&](int i) { return second_vector(o, "rotate_vector.keeps_cross", i); };
-  derived_law(
-      impl, judge, f, batch, 3,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 7);
-        put_raw(in, batch.at(i), 4);
-        put(in, w(i));
-        put_raw(in, batch.at(i), 4);
-        put(in, cross_of(vec_of(batch.at(i) + 4), w(i)));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const Vec3 c = cross_of(vec_of(got), vec_of(got + 3));
-        e = {got[6], got[7], got[8]};
-        scale = max_abs_of(batch.at(i) + 4, 3);
-        return reference::max_abs_diff(c, vec_of(got + 6));
-      },
-      kThreeRoundings);
-}
+const Law rotate_keeps_cross = derived(
+    3,
+    [](const LawSample& s, Numbers& in) {
+      const Vec3 w = second_vector(s, "rotate_vector.keeps_cross");
+      put_raw(in, s.x, 7);
+      put_raw(in, s.x, 4);
+      put(in, w);
+      put_raw(in, s.x, 4);
+      put(in, cross_of(vec_of(s.x + 4), w));
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      const Vec3 c = cross_of(vec_of(got), vec_of(got + 3));
+      e = {got[6], got[7], got[8]};
+      scale = max_abs_of(s.x + 4, 3);
+      return reference::max_abs_diff(c, vec_of(got + 6));
+    },
+    kThreeRoundings);
 
 // det M(q) = 1 (QuatToMatrix.HasDeterminantOne).
 double matrix_determinant_one(const double*, const double* m, Numbers& e, double& scale) {
@@ -401,20 +433,16 @@ double matrix_determinant_one(const double*, const double* m, Numbers& e, double
 }
 
 // M(-q) = M(q) (QuatToMatrix.SameForAntipodes).
-void matrix_same_for_antipodes(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                               Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 4);
-        put(in, reference::negated(quat_of(batch.at(i))));
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        return expect_equal(Shape::kMat3, got, got + 9, e);
-      },
-      1.0);
-}
+const Law matrix_same_for_antipodes = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 4);
+      put(in, reference::negated(quat_of(s.x)));
+    },
+    [](const LawSample&, const double* got, Numbers& e, double&) {
+      return expect_equal(Shape::kMat3, got, got + 9, e);
+    },
+    1.0);
 
 // normalize(q) is unit and along q (Normalize.ReturnsUnitAlongInput).
 double normalize_unit_along_input(const double* in, const double* got, Numbers& e, double&) {
@@ -426,20 +454,12 @@ double normalize_unit_along_input(const double* in, const double* got, Numbers& 
 }
 
 // normalize(normalize(q)) = normalize(q) (Normalize.IsIdempotent).
-void normalize_idempotent(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                          Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  bool ok = false;
-  const Numbers once = derived_call(
-      impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 4); }, judge, ok);
-  if (!ok) return;
-  derived_law(
-      impl, judge, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, once.data() + 4 * i, 4); },
-      [&](int i, const double* got, Numbers& e, double&) {
-        return expect_equal(Shape::kQuat, once.data() + 4 * i, got, e);
-      },
-      kTwoRoundings);
-}
+const Law normalize_idempotent =
+    fed_back([](const LawSample& s, Numbers& in) { put_raw(in, s.first, 4); },
+             [](const LawSample& s, const double* got, Numbers& e, double&) {
+               return expect_equal(Shape::kQuat, s.first, got, e);
+             },
+             kTwoRoundings);
 
 // status 0 and res = v / |v| for a finite nonzero v (Normalize3Checked.AcceptsFiniteNonzero).
 double normalize3_accepts_finite_nonzero(const double* in, const double* got, Numbers& e, double&) {
@@ -469,125 +489,106 @@ double matrix_to_quat_inverts(const double* in, const double* got, Numbers& e, d
 }
 
 // R^T (R v) = v, R v ours (RotateByMatrixTranspose.UndoesRotateByMatrix).
-void transpose_undoes_rotation(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                               Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto mat = [&](int i) { return mat_of(batch.at(i)); };
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 9);
-        put(in, reference::times(mat(i), vec_of(batch.at(i) + 9)));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = max_abs_of(batch.at(i) + 9, 3);
-        return expect_equal(Shape::kVec3, batch.at(i) + 9, got, e);
-      },
-      kTwoRoundings);
+const Law transpose_undoes_rotation = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 9);
+      put(in, reference::times(mat_of(s.x), vec_of(s.x + 9)));
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = max_abs_of(s.x + 9, 3);
+      return expect_equal(Shape::kVec3, s.x + 9, got, e);
+    },
+    kTwoRoundings);
+
+// b, the second angle of axis_angle_to_quat.adds_angles.
+double second_angle(const LawSample& s) {
+  return law_sampler(s, "axis_angle_to_quat.adds").angle();
 }
 
 // q(n, a) q(n, b) = q(n, a + b), the product ours (AxisAngleToQuat.AddsAnglesAboutOneAxis).
-void axis_angle_adds_angles(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                            Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto b = [&](int i) { return law_sampler(o, "axis_angle_to_quat.adds", i).angle(); };
-  derived_law(
-      impl, judge, f, batch, 3,
-      [&](int i, Numbers& in) {
-        // The fixed cases' (1, 2, 3) is no unit axis: ours made unit.
-        const Vec3 n = reference::unit(vec_of(batch.at(i)));
-        const double a = batch.at(i)[3];
-        put(in, n);
-        in.push_back(a);
-        put(in, n);
-        in.push_back(b(i));
-        put(in, n);
-        in.push_back(a + b(i));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const Quaternion sum = reference::hamilton(quat_of(got), quat_of(got + 4));
-        fill(e, got + 8, 4);
-        // sin and cos lose |angle| x eps to argument reduction.
-        scale = 1.0 + std::fabs(batch.at(i)[3]) + std::fabs(b(i));
-        return reference::rotation_diff(sum, quat_of(got + 8));
-      },
-      kThreeRoundings);
-}
+const Law axis_angle_adds_angles = derived(
+    3,
+    [](const LawSample& s, Numbers& in) {
+      // The fixed cases' (1, 2, 3) is no unit axis: ours made unit.
+      const Vec3 n = reference::unit(vec_of(s.x));
+      const double a = s.x[3], b = second_angle(s);
+      put(in, n);
+      in.push_back(a);
+      put(in, n);
+      in.push_back(b);
+      put(in, n);
+      in.push_back(a + b);
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      const Quaternion sum = reference::hamilton(quat_of(got), quat_of(got + 4));
+      fill(e, got + 8, 4);
+      // sin and cos lose |angle| x eps to argument reduction.
+      scale = 1.0 + std::fabs(s.x[3]) + std::fabs(second_angle(s));
+      return reference::rotation_diff(sum, quat_of(got + 8));
+    },
+    kThreeRoundings);
 
 // q(n, 0) = identity (AxisAngleToQuat.ZeroAngleIsExactlyTheIdentity; the ABI
 // does not promise bit for bit).
-void axis_angle_zero_is_identity(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                                 Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 3);
-        in.push_back(0.0);
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        e = {1, 0, 0, 0};
-        return reference::max_abs_diff(quat_of(got), Quaternion{1, 0, 0, 0});
-      },
-      1.0);
-}
+const Law axis_angle_zero_is_identity = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 3);
+      in.push_back(0.0);
+    },
+    [](const LawSample&, const double* got, Numbers& e, double&) {
+      e = {1, 0, 0, 0};
+      return reference::max_abs_diff(quat_of(got), Quaternion{1, 0, 0, 0});
+    },
+    1.0);
 
 // quat_z_to_vec(s z) = identity for any s > 0 (QuatZToVec.AlongZIsExactlyIdentityOrHalfTurnAboutX;
 // the half turn for -z is judged by turns_z_onto_v: any half turn is right).
-void z_to_vec_along_z(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                      Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        const double s = max_abs_of(batch.at(i), 3);
-        put(in, Vec3{0.0, 0.0, s > 0.0 ? s : 1.0});
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        e = {1, 0, 0, 0};
-        return reference::rotation_diff(quat_of(got), Quaternion{1, 0, 0, 0});
-      },
-      1.0);
-}
+const Law z_to_vec_along_z = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      const double length = max_abs_of(s.x, 3);  // the s of s z
+      put(in, Vec3{0.0, 0.0, length > 0.0 ? length : 1.0});
+    },
+    [](const LawSample&, const double* got, Numbers& e, double&) {
+      e = {1, 0, 0, 0};
+      return reference::rotation_diff(quat_of(got), Quaternion{1, 0, 0, 0});
+    },
+    1.0);
 
 // A rotation vector r with |r| in [0, pi), for the exp/log laws.
-Vec3 rotation_vector(const RunOptions& o, const char* law, int i) {
-  diff::Sampler s = law_sampler(o, law, i);
-  const Vec3 axis = s.axis();
-  return reference::scaled(axis, s.uniform(0.0, std::numbers::pi - kShortOfHalfTurn));
+Vec3 rotation_vector(const LawSample& s, const char* law) {
+  diff::Sampler sampler = law_sampler(s, law);
+  const Vec3 axis = sampler.axis();
+  return reference::scaled(axis, sampler.uniform(0.0, std::numbers::pi - kShortOfHalfTurn));
 }
 
 // log(-q) = log(q) (QuatLog.SameForAntipodes; w = 0 has two right answers).
-void log_same_for_antipodes(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                            Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 4);
-        put(in, reference::negated(quat_of(batch.at(i))));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        if (batch.at(i)[0] == 0.0) return std::numeric_limits<double>::quiet_NaN();
-        scale = std::numbers::pi;
-        return expect_equal(Shape::kVec3, got, got + 3, e);
-      },
-      1.0);
-}
+const Law log_same_for_antipodes = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 4);
+      put(in, reference::negated(quat_of(s.x)));
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      if (s.x[0] == 0.0) return std::numeric_limits<double>::quiet_NaN();
+      scale = std::numbers::pi;
+      return expect_equal(Shape::kVec3, got, got + 3, e);
+    },
+    1.0);
 
 // log(exp(r)) = r, exp ours (QuatExp.LogInvertsExp).
-void log_inverts_exp(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                     Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto r = [&](int i) { return rotation_vector(o, "quat_log.inverts_exp", i); };
-  derived_law(
-      impl, judge, f, batch, 1, [&](int i, Numbers& in) { put(in, exp_of(r(i))); },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = std::numbers::pi;
-        return expect_equal(r(i), got, e);
-      },
-      kTwoRoundings);
-}
+const Law log_inverts_exp = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      put(in, exp_of(rotation_vector(s, "quat_log.inverts_exp")));
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = std::numbers::pi;
+      return expect_equal(rotation_vector(s, "quat_log.inverts_exp"), got, e);
+    },
+    kTwoRoundings);
 
 // exp(log(q)) = q up to sign, exp ours (QuatLog.ExpInvertsLog).
 double exp_inverts_log(const double* in, const double* got, Numbers& e, double& scale) {
@@ -597,23 +598,19 @@ double exp_inverts_log(const double* in, const double* got, Numbers& e, double& 
 }
 
 // quat_to_vel(exp(r), dt) = r / dt, exp ours (QuatToVel.InvertsExp).
-void to_vel_inverts_exp(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                        Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto r = [&](int i) { return rotation_vector(o, "quat_to_vel.inverts_exp", i); };
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put(in, exp_of(r(i)));
-        in.push_back(batch.at(i)[4]);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const Vec3 want = reference::scaled(r(i), 1.0 / batch.at(i)[4]);
-        scale = std::numbers::pi / std::fabs(batch.at(i)[4]);
-        return expect_equal(want, got, e);
-      },
-      kTwoRoundings);
-}
+const Law to_vel_inverts_exp = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      put(in, exp_of(rotation_vector(s, "quat_to_vel.inverts_exp")));
+      in.push_back(s.x[4]);
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      const Vec3 want =
+          reference::scaled(rotation_vector(s, "quat_to_vel.inverts_exp"), 1.0 / s.x[4]);
+      scale = std::numbers::pi / std::fabs(s.x[4]);
+      return expect_equal(want, got, e);
+    },
+    kTwoRoundings);
 
 // |quat_to_vel(q, dt)| |dt| <= pi (QuatToVel.NeverTurnsMoreThanHalfATurn).
 double to_vel_at_most_half_turn(const double* in, const double* got, Numbers& e, double& scale) {
@@ -625,40 +622,31 @@ double to_vel_at_most_half_turn(const double* in, const double* got, Numbers& e,
 
 // quat_to_vel(identity, dt) = 0 (QuatToVel.IdentityIsExactlyZero; the ABI
 // does not promise bit for bit).
-void to_vel_identity_zero(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                          Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put(in, Quaternion{1, 0, 0, 0});
-        in.push_back(batch.at(i)[4]);
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        e = {0, 0, 0};
-        return max_diff(got, e.data(), 3);
-      },
-      1.0);
-}
+const Law to_vel_identity_zero = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      put(in, Quaternion{1, 0, 0, 0});
+      in.push_back(s.x[4]);
+    },
+    [](const LawSample&, const double* got, Numbers& e, double&) {
+      e = {0, 0, 0};
+      return max_diff(got, e.data(), 3);
+    },
+    1.0);
 
 // sub_quat(qb exp(r), qb) = r, the product and exp ours (SubQuat.InvertsExpOnTheRight).
-void sub_quat_inverts_exp(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                          Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto r = [&](int i) { return rotation_vector(o, "sub_quat.inverts_exp", i); };
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        const Quaternion qb = quat_of(batch.at(i) + 4);
-        put(in, reference::hamilton(qb, exp_of(r(i))));
-        put(in, qb);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = std::numbers::pi;
-        return expect_equal(r(i), got, e);
-      },
-      kThreeRoundings);
-}
+const Law sub_quat_inverts_exp = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      const Quaternion qb = quat_of(s.x + 4);
+      put(in, reference::hamilton(qb, exp_of(rotation_vector(s, "sub_quat.inverts_exp"))));
+      put(in, qb);
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = std::numbers::pi;
+      return expect_equal(rotation_vector(s, "sub_quat.inverts_exp"), got, e);
+    },
+    kThreeRoundings);
 
 // q . dq = 0 (DerivQuat.IsTangentToTheUnitSphere) and |dq| = |w| / 2
 // (DerivQuat.NormIsHalfTheAngularSpeed).
@@ -675,45 +663,35 @@ double deriv_half_speed(const double* in, const double* got, Numbers& e, double&
 }
 
 // d(a, -b) = d(a, b) (AngularDistance.SameForAntipodes).
-void distance_same_for_antipodes(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                                 Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 8);
-        put_raw(in, batch.at(i), 4);
-        put(in, reference::negated(quat_of(batch.at(i) + 4)));
-      },
-      [&](int, const double* got, Numbers& e, double& scale) {
-        e = {got[0]};
-        scale = std::numbers::pi;
-        return std::fabs(got[1] - got[0]);
-      },
-      1.0);
-}
+const Law distance_same_for_antipodes = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 8);
+      put_raw(in, s.x, 4);
+      put(in, reference::negated(quat_of(s.x + 4)));
+    },
+    [](const LawSample&, const double* got, Numbers& e, double& scale) {
+      e = {got[0]};
+      scale = std::numbers::pi;
+      return std::fabs(got[1] - got[0]);
+    },
+    1.0);
 
 // d(c a, c b) = d(a, b), c a and c b ours (AngularDistance.InvariantUnderCommonRotation).
-void distance_invariant(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                        Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto c = [&](int i) {
-    return law_sampler(o, "angular_distance.invariant", i).uniform_rotation();
-  };
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 8);
-        put(in, reference::hamilton(c(i), quat_of(batch.at(i))));
-        put(in, reference::hamilton(c(i), quat_of(batch.at(i) + 4)));
-      },
-      [&](int, const double* got, Numbers& e, double& scale) {
-        e = {got[0]};
-        scale = std::numbers::pi;
-        return std::fabs(got[1] - got[0]);
-      },
-      kThreeRoundings);
-}
+const Law distance_invariant = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      const Quaternion c = law_sampler(s, "angular_distance.invariant").uniform_rotation();
+      put_raw(in, s.x, 8);
+      put(in, reference::hamilton(c, quat_of(s.x)));
+      put(in, reference::hamilton(c, quat_of(s.x + 4)));
+    },
+    [](const LawSample&, const double* got, Numbers& e, double& scale) {
+      e = {got[0]};
+      scale = std::numbers::pi;
+      return std::fabs(got[1] - got[0]);
+    },
+    kThreeRoundings);
 
 // f^-1 . f = identity, the composition ours (Frame.InverseComposeIsIdentity).
 double inverse_undoes_on_the_left(const double* in, const double* got, Numbers& e, double& scale) {
@@ -756,89 +734,69 @@ void inverse_reverses_compose(Implementation& impl, const RunOptions& o, const F
 }
 
 // (a b) p = a (b p), transforming ours (Frame.ComposeActsInOrder).
-void compose_acts_in_order(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                           Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto p = [&](int i) { return law_sampler(o, "frame_compose.acts_in_order", i).vector(); };
-  derived_law(
-      impl, judge, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 14); },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        const double* in = batch.at(i);
-        const Vec3 nested =
-            moved(vec_of(in), quat_of(in + 3), moved(vec_of(in + 7), quat_of(in + 10), p(i)));
-        const Vec3 direct = moved(vec_of(got), quat_of(got + 3), p(i));
-        e = {nested.x, nested.y, nested.z};
-        scale = std::max({1.0, max_abs_of(in, 3), max_abs_of(in + 7, 3), reference::max_abs(p(i))});
-        return reference::max_abs_diff(direct, nested);
-      },
-      kThreeRoundings);
-}
+const Law compose_acts_in_order = derived(
+    1, [](const LawSample& s, Numbers& in) { put_raw(in, s.x, 14); },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      const double* in = s.x;
+      const Vec3 p = law_sampler(s, "frame_compose.acts_in_order").vector();
+      const Vec3 nested =
+          moved(vec_of(in), quat_of(in + 3), moved(vec_of(in + 7), quat_of(in + 10), p));
+      const Vec3 direct = moved(vec_of(got), quat_of(got + 3), p);
+      e = {nested.x, nested.y, nested.z};
+      scale = std::max({1.0, max_abs_of(in, 3), max_abs_of(in + 7, 3), reference::max_abs(p)});
+      return reference::max_abs_diff(direct, nested);
+    },
+    kThreeRoundings);
 
 // The rotation of a b is that of b a for two yaws (Frame.YawCompositionsShareTheirRotation).
-void compose_yaws_share_rotation(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                                 Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  const auto yaw = [&](int i, int k) {
-    return reference::turn(Vec3{0, 0, 1}, batch.at(i)[3 + 7 * k] * std::numbers::pi);
-  };
-  derived_law(
-      impl, judge, f, batch, 2,
-      [&](int i, Numbers& in) {
-        put_raw(in, batch.at(i), 3);
-        put(in, yaw(i, 0));
-        put_raw(in, batch.at(i) + 7, 3);
-        put(in, yaw(i, 1));
-        put_raw(in, batch.at(i) + 7, 3);
-        put(in, yaw(i, 1));
-        put_raw(in, batch.at(i), 3);
-        put(in, yaw(i, 0));
-      },
-      [&](int, const double* got, Numbers& e, double&) {
-        fill(e, got + 10, 4);
-        return reference::rotation_diff(quat_of(got + 3), quat_of(got + 10));
-      },
-      kTwoRoundings);
+// A yaw from frame k of a frame_compose sample: its rotation's x, times pi.
+Quaternion yaw_of(const double* x, int k) {
+  return reference::turn(Vec3{0, 0, 1}, x[3 + 7 * k] * std::numbers::pi);
 }
+const Law compose_yaws_share_rotation = derived(
+    2,
+    [](const LawSample& s, Numbers& in) {
+      put_raw(in, s.x, 3);
+      put(in, yaw_of(s.x, 0));
+      put_raw(in, s.x + 7, 3);
+      put(in, yaw_of(s.x, 1));
+      put_raw(in, s.x + 7, 3);
+      put(in, yaw_of(s.x, 1));
+      put_raw(in, s.x, 3);
+      put(in, yaw_of(s.x, 0));
+    },
+    [](const LawSample&, const double* got, Numbers& e, double&) {
+      fill(e, got + 10, 4);
+      return reference::rotation_diff(quat_of(got + 3), quat_of(got + 10));
+    },
+    kTwoRoundings);
 
 // T(f^-1, T(f, p)) = p, f^-1 ours (Frame.TransformPointRoundTrips).
-void transform_point_round_trips(Implementation& impl, const RunOptions& o, const FunctionSpec& f,
-                                 Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  bool ok = false;
-  const Numbers once = derived_call(
-      impl, f, batch, 1, [&](int i, Numbers& in) { put_raw(in, batch.at(i), 10); }, judge, ok);
-  if (!ok) return;
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        put_inverse_frame(in, vec_of(batch.at(i)), quat_of(batch.at(i) + 3));
-        put_raw(in, once.data() + 3 * i, 3);
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = std::max(max_abs_of(batch.at(i), 3), max_abs_of(batch.at(i) + 7, 3));
-        return expect_equal(Shape::kVec3, batch.at(i) + 7, got, e);
-      },
-      kThreeRoundings);
-}
+const Law transform_point_round_trips = fed_back(
+    [](const LawSample& s, Numbers& in) {
+      put_inverse_frame(in, vec_of(s.x), quat_of(s.x + 3));
+      put_raw(in, s.first, 3);
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = std::max(max_abs_of(s.x, 3), max_abs_of(s.x + 7, 3));
+      return expect_equal(Shape::kVec3, s.x + 7, got, e);
+    },
+    kThreeRoundings);
 
 // T^-1(f, T(f, p)) = p, T ours (Frame.InverseTransformPointMatchesInverse, on
 // points of b, so it does not repeat the comparison).
-void inverse_point_undoes_transform(Implementation& impl, const RunOptions& o,
-                                    const FunctionSpec& f, Judge& judge) {
-  const Batch batch = make_batch(f, o);
-  derived_law(
-      impl, judge, f, batch, 1,
-      [&](int i, Numbers& in) {
-        const double* x = batch.at(i);
-        put_raw(in, x, 7);
-        put(in, moved(vec_of(x), quat_of(x + 3), vec_of(x + 7)));
-      },
-      [&](int i, const double* got, Numbers& e, double& scale) {
-        scale = std::max(max_abs_of(batch.at(i), 3), max_abs_of(batch.at(i) + 7, 3));
-        return expect_equal(Shape::kVec3, batch.at(i) + 7, got, e);
-      },
-      kThreeRoundings);
-}
+const Law inverse_point_undoes_transform = derived(
+    1,
+    [](const LawSample& s, Numbers& in) {
+      const double* x = s.x;
+      put_raw(in, x, 7);
+      put(in, moved(vec_of(x), quat_of(x + 3), vec_of(x + 7)));
+    },
+    [](const LawSample& s, const double* got, Numbers& e, double& scale) {
+      scale = std::max(max_abs_of(s.x, 3), max_abs_of(s.x + 7, 3));
+      return expect_equal(Shape::kVec3, s.x + 7, got, e);
+    },
+    kThreeRoundings);
 
 }  // namespace
 
