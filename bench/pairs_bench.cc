@@ -136,8 +136,11 @@ void BM_EigenToRotationMatrixTimesVec(benchmark::State& state) {
 }
 BENCHMARK(BM_EigenToRotationMatrixTimesVec)->Apply(stream_lengths);
 
-// --- our batch API, struct of arrays (the fast layout) and arrays of structs ----------
-void BM_RotatePairsSoa(benchmark::State& state) {
+// --- struct of arrays (the fast layout): our batch API and the plain loop ------------
+
+// pass(q, v, out): one pass over the first n pairs as structs of arrays.
+template <class Pass>
+void soa_pairs(benchmark::State& state, Pass pass) {
   const std::size_t n = items_of(state);
   const QuaternionArrays q =
       QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
@@ -146,10 +149,17 @@ void BM_RotatePairsSoa(benchmark::State& state) {
   const QuaternionArraysConstView q_view = q.view();
   const Vec3ArraysConstView v_view = v.view();
   const Vec3ArraysView out_view = out.view();
-  timed_passes(state, out_view.x.data(), [&] { rotate_pairs(q_view, v_view, out_view); });
+  timed_passes(state, out_view.x.data(), [&] { pass(q_view, v_view, out_view); });
+}
+
+// Our batch API.
+void BM_RotatePairsSoa(benchmark::State& state) {
+  soa_pairs(state, [](const QuaternionArraysConstView& q, const Vec3ArraysConstView& v,
+                      const Vec3ArraysView& out) { rotate_pairs(q, v, out); });
 }
 BENCHMARK(BM_RotatePairsSoa)->Apply(stream_lengths);
 
+// The same, arrays of Quaternion and Vec3.
 void BM_RotatePairsAos(benchmark::State& state) {
   const std::size_t n = items_of(state);
   const std::span<const Quaternion> q(inputs().rotations.data(), n);
@@ -159,21 +169,14 @@ void BM_RotatePairsAos(benchmark::State& state) {
 }
 BENCHMARK(BM_RotatePairsAos)->Apply(stream_lengths);
 
-// --- the reference: the same arithmetic inline, no call, no checks -------------------
-// (kNative: the same loop compiled with -march=native, plain_native.cc, in every build.)
+// The reference: the same arithmetic inline, no call, no checks (kNative: the
+// same loop compiled with -march=native, plain_native.cc, in every build).
 template <int kBuild>
 void plain_pairs(benchmark::State& state) {
-  const std::size_t n = items_of(state);
-  const QuaternionArrays q =
-      QuaternionArrays::from_quaternions(std::span<const Quaternion>(inputs().rotations.data(), n));
-  const Vec3Arrays v = vectors_soa(n);
-  Vec3Arrays out(n);
-  const auto qv = q.view();
-  const auto vv = v.view();
-  const auto ov = out.view();
-  timed_passes(state, ov.x.data(), [&] {
-    plain_pairs_loop<kBuild>(n, qv.w.data(), qv.x.data(), qv.y.data(), qv.z.data(), vv.x.data(),
-                             vv.y.data(), vv.z.data(), ov.x.data(), ov.y.data(), ov.z.data());
+  soa_pairs(state, [](const QuaternionArraysConstView& q, const Vec3ArraysConstView& v,
+                      const Vec3ArraysView& o) {
+    plain_pairs_loop<kBuild>(q.w.size(), q.w.data(), q.x.data(), q.y.data(), q.z.data(), v.x.data(),
+                             v.y.data(), v.z.data(), o.x.data(), o.y.data(), o.z.data());
   });
 }
 

@@ -150,26 +150,28 @@ TEST(Output, OutInsideProcIsRefused) {
   EXPECT_TRUE(tree(scratch.path()).empty());
 }
 
+// A smoke run into `out` where output `blocked` is a directory and `other`
+// an old file holding `old`: refused naming `blocked`, `other` kept as it was.
+void expect_directory_refused(const fs::path& dir, const fs::path& out, const std::string& blocked,
+                              const std::string& other, const std::string& old) {
+  fs::create_directories(out / blocked);
+  write(out / other, old);
+  const Completed done = run_command(kDemo, {"--smoke", "--out", out.string()}, dir);
+  expect_refused(done, blocked + "' exists and is not a regular file");
+  EXPECT_EQ(read_file(out / other), old);
+  EXPECT_EQ(tree(out), (std::set<std::string>{"metrics.json", "transforms.svg"}));
+}
+
 TEST(Output, MetricsThatIsADirectoryIsRefusedAndNothingReplaced) {
   ScratchDirectory scratch;
-  const fs::path out = scratch.path() / "out";
-  fs::create_directories(out / "metrics.json");
-  write(out / "transforms.svg", kOldSvg);
-  const Completed done = run_command(kDemo, {"--smoke", "--out", out.string()}, scratch.path());
-  expect_refused(done, "metrics.json' exists and is not a regular file");
-  EXPECT_EQ(read_file(out / "transforms.svg"), kOldSvg);
-  EXPECT_EQ(tree(out), (std::set<std::string>{"metrics.json", "transforms.svg"}));
+  expect_directory_refused(scratch.path(), scratch.path() / "out", "metrics.json", "transforms.svg",
+                           kOldSvg);
 }
 
 TEST(Output, SvgThatIsADirectoryIsRefusedAndMetricsNotReplaced) {
   ScratchDirectory scratch;
   const fs::path out = scratch.path() / "out";
-  fs::create_directories(out / "transforms.svg");
-  write(out / "metrics.json", kOldMetrics);
-  const Completed done = run_command(kDemo, {"--smoke", "--out", out.string()}, scratch.path());
-  expect_refused(done, "transforms.svg' exists and is not a regular file");
-  EXPECT_EQ(read_file(out / "metrics.json"), kOldMetrics);
-  EXPECT_EQ(tree(out), (std::set<std::string>{"metrics.json", "transforms.svg"}));
+  expect_directory_refused(scratch.path(), out, "transforms.svg", "metrics.json", kOldMetrics);
   // Without the picture the directory named transforms.svg is not in the way.
   const Completed no_svg =
       run_command(kDemo, {"--smoke", "--no-svg", "--out", out.string()}, scratch.path());
