@@ -181,19 +181,23 @@ TEST(Output, SvgThatIsADirectoryIsRefusedAndMetricsNotReplaced) {
 
 // --- C4: stdout errors -------------------------------------------------------
 
-TEST(Output, StdoutFullExitsTwoAndPutsTheOldOutputsBack) {
-  ScratchDirectory scratch;
-  const fs::path out = scratch.path() / "out";
+// A smoke run into `dir`/out (old outputs planted) with stdout `how`: exit 2,
+// `what` on stderr, the old outputs still there.
+void expect_stdout_failure(const fs::path& dir, Stdout how, const std::string& what) {
+  const fs::path out = dir / "out";
   plant_old_outputs(out);
   RunOptions options;
-  options.stdout_to = Stdout::kDevFull;
-  const Completed done =
-      run_command(kDemo, {"--smoke", "--out", out.string()}, scratch.path(), options);
+  options.stdout_to = how;
+  const Completed done = run_command(kDemo, {"--smoke", "--out", out.string()}, dir, options);
   EXPECT_EQ(done.status, 2) << done.err;
-  EXPECT_NE(done.err.find("cannot write the report to stdout: No space left on device"),
-            std::string::npos)
-      << done.err;
+  EXPECT_NE(done.err.find(what), std::string::npos) << done.err;
   expect_old_outputs_intact(out);
+}
+
+TEST(Output, StdoutFullExitsTwoAndPutsTheOldOutputsBack) {
+  ScratchDirectory scratch;
+  expect_stdout_failure(scratch.path(), Stdout::kDevFull,
+                        "cannot write the report to stdout: No space left on device");
 }
 
 TEST(Output, StdoutFullOnANewOutLeavesNoDirectory) {
@@ -209,15 +213,7 @@ TEST(Output, StdoutFullOnANewOutLeavesNoDirectory) {
 
 TEST(Output, ClosedStdoutExitsTwoBeforeWritingAnything) {
   ScratchDirectory scratch;
-  const fs::path out = scratch.path() / "out";
-  plant_old_outputs(out);
-  RunOptions options;
-  options.stdout_to = Stdout::kClosed;
-  const Completed done =
-      run_command(kDemo, {"--smoke", "--out", out.string()}, scratch.path(), options);
-  EXPECT_EQ(done.status, 2) << done.err;
-  EXPECT_NE(done.err.find("stdout is closed"), std::string::npos) << done.err;
-  expect_old_outputs_intact(out);
+  expect_stdout_failure(scratch.path(), Stdout::kClosed, "stdout is closed");
 }
 
 // --- C2: concurrent runs creating the same new --out -------------------------
