@@ -14,7 +14,7 @@ inline rc::Gen<Fraction> fractions() {
   const auto draw = [](Bits& bits) {
     constexpr std::array<double, 7> kSpecial = {0.0,         1.0,     0.5,          1e-12,
                                                 1.0 - 1e-12, 0x1p-53, 1.0 - 0x1p-53};
-    return bits.below(100) < 30 ? bits.element(kSpecial) : bits.unit();
+    return bits.special_or(30, kSpecial, [](Bits& b) { return b.unit(); });
   };
   return rc::gen::map(doubles_in(draw, 0.0, 1.0), [](double t) { return Fraction{t}; });
 }

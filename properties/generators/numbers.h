@@ -69,6 +69,13 @@ class Bits {
     return items[below(N)];
   }
 
+  /// With `percent` in 100 one of `special` (evenly), else `usual(*this)`:
+  /// the hard cases a generator mixes into its usual draw.
+  template <class T, std::size_t N, class Usual>
+  T special_or(std::size_t percent, const std::array<T, N>& special, Usual usual) {
+    return below(100) < percent ? element(special) : usual(*this);
+  }
+
  private:
   rc::Random random_;
 };

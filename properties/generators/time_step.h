@@ -13,7 +13,7 @@ struct TimeStep {
 inline rc::Gen<TimeStep> time_steps() {
   const auto draw = [](Bits& bits) {
     constexpr std::array<double, 5> kSpecial = {1.0, 0.002, 0.01, 0.001, 1e-4};
-    return bits.below(100) < 25 ? bits.element(kSpecial) : bits.log_uniform(-4.0, 0.0);
+    return bits.special_or(25, kSpecial, [](Bits& b) { return b.log_uniform(-4.0, 0.0); });
   };
   return rc::gen::map(doubles_in(draw, 1e-4, 1.0), [](double dt) { return TimeStep{dt}; });
 }

@@ -50,8 +50,7 @@ inline std::vector<Yaw> plainer_yaws(const Yaw& yaw) {
 inline Yaw draw_yaw(Bits& bits) {
   constexpr std::array<double, 11> kSpecial = {0.0,   90.0, -90.0, 180.0,        -180.0,      45.0,
                                                360.0, 1e-6, -1e-6, 180.0 - 1e-7, 180.0 + 1e-7};
-  if (bits.below(100) < 30) return {bits.element(kSpecial)};
-  return {bits.uniform(-360.0, 360.0)};
+  return {bits.special_or(30, kSpecial, [](Bits& b) { return b.uniform(-360.0, 360.0); })};
 }
 
 inline rc::Gen<Yaw> yaws() { return drawn_and_shrunk<Yaw>(draw_yaw, plainer_yaws); }
