@@ -23,8 +23,8 @@ namespace transforms::properties {
 namespace {
 
 /// The rotation of a o a^-1 (or a^-1 o a) against the identity, up to sign:
-/// q q* has w = |q|^2 = 1 to ~4 eps and a vector part that cancels exactly.
-constexpr double kFrameRotationTol = 4 * kEps;
+/// q q* has w = |q|^2 = 1 to 2 (|q| - 1) and a vector part that cancels exactly.
+constexpr double kFrameRotationTol = 2 * kUnitInputErr;
 
 /// Translations and points, relative to the sum of the lengths involved: each
 /// rotate-and-add is ~4 eps of its operand's length (rotate_vector_fast's

@@ -1,8 +1,9 @@
 // Laws of the quaternion unit (quaternion.h): the Hamilton product, the
 // conjugate, normalization and its checked twin, the canonical sign.
 //
-// Generated rotations are unit to within ~2 eps (they are built with sqrt,
-// sin and cos, or are exact); every tolerance below starts from that.
+// Generated rotations are unit to within kUnitInputErr (harness/laws.h, with
+// the Hamilton product's and the sandwich's errors); every tolerance below
+// starts from that.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -21,18 +22,16 @@ namespace {
 /// eps more: ~6 eps in all. A wrong sign in any one term moves it by O(1).
 constexpr double kProductNormTol = 6 * kEps;
 
-/// q q* against the identity: w = |q|^2 is 1 to 2 (|q| - 1) + 1 eps ~ 5 eps; the
-/// vector part cancels exactly (w x - x w, y z - z y).
-constexpr double kInverseTol = 5 * kEps;
+/// q q* against the identity: w = |q|^2 is 1 to 2 (|q| - 1) and the sum's
+/// rounding, ~1 eps; the vector part cancels exactly (w x - x w, y z - z y).
+constexpr double kInverseTol = 2 * kUnitInputErr + kEps;
 
-/// q* (q v q*) q against v, relative to |v|: two sandwiches, each ~6 eps of
-/// |v| (two Hamilton products of four-term sums), each scaled by |q|^2.
-constexpr double kConjugateRoundTripTol = 12 * kEps;
+/// q* (q v q*) q against v, relative to |v|: two sandwiches, each scaled by
+/// |q|^2.
+constexpr double kConjugateRoundTripTol = 2 * kSandwichErr;
 
-/// (a b) c against a (b c), component-wise: each side is two products, each
-/// product a four-term sum with terms totalling at most 1, ~1.5 eps per
-/// product: ~6 eps between the two sides.
-constexpr double kAssociativeTol = 6 * kEps;
+/// (a b) c against a (b c), component-wise: each side is two products.
+constexpr double kAssociativeTol = 4 * kProductErr;
 
 /// normalize(normalize(q)) against normalize(q): the second pass divides a
 /// quaternion of norm 1 +- 2.5 eps by its norm (itself ~1.5 eps off),

@@ -32,9 +32,8 @@ constexpr double kDeterminantTol = 16 * kEps;
 constexpr double kMultiplicativeTol = 12 * kEps;
 
 /// Rotated vectors against each other (or against v after a round trip),
-/// relative to |v|: the sandwich is two Hamilton products (~6 eps of |v|),
-/// the fast form and the matrix product ~4 eps of |v| each, and |q|^2 - 1
-/// scales the result by ~4 eps.
+/// relative to |v|: the sandwich kSandwichErr, the fast form and the matrix
+/// product ~4 eps of |v| each, and |q|^2 - 1 scales the result by ~4 eps.
 constexpr double kRotatedVectorTol = 16 * kEps;
 
 /// rotate_by_matrix(R, v) against R v in our arithmetic, relative to |v|:

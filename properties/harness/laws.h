@@ -24,6 +24,19 @@ namespace transforms::properties {
 /// it, times the size of the numbers involved where that is the honest bound.
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 
+/// The generators' unit quaternions are unit to within ~2 eps: each is built
+/// with sqrt, sin and cos, or is exact (generators/unit_quaternion.h). The
+/// rotation tolerances start from that; |q|^2 is then 1 to 2 kUnitInputErr.
+inline constexpr double kUnitInputErr = 2 * kEps;
+
+/// A Hamilton product of two unit quaternions, per component: a four-term sum
+/// whose terms total at most 1 in magnitude (Cauchy-Schwarz), ~1.5 eps.
+inline constexpr double kProductErr = 1.5 * kEps;
+
+/// A sandwich q v q*, relative to |v|: two Hamilton products of four-term
+/// sums, ~6 eps of |v|.
+inline constexpr double kSandwichErr = 6 * kEps;
+
 /// For laws that hold bit for bit, with the reason given where each is used.
 inline constexpr double kExact = 0.0;
 
