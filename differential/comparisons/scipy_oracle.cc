@@ -25,6 +25,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -192,6 +193,24 @@ Frame frame_of(const json& v, std::size_t first) {
                vec3(v, first + 4));
 }
 
+/// Frames a (in[0..6]) and b (in[7..13]) of a case, recorded in the sample as
+/// (qa, va) and (qb, vb).
+std::pair<Frame, Frame> frame_pair(const json& in, Sample& sample) {
+  const Frame a = frame_of(in, 0), b = frame_of(in, 7);
+  sample.qa = a.rotation();
+  sample.va = a.translation();
+  sample.qb = b.rotation();
+  sample.vb = b.translation();
+  return {a, b};
+}
+
+/// nearest_rotation_quat of the case's matrix against the oracle's [x, y, z, w].
+void observe_nearest_rotation(const json& c, Observation& o) {
+  for (std::size_t i = 0; i < 9; ++i) o.sample.m.m[i] = c.at("in").at(i);
+  o.ours = wxyz(nearest_rotation_quat(o.sample.m));
+  o.oracle = wxyz(xyzw(c.at("out")));
+}
+
 /// ours as [w, x, y, z, t]; the oracle's [x, y, z, w, t] as [w, x, y, z, t];
 /// ours' quaternion sign matched to the oracle's.
 void observe_frames(const Frame& ours, const json& out, Observation& o) {
@@ -296,9 +315,7 @@ std::vector<SetSpec> other_specs() {
                       "kMarkleyNoiseGain * |noise| allowed",
               .observe =
                   [](const json& c, const std::string&, Observation& o) {
-                    for (std::size_t i = 0; i < 9; ++i) o.sample.m.m[i] = c.at("in").at(i);
-                    o.ours = wxyz(nearest_rotation_quat(o.sample.m));
-                    o.oracle = wxyz(xyzw(c.at("out")));
+                    observe_nearest_rotation(c, o);
                     o.allowance = kMarkleyNoiseGain * c.at("noise").get<double>();
                   }},
       SetSpec{.set = "numpy_svd_nearest_rotation",
@@ -309,12 +326,8 @@ std::vector<SetSpec> other_specs() {
               .up_to_sign = true,
               .note = "the tight check of the nearest rotation: LAPACK's SVD against our "
                       "eigenvector",
-              .observe =
-                  [](const json& c, const std::string&, Observation& o) {
-                    for (std::size_t i = 0; i < 9; ++i) o.sample.m.m[i] = c.at("in").at(i);
-                    o.ours = wxyz(nearest_rotation_quat(o.sample.m));
-                    o.oracle = wxyz(xyzw(c.at("out")));
-                  }},
+              .observe = [](const json& c, const std::string&,
+                            Observation& o) { observe_nearest_rotation(c, o); }},
       SetSpec{.set = "scipy_mean",
               .ours = "quat_mean(q, weights)",
               .oracle = "Rotation.from_quat(q).mean(weights).as_quat()",
@@ -383,13 +396,8 @@ std::vector<SetSpec> other_specs() {
               .note = "relative rotations up to pi - 2e-3",
               .observe =
                   [](const json& c, const std::string&, Observation& o) {
-                    const json& in = c.at("in");
-                    const Frame a = frame_of(in, 0), b = frame_of(in, 7);
-                    o.sample.qa = a.rotation();
-                    o.sample.va = a.translation();
-                    o.sample.qb = b.rotation();
-                    o.sample.vb = b.translation();
-                    o.sample.s = in[14].get<double>();
+                    const auto [a, b] = frame_pair(c.at("in"), o.sample);
+                    o.sample.s = c.at("in")[14].get<double>();
                     observe_frames(interpolate(a, b, o.sample.s), c.at("out"), o);
                   }},
       SetSpec{.set = "numpy_solve_between",
@@ -403,12 +411,7 @@ std::vector<SetSpec> other_specs() {
               .bound = kDifferentFormulaBound,
               .observe =
                   [](const json& c, const std::string&, Observation& o) {
-                    const json& in = c.at("in");
-                    const Frame a = frame_of(in, 0), b = frame_of(in, 7);
-                    o.sample.qa = a.rotation();
-                    o.sample.va = a.translation();
-                    o.sample.qb = b.rotation();
-                    o.sample.vb = b.translation();
+                    const auto [a, b] = frame_pair(c.at("in"), o.sample);
                     observe_frames(a.between(b), c.at("out"), o);
                   }},
       SetSpec{.set = "scipy_slerp",
