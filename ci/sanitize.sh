@@ -8,12 +8,17 @@
 # with ci/fuzz.sh). The hand-written mutation label is left out (it tests the
 # tests, in Release); the bench label only proves the benchmarks run.
 #
-# The mutation suite's Debug + ASan/UBSan pass: the generated mutants of the
-# CI sample that only this build can kill (Debug-only code, out-of-bounds
-# mutants, and the batch code, whose bounds a Release run does not watch) are
-# built here and must each be killed by the unit suites (death tests, ASan).
-# Opt-in for now (TRANSFORMS_SANITIZE_MUTANTS=1): it was not yet run end to
-# end in a fresh root, so .ci/run does not depend on it.
+# The mutation suite's Debug + ASan/UBSan pass: every generated mutant that
+# only this build can kill (Debug-only code: a death test must fail; an out-of-
+# bounds mutant: ASan must report), all of them, not only the CI sample's, and
+# the sample's batch mutants (the batch code's bounds, which a Release run does
+# not watch), built here and each run against the unit suites; the driver fails
+# if one survives, or is killed other than its catalog entry's must_fail says.
+# libstdc++'s bounds assertions are on too (_GLIBCXX_ASSERTIONS): an index past
+# a std::span or std::array aborts, naming it, where ASan sees nothing because
+# the bytes beyond belong to another live object (two generated mutants are
+# killed only so). Only what the five labels run and the mutants are built
+# (ci/build.sh with TRANSFORMS_BUILD_LABELS), not every target.
 #
 # Then the demo's --smoke metrics.json of this build must be byte-identical to
 # the GCC Release build's ($TRANSFORMS_BUILD_DIR, default build/release, as
@@ -25,27 +30,26 @@ gcc_dir="${TRANSFORMS_BUILD_DIR:-$root/build/release}"
 jobs="${TRANSFORMS_JOBS:-$(nproc)}"
 
 clang_prepare strict_string_checks=1
-mutant_args=()
-if [ "${TRANSFORMS_SANITIZE_MUTANTS:-0}" = 1 ]; then
+labels='^(unit|property|differential|demo|bench)$'
 debug_mutants="$(python3 -c '
 import json, sys
 c = json.load(open(sys.argv[1]))
 sample = set(c["ci_sample"])
-print(";".join(e["id"] for e in c["mutants"] if e["id"] in sample and
-               (e.get("debug_only") or e.get("needs_sanitizer") or
-                e["file"].startswith("lib/src/batch"))))' \
+print(";".join(e["id"] for e in c["mutants"] if e.get("debug_only") or e.get("needs_sanitizer") or
+               (e["id"] in sample and e["file"].startswith("lib/src/batch"))))' \
   "$root/mutants/catalog/generated.json")"
 # (The later -D wins: the mutants are built here, those only.)
-mutant_args=(-DTRANSFORMS_BUILD_MUTANTS=ON -DTRANSFORMS_MUTATION_GENERATED_IDS="$debug_mutants")
-fi
-bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" "${mutant_args[@]}"
-ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L '^(unit|property|differential|demo|bench)$'
-
-if [ "${TRANSFORMS_SANITIZE_MUTANTS:-0}" = 1 ]; then
-  cmake --build "$build_dir" --target transforms_mutation_generated_all --parallel "$jobs"
+TRANSFORMS_BUILD_LABELS="$labels" TRANSFORMS_BUILD_TARGETS="transforms_mutation_generated_unit transforms_demo" \
+  bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" \
+  -DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS \
+  -DTRANSFORMS_BUILD_MUTANTS=ON -DTRANSFORMS_MUTATION_GENERATED_IDS="$debug_mutants"
+ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L "$labels"
+# (Leak checks off here: each of the death tests' children would run one at
+# exit, 12 s against 4 s for unit_debug_abort_test alone; the library holds no
+# owning pointer a mutant could leak, and the ctest run above checks leaks.)
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
   "$build_dir/mutants/mutation_driver" --manifest "$build_dir/mutants/manifest-generated.json" \
-    --jobs "$jobs" --suites 'unit_*' --output-dir "$build_dir/mutants/results-debug"
-fi
+  --jobs "$jobs" --suites 'unit_*' --output-dir "$build_dir/mutants/results-debug"
 
 if [ -f "$gcc_dir/build.ninja" ]; then
   cmake --build "$gcc_dir" --target transforms_demo >/dev/null

@@ -23,8 +23,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/catalog.cmake)
 # each in well under half the time of the default linker. Only the mutant
 # executables use it; the shipped library and the suites are untouched.
 include(CheckLinkerFlag)
+# (Not under the sanitizers: gold warns about every ASan-local symbol of a
+# shared mutant, thousands of lines, and that build links only a few dozen.)
 check_linker_flag(CXX "-fuse-ld=gold" TRANSFORMS_LINKER_HAS_GOLD)
-if(TRANSFORMS_LINKER_HAS_GOLD)
+if(TRANSFORMS_LINKER_HAS_GOLD AND NOT TRANSFORMS_SANITIZE)
   set(TRANSFORMS_MUTANT_LINK_OPTIONS -fuse-ld=gold)
 endif()
 transforms_add_mutation_test(mutation_signature_test signature_test.cc
@@ -206,10 +208,15 @@ endforeach()
 list(JOIN suite_objects "," suite_objects)
 set(shared_suite_objects)
 set(shared_suite_targets transforms_mutable_baseline)
+set(shared_unit_targets transforms_mutable_baseline)
 foreach(suite IN LISTS suites)
   _mutation_suite_json(object ${suite} ${shared_dir})
   list(APPEND shared_suite_objects "${object}")
   list(APPEND shared_suite_targets ${suite}__shared)
+  get_target_property(label ${suite} TRANSFORMS_SUITE_LABEL)
+  if(label STREQUAL "unit")
+    list(APPEND shared_unit_targets ${suite}__shared)
+  endif()
 endforeach()
 list(JOIN shared_suite_objects "," shared_suite_objects)
 
@@ -340,6 +347,27 @@ set_tests_properties(mutation_driver_selftest PROPERTIES LABELS mutation
 add_custom_target(transforms_mutation_generated_all)
 add_dependencies(transforms_mutation_generated_all mutation_driver ${shared_suite_targets}
   ${generated_mutant_targets})
+# ... and what a run with --suites 'unit_*' needs (ci/sanitize.sh's Debug +
+# ASan pass): the unit suites' twins only.
+set(generated_unit_targets mutation_driver ${shared_unit_targets})
+foreach(id IN LISTS generated_mutants)
+  string(MAKE_C_IDENTIFIER ${id} tag)
+  list(APPEND generated_unit_targets transforms_mutant_${tag})
+  get_target_property(executables transforms_mutant_${tag} TRANSFORMS_MUTANT_EXECUTABLES)
+  foreach(pair IN LISTS executables)
+    string(REPLACE "=" ";" pair "${pair}")
+    list(GET pair 0 base)
+    list(GET pair 1 exe)
+    if(TARGET ${base})
+      get_target_property(label ${base} TRANSFORMS_SUITE_LABEL)
+      if(label STREQUAL "unit")
+        list(APPEND generated_unit_targets ${exe})
+      endif()
+    endif()
+  endforeach()
+endforeach()
+add_custom_target(transforms_mutation_generated_unit)
+add_dependencies(transforms_mutation_generated_unit ${generated_unit_targets})
 add_test(NAME mutation_generated_build
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target transforms_mutation_generated_all
           --parallel ${TRANSFORMS_MUTATION_JOBS})

@@ -362,6 +362,63 @@ def draw_sample(entries, args):
                   rng.sample(pool, k=min(args.sample_headers, len(pool))))
 
 
+def replace_stale(args):
+    """Replaces each stale entry (its find no longer occurs exactly once) by a
+    draw in the same file, of the same operator when the file still has one:
+    sites in an order seeded by --seed and the entry's id, the first that is
+    new to the catalog (and compiles, with --check-build). Every other entry,
+    and the ci_sample, stay as they are, so their measured results stay valid;
+    a full regeneration redraws every file after the first whose sites
+    changed (one random stream)."""
+    catalog = json.loads(Path(args.output).read_text())
+    taken = {(e["file"], e["find"], e["replace"]) for e in catalog["mutants"]}
+    ids = {e["id"] for e in catalog["mutants"]}
+    checker = BuildChecker(args.check_build) if args.check_build else None
+    replaced = []
+    for i, old in enumerate(catalog["mutants"]):
+        rel = old["file"]
+        text = (ROOT / rel).read_text()
+        if text.count(old["find"]) == 1:
+            continue
+        if old["id"] in catalog["ci_sample"]:
+            sys.exit(f"generate.py: stale entry {old['id']} is in the ci_sample: --resample too")
+        candidates = sites(rel, text, code_mask(text))
+        order = list(range(len(candidates)))
+        random.Random(f"{args.seed}:{old['id']}").shuffle(order)
+        order.sort(key=lambda k: candidates[k][3] != old.get("operator"))  # stable: same kind first
+        for index in order:
+            offset, length, repl, kind, description, line = candidates[index]
+            mutated = text[:offset] + repl + text[offset + length:]
+            if mutated == text:
+                continue
+            start, end = unique_context(text, offset, length)
+            find = text[start:end]
+            replace = text[start:offset] + repl + text[offset + length:end]
+            if (rel, find, replace) in taken:
+                continue
+            if checker and not checker.compiles(rel, mutated):
+                continue
+            ident = f"g-{stem_of(rel)}-{line}-{kind}"
+            k = 1
+            while f"{ident}-{k}" in ids:
+                k += 1
+            ident = f"{ident}-{k}"
+            entry = {"id": ident, "file": rel, "find": find, "replace": replace,
+                     "bug": f"{kind}: {description} (line {line})", "operator": kind}
+            mark_debug_only(entry, text)
+            catalog["mutants"][i] = entry
+            ids.add(ident)
+            taken.add((rel, find, replace))
+            replaced.append(f"{old['id']} -> {ident}")
+            break
+        else:
+            sys.exit(f"generate.py: no new site in {rel} to replace stale entry {old['id']}")
+    Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
+    print(f"generate.py: seed {args.seed}: {len(replaced)} stale entries replaced"
+          + "".join(f"\n  {r}" for r in replaced))
+    return 0
+
+
 def stem_of(rel):
     return re.sub(r"[^a-z0-9]+", "-", Path(rel).name.lower()).strip("-")
 
@@ -382,7 +439,12 @@ def main():
     parser.add_argument("--output", default=str(DEFAULT_OUT))
     parser.add_argument("--resample", action="store_true",
                         help="only redraw the existing catalog's ci_sample")
+    parser.add_argument("--replace-stale", action="store_true",
+                        help="only replace the entries whose text an edit of lib/ removed, each "
+                             "by a new draw in the same file (the others, and their results, stay)")
     args = parser.parse_args()
+    if args.replace_stale:
+        return replace_stale(args)
     if args.resample:
         catalog = json.loads(Path(args.output).read_text())
         for entry in catalog["mutants"]:
@@ -468,6 +530,8 @@ def main():
             if old and old.get("needs_sanitizer"):
                 entry["needs_sanitizer"] = True
                 entry["reason"] = old["reason"]
+            if old and old.get("must_fail"):
+                entry["must_fail"] = old["must_fail"]
             entries.append(entry)
             taken += 1
     ci_sample = draw_sample(entries, args)
@@ -478,8 +542,8 @@ def main():
                  f"--header-count {args.header_count} --sample {args.sample} "
                  f"--sample-headers {args.sample_headers}"
                  f"{' --check-build <build>' if checker else ''}` from {total_sites} sites in "
-                 f"{len(files)} files of lib/ (do not edit by hand except expect/reason: they are "
-                 "kept on regeneration). No signatures: the driver reports killed / survived and "
+                 f"{len(files)} files of lib/ (do not edit by hand except expect/reason/must_fail: "
+                 "they are kept on regeneration). No signatures: the driver reports killed / survived and "
                  "which labels and suites killed each (mutants/README.md)."),
         "seed": args.seed,
         "ci_sample": ci_sample,

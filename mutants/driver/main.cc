@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -144,10 +145,16 @@ nlohmann::json run_scene(const std::filesystem::path& exe, const std::filesystem
   return scene;
 }
 
+// The command line as the results file shows it: paths under the working
+// folder relative to it (no machine's absolute paths in a committed file).
 std::string joined_command(int argc, char** argv) {
+  const std::string here = std::filesystem::current_path().string() + "/";
   std::string command;
-  for (int i = 0; i < argc; ++i)
-    command += (i ? " " : "") + std::string(i == 0 ? "mutation_driver" : argv[i]);
+  for (int i = 0; i < argc; ++i) {
+    std::string word = i == 0 ? "mutation_driver" : argv[i];
+    for (std::size_t at; (at = word.find(here)) != std::string::npos;) word.erase(at, here.size());
+    command += (i ? " " : "") + word;
+  }
   return command;
 }
 
@@ -368,6 +375,7 @@ void judge_mutants(Run& run, const std::vector<std::string>& universe) {
   for (MutantReport& r : run.report.mutants) {
     CheckStates states;
     std::vector<std::string> errors, unexplained;
+    std::set<std::string> sanitizer_reports;
     for (const auto& [suite, result] : r.suites) {
       bool died = false;
       for (const TestResult& test : result.tests) {
@@ -377,9 +385,15 @@ void judge_mutants(Run& run, const std::vector<std::string>& universe) {
         errors.push_back(suite + " (" + result.detail + ")");
       if (result.status == SuiteStatus::kCrashed && !died)
         unexplained.push_back(suite + " (" + result.detail + ")");
-      for (const TestResult& test : result.tests) states[suite + "/" + test.name] = test.state;
+      for (const TestResult& test : result.tests) {
+        states[suite + "/" + test.name] = test.state;
+        if (test.state == TestState::kCrashed &&
+            test.message.find(kSanitizerReport) != std::string::npos)
+          sanitizer_reports.insert(suite + "/" + test.name);
+      }
     }
-    r.evaluation = evaluate(r.signature, states, universe, r.scene, errors, unexplained);
+    r.evaluation =
+        evaluate(r.signature, states, universe, r.scene, errors, unexplained, sanitizer_reports);
     std::cout << "  " << r.signature.id << ": " << r.evaluation.outcome << ", "
               << r.evaluation.failed.size() << " failing checks"
               << (r.evaluation.problems.empty() ? ", matches its signature" : ", MISMATCH") << "\n";

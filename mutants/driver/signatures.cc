@@ -77,8 +77,10 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
       s.kind = entry.value("operator", "generated");
       s.debug_only = entry.value("debug_only", false);
       s.needs_sanitizer = entry.value("needs_sanitizer", false);
+      s.reason = entry.value("reason", "");
       if (s.needs_sanitizer)
         s.reason = required_string(entry, "reason", where + " (needs_sanitizer)");
+      s.must_fail = string_list(entry, "must_fail", where);
       s.expect = entry.value("expect", "killed");
       if (s.expect != "killed" && s.expect != "equivalent" && s.expect != "survives")
         throw std::runtime_error(where + ": expect is killed, equivalent or survives");
@@ -136,7 +138,8 @@ SignatureFile load_signatures(const std::filesystem::path& path) {
 Evaluation evaluate(const Signature& signature, const CheckStates& states,
                     const std::vector<std::string>& universe, const nlohmann::json& scene,
                     const std::vector<std::string>& suite_errors,
-                    const std::vector<std::string>& unexplained_crashes) {
+                    const std::vector<std::string>& unexplained_crashes,
+                    const std::set<std::string>& sanitizer_reports) {
   Evaluation e;
   for (const auto& [name, state] : states) {
     if (state == TestState::kFailed) e.failed.push_back(name);
@@ -177,6 +180,22 @@ Evaluation evaluate(const Signature& signature, const CheckStates& states,
       e.problems.push_back("documented as " + signature.expect + " (" + signature.reason +
                            "), but detected -- update the catalog");
     }
+    if (signature.expect != "killed" || !e.detected) return e;
+    // Killed, but for the reason its entry documents? (A Debug-only mutant by
+    // the death test that expects its abort; an out-of-bounds one by ASan.)
+    for (const std::string& pattern : signature.must_fail) {
+      bool in_universe = false, died = false;
+      for (const std::string& name : universe) in_universe = in_universe || matches(pattern, name);
+      for (const auto* list : {&e.failed, &e.crashed, &e.hung})
+        for (const std::string& name : *list) died = died || matches(pattern, name);
+      if (!in_universe)
+        e.problems.push_back("must_fail pattern '" + pattern + "' matches no check");
+      else if (!died)
+        e.problems.push_back("killed, but no check matching its must_fail '" + pattern +
+                             "' failed (" + signature.reason + ")");
+    }
+    if (signature.needs_sanitizer && sanitizer_reports.empty())
+      e.problems.push_back("killed, but by no sanitizer report (" + signature.reason + ")");
     return e;
   }
   const auto state_of = [&states](const std::string& name) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct Signature {
   bool generated = false;
   bool debug_only = false;       // a generated mutant of code compiled only without NDEBUG
   bool needs_sanitizer = false;  // its bug (out of bounds) shows only under ASan/UBSan
+  // A generated entry's must_fail (optional): where its documented reason
+  // says it dies; each pattern must match a check that failed or crashed.
+  // A needs_sanitizer entry must also crash a check with a sanitizer report
+  // (ASan, UBSan or a libstdc++ bounds assertion).
 };
 
 struct SignatureFile {
@@ -72,10 +77,13 @@ struct Evaluation {
 /// output (null if it did not run); `suite_errors` suites that could not be
 /// run or read at all; `unexplained_crashes` suites that crashed although no
 /// test crashes alone (the outcome is then "crashed", and a problem).
+/// `sanitizer_reports`: the checks that crashed with an AddressSanitizer or
+/// UBSan report (read from their logs).
 Evaluation evaluate(const Signature& signature, const CheckStates& states,
                     const std::vector<std::string>& universe, const nlohmann::json& scene,
                     const std::vector<std::string>& suite_errors,
-                    const std::vector<std::string>& unexplained_crashes);
+                    const std::vector<std::string>& unexplained_crashes,
+                    const std::set<std::string>& sanitizer_reports = {});
 
 /// fnmatch(3) without flags: '*' also matches '/'.
 bool matches(const std::string& pattern, const std::string& name);

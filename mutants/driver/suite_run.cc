@@ -123,6 +123,23 @@ Attempt run_once(const SuiteJob& job, const std::string& stem,
   return attempt;
 }
 
+// True if the (possibly truncated) log holds an AddressSanitizer or UBSan
+// report, or a failed libstdc++ bounds assertion (_GLIBCXX_ASSERTIONS: an
+// index past a std::span or std::array, which ASan misses when the memory
+// beyond is another live object).
+bool holds_sanitizer_report(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("ERROR: AddressSanitizer") != std::string::npos ||
+        line.find("runtime error:") != std::string::npos ||
+        (line.find("/c++/") != std::string::npos &&
+         line.find(": Assertion '") != std::string::npos))
+      return true;
+  }
+  return false;
+}
+
 bool ended_normally(const Attempt& attempt) {
   // gtest exits 0 when all passed, 1 when any failed; anything else is not gtest.
   return attempt.process.outcome == ProcessResult::Outcome::kExited &&
@@ -196,6 +213,9 @@ SuiteRun run_suite(const SuiteJob& job) {
     } else {
       result.state = TestState::kCrashed;
       result.message = alone.process.describe();
+      if (holds_sanitizer_report(job.work_dir /
+                                 (job.suite + ".single" + std::to_string(index - 1) + ".err")))
+        result.message += std::string("; ") + kSanitizerReport;
     }
     run.tests.push_back(std::move(result));
   }

@@ -15,6 +15,10 @@ enum class TestState { kPassed, kFailed, kSkipped, kCrashed, kHung };
 
 const char* to_string(TestState state);
 
+/// Appended to a crashed test's message when its log holds a sanitizer report
+/// (ASan, UBSan, or a libstdc++ bounds assertion).
+inline constexpr const char* kSanitizerReport = "sanitizer report";
+
 struct TestResult {
   std::string name;  // "Suite.Test", as --gtest_filter spells it
   TestState state = TestState::kPassed;
