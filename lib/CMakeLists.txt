@@ -63,7 +63,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 if(TRANSFORMS_BUILD_HARNESS)
   foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
                     euler nearest_rotation se3 average symmetric_eigen full_range debug_abort
-                    messages boundary batch_env)
+                    messages boundary batch_env public_api)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
   # TRANSFORMS_BATCH_KERNEL chooses the batch kernel; a value naming none (or

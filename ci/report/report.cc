@@ -344,14 +344,20 @@ std::string coverage_section(const fs::path& path, bool& ok) {
       body_of(harness::read_json(path), "summary.json", path, ok, [](const json& summary) {
         const double lines = summary.value("line_percent", 0.0);
         const double branches = summary.value("branch_percent", 0.0);
-        return table("id=\"coverage-table\"", "",
-                     {{"lines",
-                       number("coverage-lines", lines, fixed(lines, 1) + "%") + "<td>goal 98%</td>",
-                       ""},
-                      {"branches",
-                       number("coverage-branches", branches, fixed(branches, 1) + "%") +
-                           "<td>goal 95%</td>",
-                       ""}}) +
+        std::vector<Row> rows = {
+            {"lines", number("coverage-lines", lines, fixed(lines, 1) + "%") + "<td>goal 98%</td>",
+             ""},
+            {"branches",
+             number("coverage-branches", branches, fixed(branches, 1) + "%") + "<td>goal 95%</td>",
+             ""}};
+        // ci/coverage_report.py's addition: the branches without gcovr's filters.
+        if (const auto extra = summary.find("transforms"); extra != summary.end()) {
+          const double raw = extra->value("unfiltered_branch_percent", 0.0);
+          rows.push_back(
+              {"branches without the throw/unreachable filters",
+               number("coverage-branches-unfiltered", raw, fixed(raw, 1) + "%") + "<td></td>", ""});
+        }
+        return table("id=\"coverage-table\"", "", rows) +
                "<p>From the unit, property and differential labels (Debug, --coverage); every "
                "uncovered line with its reason: lib/results/coverage.md.</p>\n";
       }));

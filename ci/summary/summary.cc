@@ -192,6 +192,16 @@ bool print_coverage(const fs::path& path) {
             << summary->value("branch_total", 0) << ", goal " << kBranchGoal
             << "%: " << (branches >= kBranchGoal ? "met" : "MISSED")
             << "); each uncovered line with its reason: lib/results/coverage.md\n";
+  // ci/coverage_report.py's additions: the figures without gcovr's branch
+  // filters, and how many listed lines lack a reason (the script fails then).
+  if (const auto extra = summary->find("transforms"); extra != summary->end()) {
+    std::cout << "  without the throw/unreachable branch filters: branches "
+              << fixed(extra->value("unfiltered_branch_percent", 0.0), 1) << "% ("
+              << extra->value("unfiltered_branch_covered", 0) << "/"
+              << extra->value("unfiltered_branch_total", 0) << "); "
+              << extra->value("listed_lines", 0) << " lines not fully covered, "
+              << extra->value("lines_without_reason", 0) << " without a reason\n";
+  }
   return true;
 }
 
