@@ -27,7 +27,9 @@ BRANCH_GOAL = 95.0
 
 
 def short_name(name):
-    """'transforms::Result<transforms::Vec3>::value() const' -> 'transforms::Result::value'."""
+    """'transforms::Result<transforms::Vec3>::value() const' -> 'transforms::Result::value'
+    ("(anonymous namespace)" is written "{anonymous}")."""
+    name = name.replace("(anonymous namespace)", "{anonymous}")
     cut = name.find("operator()")
     head = name[:cut + len("operator()")] if cut >= 0 else name.split("(", 1)[0]
     while True:  # drop template arguments, innermost first, so instantiations share a key
@@ -96,6 +98,12 @@ def main():
                 missing.append(f"{name}:{number} in {function}: {text}")
                 reason = "**no reason given**"
             rows.append(f"- `{name}:{number}` `{function}` ({what}): `{text}` -- {reason}")
+    calls = {}  # (file, function) -> calls, over every instantiation
+    for f in coverage["files"]:
+        for fn in f["functions"]:
+            key = (f["file"], short_name(fn["name"]))
+            calls[key] = calls.get(key, 0) + fn["execution_count"]
+    never_called = sorted(f"`{name}` `{function}`" for (name, function), n in calls.items() if n == 0)
     stale = [f"{r['file']} {r['function']}: \"{r['snippet']}\""
              for r, n in zip(reasons, used) if n == 0]
 
@@ -139,6 +147,9 @@ def main():
     md.append("")
     md.append(f"{len(rows)} lines listed, {len(missing)} without a reason, {len(stale)} reasons "
               "matching no listed line.")
+    md.append("")
+    md.append("Functions never called by these labels (their lines are listed above): " +
+              (", ".join(never_called) if never_called else "none") + ".")
     text = "\n".join(md) + "\n"
     Path(args.out).write_text(text)
     if args.results_file:

@@ -167,6 +167,28 @@ TEST(EulerSequenceTest, IsValidNameRejectsEachWayOfBeingWrong) {
   EXPECT_FALSE(EulerSequence::is_valid_name("ZXX"));   // last two equal
 }
 
+// A non-finite weight is kBadWeight like a negative one (quat_mean_checked's doc).
+TEST(QuatMeanCheckedTest, NonFiniteWeightIsBad) {
+  const std::array<Quaternion, 2> q{Quaternion::identity(), normalize(quat_of(kUnitish))};
+  for (const double bad : {kNaN, kInf}) {
+    const std::array<double, 2> weights{1.0, bad};
+    const auto r = quat_mean_checked(q, weights);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error().code, ErrorCode::kBadWeight) << bad;
+  }
+}
+
+TEST(DefaultsTest, EulerAnglesAndRollPitchYawStartAtZero) {
+  const EulerAngles angles{};
+  EXPECT_EQ(angles, (EulerAngles{0.0, 0.0, 0.0}));
+  const EulerAngles declared;
+  EXPECT_EQ(declared.first, 0.0);
+  EXPECT_EQ(declared.second, 0.0);
+  EXPECT_EQ(declared.third, 0.0);
+  const RollPitchYaw rpy;
+  EXPECT_EQ(rpy_to_quat(rpy), Quaternion::identity());
+}
+
 TEST(FrameTest, DefaultIsTheIdentity) {
   const Frame f;
   EXPECT_EQ(f.rotation(), (Quaternion{1.0, 0.0, 0.0, 0.0}));
