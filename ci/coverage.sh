@@ -34,16 +34,15 @@ out="$build_dir/coverage"
 mkdir -p "$out"
 common=(--root "$root" --object-directory "$build_dir" --exclude-directories "$build_dir/CMakeFiles"
         --filter "$root/lib/src/" --filter "$root/lib/include/")
-# The unfiltered figures (every branch GCC emits), for the record, alongside.
-gcovr "${common[@]}" --json-summary "$out/summary-unfiltered.json" &
-unfiltered=$!
+# The unfiltered figures (every branch GCC emits), for the record. (Not in
+# parallel with the run below: gcov's .gcov files of the two would collide.)
+gcovr "${common[@]}" --json-summary "$out/summary-unfiltered.json"
 # Branches GCC adds for the exceptions a call may throw (every call into
 # anything not noexcept has one) and branches it proves unreachable are not
 # the code's own decisions: excluded (gcovr's standard filters).
 gcovr "${common[@]}" --exclude-throw-branches --exclude-unreachable-branches \
   --json-summary-pretty --json-summary "$out/summary.json" --json "$out/coverage.json" \
   --html-details "$out/coverage.html" --print-summary
-wait "$unfiltered"
 python3 "$root/ci/coverage_report.py" --coverage "$out/coverage.json" --summary "$out/summary.json" \
   --unfiltered-summary "$out/summary-unfiltered.json" \
   --reasons "$root/lib/coverage_reasons.json" --out "$out/coverage.md" \

@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "transforms/transforms.h"
 
@@ -189,8 +192,52 @@ TEST(DefaultsTest, EulerAnglesAndRollPitchYawStartAtZero) {
   EXPECT_EQ(rpy_to_quat(rpy), Quaternion::identity());
 }
 
+bool all_finite(std::initializer_list<double> c) {
+  for (const double x : c) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+// "Non-finite input propagates (NaN in, NaN out)" (normalize's and
+// normalize3's docs): NaN anywhere makes every component NaN; an infinite
+// component never gives a finite (silently wrong) direction.
+TEST(NonFiniteTest, NormalizePropagatesNonFinite) {
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Quaternion n = normalize(quat_of(with4(kUnitish, i, kInf)));
+    EXPECT_FALSE(all_finite({n.w, n.x, n.y, n.z})) << "component " << i;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto v = with3({3.0, -4.0, 12.0}, i, -kInf);
+    const Vec3 n = normalize3(Vec3{v[0], v[1], v[2]});
+    EXPECT_FALSE(all_finite({n.x, n.y, n.z})) << "component " << i;
+  }
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Quaternion n = normalize(quat_of(with4(kUnitish, i, kNaN)));
+    for (const double c : {n.w, n.x, n.y, n.z}) EXPECT_TRUE(std::isnan(c)) << "component " << i;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto v = with3({3.0, -4.0, 12.0}, i, kNaN);
+    const Vec3 n = normalize3(Vec3{v[0], v[1], v[2]});
+    for (const double c : {n.x, n.y, n.z}) EXPECT_TRUE(std::isnan(c)) << "component " << i;
+  }
+}
+
+// quat_integrate's q "need not be unit": one near DBL_MAX is normalized before
+// the product (whose x = qw s + qx c would overflow here), so the answer is
+// the unit q's, bit for bit.
+TEST(QuatIntegrateTest, HugeQIsNormalizedFirst) {
+  const Quaternion huge{1.7e308, 1.7e308, 0.0, 0.0};
+  const Vec3 vel{1.0, 0.0, 0.0};
+  const double scale = 1.5;
+  const Quaternion got = quat_integrate(huge, vel, scale);
+  EXPECT_EQ(got, quat_integrate(normalize(huge), vel, scale));
+  for (const double c : {got.w, got.x, got.y, got.z}) EXPECT_TRUE(std::isfinite(c));
+}
+
 TEST(FrameTest, DefaultIsTheIdentity) {
-  const Frame f;
+  const std::vector<Frame> frames(1);  // value-initialized through Frame()
+  const Frame& f = frames[0];
   EXPECT_EQ(f.rotation(), (Quaternion{1.0, 0.0, 0.0, 0.0}));
   EXPECT_EQ(f.translation(), (Vec3{0.0, 0.0, 0.0}));
   const Vec3 p{0.25, -0.5, 2.0};
