@@ -127,9 +127,11 @@ def main():
               f"branches {raw_branch_pct:.1f}% ({unfiltered['branch_covered']}/"
               f"{unfiltered['branch_total']}). The filters drop the branches GCC adds to every "
               "call that may throw (the exception edge of a call into anything not `noexcept`: "
-              "`std::string` building, allocation, gtest-free library code alike; none is a "
-              "decision in our code, and no test can make `operator new` throw on demand) and "
-              "the branches GCC itself proves unreachable.")
+              "`std::string` building, allocation; none is a decision in our code, and no test can "
+              "make `operator new` throw on demand) and the branches GCC itself proves "
+              "unreachable. What the filters keep and no test takes is listed below with its "
+              "reason; most are unwinding edges of message building and CPU-dependent kernel "
+              "choice in batch.cc.")
     md.append("")
     md.append("| file | lines | branches |")
     md.append("|---|---:|---:|")
