@@ -130,18 +130,56 @@ TEST(UnitQuaternions, MixInEveryHardCaseAtItsShare) {
     negative_form += is_negative_form(q);
   }
   const auto share = [&](int n) { return n / double{kCount}; };
-  // Expected shares from kRotationKindPercent (the kinds overlap a little;
-  // the bounds allow for that and for sampling noise).
-  EXPECT_NEAR(share(identity), 0.03, 0.004);
-  EXPECT_NEAR(share(minus_identity), 0.02, 0.004);
-  EXPECT_NEAR(share(half_turn), 0.08, 0.008);  // both half-turn kinds, plus a zero w now and then
-  EXPECT_NEAR(share(quarter_turn), 0.03, 0.004);
-  EXPECT_NEAR(share(tiny), 0.07 + 0.06 * 5.0 / 12.5, 0.008);  // tiny kind + log-uniform below 1e-7
+  // Expected shares from kRotationKindPercent and the families' draws
+  // (reference::draw_rotation; the kinds overlap a little, counted below).
+  // Four standard deviations of a share near 0.09 over 100000 draws ~ 0.0036.
+  const auto percent = [](RotationKind kind) {
+    for (std::size_t i = 0; i < kRotationKinds.size(); ++i)
+      if (kRotationKinds[i] == kind) return kRotationKindPercent[i] / 100.0;
+    return 0.0;
+  };
+  const double p_identity = percent(RotationKind::kIdentity);
+  const double p_tiny = percent(RotationKind::kTinyAngle);
+  const double p_near_pi = percent(RotationKind::kNearPi);
+  const double p_small = percent(RotationKind::kSmallComponent);
+  const double p_log = percent(RotationKind::kLogUniformAngle);
+  // small_component: the small one is w a quarter of the time; 2 of the 9
+  // kSmallComponents are zeros, 3 subnormal.
+  const double small_w_zero = p_small * 0.25 * 2.0 / 9.0;
+  const double small_w_tiny = p_small * 0.25 * 7.0 / 9.0;
+  // identity: three quarters [1, 0, 0, 0] (or with signed zeros), a quarter -1.
+  EXPECT_NEAR(share(identity), 0.75 * p_identity, 0.004);
+  EXPECT_NEAR(share(minus_identity), percent(RotationKind::kNegativeIdentity) + 0.25 * p_identity,
+              0.004);
+  // Both half-turn kinds, near_pi's exact half turns (1/8), small_component's zero w.
+  EXPECT_NEAR(share(half_turn),
+              percent(RotationKind::kHalfTurnAxis) + percent(RotationKind::kHalfTurnSkew) +
+                  p_near_pi / 8.0 + small_w_zero,
+              0.004);
+  EXPECT_NEAR(share(quarter_turn), percent(RotationKind::kQuarterTurn), 0.004);
+  // tiny_angle: half kTinyAngles, half log-uniform on 1e-18 .. 1e-3 (11 of its
+  // 15 decades below 1e-7); log_uniform_angle's 5 of 12.5 decades; near_pi's
+  // near full turns (1/8), 1e-15 .. 1e-2 short of 2 pi (8 of 13 decades).
+  EXPECT_NEAR(share(tiny),
+              p_tiny * (0.5 + 0.5 * 11.0 / 15.0) + p_log * 5.0 / (12.0 + std::log10(kPi)) +
+                  p_near_pi / 8.0 * 8.0 / 13.0,
+              0.004);
   EXPECT_GT(share(cos_is_one), 0.03);  // 1e-8, 1e-12, kCosIsOneAngle at least
-  EXPECT_NEAR(share(near_half_turn), 0.06 + 0.07 * 0.25 * 7.0 / 9.0, 0.006);  // + w set tiny
-  EXPECT_NEAR(share(subnormal), 0.07 * 3.0 / 9.0, 0.005);
-  // Half of all but the identity kinds, plus -identity: q and -q equally often.
-  EXPECT_NEAR(share(negative_form), 0.5 * 0.95 + 0.02, 0.01);
+  // near_pi's turns near a half turn (6/8): kNearPiOffsets (a third), else
+  // log-uniform on 1e-15 .. 1e-2 (within 1.01e-8 for 7.004 of 13 decades); and
+  // small_component with w set tiny.
+  EXPECT_NEAR(share(near_half_turn),
+              p_near_pi * 0.75 * (1.0 / 3.0 + 2.0 / 3.0 * (std::log10(1.01e-8) + 15.0) / 13.0) +
+                  small_w_tiny,
+              0.004);
+  EXPECT_NEAR(share(subnormal), p_small * 3.0 / 9.0, 0.004);
+  // q and -q equally often but for the identity kinds (-1 counted), near_pi's
+  // near full turns (always w < 0) and uniform (either sign, evenly).
+  const double fixed_sign = p_identity + percent(RotationKind::kNegativeIdentity) + p_near_pi / 8.0;
+  EXPECT_NEAR(share(negative_form),
+              0.5 * (1.0 - fixed_sign) + percent(RotationKind::kNegativeIdentity) +
+                  0.25 * p_identity + p_near_pi / 8.0,
+              0.01);
 }
 
 TEST(RotationPairs, IncludeEveryRelation) {

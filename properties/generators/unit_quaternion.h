@@ -5,6 +5,7 @@
 
 #include "generator.h"
 #include "transforms_reference/hard_cases.h"
+#include "transforms_reference/sampling.h"
 
 namespace transforms::properties {
 
@@ -52,85 +53,58 @@ inline std::vector<Quaternion> plainer_rotations(const Quaternion& q) {
   return out;
 }
 
+/// RapidCheck's bits as the reference layer's random source: each uniform the
+/// reference draws take is one Bits::unit() (so they replay from the seed and
+/// case count the property prints).
+class BitsUniforms final : public reference::Uniforms {
+ public:
+  explicit BitsUniforms(Bits& bits) : bits_(&bits) {}
+  double next() override { return bits_->unit(); }
+
+ private:
+  Bits* bits_;
+};
+
 /// A unit quaternion uniform over rotations (Haar measure), by the reference
 /// layer's sampler (Shoemake's subgroup construction) from three of our bits' uniforms.
 inline Quaternion uniform_rotation(Bits& bits) {
-  const double mix = bits.unit();
-  const double angle_a = bits.unit();
-  const double angle_b = bits.unit();
-  return reference::uniform_rotation(mix, angle_a, angle_b);
+  BitsUniforms u(bits);
+  return reference::uniform_rotation(u);
 }
 
 /// The kinds of rotation drawn: the reference layer's hard-case families
-/// (reference/hard_cases.h says what each holds).
+/// (reference/hard_cases.h says what each holds and draws it).
 using RotationKind = reference::HardCase;
 
 /// The families unit_quaternions() draws, each with its fixed share in percent
 /// (kRotationKindPercent, same order).
 inline constexpr std::array<RotationKind, 10> kRotationKinds = {
     RotationKind::kUniform,           // Haar-uniform
-    RotationKind::kIdentity,          // [1, 0, 0, 0]
+    RotationKind::kIdentity,          // [1, 0, 0, 0] (a quarter with signed zeros, a quarter -1)
     RotationKind::kNegativeIdentity,  // [-1, 0, 0, 0]: the identity rotation, written as -q
     RotationKind::kHalfTurnAxis,      // w == 0 about a coordinate axis
     RotationKind::kHalfTurnSkew,      // w == 0 about a diagonal or a uniform axis
     RotationKind::kQuarterTurn,       // 90 degrees about a coordinate axis
-    RotationKind::kTinyAngle,        // kTinyAngles: 1e-8, 1e-12, kCosIsOneAngle, kHalfCosIsOneAngle
-    RotationKind::kNearPi,           // within 1e-8 of pi, either side (w tiny, either sign)
-    RotationKind::kSmallComponent,   // uniform, with one component 0, -0, 1e-17 ... subnormal
-    RotationKind::kLogUniformAngle,  // angle 10^U(-12, log10 pi): every scale of small turn
+    RotationKind::kTinyAngle,         // kTinyAngles (half) or 1e-18 .. 1e-3 rad
+    RotationKind::kNearPi,            // within 1e-8, 1e-9, 1e-15 .. 1e-2 of pi; w == 0; near 2 pi
+    RotationKind::kSmallComponent,    // uniform, with one component 0, -0, 1e-17 ... subnormal
+    RotationKind::kLogUniformAngle,   // angle 10^U(-12, log10 pi): every scale of small turn
 };
 inline constexpr std::array<int, 10> kRotationKindPercent = {58, 3, 2, 4, 4, 3, 7, 6, 7, 6};
 
+using reference::kNearPiOffsets;
 using reference::kSmallComponents;
 using reference::kTinyAngles;
 
+/// One rotation of the family, by the reference layer's draw (hard cases come
+/// as q or -q: see reference::draw_rotation).
 inline Quaternion draw_rotation(Bits& bits, RotationKind kind) {
-  switch (kind) {
-    case RotationKind::kUniform: return uniform_rotation(bits);
-    case RotationKind::kIdentity: return Quaternion::identity();
-    case RotationKind::kNegativeIdentity: return Quaternion{-1.0, 0.0, 0.0, 0.0};
-    case RotationKind::kHalfTurnAxis: {
-      const Vec3 a = coordinate_axis(bits);
-      return {0.0, a.x, a.y, a.z};
-    }
-    case RotationKind::kHalfTurnSkew: {
-      const Vec3 a = bits.below(2) == 0 ? diagonal_axis(bits) : uniform_axis(bits);
-      return {0.0, a.x, a.y, a.z};
-    }
-    case RotationKind::kQuarterTurn: return turn_degrees(coordinate_axis(bits), 90.0);
-    case RotationKind::kTinyAngle: return turn(hard_case_axis(bits), bits.element(kTinyAngles));
-    case RotationKind::kNearPi: {
-      const std::array<double, 3> offsets = {1e-8, 1e-9, bits.log_uniform(-12.0, -8.0)};
-      return turn(hard_case_axis(bits), kPi + bits.sign() * bits.element(offsets));
-    }
-    case RotationKind::kSmallComponent: {
-      const Quaternion u = uniform_rotation(bits);
-      double c[4] = {u.w, u.x, u.y, u.z};
-      const std::size_t k = bits.below(4);
-      c[k] = 0.0;
-      const double rest = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
-      for (double& v : c) v /= rest;
-      // The tiny component's square is below half an ulp of 1: the norm stays 1.
-      c[k] = bits.element(kSmallComponents);
-      return {c[0], c[1], c[2], c[3]};
-    }
-    case RotationKind::kLogUniformAngle:
-      return turn(hard_case_axis(bits), bits.log_uniform(-12.0, std::log10(kPi)));
-    default: break;  // the differential's families (kAntipodal, magnitudes, kFixed)
-  }
-  return Quaternion::identity();
+  BitsUniforms u(bits);
+  return reference::draw_rotation(kind, u);
 }
 
 inline Quaternion draw_rotation(Bits& bits) {
-  const RotationKind kind = kRotationKinds[bits.weighted(kRotationKindPercent)];
-  Quaternion q = draw_rotation(bits, kind);
-  // Hard cases come in both signs: q and -q are one rotation, and code that
-  // assumes w >= 0 must meet w < 0. (Uniform draws have either sign already.)
-  if (kind != RotationKind::kUniform && kind != RotationKind::kIdentity &&
-      kind != RotationKind::kNegativeIdentity && bits.below(2) == 0) {
-    q = negated(q);
-  }
-  return q;
+  return draw_rotation(bits, kRotationKinds[bits.weighted(kRotationKindPercent)]);
 }
 
 /// Unit quaternions, uniform over rotations with a fixed share of hard cases

@@ -4,12 +4,14 @@
 //
 // A law that only ever sees random unit quaternions sees almost nothing
 // interesting, so half of all random samples come from a hard family (the
-// reference layer's hard cases, kHardFamilies):
+// reference layer's hard cases, kHardFamilies; each family's draw is the
+// reference layer's, reference/hard_cases.h, fed from this sample's stream):
 //   identity        exact identity, -identity, identity with signed zeros;
 //                   zero vectors (MuJoCo's exact fast paths)
-//   tiny_angle      rotations by 1e-18 .. 1e-3 rad; pairs that close together
-//   near_pi         rotations within 1e-15 .. 1e-2 of a half turn, exact half
-//                   turns (w == 0), and near a full turn (w ~ -1)
+//   tiny_angle      rotations by kTinyAngles or 1e-18 .. 1e-3 rad, as q or -q;
+//                   pairs that close together
+//   near_pi         rotations within 1e-8, 1e-9 or 1e-15 .. 1e-2 of a half
+//                   turn, exact half turns (w == 0), and near a full turn (w ~ -1)
 //   antipodal       w < 0; pairs (q, -q) and (q, -q * tiny)
 //   axis_aligned    about +-x, +-y, +-z by multiples of 45 degrees; exact signed
 //                   permutation matrices
@@ -33,6 +35,7 @@
 #include "transforms/vector.h"
 #include "transforms_diff/rng.h"
 #include "transforms_reference/hard_cases.h"
+#include "transforms_reference/sampling.h"
 
 namespace transforms::diff {
 
@@ -60,21 +63,19 @@ struct Sample {
 
 /// Draws the inputs of one random sample. The family is chosen on
 /// construction: uniform with probability 1/2, otherwise one of the seven hard
-/// families with equal probability.
-class Sampler {
+/// families with equal probability. The draws are the reference layer's, fed
+/// with this sample's stream (next(): rng().uniform01()); the building blocks
+/// uniform, log_uniform, sign, chance and below are reference::Uniforms'.
+class Sampler final : public reference::Uniforms {
  public:
   Sampler(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
 
   Family family() const { return family_; }
   Rng& rng() { return rng_; }
+  double next() override { return rng_.uniform01(); }
 
   // Building blocks.
-  double uniform(double lo, double hi);
-  /// Spread evenly over the decades between lo > 0 and hi.
-  double log_uniform(double lo, double hi);
-  double sign();
-  bool chance(double probability);
-  /// Uniform on the unit sphere (Marsaglia, 1972).
+  /// Uniform on the unit sphere (reference::uniform_direction).
   Vec3 unit_vector();
   /// Uniform direction, length uniform on [0, radius] (not volume-uniform:
   /// short vectors are as common as long ones).
@@ -101,7 +102,8 @@ class Sampler {
   std::pair<Quaternion, Quaternion> any_quaternion_pair();
   /// A vector of the family: |v| <= 10 for unit-scale families.
   Vec3 vector();
-  /// A unit axis: uniform, or a coordinate axis (axis_aligned).
+  /// A unit axis: uniform, a coordinate axis (axis_aligned) or a hard-case
+  /// axis (tiny_angle, near_pi: coordinate, diagonal or uniform).
   Vec3 axis();
   /// An angle in radians of the family (0 and -0.0 for identity, ...).
   double angle();
@@ -112,11 +114,6 @@ class Sampler {
   double time_step();
 
  private:
-  Quaternion rotation_of(Family family);
-  Vec3 vector_of(Family family);
-  double magnitude_tiny();
-  double magnitude_large();
-
   Rng rng_;
   Family family_;
 };
