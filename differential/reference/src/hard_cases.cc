@@ -30,9 +30,6 @@ std::string_view to_string(HardCase hard_case) {
   return "unknown";
 }
 
-}  // namespace transforms::reference
-
-namespace transforms::reference {
 namespace {
 
 using std::numbers::pi;

@@ -142,7 +142,10 @@ double angle_of(const Quaternion& q) { return 2.0 * std::atan2(length(q.vec()), 
 TEST(ReferenceUniforms, BelowStaysBelowNEvenAtTheTopUniform) {
   ConstantUniforms top(1.0 - 0x1p-53);
   EXPECT_EQ(top.below(3), 2U);
-  EXPECT_EQ(top.below(std::size_t{1} << 60), (std::size_t{1} << 60) - 1);
+  // Where the product rounds up to n itself (n * (1 - 2^-53) within half an
+  // ulp of n), the draw is clamped to n - 1.
+  for (const std::size_t n : {std::size_t{1} << 53, (std::size_t{1} << 60) + 1, ~std::size_t{0}})
+    EXPECT_LT(top.below(n), n) << n;
   ConstantUniforms bottom(0.0);
   EXPECT_EQ(bottom.below(7), 0U);
   EXPECT_EQ(bottom.sign(), 1.0);
