@@ -1,6 +1,7 @@
 #include "transforms/average.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "format.h"
@@ -38,7 +39,9 @@ std::string at(std::size_t n) { return std::to_string(n); }
 }  // namespace
 
 Quaternion quat_mean(std::span<const Quaternion> rotations, std::span<const double> weights) {
-  if (!weights.empty() && weights.size() != rotations.size()) return Quaternion::identity();
+  if (!weights.empty() && weights.size() != rotations.size())
+    throw std::invalid_argument("transforms::quat_mean: weights has " + at(weights.size()) +
+                                " elements but rotations has " + at(rotations.size()));
   return solve(rotations, weights).q;
 }
 

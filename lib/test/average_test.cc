@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "expect.h"
@@ -36,6 +37,19 @@ TEST(QuatMeanTest, WeightsPull) {
 }
 
 TEST(QuatMeanTest, EmptyIsIdentity) { EXPECT_EQ(quat_mean({}), Quaternion::identity()); }
+
+// Weights of another length are refused, naming both lengths, not averaged
+// against the wrong rotations (or read past the end).
+TEST(QuatMeanTest, WeightsOfAnotherLengthThrow) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
+  const std::vector<double> one{1.0};
+  try {
+    (void)quat_mean(q, one);
+    FAIL() << "quat_mean accepted 1 weight for 2 rotations";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "transforms::quat_mean: weights has 1 elements but rotations has 2");
+  }
+}
 
 // Weights are any non-negative numbers with a positive sum: below one each and
 // in sum is fine, and tiny ones too (the uniqueness test is relative to the

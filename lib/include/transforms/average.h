@@ -18,12 +18,13 @@ namespace transforms {
 
 /// The weighted mean rotation of unit quaternions (see above), with w >= 0.
 /// `weights` empty means all 1; otherwise it has one non-negative weight per
-/// quaternion. Precondition: unit quaternions (a non-unit q_i counts as
-/// weight |q_i|^2 on its rotation), weights as said; checked by
-/// quat_mean_checked, not here. No quaternions (or all weights 0) gives the
-/// identity. If the top eigenvalue of A is not simple (e.g. two rotations a
-/// half turn apart, equally weighted) the mean is not unique and one of the
-/// candidates is returned, deterministically.
+/// quaternion: weights of another length throw std::invalid_argument naming
+/// both lengths (as the batch functions do). Precondition: unit quaternions
+/// (a non-unit q_i counts as weight |q_i|^2 on its rotation), weights
+/// non-negative; checked by quat_mean_checked, not here. No quaternions (or
+/// all weights 0) gives the identity. If the top eigenvalue of A is not simple (e.g. two rotations
+/// a half turn apart, equally weighted) the mean is not unique and one of the candidates is
+/// returned, deterministically.
 Quaternion quat_mean(std::span<const Quaternion> rotations, std::span<const double> weights = {});
 
 /// Below this relative gap between A's two largest eigenvalues (divided by
