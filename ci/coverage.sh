@@ -2,7 +2,7 @@
 # Line and branch coverage of lib/ (gcovr) from the unit, property and
 # differential labels, in a GCC Debug build with --coverage (build/coverage;
 # Debug, so the Debug checks and their death tests count too). Builds only the
-# targets those labels' tests run (ci/coverage_targets.py). Writes
+# targets those labels' tests run (ci/label_targets.py). Writes
 # <build>/coverage/summary.json (gcovr's JSON summary, read by the main job's
 # summary and report), coverage.json (every line) and coverage.html, then the
 # results file (ci/coverage_report.py: the totals against the goals, with and
@@ -24,7 +24,7 @@ cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_F
   -DCMAKE_EXE_LINKER_FLAGS=--coverage -DCMAKE_SHARED_LINKER_FLAGS=--coverage \
   -DTRANSFORMS_BUILD_MUTANTS=OFF >/dev/null
 bash "$root/ci/deps-check.sh" "$build_dir"
-mapfile -t targets < <(python3 "$root/ci/coverage_targets.py" "$build_dir" "$labels")
+mapfile -t targets < <(python3 "$root/ci/label_targets.py" "$build_dir" "$labels")
 cmake --build "$build_dir" --parallel "$jobs" --target "${targets[@]}"
 built=$(date +%s)
 find "$build_dir" -name '*.gcda' -delete
