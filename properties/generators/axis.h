@@ -48,9 +48,8 @@ template <>
 struct Text<Axis> {
   static std::string token(const Axis& a) { return vector_token(a.n); }
   static Axis read(Reader& in) {
-    const Vec3 n = read_vector(in);
-    if (!(std::fabs(length(n) - 1.0) <= 1e-12)) in.fail("axis must be unit");
-    return {n};
+    const auto in_domain = [](const Vec3& n) { return std::fabs(length(n) - 1.0) <= 1e-12; };
+    return {read_within(in, read_vector, in_domain, "axis must be unit")};
   }
   static std::string describe(const Axis& a) { return describe_axis(a.n); }
 };

@@ -68,9 +68,9 @@ template <>
 struct Text<FullRangeQuaternion> {
   static std::string token(const FullRangeQuaternion& f) { return quaternion_token(f.q); }
   static FullRangeQuaternion read(Reader& in) {
-    const Quaternion q = read_quaternion(in);
-    if (!is_full_range_input(q)) in.fail("quaternion must be finite, components at most 1e300");
-    return {q};
+    const auto in_domain = [](const Quaternion& q) { return is_full_range_input(q); };
+    return {read_within(in, read_quaternion, in_domain,
+                        "quaternion must be finite, components at most 1e300")};
   }
   static std::string describe(const FullRangeQuaternion& f) {
     const double n = safe_length(f.q);

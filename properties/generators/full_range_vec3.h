@@ -81,9 +81,9 @@ template <>
 struct Text<FullRangeVec3> {
   static std::string token(const FullRangeVec3& f) { return vector_token(f.v); }
   static FullRangeVec3 read(Reader& in) {
-    const Vec3 v = read_vector(in);
-    if (!is_full_range_input(v)) in.fail("vector must be finite, components at most 1e300");
-    return {v};
+    const auto in_domain = [](const Vec3& v) { return is_full_range_input(v); };
+    return {
+        read_within(in, read_vector, in_domain, "vector must be finite, components at most 1e300")};
   }
   static std::string describe(const FullRangeVec3& f) { return describe_length(f.v); }
 };

@@ -19,9 +19,7 @@ template <class Wrapper, bool (*in_domain)(const Quaternion&)>
 struct QuaternionInputText {
   static std::string token(const Wrapper& w) { return quaternion_token(w.q); }
   static Wrapper read(Reader& in) {
-    const Quaternion q = read_quaternion(in);
-    if (!in_domain(q)) in.fail("value outside this input's domain");
-    return {q};
+    return {read_within(in, read_quaternion, in_domain, "value outside this input's domain")};
   }
   static std::string describe(const Wrapper& w) {
     if (!all_finite(w.q)) return "non-finite";

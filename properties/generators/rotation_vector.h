@@ -80,9 +80,8 @@ template <>
 struct Text<RotationVector> {
   static std::string token(const RotationVector& r) { return vector_token(r.r); }
   static RotationVector read(Reader& in) {
-    const Vec3 r = read_vector(in);
-    if (!(length(r) < kPi)) in.fail("rotation vector must be shorter than pi");
-    return {r};
+    const auto in_domain = [](const Vec3& r) { return length(r) < kPi; };
+    return {read_within(in, read_vector, in_domain, "rotation vector must be shorter than pi")};
   }
   static std::string describe(const RotationVector& r) {
     const double angle = length(r.r);

@@ -33,10 +33,11 @@ template <>
 struct Text<TinyRotationVector> {
   static std::string token(const TinyRotationVector& t) { return vector_token(t.r); }
   static TinyRotationVector read(Reader& in) {
-    const Vec3 r = read_vector(in);
-    if (!all_finite(r) || !is_tiny_angle(safe_length(r)))
-      in.fail("tiny rotation vector must have an angle in (0, 1e-3]");
-    return {r};
+    const auto in_domain = [](const Vec3& r) {
+      return all_finite(r) && is_tiny_angle(safe_length(r));
+    };
+    return {read_within(in, read_vector, in_domain,
+                        "tiny rotation vector must have an angle in (0, 1e-3]")};
   }
   static std::string describe(const TinyRotationVector& t) {
     return g_string(safe_length(t.r), 3) + " rad about " + describe_axis(unit(t.r));

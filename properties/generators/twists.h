@@ -97,9 +97,8 @@ template <>
 struct Text<TwistInput> {
   static std::string token(const TwistInput& t) { return twist_token(t.xi); }
   static TwistInput read(Reader& in) {
-    const Twist t = read_twist(in);
-    if (!(reference::length(t.rotation) < kPi)) in.fail("twist rotation must be shorter than pi");
-    return {t};
+    const auto in_domain = [](const Twist& t) { return reference::length(t.rotation) < kPi; };
+    return {read_within(in, read_twist, in_domain, "twist rotation must be shorter than pi")};
   }
   static std::string describe(const TwistInput& t) {
     return "turn " + g_string(reference::length(t.xi.rotation), 4) + " rad, |upsilon| " +

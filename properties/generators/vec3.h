@@ -65,9 +65,8 @@ template <>
 struct Text<Vec3> {
   static std::string token(const Vec3& v) { return vector_token(v); }
   static Vec3 read(Reader& in) {
-    const Vec3 v = read_vector(in);
-    if (!all_finite(v)) in.fail("vector must be finite");
-    return v;
+    const auto in_domain = [](const Vec3& v) { return all_finite(v); };
+    return read_within(in, read_vector, in_domain, "vector must be finite");
   }
   static std::string describe(const Vec3& v) { return describe_length(v); }
 };

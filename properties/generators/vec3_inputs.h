@@ -25,10 +25,10 @@ template <>
 struct Text<UsableVec3> {
   static std::string token(const UsableVec3& u) { return vector_token(u.v); }
   static UsableVec3 read(Reader& in) {
-    const Vec3 v = read_vector(in);
-    if (!all_finite(v) || !is_usable_norm(safe_length(v)))
-      in.fail("vector outside the usable domain");
-    return {v};
+    const auto in_domain = [](const Vec3& v) {
+      return all_finite(v) && is_usable_norm(safe_length(v));
+    };
+    return {read_within(in, read_vector, in_domain, "vector outside the usable domain")};
   }
   static std::string describe(const UsableVec3& u) { return describe_length(u.v); }
 };
@@ -52,9 +52,8 @@ template <>
 struct Text<NonFiniteVec3> {
   static std::string token(const NonFiniteVec3& b) { return vector_token(b.v); }
   static NonFiniteVec3 read(Reader& in) {
-    const Vec3 v = read_vector(in);
-    if (all_finite(v)) in.fail("vector has no non-finite component");
-    return {v};
+    const auto in_domain = [](const Vec3& v) { return !all_finite(v); };
+    return {read_within(in, read_vector, in_domain, "vector has no non-finite component")};
   }
   static std::string describe(const NonFiniteVec3&) { return "non-finite"; }
 };
@@ -79,9 +78,10 @@ template <>
 struct Text<BadVec3> {
   static std::string token(const BadVec3& b) { return vector_token(b.v); }
   static BadVec3 read(Reader& in) {
-    const Vec3 v = read_vector(in);
-    if (all_finite(v) && safe_length(v) > kTinyNormMax) in.fail("vector is not bad input");
-    return {v};
+    const auto in_domain = [](const Vec3& v) {
+      return !all_finite(v) || safe_length(v) <= kTinyNormMax;
+    };
+    return {read_within(in, read_vector, in_domain, "vector is not bad input")};
   }
   static std::string describe(const BadVec3& b) {
     return all_finite(b.v) ? describe_length(b.v) : "non-finite";

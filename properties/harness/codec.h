@@ -123,6 +123,15 @@ inline Vec3 read_vector(Reader& in) {
   return {c[0], c[1], c[2]};
 }
 
+/// Reads a value with `read_value`; unless `in_domain(value)`, fails with
+/// `what` (a regression line whose value is outside its type's domain).
+template <class ReadValue, class InDomain>
+auto read_within(Reader& in, ReadValue read_value, InDomain in_domain, const std::string& what) {
+  const auto v = read_value(in);
+  if (!in_domain(v)) in.fail(what);
+  return v;
+}
+
 /// Reads a number in [lo, hi]; outside it, fails with `what`.
 inline double read_number_in(Reader& in, double lo, double hi, const std::string& what) {
   const double v = in.number();
