@@ -14,9 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // subnormal grid (the r / 2 of a subnormal r rounds).
   constexpr double kLogExpRel = 32 * kEps;
   constexpr double kSubnormalSteps = 2 * std::numeric_limits<double>::denorm_min();
-  // Below this angle the axis of quat_log(quat_exp(r)) is well conditioned;
-  // near pi the angle's error is amplified (w ~ 0) and r, -r meet.
-  constexpr double kWellBelowPi = 3.0;
+  // quat_log's angle is 2 atan2(|v|, w): at most pi, but the atan2 and the
+  // doubling round it by up to ~2 eps relative; 4 eps is the bound's margin.
+  constexpr double kLogAngleSlack = 4 * kEps;
   // slerp's distance from a against t times the whole: the inputs drift by up
   // to 9e-10 from unit, which moves angles by about as much; 1e-7 is 100
   // times that and still catches a wrong arc (an error of order t d).
@@ -38,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const Quaternion a = in.unit_quaternion(), b = in.unit_quaternion();
   const Vec3 log_a = quat_log(a);
-  FUZZ_CHECK(norm(log_a) <= kPi * (1 + 4 * kEps), "quat_log angle above pi: %.17g", norm(log_a));
+  FUZZ_CHECK(norm(log_a) <= kPi * (1 + kLogAngleSlack), "quat_log angle above pi: %.17g",
+             norm(log_a));
   const double d = angular_distance(a, b);
   FUZZ_CHECK(d >= 0.0 && d <= kPi, "angular_distance %.17g outside [0, pi]", d);
   const double t = static_cast<double>(in.byte()) / 255.0;

@@ -13,6 +13,11 @@ namespace {
 // against the bound's own rounding.
 constexpr double kNormRel = 8 * kEps;
 
+// |a b| against |a| |b| for unit a, b: the product's four-term sums move its
+// norm by ~2 eps, and each of the three norms adds ~1.5 eps: ~6.5 eps, 8 to
+// be safe against the bound's own rounding.
+constexpr double kProductNormTol = 8 * kEps;
+
 template <class T>
 void check_norm(double n, const T& v, const char* what) {
   if (!finite(v)) {
@@ -91,7 +96,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The product of two unit quaternions is unit (|a b| = |a| |b|).
   const Quaternion a = in.unit_quaternion(), b = in.unit_quaternion();
   const double nab = quat_norm(quat_multiply(a, b));
-  FUZZ_CHECK(std::fabs(nab - quat_norm(a) * quat_norm(b)) <= 8 * kEps,
+  FUZZ_CHECK(std::fabs(nab - quat_norm(a) * quat_norm(b)) <= kProductNormTol,
              "|a b| = %.17g is not |a| |b|", nab);
   // random.h: a random unit quaternion from any seed is unit.
   std::mt19937_64 generator(in.u64());

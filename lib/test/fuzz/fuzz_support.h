@@ -25,6 +25,11 @@ inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 /// angle times a unit axis: a few roundings, 8 eps.
 inline constexpr double kMadeUnitTol = 8 * kEps;
 
+/// Below this angle an axis recovered from a rotation is well conditioned;
+/// near pi the angle's error is amplified (w ~ 0) and r, -r meet, so checks
+/// of the turn itself stop here.
+inline constexpr double kWellBelowPi = 3.0;
+
 /// Results of subnormal size are only absolutely accurate: each operation may
 /// round to the subnormal grid (denorm_min apart). 16 steps cover the few
 /// operations of any one result here.
