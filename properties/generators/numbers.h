@@ -21,6 +21,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "transforms_reference/sampling.h"
+
 namespace transforms::properties {
 
 /// Raw draws from RapidCheck's splittable generator (one generator per value).
@@ -78,6 +80,18 @@ class Bits {
 
  private:
   rc::Random random_;
+};
+
+/// RapidCheck's bits as the reference layer's random source: each uniform the
+/// reference draws take is one Bits::unit() (so they replay from the seed and
+/// case count the property prints).
+class BitsUniforms final : public reference::Uniforms {
+ public:
+  explicit BitsUniforms(Bits& bits) : bits_(&bits) {}
+  double next() override { return bits_->unit(); }
+
+ private:
+  Bits* bits_;
 };
 
 /// Significant decimal digits of the shortest decimal that reads back as v

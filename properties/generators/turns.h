@@ -224,34 +224,17 @@ inline Vec3 uniform_axis(Bits& bits) {
   return reference::uniform_direction(height, azimuth);
 }
 
-/// +-x, +-y or +-z.
+/// The hard cases' axes, drawn by the reference layer (hard_cases.h), the
+/// same draws the differential harness makes: +-x, +-y or +-z; and for a
+/// hard-case turn a coordinate axis 40%, one of the 20 face and cube
+/// diagonals 20%, uniform 40%.
 inline Vec3 coordinate_axis(Bits& bits) {
-  Vec3 v{0.0, 0.0, 0.0};
-  const double s = bits.sign();
-  switch (bits.below(3)) {
-    case 0: v.x = s; break;
-    case 1: v.y = s; break;
-    default: v.z = s; break;
-  }
-  return v;
+  BitsUniforms u(bits);
+  return reference::coordinate_axis(u);
 }
-
-/// One of the 20 face and cube diagonals, e.g. (1, 1, 0)/sqrt(2), (1, -1, 1)/sqrt(3).
-inline Vec3 diagonal_axis(Bits& bits) {
-  while (true) {
-    const Vec3 d{static_cast<double>(bits.below(3)) - 1.0, static_cast<double>(bits.below(3)) - 1.0,
-                 static_cast<double>(bits.below(3)) - 1.0};
-    if ((d.x != 0.0) + (d.y != 0.0) + (d.z != 0.0) >= 2) return unit(d);
-  }
-}
-
-/// An axis for a hard case: a coordinate axis 40%, a diagonal 20%, uniform 40%.
 inline Vec3 hard_case_axis(Bits& bits) {
-  switch (bits.weighted(std::array<int, 3>{40, 20, 40})) {
-    case 0: return coordinate_axis(bits);
-    case 1: return diagonal_axis(bits);
-    default: return uniform_axis(bits);
-  }
+  BitsUniforms u(bits);
+  return reference::hard_case_axis(u);
 }
 
 /// "+z", "(1, -1, 0)/sqrt2", or "(0.2673, 0.5345, 0.8018)".

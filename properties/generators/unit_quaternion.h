@@ -53,18 +53,6 @@ inline std::vector<Quaternion> plainer_rotations(const Quaternion& q) {
   return out;
 }
 
-/// RapidCheck's bits as the reference layer's random source: each uniform the
-/// reference draws take is one Bits::unit() (so they replay from the seed and
-/// case count the property prints).
-class BitsUniforms final : public reference::Uniforms {
- public:
-  explicit BitsUniforms(Bits& bits) : bits_(&bits) {}
-  double next() override { return bits_->unit(); }
-
- private:
-  Bits* bits_;
-};
-
 /// A unit quaternion uniform over rotations (Haar measure), by the reference
 /// layer's sampler (Shoemake's subgroup construction) from three of our bits' uniforms.
 inline Quaternion uniform_rotation(Bits& bits) {
