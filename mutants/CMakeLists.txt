@@ -326,6 +326,9 @@ add_test(NAME mutation_build
           --parallel ${TRANSFORMS_MUTATION_JOBS})
 set_tests_properties(mutation_build PROPERTIES LABELS mutation FIXTURES_SETUP transforms_mutation_build
   RUN_SERIAL TRUE TIMEOUT 1800)
+# The signature test is one of the set's suites: the fixture builds it too
+# (so `ctest -L mutation` on a build of other targets does not find it missing).
+set_tests_properties(mutation_signature_test PROPERTIES FIXTURES_REQUIRED transforms_mutation_build)
 
 add_test(NAME mutation_suite
   COMMAND mutation_driver --manifest ${manifest} --jobs ${TRANSFORMS_MUTATION_JOBS})
