@@ -20,17 +20,20 @@ import subprocess
 import sys
 
 
-ARGUMENT = re.compile(r'\[(=*)\[(.*?)\]\1\]|"((?:[^"\\]|\\.)*)"', re.S)
+ARGUMENT = re.compile(r'\[(=*)\[(.*?)\]\1\]|"((?:[^"\\]|\\.)*)"|([^\s()"]+)', re.S)
 
 
 def arguments(text):
-    """The arguments of one CMake command call, bracketed or quoted, unescaped."""
+    """The arguments of one CMake command call, in order: bracketed, quoted
+    (unescaped) or bare (e.g. set_tests_properties' PROPERTIES and its keys)."""
     out = []
     for match in ARGUMENT.finditer(text):
-        if match.group(3) is None:
+        if match.group(2) is not None:
             out.append(match.group(2))
-        else:
+        elif match.group(3) is not None:
             out.append(re.sub(r"\\(.)", r"\1", match.group(3)))
+        else:
+            out.append(match.group(4))
     return out
 
 
@@ -45,12 +48,12 @@ def read_tests(directory, tests):
                 words = arguments(line[len("add_test("):])
                 tests.setdefault(words[0], {"properties": {}})["command"] = words[1:]
             elif line.startswith("set_tests_properties("):
-                words = arguments(line[len("set_tests_properties("):])
-                # name PROPERTIES key value ...: only the quoted/bracketed words are returned
+                # name PROPERTIES key value key value ...
+                words = arguments(line[len("set_tests_properties("):].rstrip().removesuffix(")"))
+                if len(words) < 2 or words[1] != "PROPERTIES" or len(words) % 2:
+                    sys.exit(f"label_targets: cannot read {path}: {line.strip()}")
                 props = tests.setdefault(words[0], {"properties": {}, "command": []})["properties"]
-                rest = words[1:]
-                keys = re.findall(r'\s([A-Z_]+) (?:"|\[=*\[)', line)
-                for key, value in zip(keys, rest):
+                for key, value in zip(words[2::2], words[3::2]):
                     props[key] = value.split(";")
             elif line.startswith("subdirs("):
                 for sub in arguments(line[len("subdirs("):]):
