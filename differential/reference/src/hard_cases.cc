@@ -113,11 +113,6 @@ Vec3 mixed_scales(Uniforms& u, double lo, double hi) {
   return {c[0], c[1], c[2]};
 }
 
-Vec3 in_ball(Uniforms& u, double radius) {
-  const Vec3 d = uniform_direction(u);
-  return scaled(d, u.uniform(0.0, radius));
-}
-
 }  // namespace
 
 Vec3 coordinate_axis(Uniforms& u) {

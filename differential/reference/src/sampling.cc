@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "transforms_reference/arithmetic.h"
+
 namespace transforms::reference {
 
 double Uniforms::log_uniform(double lo, double hi) {
@@ -42,6 +44,11 @@ Vec3 uniform_direction(Uniforms& u) {
   const double height = u.next();
   const double azimuth = u.next();
   return uniform_direction(height, azimuth);
+}
+
+Vec3 in_ball(Uniforms& u, double radius) {
+  const Vec3 d = uniform_direction(u);
+  return scaled(d, u.uniform(0.0, radius));
 }
 
 }  // namespace transforms::reference

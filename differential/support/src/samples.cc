@@ -25,10 +25,7 @@ Sampler::Sampler(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
 
 Vec3 Sampler::unit_vector() { return reference::uniform_direction(*this); }
 
-Vec3 Sampler::in_ball(double radius) {
-  const Vec3 d = unit_vector();
-  return own::scaled(d, uniform(0.0, radius));
-}
+Vec3 Sampler::in_ball(double radius) { return reference::in_ball(*this, radius); }
 
 Quaternion Sampler::uniform_rotation() { return reference::uniform_rotation(*this); }
 

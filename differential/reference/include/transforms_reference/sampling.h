@@ -62,4 +62,8 @@ Vec3 uniform_direction(double height, double azimuth);
 Quaternion uniform_rotation(Uniforms& u);
 Vec3 uniform_direction(Uniforms& u);
 
+/// A uniform direction, then a length uniform on [0, radius) (not
+/// volume-uniform: short vectors are as common as long ones).
+Vec3 in_ball(Uniforms& u, double radius);
+
 }  // namespace transforms::reference

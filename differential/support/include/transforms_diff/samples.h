@@ -77,8 +77,7 @@ class Sampler final : public reference::Uniforms {
   // Building blocks.
   /// Uniform on the unit sphere (reference::uniform_direction).
   Vec3 unit_vector();
-  /// Uniform direction, length uniform on [0, radius] (not volume-uniform:
-  /// short vectors are as common as long ones).
+  /// reference::in_ball from this stream.
   Vec3 in_ball(double radius);
   /// Uniform over rotations (reference::uniform_rotation: Shoemake's, from three uniforms).
   Quaternion uniform_rotation();
