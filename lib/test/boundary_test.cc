@@ -3,8 +3,11 @@
 // norm, not the squared norm), and the rescaled paths of the norms beyond
 // 2^500 (norm.h), each against its exact answer. A `<` turned `<=` at a
 // boundary, or the squared norm used for the tolerance, changes one side.
+// Last, the thresholds at the values their documentation and error messages
+// state, which the tests above cannot see: they name the constants.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "expect.h"
@@ -66,6 +69,54 @@ TEST(RescaledNormTest, TinyComponentsGiveExactNormsAndDirections) {
   EXPECT_EQ(norm(Vec3{3.0 * kTiny, 4.0 * kTiny, 0.0}), 5.0 * kTiny);
   EXPECT_EQ(quat_norm(Quaternion{4.0 * kTiny, -2.0 * kTiny, 2.0 * kTiny, 1.0 * kTiny}),
             5.0 * kTiny);
+}
+
+// The values the headers' prose and the checked functions' messages state:
+// tolerances.h "1e-9 admits both", quat_mean_checked's "| |q| - 1 | > 1e-9";
+// average.h and nearest_rotation.h "~eps / gap = 2e-8" (a gap of 1e-8), both
+// messages "1e-8". Each is probed at half and at one and a half times it, so
+// the constant, changed in its header, cannot take the tests that name it
+// along (g-tolerances-h-16, g-average-h-32, g-nearest-rotation-h-36 survived
+// that way).
+constexpr double kStatedUnitNormTolerance = 1e-9;
+constexpr double kStatedMinGap = 1e-8;
+
+TEST(StatedThresholdTest, IsUnitAtTheStatedTolerance) {
+  EXPECT_TRUE(is_unit(Quaternion{1.0 + 0.5 * kStatedUnitNormTolerance, 0.0, 0.0, 0.0}));
+  EXPECT_FALSE(is_unit(Quaternion{1.0 + 1.5 * kStatedUnitNormTolerance, 0.0, 0.0, 0.0}));
+  EXPECT_FALSE(is_unit(Quaternion{0.0, 0.0, 1.0 - 1.5 * kStatedUnitNormTolerance, 0.0}));
+}
+
+// The identity and a half turn about x, weighted 1 + g and 1 - g: sum w q q^T
+// is diag(1 + g, 1 - g, 0, 0), whose two largest eigenvalues are 2 g apart
+// over a total weight of 2: a relative gap of g, to rounding (~1e-16).
+TEST(StatedThresholdTest, QuatMeanIsUniqueDownToTheStatedGap) {
+  const std::array<Quaternion, 2> rotations{Quaternion::identity(), Quaternion{0.0, 1.0, 0.0, 0.0}};
+  const auto mean_at_gap = [&rotations](double gap) {
+    const std::array<double, 2> weights{1.0 + gap, 1.0 - gap};
+    return quat_mean_checked(rotations, weights);
+  };
+  const auto above = mean_at_gap(1.5 * kStatedMinGap);
+  ASSERT_TRUE(above) << above.error().message;
+  EXPECT_EQ(above.value(), Quaternion::identity());
+  const auto below = mean_at_gap(0.5 * kStatedMinGap);
+  ASSERT_FALSE(below);
+  EXPECT_EQ(below.error().code, ErrorCode::kNotUnique);
+}
+
+// diag(1, g, 0): singular values 1, g, 0, so s2 + s3 = g over |M|_F =
+// sqrt(1 + g^2) = 1 to rounding: a relative gap of g. Its nearest rotation is
+// the identity (the polar factor keeps the diagonal's signs).
+TEST(StatedThresholdTest, NearestRotationIsUniqueDownToTheStatedGap) {
+  const auto nearest_at_gap = [](double gap) {
+    return nearest_rotation_checked(Mat3{{1.0, 0.0, 0.0, 0.0, gap, 0.0, 0.0, 0.0, 0.0}});
+  };
+  const auto above = nearest_at_gap(1.5 * kStatedMinGap);
+  ASSERT_TRUE(above) << above.error().message;
+  EXPECT_EQ(above.value(), Quaternion::identity());
+  const auto below = nearest_at_gap(0.5 * kStatedMinGap);
+  ASSERT_FALSE(below);
+  EXPECT_EQ(below.error().code, ErrorCode::kNotUnique);
 }
 
 }  // namespace
