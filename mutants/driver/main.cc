@@ -146,10 +146,16 @@ nlohmann::json run_scene(const std::filesystem::path& exe, const std::filesystem
 }
 
 // The command line as the results file shows it: paths under the working
-// folder relative to it (no machine's absolute paths in a committed file).
+// folder relative to it (no machine's absolute paths in a committed file),
+// led by the harnesses' case counts when the environment sets them (the
+// suites inherit them: ci/sanitize.sh's pass runs fewer cases), so the line
+// replays the run.
 std::string joined_command(int argc, char** argv) {
   const std::string here = std::filesystem::current_path().string() + "/";
   std::string command;
+  for (const char* name : {"TRANSFORMS_PROPERTY_CASES", "TRANSFORMS_DIFF_SAMPLES"}) {
+    if (const char* value = std::getenv(name)) command += std::string(name) + "=" + value + " ";
+  }
   for (int i = 0; i < argc; ++i) {
     std::string word = i == 0 ? "mutation_driver" : argv[i];
     for (std::size_t at; (at = word.find(here)) != std::string::npos;) word.erase(at, here.size());

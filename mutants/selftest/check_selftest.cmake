@@ -10,7 +10,8 @@
 #     by its tests; and fails the run for a crash that no single test repeats,
 #   - fails the run for a wrong failing set, a wrong magnitude, a false claim of
 #     equivalence and a pattern that names no check,
-#   - stops with exit code 2, before any mutant, when the baseline is red.
+#   - stops with exit code 2, before any mutant, when the baseline is red;
+#   - names the harnesses' case counts it ran with in its results file.
 # cmake -DDRIVER=<exe> -DGREEN=<manifest> -DRED=<manifest> -DOUT=<dir> -P check_selftest.cmake
 foreach(var DRIVER GREEN RED OUT)
   if(NOT DEFINED ${var})
@@ -81,7 +82,10 @@ if(NOT EXISTS ${OUT}/green/kill_matrix.md)
   message(FATAL_ERROR "self-test: no kill_matrix.md")
 endif()
 
-execute_process(COMMAND ${DRIVER} --manifest ${RED} --output-dir ${OUT}/red --min-time-limit 1
+# (Run with a case count set, as ci/sanitize.sh's pass is: its results file
+# must say so, or it would not replay the run.)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env TRANSFORMS_PROPERTY_CASES=7
+                        ${DRIVER} --manifest ${RED} --output-dir ${OUT}/red --min-time-limit 1
                 RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE errors)
 expect_equal("exit code with a red baseline" "${result}" "2")
 if(NOT output MATCHES "BASELINE NOT GREEN")
@@ -92,3 +96,8 @@ string(JSON passed GET "${report}" baseline passed)
 expect_equal("baseline.passed with a red baseline" "${passed}" "OFF")
 string(JSON count LENGTH "${report}" mutants)
 expect_equal("mutants run after a red baseline" "${count}" "0")
+file(READ ${OUT}/red/kill_matrix.md made)
+if(NOT made MATCHES "Made by `TRANSFORMS_PROPERTY_CASES=7 mutation_driver --manifest")
+  message(FATAL_ERROR "self-test: the results file does not name the case count it ran with:\n${made}")
+endif()
+message(STATUS "ok: the results file names the case count")
