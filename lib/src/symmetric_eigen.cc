@@ -23,8 +23,8 @@ SymmetricEigen4 symmetric_eigen4(const Matrix4& input) {
     }
     // Converged when the off-diagonal part is below rounding of the diagonal:
     // (eps^2 / 16)^2 relative in squares, i.e. each a_pq < ~eps^2 |A|. Beyond
-    // that a rotation changes nothing representable. (NaN fails the test and
-    // runs to kMaxJacobiSweeps.)
+    // that a rotation changes nothing representable. (A NaN off the diagonal runs
+    // to kMaxJacobiSweeps; one only on the diagonal of a diagonal matrix stops here.)
     constexpr double kEps = std::numeric_limits<double>::epsilon();
     if (off <= kEps * kEps * kEps * kEps * diagonal || off == 0.0) break;
     for (int p = 0; p < 3; ++p) {
