@@ -12,8 +12,13 @@
 # only this build can kill (Debug-only code: a death test must fail; an out-of-
 # bounds mutant: ASan must report), all of them, not only the CI sample's, and
 # the sample's batch mutants (the batch code's bounds, which a Release run does
-# not watch), built here and each run against the unit suites; the driver fails
-# if one survives, or is killed other than its catalog entry's must_fail says.
+# not watch), built here and each run against every suite (unit, property,
+# differential, the chapter signatures); the driver fails if one survives, or is
+# killed other than its catalog entry's must_fail says. The property and
+# differential suites run fewer cases there (TRANSFORMS_SANITIZE_MUTANT_CASES,
+# _SAMPLES): the pass looks for what only this build sees (a sanitizer report,
+# an abort, a bounds assertion), on every code path the suites reach; the
+# numbers' strength is the Release pass's (mutants/results/generated.md).
 # libstdc++'s bounds assertions are on too (_GLIBCXX_ASSERTIONS): an index past
 # a std::span or std::array aborts, naming it, where ASan sees nothing because
 # the bytes beyond belong to another live object (two generated mutants are
@@ -39,7 +44,7 @@ print(";".join(e["id"] for e in c["mutants"] if e.get("debug_only") or e.get("ne
                (e["id"] in sample and e["file"].startswith("lib/src/batch"))))' \
   "$root/mutants/catalog/generated.json")"
 # (The later -D wins: the mutants are built here, those only.)
-TRANSFORMS_BUILD_LABELS="$labels" TRANSFORMS_BUILD_TARGETS="transforms_mutation_generated_unit transforms_demo" \
+TRANSFORMS_BUILD_LABELS="$labels" TRANSFORMS_BUILD_TARGETS="transforms_mutation_generated_all transforms_demo" \
   bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" \
   -DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS \
   -DTRANSFORMS_BUILD_MUTANTS=ON -DTRANSFORMS_MUTATION_GENERATED_IDS="$debug_mutants"
@@ -47,9 +52,13 @@ ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" -L "$labels
 # (Leak checks off here: each of the death tests' children would run one at
 # exit, 12 s against 4 s for unit_debug_abort_test alone; the library holds no
 # owning pointer a mutant could leak, and the ctest run above checks leaks.)
+# Each property suite's cases and each differential suite's random samples,
+# beside its fixed hard cases, in that pass (the defaults: 10000 and 50000).
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+  TRANSFORMS_PROPERTY_CASES="${TRANSFORMS_SANITIZE_MUTANT_CASES:-200}" \
+  TRANSFORMS_DIFF_SAMPLES="${TRANSFORMS_SANITIZE_MUTANT_SAMPLES:-1000}" \
   "$build_dir/mutants/mutation_driver" --manifest "$build_dir/mutants/manifest-generated.json" \
-  --jobs "$jobs" --suites 'unit_*' --output-dir "$build_dir/mutants/results-debug"
+  --jobs "$jobs" --output-dir "$build_dir/mutants/results-debug" ${TRANSFORMS_SANITIZE_RESULTS_FILE:+--results-file "$TRANSFORMS_SANITIZE_RESULTS_FILE"}
 
 if [ -f "$gcc_dir/build.ninja" ]; then
   cmake --build "$gcc_dir" --target transforms_demo >/dev/null
