@@ -87,36 +87,37 @@ TEST(StatedThresholdTest, IsUnitAtTheStatedTolerance) {
   EXPECT_FALSE(is_unit(Quaternion{0.0, 0.0, 1.0 - 1.5 * kStatedUnitNormTolerance, 0.0}));
 }
 
+// `at_gap(g)`, a checked solve of an input whose relative gap is g and whose
+// answer is the identity: that answer at 1.5 times the stated gap, kNotUnique
+// at half of it.
+template <class AtGap>
+void expect_unique_down_to_the_stated_gap(AtGap at_gap) {
+  const auto above = at_gap(1.5 * kStatedMinGap);
+  ASSERT_TRUE(above) << above.error().message;
+  EXPECT_EQ(above.value(), Quaternion::identity());
+  const auto below = at_gap(0.5 * kStatedMinGap);
+  ASSERT_FALSE(below);
+  EXPECT_EQ(below.error().code, ErrorCode::kNotUnique);
+}
+
 // The identity and a half turn about x, weighted 1 + g and 1 - g: sum w q q^T
 // is diag(1 + g, 1 - g, 0, 0), whose two largest eigenvalues are 2 g apart
 // over a total weight of 2: a relative gap of g, to rounding (~1e-16).
 TEST(StatedThresholdTest, QuatMeanIsUniqueDownToTheStatedGap) {
   const std::array<Quaternion, 2> rotations{Quaternion::identity(), Quaternion{0.0, 1.0, 0.0, 0.0}};
-  const auto mean_at_gap = [&rotations](double gap) {
+  expect_unique_down_to_the_stated_gap([&rotations](double gap) {
     const std::array<double, 2> weights{1.0 + gap, 1.0 - gap};
     return quat_mean_checked(rotations, weights);
-  };
-  const auto above = mean_at_gap(1.5 * kStatedMinGap);
-  ASSERT_TRUE(above) << above.error().message;
-  EXPECT_EQ(above.value(), Quaternion::identity());
-  const auto below = mean_at_gap(0.5 * kStatedMinGap);
-  ASSERT_FALSE(below);
-  EXPECT_EQ(below.error().code, ErrorCode::kNotUnique);
+  });
 }
 
 // diag(1, g, 0): singular values 1, g, 0, so s2 + s3 = g over |M|_F =
 // sqrt(1 + g^2) = 1 to rounding: a relative gap of g. Its nearest rotation is
 // the identity (the polar factor keeps the diagonal's signs).
 TEST(StatedThresholdTest, NearestRotationIsUniqueDownToTheStatedGap) {
-  const auto nearest_at_gap = [](double gap) {
+  expect_unique_down_to_the_stated_gap([](double gap) {
     return nearest_rotation_checked(Mat3{{1.0, 0.0, 0.0, 0.0, gap, 0.0, 0.0, 0.0, 0.0}});
-  };
-  const auto above = nearest_at_gap(1.5 * kStatedMinGap);
-  ASSERT_TRUE(above) << above.error().message;
-  EXPECT_EQ(above.value(), Quaternion::identity());
-  const auto below = nearest_at_gap(0.5 * kStatedMinGap);
-  ASSERT_FALSE(below);
-  EXPECT_EQ(below.error().code, ErrorCode::kNotUnique);
+  });
 }
 
 }  // namespace
