@@ -20,7 +20,12 @@ if [ "${1:-}" = "--results-file" ]; then results_file="$2"; fi
 
 start=$(date +%s)
 bash "$root/ci/install-deps.sh"
-cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=--coverage \
+# -fprofile-update=atomic: differential_run's worker threads run the toolkit
+# concurrently, and plain counter increments race: lost updates made gcov
+# derive a negative branch count (check_unit_quaternion, "taken -105"), which
+# gcovr refuses to parse, so the main job failed at random.
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  "-DCMAKE_CXX_FLAGS=--coverage -fprofile-update=atomic" \
   -DCMAKE_EXE_LINKER_FLAGS=--coverage -DCMAKE_SHARED_LINKER_FLAGS=--coverage \
   -DTRANSFORMS_BUILD_MUTANTS=OFF >/dev/null
 bash "$root/ci/deps-check.sh" "$build_dir"

@@ -127,11 +127,13 @@ def main():
               f"branches {raw_branch_pct:.1f}% ({unfiltered['branch_covered']}/"
               f"{unfiltered['branch_total']}). The filters drop the branches GCC adds to every "
               "call that may throw (the exception edge of a call into anything not `noexcept`: "
-              "`std::string` building, allocation; none is a decision in our code, and no test can "
-              "make `operator new` throw on demand) and the branches GCC itself proves "
-              "unreachable. What the filters keep and no test takes is listed below with its "
-              "reason; most are unwinding edges of message building and CPU-dependent kernel "
-              "choice in batch.cc.")
+              "`std::string` building, allocation; none is a decision in our code, though "
+              "unit_alloc_failure_test takes those of the error messages and buffers by making "
+              "each allocation fail in turn) and the branches GCC itself proves unreachable. "
+              "What the filters keep and no test takes is listed below with its reason: a "
+              "switch's edge for a value outside its enum, the abort of a Debug check (run in "
+              "a death test's child, whose counters are never written), a CPU feature no CPU "
+              "here lacks, and exception edges of inline copies no test runs.")
     md.append("")
     md.append("| file | lines | branches |")
     md.append("|---|---:|---:|")

@@ -23,6 +23,7 @@ packages=(
   clang-14 libclang-rt-14-dev  # the second compiler (ci/sanitize.sh), libFuzzer (ci/fuzz.sh), their sanitizer runtimes
   llvm-14                      # ... llvm-symbolizer for their reports, and the llvm-ar etc. CMake picks
   gcovr                        # line and branch coverage of lib/ (ci/coverage.sh)
+  valgrind                     # a CPU without AVX-512 for the batch tests (lib/CMakeLists.txt)
 )
 
 if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)

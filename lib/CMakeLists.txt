@@ -63,7 +63,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 if(TRANSFORMS_BUILD_HARNESS)
   foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
                     euler nearest_rotation se3 average symmetric_eigen full_range debug_abort
-                    messages boundary batch_env public_api)
+                    messages boundary batch_env public_api alloc_failure)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
   # TRANSFORMS_BATCH_KERNEL chooses the batch kernel; a value naming none (or
@@ -75,6 +75,26 @@ if(TRANSFORMS_BUILD_HARNESS)
     set_tests_properties(unit_batch_kernel_env_${kernel} PROPERTIES
       LABELS unit TIMEOUT 60 ENVIRONMENT TRANSFORMS_BATCH_KERNEL=${kernel})
   endforeach()
+  # The same code on a CPU without AVX-512: valgrind's (its x86-64 CPU has AVX2
+  # and FMA but reports no AVX-512, whatever the host). There the refusals,
+  # their lists of what the CPU can run and the fallback of the default choice
+  # run, which on this AVX-512 host skip. Each entry fails if what it is for
+  # did not happen (the output the host prints). Not under the sanitizers
+  # (valgrind cannot run an ASan binary).
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT TRANSFORMS_SANITIZE)
+    find_program(TRANSFORMS_VALGRIND valgrind REQUIRED)
+    set(narrower_cpu ${TRANSFORMS_VALGRIND} --tool=none --quiet)
+    add_test(NAME unit_batch_test_without_avx512 COMMAND ${narrower_cpu} $<TARGET_FILE:unit_batch_test>)
+    add_test(NAME unit_alloc_failure_test_without_avx512
+      COMMAND ${narrower_cpu} $<TARGET_FILE:unit_alloc_failure_test>)
+    add_test(NAME unit_batch_kernel_env_avx512_without_avx512
+      COMMAND ${narrower_cpu} $<TARGET_FILE:unit_batch_test> --gtest_filter=BatchKernelEnvTest.*)
+    set_tests_properties(unit_batch_test_without_avx512 unit_alloc_failure_test_without_avx512
+      unit_batch_kernel_env_avx512_without_avx512 PROPERTIES LABELS unit TIMEOUT 300
+      FAIL_REGULAR_EXPRESSION "this CPU runs every kernel|the variable's kernel runs here")
+    set_tests_properties(unit_batch_kernel_env_avx512_without_avx512 PROPERTIES
+      ENVIRONMENT TRANSFORMS_BATCH_KERNEL=avx512)
+  endif()
 
   # --- TaggedFrame: the two direction bugs must not compile (fmt-style) ----------
   set(check ${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/check_compile.cmake)
@@ -94,6 +114,20 @@ if(TRANSFORMS_BUILD_HARNESS)
     endif()
     set(test unit_tagged_frame_compile_${lower}_${expect})
     add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${snippet_args} ${args} -P ${check})
+    set_tests_properties(${test} PROPERTIES LABELS unit TIMEOUT 60)
+  endforeach()
+  # An EulerSequence literal is checked at compile time (euler.h): a bad one is
+  # a compile error raised in checked_literal, a good one compiles.
+  foreach(case IN ITEMS GOOD_LITERAL:compiles NEIGHBOURS_EQUAL:fails MIXED_CASE:fails)
+    string(REPLACE ":" ";" case "${case}")
+    list(GET case 0 name)
+    list(GET case 1 expect)
+    string(TOLOWER ${name} lower)
+    set(test unit_euler_literal_compile_${lower}_${expect})
+    add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
+      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/euler_literal.cc
+      -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/include "-DFLAGS=-Wall -Wextra -Wpedantic -Werror"
+      -DCASE=${name} -DEXPECT=${expect} -DERROR_REGEX=checked_literal -P ${check})
     set_tests_properties(${test} PROPERTIES LABELS unit TIMEOUT 60)
   endforeach()
   # Sanity pair: the checker, given the wrong expectation, must fail -- and say why.

@@ -13,6 +13,15 @@
 #include "transforms/detail/assert.h"
 
 namespace transforms {
+
+// Out of line: a cold path, one copy for the whole library (batch.h's
+// checked_staggered_stride, inline, calls it).
+void detail::throw_too_many(const char* type, std::size_t n, std::size_t max_n) {
+  throw std::length_error(std::string("transforms::") + type + "(" + std::to_string(n) +
+                          "): more elements than one buffer can hold (at most " +
+                          std::to_string(max_n) + ")");
+}
+
 namespace {
 
 // --- argument checks ------------------------------------------------------------
@@ -221,6 +230,11 @@ void set_batch_kernel(BatchKernel kernel) {
   if (kernel == BatchKernel::kAuto) {
     forced_kernel.store(nullptr, std::memory_order_release);
     return;
+  }
+  // A value outside the enum (cast from an integer) has no slot in kChoices.
+  if (std::string_view(batch_kernel_name(kernel)) == "?") {
+    throw std::invalid_argument("transforms::set_batch_kernel: " +
+                                std::to_string(static_cast<int>(kernel)) + " is not a BatchKernel");
   }
   if (!cpu_supports(kernel)) {
     throw std::invalid_argument(std::string("transforms::set_batch_kernel: this CPU cannot run ") +

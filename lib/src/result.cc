@@ -2,6 +2,10 @@
 
 namespace transforms {
 
+BadResultAccess::BadResultAccess(const Error& error)
+    : std::logic_error("transforms: value() of a failed Result: " + error.message),
+      code_(error.code) {}
+
 std::string_view to_string(ErrorCode code) {
   switch (code) {
     case ErrorCode::kZeroNorm: return "zero_norm";

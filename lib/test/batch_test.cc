@@ -191,22 +191,45 @@ TEST(BatchKernelTest, DefaultIsTheWidestSupported) {
   std::printf("batch_test: default kernel %s\n", batch_kernel_name(batch_kernel()));
 }
 
+// "sse2, avx2": the kernels this CPU runs, narrowest first, as the refusals list them.
+std::string supported_kernels() {
+  std::string list;
+  for (BatchKernel k : kAllKernels) {
+    if (!batch_kernel_supported(k)) continue;
+    list += (list.empty() ? "" : ", ") + std::string(batch_kernel_name(k));
+  }
+  return list;
+}
+
+// Where every kernel runs (AVX-512 here), this skips: the ctest entry
+// unit_batch_test_without_avx512 runs it on valgrind's CPU, which has none.
 TEST(BatchKernelTest, ForcingAnUnsupportedKernelThrowsAndChangesNothing) {
   set_batch_kernel(BatchKernel::kSse2);
   int unsupported = 0;
   for (BatchKernel k : kAllKernels) {
     if (batch_kernel_supported(k)) continue;
     ++unsupported;
-    try {
-      set_batch_kernel(k);
-      ADD_FAILURE() << "set_batch_kernel(" << batch_kernel_name(k) << ") did not throw";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(batch_kernel_name(k)), std::string::npos) << e.what();
-    }
+    expect_invalid_argument([k] { set_batch_kernel(k); },
+                            std::string("transforms::set_batch_kernel: this CPU cannot run ") +
+                                batch_kernel_name(k) + " (it can: " + supported_kernels() + ")");
     EXPECT_EQ(batch_kernel(), BatchKernel::kSse2);
   }
   set_batch_kernel(BatchKernel::kAuto);
   if (unsupported == 0) GTEST_SKIP() << "this CPU runs every kernel";
+}
+
+// Documented for a value cast from an integer outside the enum (a scoped enum
+// holds any int): no name but "?", never supported, and forcing it is refused
+// by name, not as a kernel this CPU lacks.
+TEST(BatchKernelTest, AValueOutsideTheEnum) {
+  const auto stray = static_cast<BatchKernel>(7);
+  EXPECT_STREQ(batch_kernel_name(stray), "?");
+  EXPECT_FALSE(batch_kernel_supported(stray));
+  set_batch_kernel(BatchKernel::kSse2);
+  expect_invalid_argument([stray] { set_batch_kernel(stray); },
+                          "transforms::set_batch_kernel: 7 is not a BatchKernel");
+  EXPECT_EQ(batch_kernel(), BatchKernel::kSse2);
+  set_batch_kernel(BatchKernel::kAuto);
 }
 
 // Run by CTest with TRANSFORMS_BATCH_KERNEL set (unit_batch_kernel_env_*): the
@@ -224,6 +247,9 @@ TEST(BatchKernelEnvTest, TheVariableChoosesTheKernel) {
     if (wanted == batch_kernel_name(k)) named = k;
   }
   if (named && batch_kernel_supported(*named)) {
+    // (unit_batch_kernel_env_avx512_without_avx512 fails on this line's output:
+    // there the variable names a kernel the CPU lacks.)
+    std::printf("batch_test: the variable's kernel runs here\n");
     if (*named == BatchKernel::kAuto) {
       EXPECT_NE(batch_kernel(), BatchKernel::kAuto);
     } else {
@@ -231,7 +257,10 @@ TEST(BatchKernelEnvTest, TheVariableChoosesTheKernel) {
     }
     return;
   }
-  const std::string fragment = "TRANSFORMS_BATCH_KERNEL=" + wanted;
+  const std::string fragment =
+      "transforms: TRANSFORMS_BATCH_KERNEL=" + wanted + ": " +
+      (named ? "this CPU cannot run it (it can: " + supported_kernels() + ")"
+             : std::string("no such batch kernel (auto, sse2, avx2 or avx512)"));
   expect_invalid_argument([] { batch_kernel(); }, fragment);
   std::vector<Vec3> v(1), out(1);
   expect_invalid_argument([&] { rotate_vectors(Quaternion::identity(), v, out); }, fragment);

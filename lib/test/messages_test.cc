@@ -34,6 +34,9 @@ TEST(ErrorNameTest, EveryCodeHasItsStableName) {
       {ErrorCode::kNotUnique, "not_unique"},
   };
   for (const auto& [code, name] : names) EXPECT_EQ(to_string(code), name);
+  // A value outside the enum (a scoped enum holds any int) has the documented name.
+  EXPECT_EQ(to_string(static_cast<ErrorCode>(names.size())), "unknown");
+  EXPECT_EQ(to_string(static_cast<ErrorCode>(-1)), "unknown");
 }
 
 TEST(ErrorMessageTest, NormalizeCheckedPrintsTheQuaternionInWxyzOrder) {

@@ -40,5 +40,32 @@ TEST(SymmetricEigen4Test, DenseMatrixResidualsAndOrthonormality) {
   EXPECT_NEAR(trace, 8.0, kResidualTol);
 }
 
+// The documented answer to non-finite entries: non-finite output, and the
+// solver stops -- after kMaxJacobiSweeps for a NaN off the diagonal (no
+// rotation can zero it), at once for one on the diagonal of a diagonal matrix.
+bool any_nan(const std::array<double, 4>& values) {
+  for (double v : values) {
+    if (std::isnan(v)) return true;
+  }
+  return false;
+}
+
+TEST(SymmetricEigen4Test, NonFiniteInputStopsAndStaysNonFinite) {
+  const double nan = std::nan("");
+  Matrix4 off_diagonal{};
+  for (int i = 0; i < 4; ++i) off_diagonal[i][i] = 1.0 + i;
+  off_diagonal[0][2] = nan;
+  const SymmetricEigen4 a = symmetric_eigen4(off_diagonal);
+  EXPECT_EQ(a.sweeps, kMaxJacobiSweeps);
+  EXPECT_TRUE(any_nan(a.values));
+
+  Matrix4 on_diagonal{};
+  for (int i = 0; i < 4; ++i) on_diagonal[i][i] = 1.0 + i;
+  on_diagonal[1][1] = nan;
+  const SymmetricEigen4 b = symmetric_eigen4(on_diagonal);
+  EXPECT_EQ(b.sweeps, 0);
+  EXPECT_TRUE(any_nan(b.values));
+}
+
 }  // namespace
 }  // namespace transforms::detail

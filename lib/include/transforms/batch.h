@@ -76,11 +76,12 @@ enum class BatchKernel {
   kAvx512,  ///< AVX-512F/VL + FMA, eight doubles per register
 };
 
-/// "auto", "sse2", "avx2" or "avx512": also the values TRANSFORMS_BATCH_KERNEL takes.
+/// "auto", "sse2", "avx2" or "avx512": also the values TRANSFORMS_BATCH_KERNEL
+/// takes. A value outside the enum (cast from an integer) is "?".
 const char* batch_kernel_name(BatchKernel kernel);
 
 /// True if this CPU (and OS) can run the kernel; kAuto and kSse2 always.
-/// kAvx2 and kAvx512 exist on x86 only.
+/// kAvx2 and kAvx512 exist on x86 only; a value outside the enum, never.
 bool batch_kernel_supported(BatchKernel kernel);
 
 /// The kernel the batch functions use now (never kAuto). The default choice is
@@ -91,8 +92,9 @@ BatchKernel batch_kernel();
 
 /// Forces `kernel` for every later batch call in the process, from any thread;
 /// kAuto goes back to the default choice. Throws std::invalid_argument, and
-/// changes nothing, if this CPU cannot run it. For tests and measurement: the
-/// default choice is the fastest.
+/// changes nothing, if this CPU cannot run it (the message lists those it
+/// can) or it is no BatchKernel (a value cast from an integer outside the
+/// enum). For tests and measurement: the default choice is the fastest.
 void set_batch_kernel(BatchKernel kernel);
 
 /// From this many vectors on, kAuto builds the matrix for one rotation.
@@ -171,12 +173,7 @@ constexpr std::size_t staggered_stride(std::size_t n) {
 /// doubles could not be one object (PTRDIFF_MAX bytes). A size that passes
 /// may still be more than the machine has: the allocation then throws
 /// std::bad_alloc.
-[[noreturn, gnu::cold, gnu::noinline]] inline void throw_too_many(const char* type, std::size_t n,
-                                                                  std::size_t max_n) {
-  throw std::length_error(std::string("transforms::") + type + "(" + std::to_string(n) +
-                          "): more elements than one buffer can hold (at most " +
-                          std::to_string(max_n) + ")");
-}
+[[noreturn, gnu::cold]] void throw_too_many(const char* type, std::size_t n, std::size_t max_n);
 
 inline std::size_t checked_staggered_stride(std::size_t n, std::size_t arrays, const char* type) {
   // The stride is n rounded up to 8, plus at most 8 more: 16 of headroom.

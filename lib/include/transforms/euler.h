@@ -42,7 +42,7 @@ class EulerSequence {
   /// A sequence from a string literal, checked at compile time:
   /// EulerSequence("ZYX") compiles, EulerSequence("ZZX") does not.
   consteval EulerSequence(const char (&name)[4])  // NOLINT: implicit, reads like scipy
-      : EulerSequence(from_valid(name)) {}
+      : EulerSequence(from_valid(checked_literal(name))) {}
 
   /// A sequence from a string known only at run time; an Error
   /// (kBadSequence) naming it if it is not one of the 24.
@@ -73,10 +73,14 @@ class EulerSequence {
 
  private:
   constexpr EulerSequence() = default;
-  static constexpr EulerSequence from_valid(std::string_view name) {
-    // A throw in a consteval context is a compile error: the bad name never
-    // reaches run time.
+  // A throw in a consteval call is a compile error: a bad literal never
+  // reaches run time (unit_euler_literal_compile_* check both ways).
+  static consteval std::string_view checked_literal(std::string_view name) {
     if (!is_valid_name(name)) throw std::invalid_argument("not an Euler sequence");
+    return name;
+  }
+  // Precondition: is_valid_name(name), checked by parse and by checked_literal.
+  static constexpr EulerSequence from_valid(std::string_view name) {
     EulerSequence s;
     s.intrinsic_ = name[0] <= 'Z';
     for (std::size_t i = 0; i < 3; ++i) {

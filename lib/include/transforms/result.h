@@ -28,7 +28,8 @@ enum class ErrorCode {
   kNotUnique,       ///< the answer is not unique (e.g. the mean of two opposite half turns)
 };
 
-/// Short stable name of an error code, e.g. "zero_norm".
+/// Short stable name of an error code, e.g. "zero_norm"; "unknown" for a value
+/// outside the enum (cast from an integer, say from a newer version's log).
 std::string_view to_string(ErrorCode code);
 
 /// An error: its code and a one-line message naming the input and the problem.
@@ -40,9 +41,7 @@ struct Error {
 /// Thrown by Result<T>::value() when the Result holds an Error.
 class BadResultAccess : public std::logic_error {
  public:
-  explicit BadResultAccess(const Error& error)
-      : std::logic_error("transforms: value() of a failed Result: " + error.message),
-        code_(error.code) {}
+  explicit BadResultAccess(const Error& error);
   ErrorCode code() const { return code_; }
 
  private:
