@@ -149,6 +149,17 @@ function(_mutation_suite_json out suite)
   set(${out} "${object}" PARENT_SCOPE)
 endfunction()
 
+# The suites the generated set also runs on valgrind's CPU, which reports AVX2
+# and FMA but no AVX-512 (as lib/CMakeLists.txt's unit_*_without_avx512): there
+# the batch code takes the ways an AVX-512 host never does, so a mutant of its
+# CPU-dependent choices is killed instead of surviving as host-dependent. Run
+# as <suite>_without_avx512 with the launcher below; not under the sanitizers.
+set(narrow_cpu_suites)
+if(TRANSFORMS_VALGRIND AND NOT TRANSFORMS_SANITIZE)
+  set(narrow_cpu_suites unit_batch_test)
+  _mutation_json_array(narrow_cpu_launcher ${TRANSFORMS_VALGRIND} --tool=none --quiet)
+endif()
+
 # <out> = the object {"id", "sources", "scene", "suites": {suite: executable}}
 # of a built mutant; appends its executables to the variable all_mutant_targets.
 function(_mutation_mutant_json out id suites)
@@ -190,6 +201,9 @@ function(_mutation_mutant_json out id suites)
       string(JSON object SET "${object}" scene "${path}")
     elseif(base IN_LIST suites)
       string(JSON suite_map SET "${suite_map}" ${base} "${path}")
+      if(base IN_LIST narrow_cpu_suites)
+        string(JSON suite_map SET "${suite_map}" ${base}_without_avx512 "${path}")
+      endif()
     endif()
   endforeach()
   string(JSON object SET "${object}" suites "${suite_map}")
@@ -212,6 +226,12 @@ foreach(suite IN LISTS suites)
   _mutation_suite_json(object ${suite} ${shared_dir})
   list(APPEND shared_suite_objects "${object}")
   list(APPEND shared_suite_targets ${suite}__shared)
+  if(suite IN_LIST narrow_cpu_suites)
+    _mutation_json_string(name "${suite}_without_avx512")
+    string(JSON object SET "${object}" name "${name}")
+    string(JSON object SET "${object}" launcher "${narrow_cpu_launcher}")
+    list(APPEND shared_suite_objects "${object}")
+  endif()
 endforeach()
 list(JOIN shared_suite_objects "," shared_suite_objects)
 

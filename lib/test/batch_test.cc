@@ -222,11 +222,11 @@ TEST(BatchKernelTest, ForcingAnUnsupportedKernelThrowsAndChangesNothing) {
 // holds any int): no name but "?", never supported, and forcing it is refused
 // by name, not as a kernel this CPU lacks.
 TEST(BatchKernelTest, AValueOutsideTheEnum) {
-  const auto stray = static_cast<BatchKernel>(7);
-  EXPECT_STREQ(batch_kernel_name(stray), "?");
-  EXPECT_FALSE(batch_kernel_supported(stray));
+  constexpr auto kStray = static_cast<BatchKernel>(7);
+  EXPECT_STREQ(batch_kernel_name(kStray), "?");
+  EXPECT_FALSE(batch_kernel_supported(kStray));
   set_batch_kernel(BatchKernel::kSse2);
-  expect_invalid_argument([stray] { set_batch_kernel(stray); },
+  expect_invalid_argument([] { set_batch_kernel(kStray); },
                           "transforms::set_batch_kernel: 7 is not a BatchKernel");
   EXPECT_EQ(batch_kernel(), BatchKernel::kSse2);
   set_batch_kernel(BatchKernel::kAuto);

@@ -41,6 +41,7 @@ struct ManifestSuite {
   std::string label;
   std::filesystem::path executable;
   std::map<std::string, std::string> environment;
+  std::vector<std::string> launcher;  // see SuiteJob::launcher
 };
 
 struct ManifestMutant {
@@ -93,8 +94,10 @@ Manifest load_manifest(const std::filesystem::path& path) {
     ManifestSuite suite{s.at("name").get<std::string>(),
                         s.at("label").get<std::string>(),
                         s.at("executable").get<std::string>(),
+                        {},
                         {}};
     suite.environment = environment_of(s, "suite " + suite.name);
+    suite.launcher = s.value("launcher", std::vector<std::string>());
     m.suites.push_back(std::move(suite));
   }
   for (const auto& x : j.at("mutants")) {
@@ -285,8 +288,9 @@ void run_baseline(Run& run) {
   std::vector<std::function<void()>> tasks;
   for (const ManifestSuite& suite : run.manifest.suites) {
     tasks.push_back([&run, &o, suite] {
-      SuiteRun result = run_suite({suite.name, suite.executable, suite.environment,
-                                   run.out / "baseline", o.baseline_time_limit, run.output_limit});
+      SuiteRun result =
+          run_suite({suite.name, suite.executable, suite.environment, run.out / "baseline",
+                     o.baseline_time_limit, run.output_limit, suite.launcher});
       std::lock_guard<std::mutex> lock(run.mutex);
       run.report.baseline[suite.name] = std::move(result);
     });
@@ -354,8 +358,8 @@ void run_mutants(Run& run, const std::vector<const ManifestMutant*>& selected) {
       std::map<std::string, std::string> environment = suite.environment;
       for (const auto& [key, value] : m.environment) environment[key] = value;
       tasks.push_back([&run, &m, &r, suite, limit, environment, exe_path = exe->second] {
-        SuiteRun result =
-            run_suite({suite.name, exe_path, environment, run.out / m.id, limit, run.output_limit});
+        SuiteRun result = run_suite({suite.name, exe_path, environment, run.out / m.id, limit,
+                                     run.output_limit, suite.launcher});
         std::lock_guard<std::mutex> lock(run.mutex);
         r.suites[suite.name] = std::move(result);
       });

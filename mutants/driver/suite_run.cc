@@ -33,6 +33,14 @@ const char* to_string(SuiteStatus status) {
 
 namespace {
 
+// <launcher...> <executable> <args...>
+std::vector<std::string> command(const SuiteJob& job, std::vector<std::string> args) {
+  std::vector<std::string> argv = job.launcher;
+  argv.push_back(job.executable.string());
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
 // Reads gtest's --gtest_output=json report. False (and `error`) if the file is
 // missing or not a gtest report.
 bool read_report(const std::filesystem::path& path, std::vector<TestResult>& tests,
@@ -104,9 +112,9 @@ Attempt run_once(const SuiteJob& job, const std::string& stem,
                  const std::vector<std::string>& extra_args) {
   const std::filesystem::path report = job.work_dir / (stem + ".json");
   std::filesystem::remove(report);
-  std::vector<std::string> argv = {job.executable.string(),
-                                   "--gtest_output=json:" + report.string()};
-  argv.insert(argv.end(), extra_args.begin(), extra_args.end());
+  std::vector<std::string> args = {"--gtest_output=json:" + report.string()};
+  args.insert(args.end(), extra_args.begin(), extra_args.end());
+  const std::vector<std::string> argv = command(job, std::move(args));
   Attempt attempt;
   attempt.process =
       run_process(argv, job.environment, job.work_dir / (stem + ".out"),
@@ -186,7 +194,7 @@ SuiteRun run_suite(const SuiteJob& job) {
   const bool flooded = whole.process.outcome == ProcessResult::Outcome::kOutputLimit;
   const std::filesystem::path listing = job.work_dir / (job.suite + ".list");
   const ProcessResult list =
-      run_process({job.executable.string(), "--gtest_list_tests"}, job.environment, listing,
+      run_process(command(job, {"--gtest_list_tests"}), job.environment, listing,
                   job.work_dir / (job.suite + ".list.err"), job.time_limit);
   if (list.outcome != ProcessResult::Outcome::kExited || list.exit_code != 0) {
     run.detail += "; listing its tests also failed (" + list.describe() + ")";

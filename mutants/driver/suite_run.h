@@ -53,6 +53,9 @@ struct SuiteJob {
   std::filesystem::path work_dir;  // <suite>.json, <suite>.out, <suite>.err go here
   double time_limit = 0.0;
   std::uintmax_t output_limit_bytes = 0;  // 0: none
+  // Run as <launcher...> <executable> <args>: e.g. valgrind --tool=none, for
+  // a suite on valgrind's CPU (no AVX-512). Empty: the executable itself.
+  std::vector<std::string> launcher;
 };
 
 /// Runs the suite once with --gtest_output=json. If it crashes or hangs, lists
