@@ -40,8 +40,12 @@ debug_mutants="$(python3 -c '
 import json, sys
 c = json.load(open(sys.argv[1]))
 sample = set(c["ci_sample"])
-print(";".join(e["id"] for e in c["mutants"] if e.get("debug_only") or e.get("needs_sanitizer") or
-               (e["id"] in sample and e["file"].startswith("lib/src/batch"))))' \
+# (Not those killed only on valgrind'"'"'s CPU, the *_without_avx512 suites: valgrind
+# cannot run an ASan build, so this manifest has no such suite.)
+narrow = lambda e: any("_without_avx512/" in f for f in e.get("must_fail", []))
+print(";".join(e["id"] for e in c["mutants"] if not narrow(e) and (
+    e.get("debug_only") or e.get("needs_sanitizer") or
+    (e["id"] in sample and e["file"].startswith("lib/src/batch")))))' \
   "$root/mutants/catalog/generated.json")"
 # (The later -D wins: the mutants are built here, those only.)
 TRANSFORMS_BUILD_LABELS="$labels" TRANSFORMS_BUILD_TARGETS="transforms_mutation_generated_all transforms_demo" \

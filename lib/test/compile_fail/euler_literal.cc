@@ -4,9 +4,11 @@
 #include <transforms/euler.h>
 
 #if defined(CASE_GOOD_LITERAL)
-constexpr transforms::EulerSequence kSequence = "ZYX";
+#define LITERAL "ZYX"
 #elif defined(CASE_NEIGHBOURS_EQUAL)
-constexpr transforms::EulerSequence kSequence = "ZZX";
+#define LITERAL "ZZX"
 #elif defined(CASE_MIXED_CASE)
-constexpr transforms::EulerSequence kSequence = "xyZ";
+#define LITERAL "xyZ"
 #endif
+
+transforms::EulerSequence literal_sequence() { return LITERAL; }
