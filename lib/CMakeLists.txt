@@ -80,10 +80,12 @@ if(TRANSFORMS_BUILD_HARNESS)
   # their lists of what the CPU can run and the fallback of the default choice
   # run, which on this AVX-512 host skip. Each entry fails if what it is for
   # did not happen (the output the host prints). Not under the sanitizers
-  # (valgrind cannot run an ASan binary).
+  # (valgrind cannot run an ASan binary). The launcher is also the generated
+  # mutants' (global property TRANSFORMS_NARROW_CPU_LAUNCHER; mutants/).
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT TRANSFORMS_SANITIZE)
     find_program(TRANSFORMS_VALGRIND valgrind REQUIRED)
     set(narrower_cpu ${TRANSFORMS_VALGRIND} --tool=none --quiet)
+    set_property(GLOBAL PROPERTY TRANSFORMS_NARROW_CPU_LAUNCHER ${narrower_cpu})
     add_test(NAME unit_batch_test_without_avx512 COMMAND ${narrower_cpu} $<TARGET_FILE:unit_batch_test>)
     add_test(NAME unit_alloc_failure_test_without_avx512
       COMMAND ${narrower_cpu} $<TARGET_FILE:unit_alloc_failure_test>)
@@ -96,40 +98,40 @@ if(TRANSFORMS_BUILD_HARNESS)
       ENVIRONMENT TRANSFORMS_BATCH_KERNEL=avx512)
   endif()
 
-  # --- TaggedFrame: the two direction bugs must not compile (fmt-style) ----------
+  # --- what must not compile (fmt-style) -------------------------------------------
+  # unit_<prefix>_compile_<case>_<expect> for each NAME:<fails|compiles>:<regex>
+  # case of test/compile_fail/<source>, compiled with -DCASE_<NAME>; a failing
+  # case must fail with an error matching <regex> (empty: any error).
   set(check ${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/check_compile.cmake)
-  set(snippet_args -DCOMPILER=${CMAKE_CXX_COMPILER}
-    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/tagged_frame_names.cc
-    -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/include "-DFLAGS=-Wall -Wextra -Wpedantic -Wshadow -Werror")
-  foreach(case IN ITEMS COMPOSE_REVERSED:fails:compose COMPOSE_IN_ORDER:compiles:
-                        POINT_FORWARD:fails:Point POINT_THROUGH_INVERSE:compiles:)
-    string(REPLACE ":" ";" case "${case}")
-    list(GET case 0 name)
-    list(GET case 1 expect)
-    list(GET case 2 regex)
-    string(TOLOWER ${name} lower)
-    set(args -DCASE=${name} -DEXPECT=${expect})
-    if(regex)
-      list(APPEND args -DERROR_REGEX=${regex})
-    endif()
-    set(test unit_tagged_frame_compile_${lower}_${expect})
-    add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${snippet_args} ${args} -P ${check})
-    set_tests_properties(${test} PROPERTIES LABELS unit TIMEOUT 60)
-  endforeach()
+  set(compile_args -DCOMPILER=${CMAKE_CXX_COMPILER} -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/include
+    "-DFLAGS=-Wall -Wextra -Wpedantic -Wshadow -Werror")
+  function(transforms_add_compile_cases prefix source)
+    foreach(case IN LISTS ARGN)
+      string(REPLACE ":" ";" case "${case}")
+      list(GET case 0 name)
+      list(GET case 1 expect)
+      list(GET case 2 regex)
+      string(TOLOWER ${name} lower)
+      set(args -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/${source} -DCASE=${name}
+        -DEXPECT=${expect})
+      if(regex)
+        list(APPEND args -DERROR_REGEX=${regex})
+      endif()
+      set(test unit_${prefix}_compile_${lower}_${expect})
+      add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${compile_args} ${args} -P ${check})
+      set_tests_properties(${test} PROPERTIES LABELS unit TIMEOUT 60)
+    endforeach()
+  endfunction()
+  # TaggedFrame: the two direction bugs must not compile.
+  transforms_add_compile_cases(tagged_frame tagged_frame_names.cc
+    COMPOSE_REVERSED:fails:compose COMPOSE_IN_ORDER:compiles:
+    POINT_FORWARD:fails:Point POINT_THROUGH_INVERSE:compiles:)
   # An EulerSequence literal is checked at compile time (euler.h): a bad one is
   # a compile error raised in checked_literal, a good one compiles.
-  foreach(case IN ITEMS GOOD_LITERAL:compiles NEIGHBOURS_EQUAL:fails MIXED_CASE:fails)
-    string(REPLACE ":" ";" case "${case}")
-    list(GET case 0 name)
-    list(GET case 1 expect)
-    string(TOLOWER ${name} lower)
-    set(test unit_euler_literal_compile_${lower}_${expect})
-    add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
-      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/euler_literal.cc
-      -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/include "-DFLAGS=-Wall -Wextra -Wpedantic -Werror"
-      -DCASE=${name} -DEXPECT=${expect} -DERROR_REGEX=checked_literal -P ${check})
-    set_tests_properties(${test} PROPERTIES LABELS unit TIMEOUT 60)
-  endforeach()
+  transforms_add_compile_cases(euler_literal euler_literal.cc
+    GOOD_LITERAL:compiles: NEIGHBOURS_EQUAL:fails:checked_literal MIXED_CASE:fails:checked_literal)
+  set(snippet_args ${compile_args}
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test/compile_fail/tagged_frame_names.cc)
   # Sanity pair: the checker, given the wrong expectation, must fail -- and say why.
   add_test(NAME unit_tagged_frame_compile_checker_rejects_a_compiling_case
     COMMAND ${CMAKE_COMMAND} ${snippet_args} -DCASE=COMPOSE_IN_ORDER -DEXPECT=fails -DERROR_REGEX=compose -P ${check})

@@ -153,11 +153,12 @@ endfunction()
 # and FMA but no AVX-512 (as lib/CMakeLists.txt's unit_*_without_avx512): there
 # the batch code takes the ways an AVX-512 host never does, so a mutant of its
 # CPU-dependent choices is killed instead of surviving as host-dependent. Run
-# as <suite>_without_avx512 with the launcher below; not under the sanitizers.
+# as <suite>_without_avx512 with lib/'s launcher (none under the sanitizers).
 set(narrow_cpu_suites)
-if(TRANSFORMS_VALGRIND AND NOT TRANSFORMS_SANITIZE)
+get_property(launcher GLOBAL PROPERTY TRANSFORMS_NARROW_CPU_LAUNCHER)
+if(launcher)
   set(narrow_cpu_suites unit_batch_test)
-  _mutation_json_array(narrow_cpu_launcher ${TRANSFORMS_VALGRIND} --tool=none --quiet)
+  _mutation_json_array(narrow_cpu_launcher ${launcher})
 endif()
 
 # <out> = the object {"id", "sources", "scene", "suites": {suite: executable}}

@@ -232,7 +232,7 @@ void set_batch_kernel(BatchKernel kernel) {
     return;
   }
   // A value outside the enum (cast from an integer) has no slot in kChoices.
-  if (std::string_view(batch_kernel_name(kernel)) == "?") {
+  if (static_cast<std::size_t>(kernel) >= std::size(kChoices)) {
     throw std::invalid_argument("transforms::set_batch_kernel: " +
                                 std::to_string(static_cast<int>(kernel)) + " is not a BatchKernel");
   }
