@@ -13,7 +13,7 @@ transforms_set_warnings(transforms_check_protocol)
 # whatever the child runs): only the reference layer, the differential's
 # sampler and MuJoCo. A toolkit call here would not link.
 add_executable(transforms_check src/main.cc src/child.cc src/implementation.cc src/checks.cc src/laws.cc src/oracle.cc
-  src/scene.cc src/diagnosis.cc src/report.cc)
+  src/probes.cc src/scene.cc src/diagnosis.cc src/report.cc)
 target_link_libraries(transforms_check PRIVATE transforms_check_protocol transforms::differential_support
   transforms::reference mujoco::mujoco nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(transforms_check PRIVATE

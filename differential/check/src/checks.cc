@@ -98,11 +98,14 @@ Judge::Judge(std::string name, const FunctionSpec& f, std::string against) {
 }
 
 void Judge::add(int sample, const std::string& family, const std::string& inputs, const double* got,
-                const double* expected, int n, double error, double bound) {
+                const double* expected, int n, double error, double bound,
+                const std::string& note) {
   ++result_.samples;
   const bool non_finite = std::isnan(error) || !all_finite(got, n);
   const bool bad = non_finite || error > bound;
-  const double ratio = non_finite ? std::numeric_limits<double>::infinity() : error / bound;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double ratio = non_finite ? inf : error / bound;
+  const double size = non_finite ? inf : error;
   if (bad) {
     ++result_.failures;
     if (non_finite)
@@ -110,20 +113,31 @@ void Judge::add(int sample, const std::string& family, const std::string& inputs
     else if (result_.outcome == Outcome::kPass)
       result_.outcome = Outcome::kFail;
   }
-  if (!bad && result_.worst && ratio <= worst_ratio_) return;
-  Counterexample c{static_cast<std::uint64_t>(sample),
-                   family,
-                   inputs,
-                   array_text(got, n),
-                   array_text(expected, n),
-                   error,
-                   bound};
-  if (bad && !result_.first) result_.first = c;
-  if (!result_.worst || ratio > worst_ratio_) {
-    worst_ratio_ = ratio;
+  const bool first = bad && !result_.first;
+  const bool largest = size > largest_error_;
+  const bool closest = ratio > worst_ratio_;
+  if (!first && !largest && !closest) return;
+  const Counterexample c{static_cast<std::uint64_t>(sample),
+                         family,
+                         inputs,
+                         array_text(got, n),
+                         array_text(expected, n),
+                         error,
+                         bound,
+                         bad ? note : std::string()};
+  if (first) result_.first = c;
+  // The headline is the largest error with its own bound (a check wrong by
+  // O(1) says so); the closest approach to the bound is kept beside it.
+  if (largest) {
+    largest_error_ = size;
     result_.worst = c;
     result_.worst_error = error;
     result_.worst_allowed = bound;
+  }
+  if (closest) {
+    worst_ratio_ = ratio;
+    result_.closest = c;
+    result_.worst_ratio = ratio;
   }
 }
 
@@ -150,10 +164,36 @@ constexpr std::array<std::array<double, 4>, 6> kFixedQuats = {{{1, 0, 0, 0},
                                                                {0.5, 0.5, 0.5, 0.5}}};
 constexpr std::array<std::array<double, 3>, 4> kFixedVecs = {
     {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 2, 3}}};
+// An axis argument must be unit (abi.h): (1, 2, 3) made so.
+Vec3 fixed_axis(int k) {
+  const auto& v = kFixedVecs[static_cast<std::size_t>(k % 4)];
+  return reference::unit(Vec3{v[0], v[1], v[2]});
+}
 constexpr int kFixedCount = static_cast<int>(kFixedQuats.size());
 
 Quaternion quat_at(const std::array<double, 4>& a) { return {a[0], a[1], a[2], a[3]}; }
 Vec3 vec_at(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+int quaternion_count(const FunctionSpec& f) {
+  int n = 0;
+  for (const Argument& a : f.input_args()) n += a.shape == Shape::kQuat ? 1 : 0;
+  return n;
+}
+
+// The quaternion arguments of one sample. A function of one quaternion gets
+// a rotation of the sample's family itself (a tiny angle, a near half turn,
+// ...), not the first of a pair, which is uniform in most families. A
+// function of two gets the family's pair; half the time the pair is moved
+// (both multiplied on the left by a rotation of the family), so that the
+// first argument too is of the family while the pair keeps its relation.
+std::pair<Quaternion, Quaternion> quaternion_arguments(const FunctionSpec& f, diff::Sampler& s) {
+  if (quaternion_count(f) == 1) return {s.rotation(), Quaternion{1, 0, 0, 0}};
+  const auto [qa, qb] = s.rotation_pair();
+  if (!s.chance(0.5)) return {qa, qb};
+  const Quaternion base = reference::hamilton(s.rotation(), reference::conjugated(qa));
+  return {reference::unit(reference::hamilton(base, qa)),
+          reference::unit(reference::hamilton(base, qb))};
+}
 
 // The inputs of sample i of f: a fixed case for i < kFixedCount, else a
 // random draw of its family from (seed, "check/<function>", i).
@@ -167,7 +207,9 @@ std::string draw(const FunctionSpec& f, std::uint64_t seed, int i, Numbers& out)
           put(out, quat_at(kFixedQuats[static_cast<std::size_t>((i + 3 * quats++) % kFixedCount)]));
           break;
         case Shape::kVec3:
-          put(out, vec_at(kFixedVecs[static_cast<std::size_t>((i + vecs++) % 4)]));
+          put(out, name == "axis_angle_to_quat"
+                       ? fixed_axis(i + vecs++)
+                       : vec_at(kFixedVecs[static_cast<std::size_t>((i + vecs++) % 4)]));
           break;
         case Shape::kMat3:
           put(out, reference::matrix_of(quat_at(kFixedQuats[static_cast<std::size_t>(i)])));
@@ -200,7 +242,7 @@ std::string draw(const FunctionSpec& f, std::uint64_t seed, int i, Numbers& out)
     put(out, v);
     return std::string(diff::to_string(s.family()));
   }
-  const auto [qa, qb] = s.rotation_pair();
+  const auto [qa, qb] = quaternion_arguments(f, s);
   int quats = 0;
   for (const Argument& a : f.input_args()) {
     switch (a.shape) {
@@ -273,9 +315,54 @@ std::vector<Part> parts_of(const FunctionSpec& f) {
   return parts;
 }
 
-// Functions whose quaternion answer is a rotation, either sign acceptable.
+// What the ABI leaves open in an answer (abi.h), per function: the
+// comparison accepts every allowed answer (README: "What is compared").
+// A rotation or frame answer may have either sign: matrix_to_quat,
+// quat_z_to_vec, axis_angle_to_quat ("the turn", "the unit quaternion of")
+// and a frame's rotation (a frame has no quaternion sign). The product,
+// the conjugate, normalize and the derivative fix theirs.
 bool up_to_sign(const FunctionSpec& f) {
-  return f.name == "matrix_to_quat" || f.name == "quat_z_to_vec";
+  return f.name == "matrix_to_quat" || f.name == "quat_z_to_vec" ||
+         f.name == "axis_angle_to_quat" || f.name == "frame_compose" || f.name == "frame_inverse";
+}
+
+// Whether the answer q has the other sign than the expected e: told by w
+// where w is clearly nonzero (so that a wrong answer with the right w, say
+// the product taken the other way, keeps its w part right), else by q . e.
+bool opposite_sign(const double* q, const double* e) {
+  constexpr double kClearlyNonzero = 1e-6;
+  if (std::fabs(e[0]) > kClearlyNonzero) return (q[0] < 0.0) != (e[0] < 0.0);
+  return q[0] * e[0] + q[1] * e[1] + q[2] * e[2] + q[3] * e[3] < 0.0;
+}
+
+// The offset of f's quaternion answer, or -1.
+int quaternion_output(const FunctionSpec& f) {
+  int offset = 0;
+  for (const Argument& a : f.output_args()) {
+    if (a.shape == Shape::kQuat) return offset;
+    offset += size_of(a.shape);
+  }
+  return -1;
+}
+
+// A rotation-vector answer (angle in [0, pi], or the short way): at a half
+// turn, pi u and -pi u are the same rotation, and which one a library gives
+// rests on the sign of a w that is rounding noise there. The answer's
+// factor: quat_to_vel's is 1 / dt, the others' 1.
+bool rotation_vector_answer(const FunctionSpec& f) {
+  return f.name == "quat_log" || f.name == "quat_to_vel" || f.name == "sub_quat";
+}
+
+// The other branch of a rotation vector r / dt at (or within `slack` of) a
+// half turn: r - 2 pi r / |r|, the same rotation with the angle 2 pi - |r|.
+// Returns false where r is not that close to a half turn.
+bool other_half_turn_branch(const double* expected, double dt, double slack, double* other) {
+  const double n = std::hypot(expected[0], expected[1], expected[2]);
+  const double angle = n * std::fabs(dt);
+  if (!(n > 0.0) || std::numbers::pi - angle > slack) return false;
+  const double step = 2.0 * std::numbers::pi / std::fabs(dt) / n;
+  for (int k = 0; k < 3; ++k) other[k] = expected[k] - step * expected[k];
+  return true;
 }
 
 // A sample the comparison does not judge (the law of the function does).
@@ -308,13 +395,31 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
       oracle(f, in, expected.data());
       Numbers got(call.values.begin() + i * width, call.values.begin() + (i + 1) * width);
       if (skip_comparison(f, in, got.data(), expected.data())) continue;
-      if (up_to_sign(f)) {
-        const double dot = got[0] * expected[0] + got[1] * expected[1] + got[2] * expected[2] +
-                           got[3] * expected[3];
-        if (dot < 0)
-          for (double& x : got) x = -x;
+      const int qo = quaternion_output(f);
+      double* gq = qo >= 0 ? got.data() + qo : nullptr;
+      const double* eq = qo >= 0 ? expected.data() + qo : nullptr;
+      if (up_to_sign(f) && opposite_sign(gq, eq)) {
+        for (int k = 0; k < 4; ++k) gq[k] = -gq[k];
       }
       const double scale = scale_of(f, in, expected.data());
+      if (rotation_vector_answer(f)) {
+        // The other branch of a half turn is as right as the oracle's.
+        const double dt = f.name == "quat_to_vel" ? in[4] : 1.0;
+        double other[3];
+        if (other_half_turn_branch(expected.data(), dt, allowed(1.0), other) &&
+            max_diff(got.data(), other, 3) < max_diff(got.data(), expected.data(), 3)) {
+          std::copy(other, other + 3, expected.begin());
+        }
+      }
+      // Where the ABI fixes the sign, a difference by sign alone is said as such.
+      std::string note;
+      if (qo >= 0 && !up_to_sign(f)) {
+        double negated[4];
+        for (int k = 0; k < 4; ++k) negated[k] = -eq[k];
+        const double bound = allowed(f.name == "deriv_quat" ? scale : 1.0);
+        if (max_diff(gq, eq, 4) > bound && max_diff(gq, negated, 4) <= bound)
+          note = "same rotation, opposite sign";
+      }
       const std::string text = inputs_text(f, in);
       for (std::size_t p = 0; p < parts.size(); ++p) {
         const double* g = got.data() + parts[p].offset;
@@ -322,7 +427,8 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
         // A rotation is unit whatever the translations' scale.
         const double part_scale = parts[p].rotation && f.name != "deriv_quat" ? 1.0 : scale;
         judges[p].add(i, batch.families[static_cast<std::size_t>(i)], text, g, e, parts[p].length,
-                      max_diff(g, e, parts[p].length), allowed(part_scale));
+                      max_diff(g, e, parts[p].length), allowed(part_scale),
+                      parts[p].rotation ? note : std::string());
       }
     }
   }
@@ -345,7 +451,7 @@ Batch make_batch(const FunctionSpec& f, const RunOptions& options) {
 std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& options) {
   std::vector<CheckResult> results;
   for (const FunctionSpec& f : all_functions()) {
-    if (!selected(options, f.name)) continue;
+    if (!selected(options, f.name) || is_euler(f)) continue;
     compare(impl, f, options, results);
     for (const LawSpec& law : laws()) {
       if (law.function != f.name) continue;
@@ -364,6 +470,7 @@ std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& opti
 std::vector<std::string> all_check_names() {
   std::vector<std::string> names;
   for (const FunctionSpec& f : all_functions()) {
+    if (is_euler(f)) continue;
     for (const Part& p : parts_of(f))
       names.push_back(std::string(f.name) + ".mju" + (p.suffix.empty() ? "" : "." + p.suffix));
     for (const LawSpec& law : laws()) {

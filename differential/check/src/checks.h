@@ -29,6 +29,7 @@ struct Counterexample {
   std::string expected;  ///< the oracle's or the law's
   double error = 0.0;
   double allowed = 0.0;
+  std::string note;  ///< what the difference is, when it is that simple
 };
 
 struct CheckResult {
@@ -40,7 +41,9 @@ struct CheckResult {
   int failures = 0;
   double worst_error = 0.0;             ///< the largest error seen (NaN if one was NaN)
   double worst_allowed = 0.0;           ///< the bound at that sample
-  std::optional<Counterexample> worst;  ///< the sample with the largest error / bound
+  double worst_ratio = 0.0;             ///< the largest error / bound of any sample
+  std::optional<Counterexample> worst;  ///< the sample with the largest error (NaN first)
+  std::optional<Counterexample> closest;  ///< the sample with the largest error / bound
   std::optional<Counterexample>
       first;            ///< the first failing sample (fixed cases come first: the simplest)
   std::string message;  ///< crash, hang or malformed-answer details

@@ -125,23 +125,20 @@ std::vector<CatalogEntry> load_catalog(const std::string& path) {
   return entries;
 }
 
-Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
-                   const std::vector<CheckResult>& results,
-                   const std::map<std::string, double>& scene,
-                   const std::map<std::string, std::string>& probe) {
-  Diagnosis d;
-  if (std::none_of(results.begin(), results.end(),
-                   [](const CheckResult& r) { return failed(r.outcome); })) {
-    d.line = "diagnosis: correct (every check passed)";
-    return d;
-  }
-  // Candidates whose checks match; a candidate whose scene figure matches (or
-  // whose probe holds) is more specific and beats one that states neither.
-  struct Candidate {
-    const CatalogEntry* entry;
-    bool specific;
-    std::string measurement;
-  };
+namespace {
+
+struct Candidate {
+  const CatalogEntry* entry;
+  bool specific;  ///< its scene figure matched, or its probe held
+  std::string measurement;
+};
+
+// The catalog entries whose signature the results show; a specific one (a
+// matching scene figure, or the probe) beats those that state neither.
+std::vector<Candidate> candidates_for(const std::vector<CatalogEntry>& catalog,
+                                      const std::vector<CheckResult>& results,
+                                      const std::map<std::string, double>& scene,
+                                      const std::map<std::string, std::string>& probe) {
   std::vector<Candidate> candidates;
   for (const CatalogEntry& entry : catalog) {
     for (const auto& a : entry.alternatives) {
@@ -161,38 +158,104 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
                   [](const Candidate& c) { return c.specific; })) {
     std::erase_if(candidates, [](const Candidate& c) { return !c.specific; });
   }
+  return candidates;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : ", ") + w;
+  return text;
+}
+
+// " (0.0912 m on the chapter's scene)" or the probe's words, for entry c.
+std::string figure_words(const Candidate& c, const std::map<std::string, double>& scene,
+                         const std::map<std::string, std::string>& probe, Diagnosis& d) {
+  if (!c.measurement.empty()) {
+    d.magnitude = scene.at(c.measurement);
+    return fixed4(d.magnitude) + " m on the chapter's scene";
+  }
+  if (probe.empty()) return "";
+  std::string names;
+  for (const auto& [function, order] : probe) names += (names.empty() ? "" : ", ") + function;
+  std::string words = names + (probe.size() == 1 ? " agrees" : " agree") +
+                      " with MuJoCo once fed its quaternions as " + probe.begin()->second;
+  const auto figure = scene.find("quat_convention");
+  if (figure != scene.end()) words += "; " + fixed4(figure->second) + " m on the chapter's scene";
+  return words;
+}
+
+}  // namespace
+
+Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
+                   const std::vector<CheckResult>& results,
+                   const std::map<std::string, double>& scene,
+                   const std::map<std::string, std::string>& probe,
+                   const Conventions& conventions) {
+  Diagnosis d;
+  if (std::none_of(results.begin(), results.end(),
+                   [](const CheckResult& r) { return failed(r.outcome); })) {
+    d.line = "diagnosis: correct (every check passed)";
+    return d;
+  }
+  const std::string found = conventions.line();
+  // The failures the conventions leave: of functions no fitted hypothesis
+  // explains. The explained ones are set aside (not provided, for the catalog).
+  const auto explained = [&](const std::string& function) {
+    return std::find(conventions.explained.begin(), conventions.explained.end(), function) !=
+           conventions.explained.end();
+  };
+  std::vector<CheckResult> left = results;
+  bool any_left = false;
+  for (CheckResult& r : left) {
+    if (!failed(r.outcome)) continue;
+    if (explained(r.function)) {
+      r.outcome = Outcome::kNotProvided;
+    } else {
+      any_left = true;
+    }
+  }
+  if (!any_left && !found.empty()) {
+    d.kind = Diagnosis::Kind::kConventions;
+    d.named = conventions.tokens();
+    // The classic name of what was found, when a chapter figure says so.
+    std::vector<Candidate> aliases = candidates_for(catalog, results, scene, probe);
+    std::erase_if(aliases, [](const Candidate& c) { return !c.specific; });
+    if (aliases.size() == 1) {
+      d.aliases = {aliases[0].entry->id};
+      d.ids = d.aliases;
+      d.bug = aliases[0].entry->bug;
+      d.measurement = aliases[0].measurement;
+      const std::string figure = figure_words(aliases[0], scene, probe, d);
+      d.line = "diagnosis: " + aliases[0].entry->id + " (conventions: " + found +
+               (figure.empty() ? "" : "; " + figure) + ")";
+    } else {
+      d.line = "diagnosis: conventions differ from the ABI: " + found;
+    }
+    return d;
+  }
+  std::vector<Candidate> candidates = candidates_for(catalog, left, scene, probe);
+  if (candidates.empty()) candidates = candidates_for(catalog, results, scene, probe);
   for (const Candidate& c : candidates) d.ids.push_back(c.entry->id);
+  d.named = conventions.tokens();
+  for (const std::string& id : d.ids) d.named.push_back("catalog:" + id);
+  const std::string also = found.empty() ? "" : "; conventions: " + found;
   if (candidates.empty()) {
     d.kind = Diagnosis::Kind::kUnknown;
-    d.line = "diagnosis: unknown (no catalog entry has this pattern of failures)";
+    d.line = found.empty()
+                 ? "diagnosis: unknown (no catalog entry has this pattern of failures)"
+                 : "diagnosis: unknown beyond the conventions (" + found +
+                       "); no catalog entry has the pattern of the failures they leave";
   } else if (candidates.size() > 1) {
     d.kind = Diagnosis::Kind::kAmbiguous;
-    std::string ids;
-    for (const std::string& id : d.ids) ids += (ids.empty() ? "" : ", ") + id;
-    d.line =
-        "diagnosis: one of " + ids + " (their signatures cannot be told apart on these checks)";
+    d.line = "diagnosis: one of " + joined(d.ids) +
+             " (their signatures cannot be told apart on these checks" + also + ")";
   } else {
     d.kind = Diagnosis::Kind::kKnown;
     d.bug = candidates[0].entry->bug;
     d.measurement = candidates[0].measurement;
+    const std::string figure = figure_words(candidates[0], scene, probe, d);
     d.line = "diagnosis: " + candidates[0].entry->id;
-    // The chapter's figure of the matched bug, if the scene measured it.
-    const std::string& m =
-        candidates[0].measurement.empty() ? std::string() : candidates[0].measurement;
-    if (!m.empty()) {
-      d.magnitude = scene.at(m);
-      d.line += " (" + fixed4(d.magnitude) + " m on the chapter's scene)";
-    } else if (!probe.empty()) {
-      // Matched through the component-order probe: say which functions it explains.
-      std::string names;
-      for (const auto& [function, order] : probe) names += (names.empty() ? "" : ", ") + function;
-      d.line += " (" + names + (probe.size() == 1 ? " agrees" : " agree") +
-                " with MuJoCo once fed its quaternions as " + probe.begin()->second;
-      const auto figure = scene.find("quat_convention");
-      if (figure != scene.end())
-        d.line += "; " + fixed4(figure->second) + " m on the chapter's scene";
-      d.line += ")";
-    }
+    if (!figure.empty() || !also.empty()) d.line += " (" + figure + (figure.empty() ? also.substr(2) : also) + ")";
   }
   return d;
 }

@@ -11,7 +11,7 @@ constexpr Argument kPos{"pos", Shape::kVec3};
 constexpr Argument kQuat{"quat", Shape::kQuat};
 constexpr Argument kNone{"", Shape::kScalar};
 
-constexpr std::array<FunctionSpec, 20> kFunctions = {{
+constexpr std::array<FunctionSpec, 22> kFunctions = {{
     {"quat_multiply",
      true,
      {{{"a", Shape::kQuat}, {"b", Shape::kQuat}, kNone, kNone}},
@@ -95,6 +95,14 @@ constexpr std::array<FunctionSpec, 20> kFunctions = {{
      2,
      {{{"res", Shape::kScalar}, kNone}},
      1},
+    // The library's own Euler convention: probed, not compared (probes.h).
+    {"euler_to_quat",
+     false,
+     {{{"angles", Shape::kVec3}, kNone, kNone, kNone}},
+     1,
+     {{kRes4, kNone}},
+     1},
+    {"quat_to_euler", false, {{kQ, kNone, kNone, kNone}}, 1, {{kRes3, kNone}}, 1},
 }};
 }  // namespace
 
@@ -111,6 +119,8 @@ int FunctionSpec::output_size() const {
 }
 
 std::span<const FunctionSpec> all_functions() { return kFunctions; }
+
+bool is_euler(const FunctionSpec& f) { return f.name == "euler_to_quat" || f.name == "quat_to_euler"; }
 
 const FunctionSpec* find_function(std::string_view name) {
   for (const FunctionSpec& f : kFunctions) {

@@ -48,6 +48,9 @@ struct FunctionSpec {
 
 /// Every function of abi.h, the core ones first.
 std::span<const FunctionSpec> all_functions();
+/// The two Euler functions: no ABI convention, so no comparison; the
+/// probe finds the library's (probes.h).
+bool is_euler(const FunctionSpec& f);
 /// The function called `name`, or nullptr.
 const FunctionSpec* find_function(std::string_view name);
 

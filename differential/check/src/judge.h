@@ -36,15 +36,19 @@ class Judge {
  public:
   Judge(std::string name, const FunctionSpec& f, std::string against);
   /// One sample: the n numbers got against expected, its error and bound.
+  /// `note` says what the difference is when it is simple ("same rotation,
+  /// opposite sign").
   void add(int sample, const std::string& family, const std::string& inputs, const double* got,
-           const double* expected, int n, double error, double bound);
+           const double* expected, int n, double error, double bound,
+           const std::string& note = {});
   /// The implementation's call failed (crash, hang, malformed, not provided).
   void call_failed(const CallResult& call);
   CheckResult take() { return std::move(result_); }
 
  private:
   CheckResult result_;
-  double worst_ratio_ = -1.0;
+  double worst_ratio_ = -1.0;    ///< of result_.closest
+  double largest_error_ = -1.0;  ///< of result_.worst
 };
 
 /// A batch: the inputs of `count` samples of f, their families and texts.

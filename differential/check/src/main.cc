@@ -16,6 +16,7 @@
 
 #include "diagnosis.h"
 #include "implementation.h"
+#include "probes.h"
 #include "report.h"
 #include "scene.h"
 
@@ -178,6 +179,9 @@ int main(int argc, char** argv) {
     };
     run.scene = transforms::check::measure_scene(impl, selected);
     run.probe = transforms::check::probe_component_order(impl, run.options.seed, selected);
+    run.conventions = transforms::check::probe_conventions(impl, run.options, selected);
+    run.checks.insert(run.checks.end(), run.conventions.euler_checks.begin(),
+                      run.conventions.euler_checks.end());
     run.calls = impl.calls();
     run.samples_sent = impl.samples();
     impl.quit();
@@ -186,7 +190,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.diagnosis = transforms::check::diagnose(entries, run.checks, run.scene, run.probe);
+  run.diagnosis =
+      transforms::check::diagnose(entries, run.checks, run.scene, run.probe, run.conventions);
   run.exit_status = run.diagnosis.kind == transforms::check::Diagnosis::Kind::kCorrect ? 0 : 1;
   transforms::check::print_summary(std::cout, run, verbose);
   if (!json_path.empty()) {

@@ -18,7 +18,8 @@ void print_counterexample(std::ostream& out, const char* label, const Counterexa
   out << "      " << label << ": sample " << c.sample << " (" << c.family << "): " << c.inputs
       << "\n"
       << "        got      " << c.got << "\n        expected " << c.expected << "\n        error "
-      << sci(c.error) << " (allowed " << sci(c.allowed) << ")\n";
+      << sci(c.error) << " (allowed " << sci(c.allowed) << ")"
+      << (c.note.empty() ? "" : ": " + c.note) << "\n";
 }
 
 nlohmann::json counterexample_json(const Counterexample& c) {
@@ -29,7 +30,7 @@ nlohmann::json counterexample_json(const Counterexample& c) {
   };
   return {{"sample", c.sample},  {"family", c.family},     {"inputs", c.inputs},
           {"got", c.got},        {"expected", c.expected}, {"error", number(c.error)},
-          {"allowed", c.allowed}};
+          {"allowed", c.allowed}, {"note", c.note}};
 }
 
 }  // namespace
@@ -54,7 +55,9 @@ void print_summary(std::ostream& out, const Run& run, bool verbose) {
     out << (bad ? "  FAIL " : "  pass ") << r.name << " [" << r.against << "]";
     if (r.outcome == Outcome::kPass || r.outcome == Outcome::kFail ||
         r.outcome == Outcome::kNonFinite) {
-      out << ": worst " << sci(r.worst_error) << " (allowed " << sci(r.worst_allowed) << ")";
+      // The headline: the largest error and its own bound (with the ratio).
+      out << ": largest error " << sci(r.worst_error) << " (allowed " << sci(r.worst_allowed)
+          << "; " << sci(r.worst_ratio) << " of the bound at its closest)";
       if (bad) out << ", " << r.failures << " of " << r.samples << " samples";
     }
     if (bad && r.outcome != Outcome::kFail) out << " -- " << to_string(r.outcome);
@@ -80,6 +83,12 @@ void print_summary(std::ostream& out, const Run& run, bool verbose) {
     out << "component order: " << function << " agrees with MuJoCo when its quaternions are fed as "
         << order << "\n";
   }
+  for (const Finding& f : run.conventions.findings) {
+    if (f.informational) out << "found: " << f.text << "\n";
+  }
+  if (run.conventions.any()) out << "conventions: " << run.conventions.line() << "\n";
+  for (const std::string& f : run.conventions.unexplained)
+    out << "conventions: " << f << " fits no convention of the probes (a bug, not a convention)\n";
   out << run.diagnosis.line << "\n";
   if (!run.diagnosis.bug.empty()) out << "  " << run.diagnosis.bug << "\n";
   if (run.diagnosis.kind == Diagnosis::Kind::kUnknown) {
@@ -116,13 +125,31 @@ std::string report_json(const Run& run) {
                                                                      : nlohmann::json("nan")},
                         {"worst_allowed", r.worst_allowed},
                         {"message", r.message}};
+    c["worst_ratio"] = std::isfinite(r.worst_ratio) ? nlohmann::json(r.worst_ratio) : nlohmann::json("inf");
     if (r.worst) c["worst"] = counterexample_json(*r.worst);
+    if (r.closest) c["closest"] = counterexample_json(*r.closest);
     if (r.first) c["first_failure"] = counterexample_json(*r.first);
     checks.push_back(c);
   }
-  const char* kinds[] = {"correct", "known", "ambiguous", "unknown"};
+  const char* kinds[] = {"correct", "conventions", "known", "ambiguous", "unknown"};
+  nlohmann::json findings = nlohmann::json::array();
+  for (const Finding& f : run.conventions.findings) {
+    findings.push_back({{"axis", f.axis},
+                        {"value", f.value},
+                        {"functions", f.functions},
+                        {"text", f.text},
+                        {"informational", f.informational}});
+  }
+  const nlohmann::json conventions = {{"findings", findings},
+                                      {"tokens", run.conventions.tokens()},
+                                      {"line", run.conventions.line()},
+                                      {"precision", run.conventions.precision},
+                                      {"agreement", run.conventions.agreement},
+                                      {"explained", run.conventions.explained},
+                                      {"unexplained", run.conventions.unexplained},
+                                      {"fitted", run.conventions.fitted}};
   nlohmann::json report = {
-      {"schema", "transforms.check/1"},
+      {"schema", "transforms.check/2"},
       {"implementation", run.implementation},
       {"via", run.via},
       {"seed", run.options.seed},
@@ -133,9 +160,12 @@ std::string report_json(const Run& run) {
       {"checks", checks},
       {"scene", run.scene},
       {"component_order", run.probe},
+      {"conventions", conventions},
       {"diagnosis",
        {{"kind", kinds[static_cast<int>(run.diagnosis.kind)]},
         {"ids", run.diagnosis.ids},
+        {"named", run.diagnosis.named},
+        {"aliases", run.diagnosis.aliases},
         {"line", run.diagnosis.line},
         {"bug", run.diagnosis.bug},
         {"measurement", run.diagnosis.measurement},

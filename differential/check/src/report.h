@@ -9,6 +9,7 @@
 
 #include "checks.h"
 #include "diagnosis.h"
+#include "probes.h"
 
 namespace transforms::check {
 
@@ -21,6 +22,7 @@ struct Run {
   std::vector<CheckResult> checks;
   std::map<std::string, double> scene;
   std::map<std::string, std::string> probe;
+  Conventions conventions;
   Diagnosis diagnosis;
   int calls = 0;
   long samples_sent = 0;

@@ -91,7 +91,8 @@ std::map<std::string, std::string> probe_component_order(Implementation& impl, s
   for (const FunctionSpec& f : all_functions()) {
     bool has_quat = false;
     for (const Argument& a : f.input_args()) has_quat |= a.shape == Shape::kQuat;
-    if (!has_quat || !impl.provides(f.name) || !selected(f.name) || f.name == "normalize3_checked")
+    if (!has_quat || !impl.provides(f.name) || !selected(f.name) || f.name == "normalize3_checked" ||
+        is_euler(f))
       continue;
     Numbers inputs;
     for (int i = 0; i < kProbeSamples; ++i) {

@@ -82,6 +82,17 @@ void tc_quat_log(double res[3], const double q[4]);
  * The checker's own arithmetic over mju_mulQuat. */
 void tc_angular_distance(double res[1], const double a[4], const double b[4]);
 
+/* ---- optional: Euler angles in the library's own convention ----
+ * Whatever sequence (any of the 24: intrinsic or extrinsic, Tait-Bryan or
+ * proper Euler) and angle ranges the library's Euler API means, with the
+ * three angles in the order that API takes them (e.g. roll, pitch, yaw).
+ * Nothing is compared with MuJoCo: the checker's probe finds which sequence
+ * and ranges the two functions mean and reports them (CONVENTIONS.md). */
+/* The rotation of the three angles, in the library's convention. */
+void tc_euler_to_quat(double res[4], const double angles[3]);
+/* The library's three angles of the unit q (any answer that rebuilds q). */
+void tc_quat_to_euler(double res[3], const double q[4]);
+
 #ifdef __cplusplus
 }
 #endif

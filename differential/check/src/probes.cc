@@ -1,0 +1,718 @@
+#include "probes.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <set>
+
+#include "judge.h"
+#include "oracle.h"
+#include "transforms_diff/samples.h"
+#include "transforms_reference/arithmetic.h"
+
+namespace transforms::check {
+namespace {
+
+namespace ref = reference;
+
+// Memory slot k of a quaternion holds component perm[k] (0 w, 1 x, 2 y, 3 z).
+using Perm = std::array<int, 4>;
+constexpr Perm kAbiOrder{0, 1, 2, 3};
+
+std::string perm_name(const Perm& p) {
+  std::string s;
+  for (int k : p) s += "wxyz"[k];
+  return s;
+}
+const std::vector<Perm>& all_perms() {
+  static const std::vector<Perm> perms = [] {
+    std::vector<Perm> v;
+    Perm p = kAbiOrder;
+    do v.push_back(p);
+    while (std::next_permutation(p.begin(), p.end()));
+    return v;
+  }();
+  return perms;
+}
+
+enum class Product { kAB, kBA, kConjAB, kAConjB };
+constexpr std::array<Product, 4> kProducts{Product::kAB, Product::kBA, Product::kConjAB,
+                                           Product::kAConjB};
+const char* product_name(Product p) {
+  switch (p) {
+    case Product::kAB: return "ab";
+    case Product::kBA: return "ba";
+    case Product::kConjAB: return "a*b";
+    case Product::kAConjB: return "ab*";
+  }
+  return "?";
+}
+
+// One assignment of every axis; a function reads the ones it can show.
+struct Hypothesis {
+  Perm in = kAbiOrder, out = kAbiOrder;
+  Product product = Product::kAB;
+  bool passive = false, column_major = false, compose_reversed = false, point_inverse = false,
+       world = false;
+};
+
+// The axes, in the order the vote settles them, with the ABI's value.
+struct Axis {
+  const char* name;
+  const char* abi;
+};
+constexpr std::array<Axis, 8> kAxes{{{"quat_input_order", "wxyz"},
+                                     {"quat_output_order", "wxyz"},
+                                     {"rotation", "active"},
+                                     {"product", "ab"},
+                                     {"matrix_layout", "row-major"},
+                                     {"frame_compose", "ab"},
+                                     {"frame_point", "forward"},
+                                     {"angular_velocity", "local"}}};
+
+std::string value_of(const Hypothesis& h, std::string_view axis) {
+  if (axis == "quat_input_order") return perm_name(h.in);
+  if (axis == "quat_output_order") return perm_name(h.out);
+  if (axis == "rotation") return h.passive ? "passive" : "active";
+  if (axis == "product") return product_name(h.product);
+  if (axis == "matrix_layout") return h.column_major ? "column-major" : "row-major";
+  if (axis == "frame_compose") return h.compose_reversed ? "ba" : "ab";
+  if (axis == "frame_point") return h.point_inverse ? "inverse" : "forward";
+  return h.world ? "world" : "local";
+}
+
+// Which axes function f can show at all.
+struct Shows {
+  bool in = false, out = false, product = false, rotation = false, layout = false,
+       compose = false, point = false, velocity = false;
+  bool axis(std::string_view a) const {
+    if (a == "quat_input_order") return in;
+    if (a == "quat_output_order") return out;
+    if (a == "rotation") return rotation;
+    if (a == "product") return product;
+    if (a == "matrix_layout") return layout;
+    if (a == "frame_compose") return compose;
+    if (a == "frame_point") return point;
+    return velocity;
+  }
+};
+
+Shows shows(const FunctionSpec& f) {
+  Shows s;
+  const std::string_view n = f.name;
+  for (const Argument& a : f.input_args()) s.in |= a.shape == Shape::kQuat;
+  for (const Argument& a : f.output_args()) s.out |= a.shape == Shape::kQuat;
+  // |a* b| and its w are the same whichever common order both are read in.
+  if (n == "angular_distance") s.in = false;
+  s.product = n == "quat_multiply" || n == "frame_compose" || n == "sub_quat" || n == "deriv_quat";
+  s.rotation = n == "rotate_vector" || n == "quat_to_matrix" || n.starts_with("frame_") ||
+               n == "matrix_to_quat" || n == "axis_angle_to_quat" || n == "quat_z_to_vec" ||
+               n == "quat_to_vel" || n == "sub_quat" || n == "quat_log";
+  s.layout = n == "quat_to_matrix" || n == "mat3_product" || n == "rotate_by_matrix_transpose" ||
+             n == "matrix_to_quat";
+  s.compose = n == "frame_compose";
+  s.point = n == "frame_transform_point" || n == "frame_inverse_transform_point";
+  s.velocity = n == "sub_quat" || n == "deriv_quat";
+  return s;
+}
+
+std::vector<Hypothesis> hypotheses(const Shows& s) {
+  std::vector<Hypothesis> all{Hypothesis{}};
+  const auto expand = [&all](bool on, const auto& vary) {
+    if (!on) return;
+    std::vector<Hypothesis> next;
+    for (const Hypothesis& h : all) vary(h, next);
+    all = std::move(next);
+  };
+  expand(s.in, [](const Hypothesis& h, auto& next) {
+    for (const Perm& p : all_perms()) next.push_back(h), next.back().in = p;
+  });
+  expand(s.out, [](const Hypothesis& h, auto& next) {
+    for (const Perm& p : all_perms()) next.push_back(h), next.back().out = p;
+  });
+  expand(s.product, [](const Hypothesis& h, auto& next) {
+    for (Product p : kProducts) next.push_back(h), next.back().product = p;
+  });
+  const auto flag = [&](bool on, bool Hypothesis::*member) {
+    expand(on, [member](const Hypothesis& h, auto& next) {
+      next.push_back(h);
+      next.push_back(h);
+      next.back().*member = true;
+    });
+  };
+  flag(s.rotation, &Hypothesis::passive);
+  flag(s.layout, &Hypothesis::column_major);
+  flag(s.compose, &Hypothesis::compose_reversed);
+  flag(s.point, &Hypothesis::point_inverse);
+  flag(s.velocity, &Hypothesis::world);
+  return all;
+}
+
+// --- what a library of hypothesis h computes for each ABI function ----------
+Quaternion read_q(const Hypothesis& h, const double* p) {
+  double c[4];
+  for (int k = 0; k < 4; ++k) c[h.in[static_cast<std::size_t>(k)]] = p[k];
+  return {c[0], c[1], c[2], c[3]};
+}
+void write_q(const Hypothesis& h, const Quaternion& q, double* p) {
+  const double c[4] = {q.w, q.x, q.y, q.z};
+  for (int k = 0; k < 4; ++k) p[k] = c[h.out[static_cast<std::size_t>(k)]];
+}
+Mat3 read_m(const Hypothesis& h, const double* p) {
+  Mat3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = h.column_major ? p[c * 3 + r] : p[r * 3 + c];
+  return m;
+}
+void write_m(const Hypothesis& h, const Mat3& m, double* p) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) (h.column_major ? p[c * 3 + r] : p[r * 3 + c]) = m(r, c);
+}
+Vec3 read_v(const double* p) { return {p[0], p[1], p[2]}; }
+void write_v(const Vec3& v, double* p) {
+  p[0] = v.x;
+  p[1] = v.y;
+  p[2] = v.z;
+}
+Quaternion mul(const Hypothesis& h, const Quaternion& a, const Quaternion& b) {
+  switch (h.product) {
+    case Product::kAB: return ref::hamilton(a, b);
+    case Product::kBA: return ref::hamilton(b, a);
+    case Product::kConjAB: return ref::hamilton(ref::conjugated(a), b);
+    case Product::kAConjB: return ref::hamilton(a, ref::conjugated(b));
+  }
+  return a;
+}
+Mat3 mat(const Hypothesis& h, const Quaternion& q) {
+  const Mat3 m = ref::matrix_of(q);
+  return h.passive ? ref::transposed(m) : m;
+}
+Vec3 rot(const Hypothesis& h, const Quaternion& q, const Vec3& v) { return ref::times(mat(h, q), v); }
+Vec3 plus(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+// The rotation vector, angle in [0, pi] (q and -q alike).
+Vec3 rotation_vector(const Quaternion& q) {
+  const Quaternion u = q.w < 0 ? ref::negated(q) : q;
+  const double s = std::hypot(u.x, u.y, u.z);
+  if (s == 0.0) return {0, 0, 0};
+  return ref::scaled(Vec3{u.x, u.y, u.z}, 2.0 * std::atan2(s, u.w) / s);
+}
+// A passive library's rotation of q is R(q)^T: its rotation vector is -log q.
+Vec3 lib_log(const Hypothesis& h, const Quaternion& q) {
+  const Vec3 r = rotation_vector(q);
+  return h.passive ? ref::scaled(r, -1.0) : r;
+}
+Quaternion passive_adjusted(const Hypothesis& h, const Quaternion& q) {
+  return h.passive ? ref::conjugated(q) : q;
+}
+
+// out = what a library of hypothesis h answers to `in` for f.
+void evaluate(const FunctionSpec& f, const Hypothesis& h, const double* in, double* out) {
+  const std::string_view n = f.name;
+  if (n == "quat_multiply") {
+    write_q(h, mul(h, read_q(h, in), read_q(h, in + 4)), out);
+  } else if (n == "quat_conjugate") {
+    write_q(h, ref::conjugated(read_q(h, in)), out);
+  } else if (n == "quat_to_matrix") {
+    write_m(h, mat(h, read_q(h, in)), out);
+  } else if (n == "rotate_vector") {
+    write_v(rot(h, read_q(h, in), read_v(in + 4)), out);
+  } else if (n == "frame_compose") {
+    const double* first = h.compose_reversed ? in + 7 : in;
+    const double* second = h.compose_reversed ? in : in + 7;
+    const Quaternion q1 = read_q(h, first + 3), q2 = read_q(h, second + 3);
+    write_v(plus(read_v(first), rot(h, q1, read_v(second))), out);
+    write_q(h, mul(h, q1, q2), out + 3);
+  } else if (n == "frame_inverse") {
+    const Quaternion qi = ref::conjugated(read_q(h, in + 3));
+    write_v(ref::scaled(rot(h, qi, read_v(in)), -1.0), out);
+    write_q(h, qi, out + 3);
+  } else if (n == "frame_transform_point" || n == "frame_inverse_transform_point") {
+    const Vec3 t = read_v(in), p = read_v(in + 7);
+    const Quaternion q = read_q(h, in + 3);
+    const bool forward = (n == "frame_transform_point") != h.point_inverse;
+    write_v(forward ? plus(rot(h, q, p), t) : rot(h, ref::conjugated(q), minus(p, t)), out);
+  } else if (n == "quat_normalize") {
+    write_q(h, ref::unit(read_q(h, in)), out);
+  } else if (n == "mat3_product") {
+    write_m(h, ref::product(read_m(h, in), read_m(h, in + 9)), out);
+  } else if (n == "rotate_by_matrix_transpose") {
+    write_v(ref::times(ref::transposed(read_m(h, in)), read_v(in + 9)), out);
+  } else if (n == "matrix_to_quat") {
+    double m[9], q[4];
+    write_m(Hypothesis{}, read_m(h, in), m);
+    mju_mat2Quat(q, m);
+    write_q(h, passive_adjusted(h, {q[0], q[1], q[2], q[3]}), out);
+  } else if (n == "axis_angle_to_quat") {
+    write_q(h, passive_adjusted(h, ref::turn(read_v(in), in[3])), out);
+  } else if (n == "quat_z_to_vec") {
+    double q[4];
+    mju_quatZ2Vec(q, in);
+    write_q(h, passive_adjusted(h, {q[0], q[1], q[2], q[3]}), out);
+  } else if (n == "quat_to_vel") {
+    write_v(ref::scaled(lib_log(h, read_q(h, in)), 1.0 / in[4]), out);
+  } else if (n == "sub_quat") {
+    const Quaternion qa = read_q(h, in), qb = read_q(h, in + 4);
+    const Quaternion d = h.world ? mul(h, qa, ref::conjugated(qb)) : mul(h, ref::conjugated(qb), qa);
+    write_v(lib_log(h, d), out);
+  } else if (n == "deriv_quat") {
+    const Quaternion q = read_q(h, in), w{0.0, in[4], in[5], in[6]};
+    const Quaternion r = h.world ? mul(h, w, q) : mul(h, q, w);
+    write_q(h, {0.5 * r.w, 0.5 * r.x, 0.5 * r.y, 0.5 * r.z}, out);
+  } else if (n == "quat_log") {
+    write_v(lib_log(h, read_q(h, in)), out);
+  } else {
+    oracle(f, in, out);  // angular_distance, normalize3_checked: no axis to show
+  }
+}
+
+// The difference of an answer from a hypothesis' answer, relative to the
+// answer's size (at least 1); a quaternion answer up to sign (its sign is
+// the comparisons' business, not a convention's).
+double difference(const FunctionSpec& f, const double* got, const double* want) {
+  int offset = 0;
+  double worst = 0.0;
+  for (const Argument& a : f.output_args()) {
+    const int n = size_of(a.shape);
+    double size = 1.0;
+    for (int k = 0; k < n; ++k) size = std::max(size, std::fabs(want[offset + k]));
+    double d = max_diff(got + offset, want + offset, n);
+    if (a.shape == Shape::kQuat) {
+      double flipped = 0.0;
+      for (int k = 0; k < 4; ++k)
+        flipped = std::max(flipped, std::fabs(got[offset + k] + want[offset + k]));
+      d = std::min(d, flipped);
+    }
+    if (std::isnan(d)) return d;
+    worst = std::max(worst, d / size);
+    offset += n;
+  }
+  return worst;
+}
+
+// --- the probe inputs: generic, away from every special case ---------------
+constexpr int kProbeSamples = 32;
+// |w| at least this: no half turn, where a rotation vector's sign is free.
+constexpr double kAwayFromHalfTurn = 0.15;
+
+Quaternion generic_rotation(diff::Sampler& s) {
+  for (;;) {
+    const Quaternion q = s.uniform_rotation();
+    if (std::fabs(q.w) >= kAwayFromHalfTurn) return q;
+  }
+}
+
+void probe_inputs(const FunctionSpec& f, diff::Sampler& s, Numbers& out) {
+  const std::string_view n = f.name;
+  Quaternion first{1, 0, 0, 0};
+  int quats = 0;
+  for (const Argument& a : f.input_args()) {
+    switch (a.shape) {
+      case Shape::kQuat: {
+        Quaternion q = generic_rotation(s);
+        if (quats++ == 1 && n == "sub_quat") {
+          // qb away from a half turn from qa, too.
+          while (std::fabs(ref::hamilton(ref::conjugated(q), first).w) < kAwayFromHalfTurn)
+            q = generic_rotation(s);
+        }
+        first = q;
+        if (n == "quat_normalize") q = ref::scaled(q, s.uniform(0.5, 2.0));
+        put(out, q);
+        break;
+      }
+      case Shape::kVec3: {
+        Vec3 v = ref::scaled(s.unit_vector(), s.uniform(0.5, 2.0));
+        if (n == "axis_angle_to_quat") v = s.unit_vector();
+        if (n == "euler_to_quat") v = {s.uniform(-1.4, 1.4), s.uniform(-1.4, 1.4), s.uniform(-1.4, 1.4)};
+        if (n == "quat_z_to_vec") {
+          while (v.z < -0.8 * ref::length(v)) v = ref::scaled(s.unit_vector(), s.uniform(0.5, 2.0));
+        }
+        put(out, v);
+        break;
+      }
+      case Shape::kMat3: put(out, ref::matrix_of(s.uniform_rotation())); break;
+      case Shape::kScalar:
+        out.push_back(n == "quat_to_vel" ? s.uniform(0.5, 2.0) : s.uniform(-3.0, 3.0));
+        break;
+    }
+  }
+}
+
+struct Fit {
+  Hypothesis h;
+  double error;
+  int deviations;
+};
+
+struct Probed {
+  const FunctionSpec* f;
+  Shows axes;
+  std::vector<Fit> fits;  ///< narrowed as the vote settles the axes
+  std::set<std::string> off_vote;  ///< axes on which this function fits only another value
+};
+
+int deviations(const Hypothesis& h, const Shows& s) {
+  int d = 0;
+  for (const Axis& a : kAxes) d += s.axis(a.name) && value_of(h, a.name) != a.abi ? 1 : 0;
+  return d;
+}
+
+std::string hypothesis_text(const Hypothesis& h, const Shows& s) {
+  std::string t;
+  for (const Axis& a : kAxes) {
+    if (!s.axis(a.name)) continue;
+    t += (t.empty() ? "" : ", ") + std::string(a.name) + "=" + value_of(h, a.name);
+  }
+  return t.empty() ? "no axis" : t;
+}
+
+std::string sci(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1e", x);
+  return buffer;
+}
+
+// The words of one finding.
+std::string finding_text(const std::string& axis, const std::string& value) {
+  if (axis == "product") {
+    if (value == "ba") return "multiplies b a (the flipped product, JPL's algebra)";
+    return "multiplies " + std::string(value == "a*b" ? "a* b" : "a b*");
+  }
+  if (axis == "rotation") return "rotates passively (q* v q; the matrix of q is R^T)";
+  if (axis == "matrix_layout") return "matrices column-major";
+  if (axis == "frame_compose") return "composes frames in the reversed order";
+  if (axis == "frame_point") return "transform_point maps the other way (R^T (p - t))";
+  if (axis == "angular_velocity") return "angular velocities in the world frame";
+  return axis + " " + value;
+}
+
+// --- the Euler probe -------------------------------------------------------
+struct EulerSequence {
+  std::array<int, 3> axes;  ///< 0 x, 1 y, 2 z
+  bool intrinsic;
+  std::string name() const {
+    std::string s = intrinsic ? "intrinsic-" : "extrinsic-";
+    for (int a : axes) s += "XYZ"[a];
+    return s;
+  }
+};
+std::vector<EulerSequence> all_sequences() {
+  std::vector<EulerSequence> all;
+  for (bool intrinsic : {true, false})
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int c = 0; c < 3; ++c)
+          if (a != b && b != c) all.push_back({{a, b, c}, intrinsic});
+  return all;
+}
+Quaternion about(int axis, double angle) {
+  Vec3 v{0, 0, 0};
+  (axis == 0 ? v.x : axis == 1 ? v.y : v.z) = 1.0;
+  return ref::turn(v, angle);
+}
+// Intrinsic ABC: R_A(a0) R_B(a1) R_C(a2); extrinsic ABC: R_C(a2) R_B(a1) R_A(a0).
+Quaternion euler_quat(const EulerSequence& s, const double* angles) {
+  const Quaternion a = about(s.axes[0], angles[0]), b = about(s.axes[1], angles[1]),
+                   c = about(s.axes[2], angles[2]);
+  return s.intrinsic ? ref::hamilton(ref::hamilton(a, b), c) : ref::hamilton(ref::hamilton(c, b), a);
+}
+double quat_difference(const Quaternion& a, const Quaternion& b) {
+  return std::min(ref::max_abs_diff(a, b), ref::max_abs_diff(a, ref::negated(b)));
+}
+// "[-pi, pi]": a range widened to the nearest multiples of pi / 2.
+std::string range_text(double lo, double hi) {
+  const auto mark = [](double x, bool up) {
+    const double quarter = std::numbers::pi / 2;
+    const double k = up ? std::ceil(x / quarter - 1e-6) : std::floor(x / quarter + 1e-6);
+    static const char* names[] = {"-2pi", "-3pi/2", "-pi", "-pi/2", "0", "pi/2", "pi", "3pi/2", "2pi"};
+    const int index = static_cast<int>(k) + 4;
+    return index >= 0 && index < 9 ? std::string(names[index]) : sci(x);
+  };
+  return "[" + mark(lo, false) + ", " + mark(hi, true) + "]";
+}
+
+// The Euler rebuild's bound: an angle read back through asin / acos near
+// gimbal lock keeps about half the digits (sqrt(eps) ~ 1.5e-8 for double),
+// so the rebuilt rotation is checked to 1e-6; single precision to 1e-3.
+constexpr double kEulerRebuildDouble = 1e-6;
+constexpr double kEulerRebuildSingle = 1e-3;
+
+void probe_euler(Implementation& impl, const RunOptions& options, const Hypothesis& global,
+                 Conventions& c) {
+  const FunctionSpec* to_quat = find_function("euler_to_quat");
+  const FunctionSpec* to_euler = find_function("quat_to_euler");
+  const std::vector<EulerSequence> sequences = all_sequences();
+  std::optional<std::pair<EulerSequence, bool>> found;  // the sequence, conjugated
+  if (impl.provides(to_quat->name)) {
+    Judge judge("euler_to_quat.sequence", *to_quat, "probe: one of the 24 sequences");
+    Numbers in;
+    for (int i = 0; i < kProbeSamples; ++i) {
+      diff::Sampler s(options.seed, diff::stream_id("check/conventions/euler_to_quat"),
+                      static_cast<std::uint64_t>(i));
+      probe_inputs(*to_quat, s, in);
+    }
+    const CallResult call = impl.call(*to_quat, in, kProbeSamples);
+    if (call.kind != CallResult::Kind::kOk) {
+      judge.call_failed(call);
+    } else {
+      double best = std::numeric_limits<double>::infinity();
+      for (const EulerSequence& seq : sequences) {
+        for (bool conj : {false, true}) {
+          double worst = 0.0;
+          for (int i = 0; i < kProbeSamples && worst <= kFits; ++i) {
+            Quaternion q = euler_quat(seq, in.data() + 3 * i);
+            if (conj) q = ref::conjugated(q);
+            double want[4];
+            write_q(global, q, want);
+            const double* got = call.values.data() + 4 * i;
+            worst = std::max(worst, quat_difference({got[0], got[1], got[2], got[3]},
+                                                    {want[0], want[1], want[2], want[3]}));
+          }
+          if (worst < best) best = worst, found = std::pair{seq, conj};
+        }
+      }
+      if (best > kFits) found.reset();
+      const double zero[4] = {0, 0, 0, 0};
+      const double one[1] = {best};
+      judge.add(0, "probe", "32 generic angle triples", one, zero, 1, found ? 0.0 : 1.0, 0.5,
+                found ? "" : "no sequence of the 24 fits its answers");
+      if (found) {
+        c.findings.push_back({"euler_sequence", found->first.name() + (found->second ? "-inverse" : ""),
+                              {"euler_to_quat"},
+                              "Euler angles " + found->first.name() +
+                                  (found->second ? " (the inverse rotation)" : ""),
+                              true});
+      }
+    }
+    c.euler_checks.push_back(judge.take());
+  }
+  if (!impl.provides(to_euler->name)) return;
+  Judge judge("quat_to_euler.rebuilds", *to_euler,
+              "law: the angles rebuild q in the library's sequence");
+  // Generic rotations first (for the ranges and the sequence), then the
+  // check's own batch: every hard family, gimbal lock included.
+  Batch batch = make_batch(*to_euler, options);
+  Numbers in;
+  for (int i = 0; i < kProbeSamples; ++i) {
+    diff::Sampler s(options.seed, diff::stream_id("check/conventions/quat_to_euler"),
+                    static_cast<std::uint64_t>(i));
+    put(in, s.uniform_rotation());
+  }
+  in.insert(in.end(), batch.inputs.begin(), batch.inputs.end());
+  const int count = kProbeSamples + batch.count;
+  const CallResult call = impl.call(*to_euler, in, count);
+  if (call.kind != CallResult::Kind::kOk) {
+    judge.call_failed(call);
+    c.euler_checks.push_back(judge.take());
+    return;
+  }
+  const auto rebuild_error = [&](const EulerSequence& seq, bool conj, int i) {
+    Quaternion q = euler_quat(seq, call.values.data() + 3 * i);
+    if (conj) q = ref::conjugated(q);
+    return quat_difference(q, read_q(global, in.data() + 4 * i));
+  };
+  if (!found) {  // no euler_to_quat: the sequence its angles rebuild
+    double best = std::numeric_limits<double>::infinity();
+    for (const EulerSequence& seq : sequences) {
+      for (bool conj : {false, true}) {
+        double worst = 0.0;
+        for (int i = 0; i < kProbeSamples && worst <= kFits; ++i)
+          worst = std::max(worst, rebuild_error(seq, conj, i));
+        if (worst < best) best = worst, found = std::pair{seq, conj};
+      }
+    }
+    if (best > kFits) found.reset();
+    if (found) {
+      c.findings.push_back({"euler_sequence", found->first.name() + (found->second ? "-inverse" : ""),
+                            {"quat_to_euler"},
+                            "Euler angles " + found->first.name() +
+                                (found->second ? " (the inverse rotation)" : ""),
+                            true});
+    }
+  }
+  const double bound = c.precision == "double" ? kEulerRebuildDouble : kEulerRebuildSingle;
+  const double zero[4] = {1, 0, 0, 0};
+  for (int i = 0; i < count; ++i) {
+    const double* angles = call.values.data() + 3 * i;
+    const std::string family = i < kProbeSamples ? "probe" : batch.families[static_cast<std::size_t>(i - kProbeSamples)];
+    const std::string text = "q = " + array_text(in.data() + 4 * i, 4);
+    if (!found) {
+      judge.add(i, family, text, angles, zero, 3, 1.0, 0.5, "no sequence of the 24 rebuilds q");
+      break;
+    }
+    Quaternion q = euler_quat(found->first, angles);
+    if (found->second) q = ref::conjugated(q);
+    double rebuilt[4];
+    write_q(Hypothesis{}, q, rebuilt);
+    const Quaternion want = read_q(global, in.data() + 4 * i);
+    if (ref::max_abs_diff(q, want) > ref::max_abs_diff(q, ref::negated(want)))
+      for (double& x : rebuilt) x = -x;
+    double expected[4];
+    write_q(Hypothesis{}, want, expected);
+    judge.add(i, family, text, rebuilt, expected, 4, quat_difference(q, want), bound);
+  }
+  if (found) {
+    std::string ranges;
+    for (int k = 0; k < 3; ++k) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int i = 0; i < kProbeSamples; ++i) {
+        lo = std::min(lo, call.values[static_cast<std::size_t>(3 * i + k)]);
+        hi = std::max(hi, call.values[static_cast<std::size_t>(3 * i + k)]);
+      }
+      ranges += (k ? " " : "") + range_text(lo, hi);
+    }
+    c.findings.push_back({"euler_ranges", ranges, {"quat_to_euler"}, "Euler ranges " + ranges, true});
+  }
+  c.euler_checks.push_back(judge.take());
+}
+
+}  // namespace
+
+std::vector<std::string> Conventions::tokens() const {
+  std::vector<std::string> t;
+  for (const Finding& f : findings)
+    if (!f.informational) t.push_back(f.token());
+  if (precision != "double") t.push_back("precision=" + precision);
+  return t;
+}
+
+bool Conventions::any() const { return !tokens().empty(); }
+
+std::string Conventions::line() const {
+  std::string text;
+  for (const Finding& f : findings) {
+    if (f.informational || f.text.empty()) continue;
+    std::string words = f.text;
+    if (!f.functions.empty()) {
+      std::string names;
+      for (const std::string& n : f.functions) names += (names.empty() ? "" : ", ") + n;
+      words = "in " + names + " only: " + words;
+    }
+    text += (text.empty() ? "" : "; ") + words;
+  }
+  if (precision != "double") {
+    text += (text.empty() ? "" : "; ") + precision + " precision: every answer within " +
+            sci(agreement) + " relative; the ABI is double";
+  }
+  return text;
+}
+
+Conventions probe_conventions(Implementation& impl, const RunOptions& options,
+                              const std::function<bool(std::string_view)>& selected) {
+  Conventions c;
+  std::vector<Probed> probed;
+  for (const FunctionSpec& f : all_functions()) {
+    if (!impl.provides(f.name) || !selected(f.name) || is_euler(f)) continue;
+    Numbers in;
+    for (int i = 0; i < kProbeSamples; ++i) {
+      diff::Sampler s(options.seed, diff::stream_id("check/conventions/" + std::string(f.name)),
+                      static_cast<std::uint64_t>(i));
+      probe_inputs(f, s, in);
+    }
+    const CallResult call = impl.call(f, in, kProbeSamples);
+    if (call.kind != CallResult::Kind::kOk) continue;  // the checks report it
+    Probed p{&f, shows(f), {}, {}};
+    const int wi = f.input_size(), wo = f.output_size();
+    Numbers want(static_cast<std::size_t>(wo));
+    for (const Hypothesis& h : hypotheses(p.axes)) {
+      double worst = 0.0;
+      for (int i = 0; i < kProbeSamples && worst <= kFits; ++i) {
+        evaluate(f, h, in.data() + i * wi, want.data());
+        const double d = difference(f, call.values.data() + i * wo, want.data());
+        worst = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(worst, d);
+      }
+      if (worst <= kFits) p.fits.push_back({h, worst, deviations(h, p.axes)});
+    }
+    if (p.fits.empty()) c.unexplained.emplace_back(f.name);
+    probed.push_back(std::move(p));
+  }
+  // The vote, one axis at a time: the value most functions fit; the ABI's
+  // on a tie. A function that fits only other values keeps them.
+  Hypothesis global;
+  std::map<std::string, std::string> chosen;
+  for (const Axis& axis : kAxes) {
+    std::map<std::string, int> votes;
+    for (const Probed& p : probed) {
+      if (!p.axes.axis(axis.name)) continue;
+      std::set<std::string> values;
+      for (const Fit& fit : p.fits) values.insert(value_of(fit.h, axis.name));
+      for (const std::string& v : values) ++votes[v];
+    }
+    std::string best = axis.abi;
+    int most = votes.contains(best) ? votes[best] : 0;
+    for (const auto& [value, n] : votes) {
+      if (n > most) best = value, most = n;
+    }
+    chosen[axis.name] = best;
+    for (Probed& p : probed) {
+      if (!p.axes.axis(axis.name) || p.fits.empty()) continue;
+      std::vector<Fit> kept;
+      for (const Fit& fit : p.fits)
+        if (value_of(fit.h, axis.name) == best) kept.push_back(fit);
+      if (kept.empty()) {
+        p.off_vote.insert(axis.name);
+      } else {
+        p.fits = std::move(kept);
+      }
+    }
+  }
+  // Each function's fit: the fewest deviations, then the closest.
+  std::map<std::string, std::vector<std::string>> scoped;  // "axis=value" -> functions
+  for (Probed& p : probed) {
+    if (p.fits.empty()) continue;
+    const Fit& fit = *std::min_element(p.fits.begin(), p.fits.end(), [](const Fit& a, const Fit& b) {
+      return a.deviations != b.deviations ? a.deviations < b.deviations : a.error < b.error;
+    });
+    c.fitted[std::string(p.f->name)] = hypothesis_text(fit.h, p.axes) + " (within " + sci(fit.error) + ")";
+    c.agreement = std::max(c.agreement, fit.error);
+    if (fit.deviations > 0 || fit.error > kDoubleAgreement) c.explained.emplace_back(p.f->name);
+    for (const std::string& axis : p.off_vote)
+      scoped[axis + "=" + value_of(fit.h, axis)].emplace_back(p.f->name);
+  }
+  c.precision = c.agreement <= kDoubleAgreement   ? "double"
+                : c.agreement <= kSingleAgreement ? "single"
+                                                  : "worse";
+  // The findings: the voted values that differ, then the functions off the vote.
+  const std::string& in = chosen["quat_input_order"];
+  const std::string& out = chosen["quat_output_order"];
+  const auto perm_words = [](const std::string& name) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < name.size(); ++k) s += std::string(k ? ", " : "") + name[k];
+    return s + "]";
+  };
+  for (const Axis& axis : kAxes) {
+    const std::string& value = chosen[axis.name];
+    if (value == axis.abi) continue;
+    std::string text = finding_text(axis.name, value);
+    // Both orders the same: one finding in words ("stores ..."), two tokens.
+    if (axis.name == std::string_view("quat_input_order"))
+      text = (in == out ? "stores " : "reads quaternions as ") + perm_words(value);
+    if (axis.name == std::string_view("quat_output_order"))
+      text = in == out ? "" : "writes quaternions as " + perm_words(value);
+    c.findings.push_back({axis.name, value, {}, text, false});
+  }
+  for (const auto& [token, functions] : scoped) {
+    const std::size_t eq = token.find('=');
+    const std::string axis = token.substr(0, eq), value = token.substr(eq + 1);
+    std::string text = finding_text(axis, value);
+    if (axis == "quat_input_order") text = "reads its quaternions as " + perm_words(value);
+    if (axis == "quat_output_order") text = "writes its quaternions as " + perm_words(value);
+    c.findings.push_back({axis, value, functions, text, false});
+  }
+  const auto order_of = [&](const std::string& name) {
+    Perm p = kAbiOrder;
+    for (std::size_t k = 0; k < 4 && name.size() == 4; ++k)
+      p[k] = static_cast<int>(std::string("wxyz").find(name[k]));
+    return p;
+  };
+  global.in = order_of(in);
+  global.out = order_of(out);
+  probe_euler(impl, options, global, c);
+  return c;
+}
+
+}  // namespace transforms::check
