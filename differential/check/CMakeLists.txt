@@ -141,6 +141,18 @@ transforms_check_add_test_library(transforms_check_xyzw_impl test/xyzw_impl.cc)
 transforms_check_expect(check_xyzw_implementation STATUS 1
   REGEX "diagnosis: quat-convention \\(.*once fed its quaternions as \\[x, y, z, w\\]"
   COMMAND --lib $<TARGET_FILE:transforms_check_xyzw_impl>)
+# The ABI as a contract both ways: every input the checker sends, fixed or
+# drawn, for every function and law, meets abi.h's preconditions.
+transforms_check_expect(check_inputs_meet_preconditions STATUS 0 REGEX "result: CORRECT"
+  COMMAND --lib $<TARGET_FILE:transforms_check_toolkit>)
+set_tests_properties(check_inputs_meet_preconditions PROPERTIES ENVIRONMENT TRANSFORMS_CHECK_ASSERT_PRECONDITIONS=1)
+# A one-quaternion function is fed tiny rotations: a quat_log that answers 0
+# below 1e-7 rad fails with a tiny-angle witness.
+transforms_check_add_test_library(transforms_check_tiny_log_impl test/tiny_log_impl.cc)
+target_link_libraries(transforms_check_tiny_log_impl PRIVATE transforms::transforms)
+transforms_check_expect(check_sampler_reaches_tiny_angles STATUS 1
+  REGEX "FAIL quat_log.mju " "first .simplest.: sample [0-9]+ .tiny_angle."
+  COMMAND --lib $<TARGET_FILE:transforms_check_tiny_log_impl> --only quat_log)
 # Crashing, hanging, NaN-returning: reported, exit 1, the checker survives.
 foreach(mode IN ITEMS crash:MISBEHAVE_CRASH:crashed hang:MISBEHAVE_HANG:timed\ out nan:MISBEHAVE_NAN:non-finite)
   string(REPLACE ":" ";" mode "${mode}")

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <numeric>
 
 #include "judge.h"
 #include "laws.h"
@@ -329,8 +330,8 @@ bool up_to_sign(const FunctionSpec& f) {
 // Whether the answer q has the other sign than the expected e: told by w
 // where w is clearly nonzero (so that a wrong answer with the right w, say
 // the product taken the other way, keeps its w part right), else by q . e.
+constexpr double kClearlyNonzero = 1e-6;
 bool opposite_sign(const double* q, const double* e) {
-  constexpr double kClearlyNonzero = 1e-6;
   if (std::fabs(e[0]) > kClearlyNonzero) return (q[0] < 0.0) != (e[0] < 0.0);
   return q[0] * e[0] + q[1] * e[1] + q[2] * e[2] + q[3] * e[3] < 0.0;
 }
@@ -426,9 +427,15 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
         const double* e = expected.data() + parts[p].offset;
         // A rotation is unit whatever the translations' scale.
         const double part_scale = parts[p].rotation && f.name != "deriv_quat" ? 1.0 : scale;
+        double error = max_diff(g, e, parts[p].length);
+        // Within kClearlyNonzero of w = 0 the sign is told by xyz, and for a
+        // wrong xyz that choice is arbitrary: there w is judged up to its own
+        // sign (README, Limits).
+        if (up_to_sign(f) && parts[p].rotation && parts[p].length == 1 &&
+            std::fabs(e[0]) <= kClearlyNonzero)
+          error = std::min(error, std::fabs(g[0] + e[0]));
         judges[p].add(i, batch.families[static_cast<std::size_t>(i)], text, g, e, parts[p].length,
-                      max_diff(g, e, parts[p].length), allowed(part_scale),
-                      parts[p].rotation ? note : std::string());
+                      error, allowed(part_scale), parts[p].rotation ? note : std::string());
       }
     }
   }
@@ -465,6 +472,42 @@ std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& opti
     }
   }
   return results;
+}
+
+std::string precondition_violation(const FunctionSpec& f, const double* in) {
+  const std::string_view n = f.name;
+  const int width = f.input_size();
+  if (n != "normalize3_checked" && !all_finite(in, width)) return "a non-finite input";
+  const double* x = in;
+  for (const Argument& a : f.input_args()) {
+    const int size = size_of(a.shape);
+    const double length = std::sqrt(std::inner_product(x, x + size, x, 0.0));
+    const std::string what = std::string(a.name) + " = " + array_text(x, size);
+    if (a.shape == Shape::kQuat && n != "quat_normalize" &&
+        std::fabs(length - 1.0) > kUnitInputTolerance)
+      return what + " is not a unit quaternion";
+    if (a.shape == Shape::kQuat && n == "quat_normalize" && length < 1e-3)
+      return what + " is shorter than 1e-3";
+    if (n == "axis_angle_to_quat" && a.name == "axis" &&
+        std::fabs(length - 1.0) > kUnitInputTolerance)
+      return what + " is not a unit axis";
+    if (n == "quat_z_to_vec" && !(length > 0.0)) return what + " has no direction";
+    if (n == "quat_to_vel" && a.name == "dt" && *x == 0.0) return "dt = 0";
+    if (n == "matrix_to_quat") {
+      Mat3 m;
+      for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = x[k];
+      const Mat3 mmt = reference::product(m, reference::transposed(m));
+      double off = 0.0;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) off = std::max(off, std::fabs(mmt(r, c) - (r == c ? 1.0 : 0.0)));
+      const double det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) -
+                         m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+      if (off > kDriftedMatrixTolerance || det < 0.0) return what + " is not a rotation matrix";
+    }
+    x += size;
+  }
+  return "";
 }
 
 std::vector<std::string> all_check_names() {

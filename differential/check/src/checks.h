@@ -58,6 +58,19 @@ struct RunOptions {
 /// Runs every check on `impl`, in a fixed order.
 std::vector<CheckResult> run_checks(Implementation& impl, const RunOptions& options);
 
+/// Why the inputs `in` of one sample of f break a precondition of abi.h,
+/// or "" when they meet them all: the checker feeds only inputs that do
+/// (the test check_inputs_meet_preconditions runs every batch through this).
+std::string precondition_violation(const FunctionSpec& f, const double* in);
+
+/// How far from unit a quaternion or axis input may be: the checker's own
+/// draws are unit to a few ulps; a law that feeds an answer back (a b into
+/// (a b) c) adds the implementation's rounding, ~1e-15 per product.
+inline constexpr double kUnitInputTolerance = 1e-10;
+/// How far from orthonormal a matrix_to_quat input may be (abi.h): the law
+/// unit_for_drifted drifts every entry by up to 1e-6.
+inline constexpr double kDriftedMatrixTolerance = 1e-5;
+
 /// The names of every check, for documentation and signature validation.
 std::vector<std::string> all_check_names();
 

@@ -67,18 +67,53 @@ bool matches_any(const std::vector<std::string>& patterns, const std::string& na
 // Whether the results show this alternative's pattern: every must_fail
 // pattern matches a provided check and every provided check it matches
 // failed; every failure is in must_fail or may_fail.
-bool checks_match(const CatalogEntry::Alternative& a, const std::vector<CheckResult>& results) {
+// A rotation answered up to sign (frames, axis_angle_to_quat, ...): which of
+// its parts, w or xyz, a wrong answer fails rests on the sign the comparison
+// chose for it; a failed part is allowed where its sibling is.
+bool either_sign(const CheckResult& r) {
+  return r.function == "frame_compose" || r.function == "frame_inverse" ||
+         r.function == "axis_angle_to_quat" || r.function == "matrix_to_quat" ||
+         r.function == "quat_z_to_vec";
+}
+bool sibling_allowed(const CheckResult& r, const CatalogEntry::Alternative& a) {
+  const std::string_view name = r.name;
+  std::string sibling;
+  if (name.ends_with(".w")) sibling = std::string(name.substr(0, name.size() - 1)) + "xyz";
+  if (name.ends_with(".xyz")) sibling = std::string(name.substr(0, name.size() - 3)) + "w";
+  if (!either_sign(r) || sibling.empty()) return false;
+  return std::any_of(a.must_fail.begin(), a.must_fail.end(),
+                     [&](const std::string& p) { return glob_match(p, sibling); }) ||
+         std::any_of(a.may_fail.begin(), a.may_fail.end(),
+                     [&](const std::string& p) { return glob_match(p, sibling); });
+}
+
+// Whether the results show this alternative's pattern: every must_fail
+// pattern matches a provided check and every provided check it matches
+// failed; every failure is in must_fail or may_fail. Lenient: a rotation
+// part's failure may stand for its sibling's (sibling_allowed), both ways.
+bool checks_match(const CatalogEntry::Alternative& a, const std::vector<CheckResult>& results,
+                  bool lenient) {
+  const auto sibling_failed = [&](const CheckResult& r) {
+    const std::string_view name = r.name;
+    std::string sibling;
+    if (name.ends_with(".w")) sibling = std::string(name.substr(0, name.size() - 1)) + "xyz";
+    if (name.ends_with(".xyz")) sibling = std::string(name.substr(0, name.size() - 3)) + "w";
+    return !sibling.empty() && std::any_of(results.begin(), results.end(), [&](const CheckResult& x) {
+      return x.name == sibling && failed(x.outcome);
+    });
+  };
   for (const std::string& pattern : a.must_fail) {
     bool seen = false;
     for (const CheckResult& r : results) {
       if (!glob_match(pattern, r.name) || r.outcome == Outcome::kNotProvided) continue;
-      if (!failed(r.outcome)) return false;
+      if (!failed(r.outcome) && !(lenient && either_sign(r) && sibling_failed(r))) return false;
       seen = true;
     }
     if (!seen) return false;
   }
   for (const CheckResult& r : results) {
-    if (failed(r.outcome) && !matches_any(a.must_fail, r.name) && !matches_any(a.may_fail, r.name))
+    if (failed(r.outcome) && !matches_any(a.must_fail, r.name) &&
+        !matches_any(a.may_fail, r.name) && !(lenient && sibling_allowed(r, a)))
       return false;
   }
   return true;
@@ -138,11 +173,28 @@ struct Candidate {
 std::vector<Candidate> candidates_for(const std::vector<CatalogEntry>& catalog,
                                       const std::vector<CheckResult>& results,
                                       const std::map<std::string, double>& scene,
+                                      const std::map<std::string, std::string>& probe,
+                                      bool lenient);
+
+// Strict first: the entries whose signatures the failures show as they
+// are; only if none, the lenient reading of the rotations' parts.
+std::vector<Candidate> candidates_for(const std::vector<CatalogEntry>& catalog,
+                                      const std::vector<CheckResult>& results,
+                                      const std::map<std::string, double>& scene,
                                       const std::map<std::string, std::string>& probe) {
+  std::vector<Candidate> strict = candidates_for(catalog, results, scene, probe, false);
+  return strict.empty() ? candidates_for(catalog, results, scene, probe, true) : strict;
+}
+
+std::vector<Candidate> candidates_for(const std::vector<CatalogEntry>& catalog,
+                                      const std::vector<CheckResult>& results,
+                                      const std::map<std::string, double>& scene,
+                                      const std::map<std::string, std::string>& probe,
+                                      bool lenient) {
   std::vector<Candidate> candidates;
   for (const CatalogEntry& entry : catalog) {
     for (const auto& a : entry.alternatives) {
-      if (!checks_match(a, results)) continue;
+      if (!checks_match(a, results, lenient)) continue;
       if (!a.probe.empty() && probe.empty()) continue;
       bool specific = !a.probe.empty();
       if (!a.measurement.empty()) {
@@ -217,9 +269,9 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
   if (!any_left && !found.empty()) {
     d.kind = Diagnosis::Kind::kConventions;
     d.named = conventions.tokens();
-    // The classic name of what was found, when a chapter figure says so.
-    std::vector<Candidate> aliases = candidates_for(catalog, results, scene, probe);
-    std::erase_if(aliases, [](const Candidate& c) { return !c.specific; });
+    // The classic name of what was found: the one catalog entry (the most
+  // specific, as below) whose signature the failures show.
+    const std::vector<Candidate> aliases = candidates_for(catalog, results, scene, probe);
     if (aliases.size() == 1) {
       d.aliases = {aliases[0].entry->id};
       d.ids = d.aliases;

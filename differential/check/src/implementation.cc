@@ -43,6 +43,7 @@ void Implementation::start() {
 CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>& inputs,
                                 int count) {
   CallResult result;
+  if (observe_inputs_) observe_inputs_(f, inputs, count);
   if (!provides(f.name)) {
     result.kind = CallResult::Kind::kNotProvided;
     result.message = "not provided";

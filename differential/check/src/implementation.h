@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <set>
 #include <string>
@@ -50,6 +51,9 @@ class Implementation {
   long samples() const { return samples_; }
   /// Ends the child politely ("quit").
   void quit();
+  /// Called with every batch before it is sent (the preconditions test).
+  using InputObserver = std::function<void(const FunctionSpec&, const std::vector<double>&, int)>;
+  void observe_inputs(InputObserver observer) { observe_inputs_ = std::move(observer); }
 
  private:
   void start();
@@ -60,6 +64,7 @@ class Implementation {
   std::set<std::string> provided_;
   int calls_ = 0;
   long samples_ = 0;
+  InputObserver observe_inputs_;
 };
 
 }  // namespace transforms::check

@@ -70,10 +70,17 @@ void associative(Implementation& impl, const RunOptions& options, const Function
       scale = std::max(
           {scale, max_abs_of(ab.at(i), 3), max_abs_of(ab.at(i) + 7, 3), max_abs_of(cc.at(i), 3)});
     }
+    // A frame has no quaternion sign: (a b) c and a (b c) may differ by it.
+    double aligned[7];
+    std::copy(r, r + width_out, aligned);
+    if (f.name == "frame_compose" &&
+        l[3] * r[3] + l[4] * r[4] + l[5] * r[5] + l[6] * r[6] < 0.0) {
+      for (int k = 3; k < 7; ++k) aligned[k] = -aligned[k];
+    }
     // Three products on each side: twice the single product's allowance.
     judge.add(i, ab.families[static_cast<std::size_t>(i)],
-              inputs_text(f, ab.at(i)) + ", c = " + array_text(cc.at(i), half), l, r, width_out,
-              max_diff(l, r, width_out), 2 * allowed(3 * scale));
+              inputs_text(f, ab.at(i)) + ", c = " + array_text(cc.at(i), half), l, aligned, width_out,
+              max_diff(l, aligned, width_out), 2 * allowed(3 * scale));
   }
 }
 
@@ -220,6 +227,27 @@ Quaternion exp_of(const Vec3& r) {
   return reference::turn(reference::unit(r), angle);
 }
 
+// The quantity a law compares when it is not the answer itself (|a b|,
+// det M, q q*, ...): the law shows it, so that the report's "got" and
+// "expected" are always the same quantity (set per sample, then taken).
+Numbers& shown() {
+  static Numbers numbers;
+  return numbers;
+}
+void show(std::initializer_list<double> x) { shown().assign(x); }
+void show(const Quaternion& q) {
+  shown().clear();
+  put(shown(), q);
+}
+void show(const Vec3& v) {
+  shown().clear();
+  put(shown(), v);
+}
+void show(const Mat3& m) {
+  shown().clear();
+  put(shown(), m);
+}
+
 // Judges the answers of f to inputs derived from `batch` (whose function
 // names the inputs shown): `build` appends sample i's inputs of `calls`
 // calls of f; `error` gets sample i and its answers, fills the expected
@@ -238,11 +266,13 @@ void derived_law(Implementation& impl, Judge& judge, const FunctionSpec& f, cons
   for (int i = 0; i < batch.count; ++i) {
     const double* got = v.data() + static_cast<std::ptrdiff_t>(i) * width;
     expected.clear();
+    shown().clear();
     double scale = 1.0;
     const double e = error(i, got, expected, scale);
     if (std::isnan(e) && expected.empty()) continue;
+    const bool derived_quantity = !shown().empty() && shown().size() == expected.size();
     judge.add(i, batch.families[static_cast<std::size_t>(i)], inputs_text(*batch.f, batch.at(i)),
-              got, expected.empty() ? got : expected.data(),
+              derived_quantity ? shown().data() : got, expected.empty() ? got : expected.data(),
               static_cast<int>(expected.empty() ? width : expected.size()), e,
               factor * allowed(scale));
   }
@@ -353,6 +383,7 @@ void fill(Numbers& e, const double* x, int n) { e.assign(x, x + n); }
 // |a b| = 1 (QuatMultiply.PreservesUnitNorm).
 double multiply_keeps_unit(const double*, const double* got, Numbers& e, double&) {
   e = {1.0};
+  show({reference::length(quat_of(got))});
   return std::fabs(reference::length(quat_of(got)) - 1.0);
 }
 
@@ -399,6 +430,7 @@ const Law rotate_keeps_dot = derived(
       const double want =
           reference::dot(vec_of(s.x + 4), second_vector(s, "rotate_vector.keeps_dot"));
       e = {want};
+      show({reference::dot(vec_of(got), vec_of(got + 3))});
       scale = max_abs_of(s.x + 4, 3);
       return std::fabs(reference::dot(vec_of(got), vec_of(got + 3)) - want);
     },
@@ -418,6 +450,7 @@ const Law rotate_keeps_cross = derived(
     [](const LawSample& s, const double* got, Numbers& e, double& scale) {
       const Vec3 c = cross_of(vec_of(got), vec_of(got + 3));
       e = {got[6], got[7], got[8]};
+      show(c);
       scale = max_abs_of(s.x + 4, 3);
       return reference::max_abs_diff(c, vec_of(got + 6));
     },
@@ -428,6 +461,7 @@ double matrix_determinant_one(const double*, const double* m, Numbers& e, double
   const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
                      m[2] * (m[3] * m[7] - m[4] * m[6]);
   e = {1.0};
+  show({det});
   scale = kThreeRoundings;  // three products of unit-scale entries
   return std::fabs(det - 1.0);
 }
@@ -616,6 +650,7 @@ const Law to_vel_inverts_exp = derived(
 double to_vel_at_most_half_turn(const double* in, const double* got, Numbers& e, double& scale) {
   const double turned = reference::safe_length(vec_of(got)) * std::fabs(in[4]);
   e = {std::numbers::pi};
+  show({turned});
   scale = std::numbers::pi;
   return std::max(0.0, turned - std::numbers::pi);
 }
@@ -652,12 +687,14 @@ const Law sub_quat_inverts_exp = derived(
 // (DerivQuat.NormIsHalfTheAngularSpeed).
 double deriv_tangent(const double* in, const double* got, Numbers& e, double& scale) {
   e = {0.0};
+  show({in[0] * got[0] + in[1] * got[1] + in[2] * got[2] + in[3] * got[3]});
   scale = max_abs_of(in + 4, 3);
   return std::fabs(in[0] * got[0] + in[1] * got[1] + in[2] * got[2] + in[3] * got[3]);
 }
 double deriv_half_speed(const double* in, const double* got, Numbers& e, double& scale) {
   const double want = reference::safe_length(vec_of(in + 4)) / 2.0;
   e = {want};
+  show({reference::safe_length(quat_of(got))});
   scale = max_abs_of(in + 4, 3);
   return std::fabs(reference::safe_length(quat_of(got)) - want);
 }
@@ -672,6 +709,7 @@ const Law distance_same_for_antipodes = derived(
     },
     [](const LawSample&, const double* got, Numbers& e, double& scale) {
       e = {got[0]};
+      show({got[1]});
       scale = std::numbers::pi;
       return std::fabs(got[1] - got[0]);
     },
@@ -688,6 +726,7 @@ const Law distance_invariant = derived(
     },
     [](const LawSample&, const double* got, Numbers& e, double& scale) {
       e = {got[0]};
+      show({got[1]});
       scale = std::numbers::pi;
       return std::fabs(got[1] - got[0]);
     },
@@ -697,7 +736,8 @@ const Law distance_invariant = derived(
 double inverse_undoes_on_the_left(const double* in, const double* got, Numbers& e, double& scale) {
   const Vec3 t = moved(vec_of(got), quat_of(got + 3), vec_of(in));
   const Quaternion q = reference::hamilton(quat_of(got + 3), quat_of(in + 3));
-  e = {t.x, t.y, t.z};
+  e = {0, 0, 0, 1, 0, 0, 0};  // f^-1 f, shown: the identity frame
+  show({t.x, t.y, t.z, q.w, q.x, q.y, q.z});
   scale = std::max(1.0, max_abs_of(in, 3));
   return std::max(reference::max_abs(t), reference::rotation_diff(q, Quaternion{1, 0, 0, 0}));
 }
@@ -743,6 +783,7 @@ const Law compose_acts_in_order = derived(
           moved(vec_of(in), quat_of(in + 3), moved(vec_of(in + 7), quat_of(in + 10), p));
       const Vec3 direct = moved(vec_of(got), quat_of(got + 3), p);
       e = {nested.x, nested.y, nested.z};
+      show(direct);
       scale = std::max({1.0, max_abs_of(in, 3), max_abs_of(in + 7, 3), reference::max_abs(p)});
       return reference::max_abs_diff(direct, nested);
     },
@@ -812,6 +853,7 @@ const std::vector<LawSpec>& laws() {
        one_call([](const double* in, const double* got, Numbers& e, double&) {
          const Quaternion p = reference::hamilton(quat_of(in), quat_of(got));
          e = {1, 0, 0, 0};
+         show(p);  // q q*, not the conjugate itself
          return reference::max_abs_diff(p, Quaternion{1, 0, 0, 0});
        })},
       {"quat_to_matrix", "is_rotation", "M M^T = I (our product)",
@@ -821,8 +863,7 @@ const std::vector<LawSpec>& laws() {
          e = {1, 0, 0, 0, 1, 0, 0, 0, 1};
          Mat3 identity;
          for (int k = 0; k < 9; ++k) identity(k / 3, k % 3) = e[static_cast<std::size_t>(k)];
-         e.clear();
-         put(e, mmt);
+         show(mmt);
          return reference::max_abs_diff(mmt, identity);
        })},
       {"rotate_vector", "keeps_length", "|q v q*| = |v|",
@@ -831,6 +872,7 @@ const std::vector<LawSpec>& laws() {
          const double have = reference::safe_length(vec_of(got));
          scale = std::max(want, 1e-300);
          e = {want};
+         show({have});
          return std::fabs(have - want);
        })},
       {"frame_compose", "associative", "(a b) c = a (b c)", associative},
@@ -841,7 +883,9 @@ const std::vector<LawSpec>& laws() {
          const Vec3 t = reference::times(reference::matrix_of(q), vec_of(got));
          const Vec3 translation{t.x + in[0], t.y + in[1], t.z + in[2]};
          const Quaternion rotation = reference::hamilton(q, quat_of(got + 3));
-         e = {translation.x, translation.y, translation.z};
+         e = {0, 0, 0, 1, 0, 0, 0};  // f f^-1, shown: the identity frame
+         show({translation.x, translation.y, translation.z, rotation.w, rotation.x, rotation.y,
+               rotation.z});
          scale = std::max(1.0, max_abs_of(in, 3));  // the rotation's residual is unit-scale
          return std::max(reference::max_abs(translation),
                          reference::rotation_diff(rotation, Quaternion{1, 0, 0, 0}));
@@ -859,6 +903,7 @@ const std::vector<LawSpec>& laws() {
          single_call_law(impl, j, f, batch,
                          [](const double*, const double* got, Numbers& e, double&) {
                            e = {1.0};
+                           show({reference::length(quat_of(got))});
                            return std::fabs(reference::length(quat_of(got)) - 1.0);
                          });
        }},
@@ -869,6 +914,7 @@ const std::vector<LawSpec>& laws() {
          const bool reject = !finite || (in[0] == 0.0 && in[1] == 0.0 && in[2] == 0.0);
          e = {reject ? 1.0 : 0.0};
          const bool rejected = got[0] != 0.0;
+         show({rejected ? 1.0 : 0.0});
          return rejected == reject ? 0.0 : 1.0;
        })},
       {"quat_z_to_vec", "turns_z_onto_v", "mju_rotVecQuat(+z, q) = v / |v|",
@@ -877,6 +923,7 @@ const std::vector<LawSpec>& laws() {
          const Vec3 turned = reference::times(reference::matrix_of(quat_of(got)), z);
          const Vec3 want = reference::unit(vec_of(in));
          e = {want.x, want.y, want.z};
+         show(turned);
          return std::max(reference::max_abs_diff(turned, want),
                          std::fabs(reference::length(quat_of(got)) - 1.0));
        })},

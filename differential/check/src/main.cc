@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -161,6 +162,22 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
     transforms::check::Implementation impl(child, std::chrono::milliseconds(timeout_ms));
+    // The ABI as a contract both ways: with TRANSFORMS_CHECK_ASSERT_PRECONDITIONS
+    // set, every input sent is checked against abi.h's preconditions (exit 3
+    // naming the first that breaks one; the test check_inputs_meet_preconditions).
+    if (std::getenv("TRANSFORMS_CHECK_ASSERT_PRECONDITIONS")) {
+      impl.observe_inputs([](const transforms::check::FunctionSpec& f,
+                             const std::vector<double>& inputs, int count) {
+        for (int i = 0; i < count; ++i) {
+          const std::string why = transforms::check::precondition_violation(
+              f, inputs.data() + static_cast<std::ptrdiff_t>(i) * f.input_size());
+          if (why.empty()) continue;
+          std::cerr << "transforms_check: precondition broken: " << f.name << " sample " << i
+                    << ": " << why << "\n";
+          std::exit(3);
+        }
+      });
+    }
     std::vector<std::string> missing_core;
     for (const auto& f : transforms::check::all_functions()) {
       (impl.provides(f.name) ? run.provided : run.not_provided).emplace_back(f.name);
