@@ -193,6 +193,17 @@ transforms_check_expect(check_rejects_a_non_protocol_child STATUS 2 REGEX "not \
 transforms_check_expect(check_rejects_two_implementations STATUS 2 REGEX "exactly one implementation"
   COMMAND --lib x.so -- true)
 
+# The corpus that grades the checker (corpus/): two independent bases turned
+# into every convention value, pairs of them and the catalog's bugs.
+add_subdirectory(corpus)
+
+# The conventions atlas (atlas/): adapters over other libraries, label atlas.
+# Off by default until CI installs their packages (ci/install-deps.sh).
+option(TRANSFORMS_ATLAS "build the conventions atlas's adapters (atlas/)" OFF)
+if(TRANSFORMS_ATLAS)
+  add_subdirectory(atlas)
+endif()
+
 # --- installed with the package ----------------------------------------------------
 # The command and its runner (side by side: the checker starts the runner
 # next to itself, and reads the catalog from ../share/transforms/check), the

@@ -117,6 +117,8 @@ void Judge::add(int sample, const std::string& family, const std::string& inputs
   const bool first = bad && !result_.first;
   const bool largest = size > largest_error_;
   const bool closest = ratio > worst_ratio_;
+  if (family != "tiny_magnitude" && family != "large_magnitude")
+    result_.worst_ratio_in_float_range = std::max(result_.worst_ratio_in_float_range, ratio);
   if (!first && !largest && !closest) return;
   const Counterexample c{static_cast<std::uint64_t>(sample),
                          family,
@@ -284,6 +286,10 @@ double scale_of(const FunctionSpec& f, const double* in, const double* expected)
   if (n == "frame_transform_point" || n == "frame_inverse_transform_point")
     return std::max(max_abs_of(in, 3), max_abs_of(in + 7, 3));
   if (n == "mat3_product") return 3.0 * max_abs_of(in, 9) * max_abs_of(in + 9, 9);
+  // An angle of 4e5 rad is known to its last bit, ~4e5 * 1.1e-16: the
+  // turn's half-angle sine carries that much, whichever formula (a library
+  // that takes angle * axis as one vector recovers the angle as its norm).
+  if (n == "axis_angle_to_quat") return std::max(1.0, std::fabs(in[3]));
   return std::max(1.0, max_abs_of(expected, f.output_size()));
 }
 
@@ -407,7 +413,7 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
         // The other branch of a half turn is as right as the oracle's.
         const double dt = f.name == "quat_to_vel" ? in[4] : 1.0;
         double other[3];
-        if (other_half_turn_branch(expected.data(), dt, allowed(1.0), other) &&
+        if (other_half_turn_branch(expected.data(), dt, options.half_turn_slack, other) &&
             max_diff(got.data(), other, 3) < max_diff(got.data(), expected.data(), 3)) {
           std::copy(other, other + 3, expected.begin());
         }
@@ -425,8 +431,10 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
       for (std::size_t p = 0; p < parts.size(); ++p) {
         const double* g = got.data() + parts[p].offset;
         const double* e = expected.data() + parts[p].offset;
-        // A rotation is unit whatever the translations' scale.
-        const double part_scale = parts[p].rotation && f.name != "deriv_quat" ? 1.0 : scale;
+        // A rotation is unit whatever the translations' scale (the angle's
+        // sets axis_angle_to_quat's, the velocity's deriv_quat's).
+        const bool own_scale = f.name == "deriv_quat" || f.name == "axis_angle_to_quat";
+        const double part_scale = parts[p].rotation && !own_scale ? 1.0 : scale;
         double error = max_diff(g, e, parts[p].length);
         // Within kClearlyNonzero of w = 0 the sign is told by xyz, and for a
         // wrong xyz that choice is arbitrary: there w is judged up to its own

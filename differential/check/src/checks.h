@@ -42,6 +42,9 @@ struct CheckResult {
   double worst_error = 0.0;             ///< the largest error seen (NaN if one was NaN)
   double worst_allowed = 0.0;           ///< the bound at that sample
   double worst_ratio = 0.0;             ///< the largest error / bound of any sample
+  /// The same over the samples whose inputs a float can hold (all but the
+  /// tiny- and large-magnitude families): what single precision can explain.
+  double worst_ratio_in_float_range = 0.0;
   std::optional<Counterexample> worst;  ///< the sample with the largest error (NaN first)
   std::optional<Counterexample> closest;  ///< the sample with the largest error / bound
   std::optional<Counterexample>
@@ -53,6 +56,11 @@ struct RunOptions {
   std::uint64_t seed = 0;
   int samples = 2000;
   std::vector<std::string> only;  ///< function names; empty: all
+  /// How close to a half turn an answer's angle may be for its other branch
+  /// to be accepted: the checks' bound, or, for an implementation the probes
+  /// found single precision or worse, that precision's level (its angle
+  /// near pi is known only that well).
+  double half_turn_slack = 1e-12;
 };
 
 /// Runs every check on `impl`, in a fixed order.

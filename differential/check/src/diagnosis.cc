@@ -250,17 +250,25 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
     return d;
   }
   const std::string found = conventions.line();
+  for (const Finding& f : conventions.findings)
+    if (!f.informational && !f.functions.empty()) d.scoped.push_back(f.token());
   // The failures the conventions leave: of functions no fitted hypothesis
   // explains. The explained ones are set aside (not provided, for the catalog).
-  const auto explained = [&](const std::string& function) {
-    return std::find(conventions.explained.begin(), conventions.explained.end(), function) !=
-           conventions.explained.end();
+  const auto in = [](const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+  };
+  const double precision_level = conventions.precision == "single" ? kPrecisionExplainsSingle
+                                                                   : kPrecisionExplainsWorse;
+  const auto explained = [&](const CheckResult& r) {
+    if (in(conventions.explained, r.function)) return true;
+    return in(conventions.imprecise, r.function) && r.outcome == Outcome::kFail &&
+           r.worst_ratio_in_float_range <= precision_level;
   };
   std::vector<CheckResult> left = results;
   bool any_left = false;
   for (CheckResult& r : left) {
     if (!failed(r.outcome)) continue;
-    if (explained(r.function)) {
+    if (explained(r)) {
       r.outcome = Outcome::kNotProvided;
     } else {
       any_left = true;
@@ -273,6 +281,7 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
   // specific, as below) whose signature the failures show.
     const std::vector<Candidate> aliases = candidates_for(catalog, results, scene, probe);
     if (aliases.size() == 1) {
+      d.named.push_back("catalog:" + aliases[0].entry->id);
       d.aliases = {aliases[0].entry->id};
       d.ids = d.aliases;
       d.bug = aliases[0].entry->bug;
@@ -280,6 +289,8 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
       const std::string figure = figure_words(aliases[0], scene, probe, d);
       d.line = "diagnosis: " + aliases[0].entry->id + " (conventions: " + found +
                (figure.empty() ? "" : "; " + figure) + ")";
+    } else if (conventions.tokens().size() == 1 && conventions.precision != "double") {
+      d.line = "diagnosis: " + found;  // the precision alone
     } else {
       d.line = "diagnosis: conventions differ from the ABI: " + found;
     }

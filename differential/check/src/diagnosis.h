@@ -41,6 +41,9 @@ struct Diagnosis {
   /// Catalog entries that are the classic name of the conventions found
   /// (their scene figure matches), e.g. quat-convention for [x, y, z, w].
   std::vector<std::string> aliases;
+  /// The tokens of the findings confined to some functions ("in quat_to_matrix
+  /// only: ..."): with an alias, the alias's description.
+  std::vector<std::string> scoped;
   std::string bug;               ///< the entry's `bug` text when kKnown
   std::string measurement;       ///< the scene figure that matched, if any
   double magnitude = 0.0;

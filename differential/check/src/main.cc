@@ -190,13 +190,17 @@ int main(int argc, char** argv) {
       std::cerr << " (transforms_check/abi.h; --only checks a part)\n";
       return 2;
     }
-    run.checks = transforms::check::run_checks(impl, run.options);
     const auto selected = [&only](std::string_view name) {
       return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
     };
+    // The conventions first: the precision they find sets how near a half
+    // turn the other branch of a rotation vector is accepted.
+    run.conventions = transforms::check::probe_conventions(impl, run.options, selected);
+    if (run.conventions.precision == "single") run.options.half_turn_slack = transforms::check::kSingleAgreement;
+    if (run.conventions.precision == "worse") run.options.half_turn_slack = transforms::check::kFits;
+    run.checks = transforms::check::run_checks(impl, run.options);
     run.scene = transforms::check::measure_scene(impl, selected);
     run.probe = transforms::check::probe_component_order(impl, run.options.seed, selected);
-    run.conventions = transforms::check::probe_conventions(impl, run.options, selected);
     run.checks.insert(run.checks.end(), run.conventions.euler_checks.begin(),
                       run.conventions.euler_checks.end());
     run.calls = impl.calls();

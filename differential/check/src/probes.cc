@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 #include <set>
+#include <span>
 
 #include "judge.h"
 #include "oracle.h"
@@ -110,6 +111,7 @@ Shows shows(const FunctionSpec& f) {
   if (n == "angular_distance") s.in = false;
   s.product = n == "quat_multiply" || n == "frame_compose" || n == "sub_quat" || n == "deriv_quat";
   s.rotation = n == "rotate_vector" || n == "quat_to_matrix" || n.starts_with("frame_") ||
+               n == "deriv_quat" ||
                n == "matrix_to_quat" || n == "axis_angle_to_quat" || n == "quat_z_to_vec" ||
                n == "quat_to_vel" || n == "sub_quat" || n == "quat_log";
   s.layout = n == "quat_to_matrix" || n == "mat3_product" || n == "rotate_by_matrix_transpose" ||
@@ -210,8 +212,38 @@ Quaternion passive_adjusted(const Hypothesis& h, const Quaternion& q) {
   return h.passive ? ref::conjugated(q) : q;
 }
 
-// out = what a library of hypothesis h answers to `in` for f.
+void evaluate_active(const FunctionSpec& f, const Hypothesis& h, const double* in, double* out);
+
+// Negates the vector part of every quaternion of one sample (inputs or
+// outputs of f), in memory order `perm` (the slot holding w is kept).
+void conjugate_quaternions(std::span<const Argument> args, const Perm& perm, double* x) {
+  for (const Argument& a : args) {
+    if (a.shape == Shape::kQuat) {
+      for (int k = 0; k < 4; ++k)
+        if (perm[static_cast<std::size_t>(k)] != 0) x[k] = -x[k];
+    }
+    x += size_of(a.shape);
+  }
+}
+
+// out = what a library of hypothesis h answers to `in` for f. A passive
+// library is an active one whose quaternions are the conjugates: q* v q is
+// rotate(q*, v) actively. So every quaternion argument and answer is
+// conjugated at the seam and the rest computed actively (the matrix of q
+// is R^T, a frame's rotations compose as q_bc q_ab, a rotation vector is
+// that of the inverse rotation, sub_quat takes qb qa*); its product is its
+// own axis, not conjugated (a Hamilton product with passive rotations).
 void evaluate(const FunctionSpec& f, const Hypothesis& h, const double* in, double* out) {
+  if (!h.passive || f.name == "quat_multiply") return evaluate_active(f, h, in, out);
+  Numbers fed(in, in + f.input_size());
+  conjugate_quaternions(f.input_args(), h.in, fed.data());
+  Hypothesis active = h;
+  active.passive = false;
+  evaluate_active(f, active, fed.data(), out);
+  conjugate_quaternions(f.output_args(), h.out, out);
+}
+
+void evaluate_active(const FunctionSpec& f, const Hypothesis& h, const double* in, double* out) {
   const std::string_view n = f.name;
   if (n == "quat_multiply") {
     write_q(h, mul(h, read_q(h, in), read_q(h, in + 4)), out);
@@ -281,7 +313,8 @@ double difference(const FunctionSpec& f, const double* got, const double* want) 
     double size = 1.0;
     for (int k = 0; k < n; ++k) size = std::max(size, std::fabs(want[offset + k]));
     double d = max_diff(got + offset, want + offset, n);
-    if (a.shape == Shape::kQuat) {
+    // (A derivative is no rotation: its sign is its own.)
+    if (a.shape == Shape::kQuat && f.name != "deriv_quat") {
       double flipped = 0.0;
       for (int k = 0; k < 4; ++k)
         flipped = std::max(flipped, std::fabs(got[offset + k] + want[offset + k]));
@@ -292,6 +325,20 @@ double difference(const FunctionSpec& f, const double* got, const double* want) 
     offset += n;
   }
   return worst;
+}
+
+// The same, with the sign of every quaternion answer as it is.
+double signed_difference(const FunctionSpec& f, const double* got, const double* want) {
+  double size = 1.0;
+  for (int k = 0; k < f.output_size(); ++k) size = std::max(size, std::fabs(want[k]));
+  return max_diff(got, want, f.output_size()) / size;
+}
+
+// Functions whose quaternion answer's sign the ABI fixes (abi.h): the
+// product, the conjugate, normalize, the derivative.
+bool sign_fixed(const FunctionSpec& f) {
+  return f.name == "quat_multiply" || f.name == "quat_conjugate" || f.name == "quat_normalize" ||
+         f.name == "deriv_quat";
 }
 
 // --- the probe inputs: generic, away from every special case ---------------
@@ -353,6 +400,7 @@ struct Probed {
   Shows axes;
   std::vector<Fit> fits;  ///< narrowed as the vote settles the axes
   std::set<std::string> off_vote;  ///< axes on which this function fits only another value
+  Numbers inputs, answers;         ///< the probe's inputs and the implementation's answers
 };
 
 int deviations(const Hypothesis& h, const Shows& s) {
@@ -394,19 +442,35 @@ std::string finding_text(const std::string& axis, const std::string& value) {
 struct EulerSequence {
   std::array<int, 3> axes;  ///< 0 x, 1 y, 2 z
   bool intrinsic;
+  /// The k-th rotation's angle is angles[order[k]]: an API may take its
+  /// angles in another order than it applies them (Qt's fromEulerAngles).
+  std::array<int, 3> order{0, 1, 2};
   std::string name() const {
     std::string s = intrinsic ? "intrinsic-" : "extrinsic-";
     for (int a : axes) s += "XYZ"[a];
+    if (order != std::array<int, 3>{0, 1, 2}) {
+      s += "(";
+      for (int k = 0; k < 3; ++k) s += std::string(k ? "," : "") + "a" + std::to_string(order[static_cast<std::size_t>(k)]);
+      s += ")";
+    }
     return s;
   }
+  bool proper() const { return axes[0] == axes[2]; }
 };
-std::vector<EulerSequence> all_sequences() {
+// The 24 sequences with the angles in the API's order; then the same with
+// the angles taken in each other order (tried only if none of those fits).
+std::vector<EulerSequence> all_sequences(bool reordered) {
   std::vector<EulerSequence> all;
-  for (bool intrinsic : {true, false})
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        for (int c = 0; c < 3; ++c)
-          if (a != b && b != c) all.push_back({{a, b, c}, intrinsic});
+  std::array<int, 3> order{0, 1, 2};
+  do {
+    const bool identity = order == std::array<int, 3>{0, 1, 2};
+    if (identity == reordered) continue;
+    for (bool intrinsic : {true, false})
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c)
+            if (a != b && b != c) all.push_back({{a, b, c}, intrinsic, order});
+  } while (std::next_permutation(order.begin(), order.end()));
   return all;
 }
 Quaternion about(int axis, double angle) {
@@ -416,9 +480,16 @@ Quaternion about(int axis, double angle) {
 }
 // Intrinsic ABC: R_A(a0) R_B(a1) R_C(a2); extrinsic ABC: R_C(a2) R_B(a1) R_A(a0).
 Quaternion euler_quat(const EulerSequence& s, const double* angles) {
-  const Quaternion a = about(s.axes[0], angles[0]), b = about(s.axes[1], angles[1]),
-                   c = about(s.axes[2], angles[2]);
+  const Quaternion a = about(s.axes[0], angles[s.order[0]]),
+                   b = about(s.axes[1], angles[s.order[1]]),
+                   c = about(s.axes[2], angles[s.order[2]]);
   return s.intrinsic ? ref::hamilton(ref::hamilton(a, b), c) : ref::hamilton(ref::hamilton(c, b), a);
+}
+// The API's angles whose k-th rotation's angle is turns[k].
+std::array<double, 3> api_angles(const EulerSequence& s, const std::array<double, 3>& turns) {
+  std::array<double, 3> angles{};
+  for (int k = 0; k < 3; ++k) angles[static_cast<std::size_t>(s.order[static_cast<std::size_t>(k)])] = turns[static_cast<std::size_t>(k)];
+  return angles;
 }
 double quat_difference(const Quaternion& a, const Quaternion& b) {
   return std::min(ref::max_abs_diff(a, b), ref::max_abs_diff(a, ref::negated(b)));
@@ -436,16 +507,16 @@ std::string range_text(double lo, double hi) {
 }
 
 // The Euler rebuild's bound: an angle read back through asin / acos near
-// gimbal lock keeps about half the digits (sqrt(eps) ~ 1.5e-8 for double),
-// so the rebuilt rotation is checked to 1e-6; single precision to 1e-3.
+// gimbal lock keeps about half the digits (sqrt(eps): 1.5e-8 for double,
+// 2.4e-4 for float), times the extraction's conditioning there (up to ~40):
+// 1e-6 for double, 1e-2 for single precision.
 constexpr double kEulerRebuildDouble = 1e-6;
-constexpr double kEulerRebuildSingle = 1e-3;
+constexpr double kEulerRebuildSingle = 1e-2;
 
 void probe_euler(Implementation& impl, const RunOptions& options, const Hypothesis& global,
                  Conventions& c) {
   const FunctionSpec* to_quat = find_function("euler_to_quat");
   const FunctionSpec* to_euler = find_function("quat_to_euler");
-  const std::vector<EulerSequence> sequences = all_sequences();
   std::optional<std::pair<EulerSequence, bool>> found;  // the sequence, conjugated
   if (impl.provides(to_quat->name)) {
     Judge judge("euler_to_quat.sequence", *to_quat, "probe: one of the 24 sequences");
@@ -460,7 +531,9 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
       judge.call_failed(call);
     } else {
       double best = std::numeric_limits<double>::infinity();
-      for (const EulerSequence& seq : sequences) {
+      for (const bool reordered : {false, true}) {
+      if (best <= kFits) break;
+      for (const EulerSequence& seq : all_sequences(reordered)) {
         for (bool conj : {false, true}) {
           double worst = 0.0;
           for (int i = 0; i < kProbeSamples && worst <= kFits; ++i) {
@@ -474,6 +547,7 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
           }
           if (worst < best) best = worst, found = std::pair{seq, conj};
         }
+      }
       }
       if (best > kFits) found.reset();
       const double zero[4] = {0, 0, 0, 0};
@@ -493,36 +567,38 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
   if (!impl.provides(to_euler->name)) return;
   Judge judge("quat_to_euler.rebuilds", *to_euler,
               "law: the angles rebuild q in the library's sequence");
-  // Generic rotations first (for the ranges and the sequence), then the
-  // check's own batch: every hard family, gimbal lock included.
-  Batch batch = make_batch(*to_euler, options);
-  Numbers in;
+  // First generic rotations: the sequence (if euler_to_quat did not tell
+  // it) and the ranges.
+  Numbers generic;
   for (int i = 0; i < kProbeSamples; ++i) {
     diff::Sampler s(options.seed, diff::stream_id("check/conventions/quat_to_euler"),
                     static_cast<std::uint64_t>(i));
-    put(in, s.uniform_rotation());
+    put(generic, s.uniform_rotation());
   }
-  in.insert(in.end(), batch.inputs.begin(), batch.inputs.end());
-  const int count = kProbeSamples + batch.count;
-  const CallResult call = impl.call(*to_euler, in, count);
-  if (call.kind != CallResult::Kind::kOk) {
-    judge.call_failed(call);
+  const CallResult first = impl.call(*to_euler, generic, kProbeSamples);
+  if (first.kind != CallResult::Kind::kOk) {
+    judge.call_failed(first);
     c.euler_checks.push_back(judge.take());
     return;
   }
-  const auto rebuild_error = [&](const EulerSequence& seq, bool conj, int i) {
-    Quaternion q = euler_quat(seq, call.values.data() + 3 * i);
+  const auto rebuild_error = [&](const EulerSequence& seq, bool conj, const double* angles,
+                                 const double* q_in) {
+    Quaternion q = euler_quat(seq, angles);
     if (conj) q = ref::conjugated(q);
-    return quat_difference(q, read_q(global, in.data() + 4 * i));
+    return quat_difference(q, read_q(global, q_in));
   };
   if (!found) {  // no euler_to_quat: the sequence its angles rebuild
     double best = std::numeric_limits<double>::infinity();
-    for (const EulerSequence& seq : sequences) {
-      for (bool conj : {false, true}) {
-        double worst = 0.0;
-        for (int i = 0; i < kProbeSamples && worst <= kFits; ++i)
-          worst = std::max(worst, rebuild_error(seq, conj, i));
-        if (worst < best) best = worst, found = std::pair{seq, conj};
+    for (const bool reordered : {false, true}) {
+      if (best <= kFits) break;
+      for (const EulerSequence& seq : all_sequences(reordered)) {
+        for (bool conj : {false, true}) {
+          double worst = 0.0;
+          for (int i = 0; i < kProbeSamples && worst <= kFits; ++i)
+            worst = std::max(worst, rebuild_error(seq, conj, first.values.data() + 3 * i,
+                                                  generic.data() + 4 * i));
+          if (worst < best) best = worst, found = std::pair{seq, conj};
+        }
       }
     }
     if (best > kFits) found.reset();
@@ -534,38 +610,72 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
                             true});
     }
   }
+  if (!found) {
+    const double one[1] = {1.0}, zero[1] = {0.0};
+    judge.add(0, "probe", "32 generic rotations", one, zero, 1, 1.0, 0.5,
+              "no sequence of the 24 rebuilds q from its angles");
+    c.euler_checks.push_back(judge.take());
+    return;
+  }
+  std::string ranges;
+  for (int k = 0; k < 3; ++k) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < kProbeSamples; ++i) {
+      lo = std::min(lo, first.values[static_cast<std::size_t>(3 * i + k)]);
+      hi = std::max(hi, first.values[static_cast<std::size_t>(3 * i + k)]);
+    }
+    ranges += (k ? " " : "") + range_text(lo, hi);
+  }
+  c.findings.push_back({"euler_ranges", ranges, {"quat_to_euler"}, "Euler ranges " + ranges, true});
+  // Then the check's own batch, every hard family, and rotations at and near
+  // the sequence's gimbal lock (the middle angle at +-pi/2 for Tait-Bryan,
+  // 0 or pi for proper Euler, off by 0 or +-1e-12 .. 1e-1), where angle
+  // extraction loses its digits and libraries snap.
+  const Batch batch = make_batch(*to_euler, options);
+  Numbers in = batch.inputs;
+  std::vector<std::string> families = batch.families;
+  const EulerSequence& seq = found->first;
+  for (int i = 0; i < options.samples / 4; ++i) {
+    diff::Sampler s(options.seed, diff::stream_id("check/conventions/gimbal_lock"),
+                    static_cast<std::uint64_t>(i));
+    const double off = s.chance(0.1) ? 0.0 : s.sign() * s.log_uniform(1e-12, 1e-1);
+    const double lock = seq.proper() ? (s.chance(0.5) ? 0.0 : std::numbers::pi)
+                                     : s.sign() * std::numbers::pi / 2;
+    const std::array<double, 3> turns{s.uniform(-std::numbers::pi, std::numbers::pi), lock + off,
+                                      s.uniform(-std::numbers::pi, std::numbers::pi)};
+    const std::array<double, 3> angles = api_angles(seq, turns);
+    Quaternion q = euler_quat(seq, angles.data());
+    if (found->second) q = ref::conjugated(q);
+    // Fed so that the library, reading in its order, sees q.
+    Hypothesis writer;
+    writer.out = global.in;
+    double fed[4];
+    write_q(writer, q, fed);
+    in.insert(in.end(), fed, fed + 4);
+    families.emplace_back("gimbal_lock");
+  }
+  const int count = static_cast<int>(families.size());
+  const CallResult call = impl.call(*to_euler, in, count);
+  if (call.kind != CallResult::Kind::kOk) {
+    judge.call_failed(call);
+    c.euler_checks.push_back(judge.take());
+    return;
+  }
   const double bound = c.precision == "double" ? kEulerRebuildDouble : kEulerRebuildSingle;
-  const double zero[4] = {1, 0, 0, 0};
   for (int i = 0; i < count; ++i) {
     const double* angles = call.values.data() + 3 * i;
-    const std::string family = i < kProbeSamples ? "probe" : batch.families[static_cast<std::size_t>(i - kProbeSamples)];
-    const std::string text = "q = " + array_text(in.data() + 4 * i, 4);
-    if (!found) {
-      judge.add(i, family, text, angles, zero, 3, 1.0, 0.5, "no sequence of the 24 rebuilds q");
-      break;
-    }
-    Quaternion q = euler_quat(found->first, angles);
+    Quaternion q = euler_quat(seq, angles);
     if (found->second) q = ref::conjugated(q);
-    double rebuilt[4];
-    write_q(Hypothesis{}, q, rebuilt);
     const Quaternion want = read_q(global, in.data() + 4 * i);
-    if (ref::max_abs_diff(q, want) > ref::max_abs_diff(q, ref::negated(want)))
-      for (double& x : rebuilt) x = -x;
-    double expected[4];
+    const Quaternion shown = ref::max_abs_diff(q, want) > ref::max_abs_diff(q, ref::negated(want))
+                                 ? ref::negated(q)
+                                 : q;
+    double rebuilt[4], expected[4];
+    write_q(Hypothesis{}, shown, rebuilt);
     write_q(Hypothesis{}, want, expected);
-    judge.add(i, family, text, rebuilt, expected, 4, quat_difference(q, want), bound);
-  }
-  if (found) {
-    std::string ranges;
-    for (int k = 0; k < 3; ++k) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int i = 0; i < kProbeSamples; ++i) {
-        lo = std::min(lo, call.values[static_cast<std::size_t>(3 * i + k)]);
-        hi = std::max(hi, call.values[static_cast<std::size_t>(3 * i + k)]);
-      }
-      ranges += (k ? " " : "") + range_text(lo, hi);
-    }
-    c.findings.push_back({"euler_ranges", ranges, {"quat_to_euler"}, "Euler ranges " + ranges, true});
+    judge.add(i, families[static_cast<std::size_t>(i)],
+              "q = " + array_text(in.data() + 4 * i, 4) + ", angles = " + array_text(angles, 3),
+              rebuilt, expected, 4, quat_difference(q, want), bound);
   }
   c.euler_checks.push_back(judge.take());
 }
@@ -615,7 +725,7 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
     }
     const CallResult call = impl.call(f, in, kProbeSamples);
     if (call.kind != CallResult::Kind::kOk) continue;  // the checks report it
-    Probed p{&f, shows(f), {}, {}};
+    Probed p{&f, shows(f), {}, {}, in, call.values};
     const int wi = f.input_size(), wo = f.output_size();
     Numbers want(static_cast<std::size_t>(wo));
     for (const Hypothesis& h : hypotheses(p.axes)) {
@@ -662,6 +772,7 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
   }
   // Each function's fit: the fewest deviations, then the closest.
   std::map<std::string, std::vector<std::string>> scoped;  // "axis=value" -> functions
+  std::vector<std::string> sign_canonical;
   for (Probed& p : probed) {
     if (p.fits.empty()) continue;
     const Fit& fit = *std::min_element(p.fits.begin(), p.fits.end(), [](const Fit& a, const Fit& b) {
@@ -669,7 +780,29 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
     });
     c.fitted[std::string(p.f->name)] = hypothesis_text(fit.h, p.axes) + " (within " + sci(fit.error) + ")";
     c.agreement = std::max(c.agreement, fit.error);
-    if (fit.deviations > 0 || fit.error > kDoubleAgreement) c.explained.emplace_back(p.f->name);
+    // Where the ABI fixes the sign: an answer that fits only up to it, with
+    // w >= 0 throughout, is canonicalised (quat_sign=w>=0).
+    bool canonical = false;
+    if (sign_fixed(*p.f)) {
+      const int wi = p.f->input_size(), wo = p.f->output_size();
+      Numbers want(static_cast<std::size_t>(wo));
+      bool strict = true, nonnegative = true;
+      for (int i = 0; i < kProbeSamples; ++i) {
+        evaluate(*p.f, fit.h, p.inputs.data() + i * wi, want.data());
+        const double* got = p.answers.data() + i * wo;
+        strict = strict && signed_difference(*p.f, got, want.data()) <= kFits;
+        nonnegative = nonnegative && got[0] >= 0.0;
+      }
+      if (!strict && nonnegative) {
+        canonical = true;
+        sign_canonical.emplace_back(p.f->name);
+      }
+    }
+    if (fit.deviations > 0 || canonical) {
+      c.explained.emplace_back(p.f->name);
+    } else if (fit.error > kDoubleAgreement) {
+      c.imprecise.emplace_back(p.f->name);
+    }
     for (const std::string& axis : p.off_vote)
       scoped[axis + "=" + value_of(fit.h, axis)].emplace_back(p.f->name);
   }
@@ -677,6 +810,11 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
                 : c.agreement <= kSingleAgreement ? "single"
                                                   : "worse";
   // The findings: the voted values that differ, then the functions off the vote.
+  if (!sign_canonical.empty()) {
+    c.findings.push_back({"quat_sign", "w>=0", sign_canonical,
+                          "answers canonicalised to w >= 0 (same rotation, the ABI's sign lost)",
+                          false});
+  }
   const std::string& in = chosen["quat_input_order"];
   const std::string& out = chosen["quat_output_order"];
   const auto perm_words = [](const std::string& name) {

@@ -35,8 +35,12 @@ struct Conventions {
   /// Functions whose answers no hypothesis fits (a bug, not a convention).
   std::vector<std::string> unexplained;
   /// Functions whose answers fit a hypothesis that differs from the ABI
-  /// (a convention or the precision explains their failures).
+  /// (a convention explains their failures).
   std::vector<std::string> explained;
+  /// Functions that fit the ABI's conventions only to single precision or
+  /// worse: the precision explains the failures within its level
+  /// (kPrecisionExplains), not beyond.
+  std::vector<std::string> imprecise;
   /// Per probed function, the hypothesis that fits, in words.
   std::map<std::string, std::string> fitted;
   std::string precision = "double";  ///< "double", "single", "worse"
@@ -66,5 +70,12 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
 inline constexpr double kDoubleAgreement = 1e-12;
 inline constexpr double kSingleAgreement = 1e-5;
 inline constexpr double kFits = 1e-3;
+/// A failed check of an imprecise function is the precision's when its
+/// largest error / bound is within the precision's level over the checks'
+/// 1e-12: kSingleAgreement / 1e-12 for single, kFits / 1e-12 for worse.
+/// Beyond it (a float library's 1e-40 underflowing to 0, a log answering 0
+/// for a small turn), it is a failure of its own.
+inline constexpr double kPrecisionExplainsSingle = kSingleAgreement / 1e-12;
+inline constexpr double kPrecisionExplainsWorse = kFits / 1e-12;
 
 }  // namespace transforms::check

@@ -126,6 +126,7 @@ std::string report_json(const Run& run) {
                         {"worst_allowed", r.worst_allowed},
                         {"message", r.message}};
     c["worst_ratio"] = std::isfinite(r.worst_ratio) ? nlohmann::json(r.worst_ratio) : nlohmann::json("inf");
+    c["worst_ratio_in_float_range"] = std::isfinite(r.worst_ratio_in_float_range) ? nlohmann::json(r.worst_ratio_in_float_range) : nlohmann::json("inf");
     if (r.worst) c["worst"] = counterexample_json(*r.worst);
     if (r.closest) c["closest"] = counterexample_json(*r.closest);
     if (r.first) c["first_failure"] = counterexample_json(*r.first);
@@ -146,6 +147,7 @@ std::string report_json(const Run& run) {
                                       {"precision", run.conventions.precision},
                                       {"agreement", run.conventions.agreement},
                                       {"explained", run.conventions.explained},
+                                      {"imprecise", run.conventions.imprecise},
                                       {"unexplained", run.conventions.unexplained},
                                       {"fitted", run.conventions.fitted}};
   nlohmann::json report = {
@@ -166,6 +168,7 @@ std::string report_json(const Run& run) {
         {"ids", run.diagnosis.ids},
         {"named", run.diagnosis.named},
         {"aliases", run.diagnosis.aliases},
+        {"scoped", run.diagnosis.scoped},
         {"line", run.diagnosis.line},
         {"bug", run.diagnosis.bug},
         {"measurement", run.diagnosis.measurement},
