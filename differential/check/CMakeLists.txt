@@ -13,8 +13,10 @@ transforms_set_warnings(transforms_check_protocol)
 # whatever the child runs): only the reference layer, the differential's
 # sampler and MuJoCo. A toolkit call here would not link.
 add_executable(transforms_check src/main.cc src/child.cc src/implementation.cc src/checks.cc src/laws.cc src/oracle.cc
-  src/scene.cc src/diagnosis.cc src/report.cc)
-target_link_libraries(transforms_check PRIVATE transforms_check_protocol transforms::differential_support
+  src/scene.cc src/diagnosis.cc src/report.cc src/output.cc)
+# (transforms_output_files: the demo's staged, atomic file writes.)
+target_link_libraries(transforms_check PRIVATE transforms_check_protocol transforms_output_files
+  transforms::differential_support
   transforms::reference mujoco::mujoco nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(transforms_check PRIVATE
   TRANSFORMS_CHECK_SOURCE_CATALOG="${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json")

@@ -47,12 +47,19 @@ list(LENGTH enumerators DEMO_BREAK_COUNT)
 list(JOIN enumerators ", " DEMO_BREAK_ENUMERATORS)
 configure_file(src/chapter_bugs.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/chapter_bugs.h @ONLY)
 
+# Staged, atomic writes of a run's files (standard library and POSIX only):
+# the demo's outputs and transforms_check's report.
+add_library(transforms_output_files STATIC src/output_files.cc)
+target_include_directories(transforms_output_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(transforms_output_files PUBLIC cxx_std_20)
+transforms_set_warnings(transforms_output_files)
+
 # Everything but the command line, so that tests can call it directly.
 add_library(transforms_demo_core STATIC
-  src/metrics.cc src/output_files.cc src/picture.cc src/scene.cc src/scene_toolkit.cc)
+  src/metrics.cc src/picture.cc src/scene.cc src/scene_toolkit.cc)
 target_include_directories(transforms_demo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(transforms_demo_core PUBLIC
+target_link_libraries(transforms_demo_core PUBLIC transforms_output_files
   transforms::transforms transforms::mujoco_adapter nlohmann_json::nlohmann_json)
 target_link_libraries(transforms_demo_core PRIVATE transforms::svg transforms::reference)
 transforms_set_warnings(transforms_demo_core)

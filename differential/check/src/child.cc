@@ -1,37 +1,125 @@
 #include "child.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <map>
 #include <stdexcept>
+#include <thread>
 
 namespace transforms::check {
 namespace {
 
+// How often stop() looks again for descendants still dying, and for how
+// long at most: SIGKILL cannot be ignored, so each round only waits for the
+// kernel to finish them (and for orphans to be re-parented to us); a fork
+// bomb outrunning the sweep for two seconds is given up on, not waited for.
+constexpr auto kSweepPause = std::chrono::milliseconds(2);
+constexpr auto kSweepLimit = std::chrono::seconds(2);
+// Without a pidfd (Linux < 5.3) the child's end is polled this often.
+constexpr int kEndPollMs = 50;
+
 void set_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK); }
+
+int open_pidfd(pid_t pid) {
+#ifdef SYS_pidfd_open
+  return static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+#else
+  (void)pid;
+  return -1;
+#endif
+}
+
+// Every process's parent, from /proc/<pid>/stat (the field after the state,
+// which follows the last ')' of the command name).
+std::map<pid_t, pid_t> parents() {
+  std::map<pid_t, pid_t> out;
+  DIR* proc = opendir("/proc");
+  if (proc == nullptr) return out;
+  while (const dirent* entry = readdir(proc)) {
+    char* end = nullptr;
+    const long pid = std::strtol(entry->d_name, &end, 10);
+    if (pid <= 0 || *end != '\0') continue;
+    char path[64], text[512];
+    std::snprintf(path, sizeof path, "/proc/%ld/stat", pid);
+    FILE* file = std::fopen(path, "r");
+    if (file == nullptr) continue;
+    const std::size_t n = std::fread(text, 1, sizeof text - 1, file);
+    std::fclose(file);
+    text[n] = '\0';
+    const char* close = std::strrchr(text, ')');
+    char state = 0;
+    int parent = 0;
+    if (close != nullptr && std::sscanf(close + 1, " %c %d", &state, &parent) == 2)
+      out[static_cast<pid_t>(pid)] = parent;
+  }
+  closedir(proc);
+  return out;
+}
+
+// The processes descending from this one (children, their children, ...).
+std::vector<pid_t> descendants() {
+  const auto parent_of = parents();
+  std::vector<pid_t> out;
+  for (const auto& [pid, parent] : parent_of) {
+    for (pid_t p = parent; p > 1;) {
+      if (p == getpid()) {
+        out.push_back(pid);
+        break;
+      }
+      const auto it = parent_of.find(p);
+      if (it == parent_of.end()) break;
+      p = it->second;
+    }
+  }
+  return out;
+}
+
+// Kills every descendant of the checker and reaps those re-parented to it,
+// until none is left (or kSweepLimit). Only the implementation's processes
+// descend from the checker: it starts nothing else.
+void kill_descendants() {
+  const auto give_up = std::chrono::steady_clock::now() + kSweepLimit;
+  while (true) {
+    while (waitpid(-1, nullptr, WNOHANG) > 0) {}
+    const std::vector<pid_t> left = descendants();
+    if (left.empty() || std::chrono::steady_clock::now() > give_up) return;
+    for (pid_t pid : left) ::kill(pid, SIGKILL);
+    std::this_thread::sleep_for(kSweepPause);
+  }
+}
 
 }  // namespace
 
 Child::Child(const std::vector<std::string>& argv) {
   // A child that dies while we write must not kill us with SIGPIPE.
   signal(SIGPIPE, SIG_IGN);
+  // Orphaned descendants come to us, not to init, so kill() can find them.
+  prctl(PR_SET_CHILD_SUBREAPER, 1);
   int in[2], out[2], err[2];
-  if (pipe(in) != 0 || pipe(out) != 0 || pipe(err) != 0) throw std::runtime_error("pipe failed");
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0)
+    throw std::runtime_error("pipe failed");
+  const pid_t checker = getpid();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
     // Its own process group: stopping it stops whatever it started too (a
-    // shell wrapper's interpreter, say).
+    // shell wrapper's interpreter, say). And it dies with the checker.
     setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != checker) _exit(127);
     dup2(in[0], 0);
     dup2(out[1], 1);
     dup2(err[1], 2);
-    for (int fd : {in[0], in[1], out[0], out[1], err[0], err[1]}) close(fd);
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -47,33 +135,38 @@ Child::Child(const std::vector<std::string>& argv) {
   stdin_ = in[1];
   stdout_ = out[0];
   stderr_fd_ = err[0];
+  pidfd_ = open_pidfd(pid_);
   for (int fd : {stdin_, stdout_, stderr_fd_}) set_nonblocking(fd);
 }
 
 Child::~Child() { kill(); }
 
-bool Child::step(std::string_view& pending, std::string& reply,
-                 std::chrono::steady_clock::time_point deadline, bool& timed_out) {
+void Child::read_stderr() {
+  char buffer[65536];
+  while (stderr_fd_ >= 0) {
+    const ssize_t n = read(stderr_fd_, buffer, sizeof buffer);
+    if (n <= 0) break;
+    stderr_.append(buffer, static_cast<std::size_t>(n));
+    if (stderr_.size() > kMaxStderr) stderr_.erase(0, stderr_.size() - kMaxStderr);
+  }
+}
+
+Child::Step Child::step(std::string_view& pending, std::string& reply,
+                        std::chrono::steady_clock::time_point deadline) {
   const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
       deadline - std::chrono::steady_clock::now());
-  if (left.count() <= 0) {
-    timed_out = true;
-    return false;
-  }
-  pollfd fds[3] = {{stdout_, POLLIN, 0}, {stderr_fd_, POLLIN, 0}, {stdin_, POLLOUT, 0}};
-  const nfds_t count = (!pending.empty() && stdin_ >= 0) ? 3 : 2;
-  const int ready = poll(fds, count, static_cast<int>(left.count()));
-  if (ready < 0 && errno != EINTR) return false;
-  if (ready <= 0) return true;  // the deadline is re-checked on the next step
-  char buffer[65536];
-  if (fds[1].revents & (POLLIN | POLLHUP)) {
-    const ssize_t n = read(stderr_fd_, buffer, sizeof buffer);
-    if (n > 0) {
-      stderr_.append(buffer, static_cast<std::size_t>(n));
-      if (stderr_.size() > kMaxStderr) stderr_.erase(0, stderr_.size() - kMaxStderr);
-    }
-  }
-  if (count == 3 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
+  if (left.count() <= 0) return Step::kTimedOut;
+  if (stdout_ < 0) return Step::kEnded;
+  pollfd fds[4] = {{stdout_, POLLIN, 0}, {stderr_fd_, POLLIN, 0}, {pidfd_, POLLIN, 0},
+                   {stdin_, POLLOUT, 0}};
+  const bool writing = !pending.empty() && stdin_ >= 0;
+  const nfds_t count = writing ? 4 : 3;
+  const int wait_ms = pidfd_ >= 0 ? static_cast<int>(left.count())
+                                  : std::min(static_cast<int>(left.count()), kEndPollMs);
+  const int ready = poll(fds, count, wait_ms);
+  if (ready < 0 && errno != EINTR) return Step::kEnded;
+  if (fds[1].revents & (POLLIN | POLLHUP)) read_stderr();
+  if (writing && (fds[3].revents & (POLLOUT | POLLERR | POLLHUP))) {
     const ssize_t n = write(stdin_, pending.data(), pending.size());
     if (n > 0) {
       pending.remove_prefix(static_cast<std::size_t>(n));
@@ -81,22 +174,48 @@ bool Child::step(std::string_view& pending, std::string& reply,
       pending = {};  // the child closed its stdin: read what it says, or its end
     }
   }
+  char buffer[65536];
   if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
     const ssize_t n = read(stdout_, buffer, sizeof buffer);
     if (n > 0) {
       reply.append(buffer, static_cast<std::size_t>(n));
-    } else if (n == 0) {
-      // End of its stdout: collect the rest of stderr, then it has ended.
-      while (true) {
-        const ssize_t e = read(stderr_fd_, buffer, sizeof buffer);
-        if (e <= 0) break;
-        stderr_.append(buffer, static_cast<std::size_t>(e));
-      }
-      if (stderr_.size() > kMaxStderr) stderr_.erase(0, stderr_.size() - kMaxStderr);
-      return false;
+      return Step::kMore;
+    }
+    if (n == 0) {
+      read_stderr();  // end of its stdout: collect the rest of stderr
+      return Step::kEnded;
     }
   }
-  return true;
+  // The child itself has ended (a descendant may still hold its stdout
+  // open): what it wrote before ending is in the pipe; read that, then stop.
+  if ((pidfd_ >= 0 && (fds[2].revents & POLLIN)) || (pidfd_ < 0 && ended())) {
+    reap(false);
+    const std::size_t limit = kMaxReply + sizeof buffer;
+    while (reply.size() <= limit) {
+      const ssize_t n = read(stdout_, buffer, sizeof buffer);
+      if (n <= 0) break;
+      reply.append(buffer, static_cast<std::size_t>(n));
+    }
+    read_stderr();
+    return Step::kEnded;
+  }
+  return Step::kMore;
+}
+
+std::string Child::unread_output() {
+  std::string text;
+  char buffer[65536];
+  while (stdout_ >= 0 && text.size() <= kMaxReply) {
+    const ssize_t n = read(stdout_, buffer, sizeof buffer);
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+bool Child::ended() {
+  reap(false);
+  return reaped_;
 }
 
 void Child::reap(bool wait) {
@@ -110,7 +229,8 @@ void Child::kill() {
     ::kill(pid_, SIGKILL);
     reap(true);
   }
-  for (int* fd : {&stdin_, &stdout_, &stderr_fd_}) {
+  if (pid_ > 0) kill_descendants();
+  for (int* fd : {&stdin_, &stdout_, &stderr_fd_, &pidfd_}) {
     if (*fd >= 0) close(*fd);
     *fd = -1;
   }

@@ -5,13 +5,13 @@
 namespace transforms::check {
 namespace {
 
-bool line_complete(std::string_view text) { return text.find('\n') != std::string_view::npos; }
-
+// The end of the child's stderr, as printable text (its bytes may be
+// anything: escape sequences, NUL, a character cut by the tail).
 std::string tail(const std::string& text) {
   const std::size_t n = text.size() > 600 ? text.size() - 600 : 0;
   std::string t = text.substr(n);
   while (!t.empty() && t.back() == '\n') t.pop_back();
-  return t.empty() ? "" : " (its stderr: " + t + ")";
+  return t.empty() ? "" : " (its stderr: " + printable(t) + ")";
 }
 
 }  // namespace
@@ -22,9 +22,12 @@ Implementation::Implementation(std::vector<std::string> argv, std::chrono::milli
 }
 
 void Implementation::start() {
+  // The old child first: stopping it kills every descendant of the checker,
+  // which would include a new child started before.
+  child_.reset();
   child_ = std::make_unique<Child>(argv_);
   const std::string hello = std::string(kProtocolHello) + "\n";
-  const auto answer = child_->exchange(hello, timeout_, line_complete);
+  const auto answer = child_->exchange(hello, timeout_, ReplyScanner(0));
   if (answer.status != Child::Status::kOk) {
     std::string why =
         answer.status == Child::Status::kTimedOut
@@ -34,7 +37,8 @@ void Implementation::start() {
   }
   const auto names = parse_provides(answer.reply.substr(0, answer.reply.find('\n')));
   if (!names) {
-    throw LoadError{argv_.front() + " answered the hello with \"" + answer.reply.substr(0, 80) +
+    throw LoadError{argv_.front() + " answered the hello with \"" +
+                    printable(std::string_view(answer.reply).substr(0, 80)) +
                     "\", not \"provides ...\" (PROTOCOL.md)" + tail(child_->stderr_tail())};
   }
   provided_ = std::set<std::string>(names->begin(), names->end());
@@ -48,6 +52,7 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
     result.message = "not provided";
     return result;
   }
+  check_in_step();
   if (!child_) {
     try {
       start();
@@ -58,10 +63,11 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
     }
   }
   ++calls_;
+  last_function_ = f.name;
   samples_ += count;
   const auto exchange =
       child_->exchange(encode_request(f, inputs, count), timeout_,
-                       [count](std::string_view text) { return reply_complete(text, count); });
+                       ReplyScanner(count));
   switch (exchange.status) {
     case Child::Status::kOk: break;
     case Child::Status::kTimedOut:
@@ -102,10 +108,36 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
   return result;
 }
 
-void Implementation::quit() {
+void Implementation::check_in_step() {
   if (!child_) return;
-  child_->exchange("quit\n", std::chrono::milliseconds(1000),
-                   [](std::string_view) { return false; });
+  const std::string extra = child_->unread_output();
+  if (!extra.empty()) {
+    fault("wrote " + std::to_string(extra.size()) + " bytes after its answer (\"" +
+          printable(std::string_view(extra).substr(0, 40)) + "\")");
+    child_.reset();
+  } else if (child_->ended()) {
+    fault("ended after its answer without being asked to (" + child_->ending() + ")" +
+          tail(child_->stderr_tail()));
+    child_.reset();
+  }
+}
+
+void Implementation::fault(std::string message) {
+  if (last_function_.empty()) last_function_ = "hello";
+  faults_.push_back({last_function_, std::move(message)});
+}
+
+void Implementation::quit() {
+  check_in_step();
+  if (!child_) return;
+  // After "quit" the child only ends; anything it writes is out of step.
+  const auto answer = child_->exchange("quit\n", kQuitTimeout, [](std::string_view text) {
+    return !text.empty();
+  });
+  if (!answer.reply.empty()) {
+    fault("answered \"quit\" with \"" + printable(std::string_view(answer.reply).substr(0, 40)) +
+          "\"");
+  }
   child_.reset();
 }
 

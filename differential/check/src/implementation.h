@@ -51,13 +51,33 @@ class Implementation {
   /// Ends the child politely ("quit").
   void quit();
 
+  /// A protocol violation found after a call had been judged: output after
+  /// a complete answer, or the child ending unasked. It belongs to the
+  /// function answered last, not to the next call (which gets a fresh
+  /// child instead).
+  struct Fault {
+    std::string function;
+    std::string message;
+  };
+  const std::vector<Fault>& faults() const { return faults_; }
+
+  /// How long a child has to end after "quit" before it is stopped.
+  static constexpr std::chrono::milliseconds kQuitTimeout{1000};
+
  private:
   void start();
+  /// Before a call (and before quit): a child that wrote more than it was
+  /// asked or has ended is out of step; it is recorded as a fault of the
+  /// last function and replaced.
+  void check_in_step();
+  void fault(std::string message);
 
   std::vector<std::string> argv_;
   std::chrono::milliseconds timeout_;
   std::unique_ptr<Child> child_;
   std::set<std::string> provided_;
+  std::string last_function_;
+  std::vector<Fault> faults_;
   int calls_ = 0;
   long samples_ = 0;
 };

@@ -8,7 +8,9 @@
 // invocation, or an implementation that could not be loaded or run.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +18,8 @@
 
 #include "diagnosis.h"
 #include "implementation.h"
+#include "output.h"
+#include "protocol.h"
 #include "report.h"
 #include "scene.h"
 
@@ -36,6 +40,17 @@ std::string default_catalog() {
       own_directory() / ".." / "share" / "transforms" / "check" / "mutation.json";
   if (fs::exists(installed)) return installed.lexically_normal().string();
   return TRANSFORMS_CHECK_SOURCE_CATALOG;
+}
+
+// --seed: decimal digits only, 0 to 2^64 - 1 (std::stoull took "-1" as
+// 2^64 - 1 and accepted " 7" and "+7").
+std::optional<std::uint64_t> parse_seed(std::string_view text) {
+  std::uint64_t value = 0;
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos)
+    return std::nullopt;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
 }
 
 std::string quoted(const std::vector<std::string>& words) {
@@ -110,14 +125,17 @@ int main(int argc, char** argv) {
   if (seed_text == "random") {
     run.options.seed = std::random_device{}();
   } else {
-    try {
-      std::size_t used = 0;
-      run.options.seed = std::stoull(seed_text, &used);
-      if (used != seed_text.size()) throw std::invalid_argument(seed_text);
-    } catch (const std::exception&) {
-      std::cerr << "transforms_check: --seed " << seed_text << ": not a number or \"random\"\n";
+    const auto seed = parse_seed(seed_text);
+    if (!seed) {
+      std::cerr << "transforms_check: --seed " << transforms::check::printable(seed_text)
+                << ": not a whole number from 0 to 18446744073709551615, or \"random\"\n";
       return 2;
     }
+    run.options.seed = *seed;
+  }
+  if (auto why = transforms::check::check_outputs(json_path)) {
+    std::cerr << "transforms_check: " << *why << "\n";
+    return 2;
   }
   run.options.samples = samples;
   run.options.only = only;
@@ -128,10 +146,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     child = {runner, fs::absolute(library).string()};
-    run.implementation = library;
+    run.implementation = transforms::check::printable(library);
     run.via = "C ABI, run by transforms_check_runner in a child process";
   } else {
-    run.implementation = quoted(command);
+    run.implementation = transforms::check::printable(quoted(command));
     run.via = "batch protocol, child process";
   }
   std::vector<std::string> replay = {"transforms_check"};
@@ -147,7 +165,7 @@ int main(int argc, char** argv) {
     replay.push_back("--");
     replay.insert(replay.end(), command.begin(), command.end());
   }
-  run.replay = quoted(replay);
+  run.replay = transforms::check::printable(quoted(replay));
 
   std::vector<transforms::check::CatalogEntry> entries;
   try {
@@ -172,6 +190,13 @@ int main(int argc, char** argv) {
       std::cerr << " (transforms_check/abi.h; --only checks a part)\n";
       return 2;
     }
+    if (!only.empty() && std::none_of(only.begin(), only.end(), [&impl](const std::string& n) {
+          return impl.provides(n);
+        })) {
+      std::cerr << "transforms_check: " << run.implementation
+                << " provides none of the functions --only asks for; nothing to check\n";
+      return 2;
+    }
     run.checks = transforms::check::run_checks(impl, run.options);
     const auto selected = [&only](std::string_view name) {
       return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
@@ -181,18 +206,24 @@ int main(int argc, char** argv) {
     run.calls = impl.calls();
     run.samples_sent = impl.samples();
     impl.quit();
+    // Output after a complete answer, or an end nobody asked for: a failure
+    // of the function answered last (the call after it got a fresh child).
+    for (const auto& fault : impl.faults()) {
+      transforms::check::CheckResult protocol;
+      protocol.name = fault.function + ".protocol";
+      protocol.function = fault.function;
+      protocol.against = "PROTOCOL.md";
+      protocol.outcome = transforms::check::Outcome::kMalformed;
+      protocol.message = fault.message;
+      run.checks.push_back(protocol);
+    }
   } catch (const transforms::check::LoadError& e) {
-    std::cerr << "transforms_check: could not run the implementation: " << e.message << "\n";
+    std::cerr << "transforms_check: could not run the implementation: "
+              << transforms::check::printable(e.message) << "\n";
     return 2;
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.diagnosis = transforms::check::diagnose(entries, run.checks, run.scene, run.probe);
   run.exit_status = run.diagnosis.kind == transforms::check::Diagnosis::Kind::kCorrect ? 0 : 1;
-  transforms::check::print_summary(std::cout, run, verbose);
-  if (!json_path.empty()) {
-    const std::string temporary = json_path + ".tmp";
-    std::ofstream(temporary) << transforms::check::report_json(run);
-    fs::rename(temporary, json_path);
-  }
-  return run.exit_status;
+  return transforms::check::write_outputs(run, verbose, json_path);
 }

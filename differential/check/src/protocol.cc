@@ -27,12 +27,14 @@ std::vector<std::string_view> words(std::string_view line) {
 }
 
 // One number of a line: strtod (which reads nan and inf as the protocol
-// writes them); nullopt if the word is not a whole number.
+// writes them); nullopt if the word is not a whole number. strtod stops at a
+// NUL byte, so the end is compared with the word's length, not with '\0'
+// ("1\0junk" is not 1).
 std::optional<double> number(std::string_view word) {
   const std::string text(word);
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0') return std::nullopt;
+  if (end == text.c_str() || end != text.c_str() + text.size()) return std::nullopt;
   return value;
 }
 
@@ -124,27 +126,41 @@ std::string encode_request(const FunctionSpec& f, const std::vector<double>& inp
   return text;
 }
 
-bool reply_complete(std::string_view text, int count) {
-  const std::size_t first = text.find('\n');
-  if (first == std::string_view::npos) return false;
-  if (!text.starts_with("ok ")) return true;  // an error (or garbage): one line
-  std::size_t lines = 0;
-  for (std::size_t i = first + 1; i < text.size(); ++i) lines += text[i] == '\n';
-  return lines >= static_cast<std::size_t>(count);
+bool ReplyScanner::operator()(std::string_view text) {
+  for (; scanned_ < text.size(); ++scanned_) {
+    if (text[scanned_] != '\n') continue;
+    if (++lines_ == 1) {
+      // An error (or garbage) is one line; "ok <n>" is followed by n lines.
+      needs_body_ = count_ > 0 && text.starts_with("ok ");
+      if (!needs_body_) return true;
+    } else if (lines_ == static_cast<std::size_t>(count_) + 1) {
+      ++scanned_;
+      return true;
+    }
+  }
+  return lines_ >= 1 && (!needs_body_ || lines_ >= static_cast<std::size_t>(count_) + 1);
 }
 
 Reply parse_reply(const FunctionSpec& f, std::string_view text, int count) {
   Reply reply;
   const std::size_t first = text.find('\n');
   const std::string_view head = text.substr(0, first);
+  const auto extra = [&](std::size_t end) {
+    reply.kind = Reply::Kind::kMalformed;
+    reply.message = std::to_string(text.size() - end) +
+                    " bytes after the answer's last line (\"" +
+                    printable(text.substr(end, 40)) + "\")";
+    return reply;
+  };
   if (head.starts_with("error")) {
+    if (first != std::string_view::npos && first + 1 < text.size()) return extra(first + 1);
     reply.kind = Reply::Kind::kError;
-    reply.message = std::string(head.substr(std::min<std::size_t>(6, head.size())));
+    reply.message = printable(head.substr(std::min<std::size_t>(6, head.size())));
     return reply;
   }
   const auto w = words(head);
   if (w.size() != 2 || w[0] != "ok" || w[1] != std::to_string(count)) {
-    reply.message = "the reply's first line is \"" + std::string(head.substr(0, 80)) +
+    reply.message = "the reply's first line is \"" + printable(head.substr(0, 80)) +
                     "\", expected \"ok " + std::to_string(count) + "\"";
     return reply;
   }
@@ -163,15 +179,64 @@ Reply parse_reply(const FunctionSpec& f, std::string_view text, int count) {
     for (const auto word : numbers) {
       const auto value = number(word);
       if (!value) {
-        reply.message = "sample " + std::to_string(s) + ": \"" + std::string(word.substr(0, 40)) +
+        reply.message = "sample " + std::to_string(s) + ": \"" + printable(word.substr(0, 40)) +
                         "\" is not a number";
         return reply;
       }
       reply.values.push_back(*value);
     }
   }
+  if (position < text.size()) return extra(position);
   reply.kind = Reply::Kind::kOk;
   return reply;
+}
+
+std::string printable(std::string_view text, bool keep_newlines) {
+  std::string out;
+  out.reserve(text.size());
+  const auto escape = [&out](unsigned char c) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    out += "\\x";
+    out += kHex[c >> 4];
+    out += kHex[c & 15];
+  };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    if (c == '\n' && keep_newlines) {
+      out += '\n';
+      ++i;
+      continue;
+    }
+    // A UTF-8 sequence: its length from the lead byte, continuation bytes
+    // 10xxxxxx, no overlong form, no surrogate, at most U+10FFFF, no C1 control.
+    const std::size_t length = c >= 0xc2 && c <= 0xdf   ? 2
+                               : c >= 0xe0 && c <= 0xef ? 3
+                               : c >= 0xf0 && c <= 0xf4 ? 4
+                                                        : 0;
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    if (valid) {
+      const auto c1 = static_cast<unsigned char>(text[i + 1]);
+      if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 >= 0xa0) || (c == 0xf0 && c1 < 0x90) ||
+          (c == 0xf4 && c1 >= 0x90) || (c == 0xc2 && c1 < 0xa0))
+        valid = false;
+    }
+    if (!valid) {
+      escape(c);
+      ++i;
+      continue;
+    }
+    out.append(text.substr(i, length));
+    i += length;
+  }
+  return out;
 }
 
 std::optional<std::vector<std::string>> parse_provides(std::string_view line) {
