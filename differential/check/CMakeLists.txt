@@ -174,6 +174,28 @@ foreach(mode IN ITEMS short:malformed\ answer garbage:malformed\ answer exit:cra
             ${name} ${_check_python} ${_check_python}/chapter_transforms.py)
 endforeach()
 
+# The hostile suite (test/hostile_suite.py): a child or library misbehaving
+# in one way each (crash, hang, fork, setsid, floods, extra lines, invalid
+# UTF-8, NUL, printing at load...) and outputs that cannot be written; each
+# case asserts the verdict, the exit status, the time (its stated bound) and
+# that no process is left behind.
+transforms_check_add_test_library(transforms_check_hostile_impl test/hostile_impl.cc)
+target_link_libraries(transforms_check_hostile_impl PRIVATE transforms::transforms)
+execute_process(COMMAND ${TRANSFORMS_SCIPY_PYTHON} -c
+  "import sys; sys.path.insert(0, sys.argv[1]); import hostile_suite; print(';'.join(sorted(hostile_suite.CASES)))"
+  ${CMAKE_CURRENT_SOURCE_DIR}/test OUTPUT_VARIABLE _hostile_cases OUTPUT_STRIP_TRAILING_WHITESPACE
+  COMMAND_ERROR_IS_FATAL ANY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/hostile_suite.py)
+foreach(hostile IN LISTS _hostile_cases)
+  add_test(NAME check_hostile_${hostile}
+    COMMAND ${TRANSFORMS_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/hostile_suite.py
+      --checker $<TARGET_FILE:transforms_check> --python ${TRANSFORMS_SCIPY_PYTHON}
+      --child ${CMAKE_CURRENT_SOURCE_DIR}/test/hostile_child.py
+      --lib $<TARGET_FILE:transforms_check_hostile_impl> ${hostile})
+  # (The suite enforces each case's own bound; this is CTest's backstop.)
+  set_tests_properties(check_hostile_${hostile} PROPERTIES LABELS check TIMEOUT 300)
+endforeach()
+
 # Bad invocations and implementations that cannot run: exit 2, saying why.
 transforms_check_expect(check_rejects_missing_library STATUS 2 REGEX "no such file" COMMAND --lib /nonexistent.so)
 transforms_check_expect(check_rejects_missing_core STATUS 2 REGEX "does not provide the core function.*tc_quat_multiply"

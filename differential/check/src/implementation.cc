@@ -25,6 +25,7 @@ void Implementation::start() {
   // The old child first: stopping it kills every descendant of the checker,
   // which would include a new child started before.
   child_.reset();
+  answered_ = 0;
   child_ = std::make_unique<Child>(argv_);
   const std::string hello = std::string(kProtocolHello) + "\n";
   const auto answer = child_->exchange(hello, timeout_, ReplyScanner(0));
@@ -53,6 +54,24 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
     return result;
   }
   check_in_step();
+  const std::string previous = last_function_;
+  const bool answered_before = child_ && answered_ > 0;
+  result = attempt(f, inputs, count);
+  if (result.kind != CallResult::Kind::kMalformed || !answered_before) return result;
+  // Output the child wrote late, after its previous answer, reads as a
+  // malformed answer to this call. Asked again of a fresh child: a good
+  // answer then clears this function and the fault is the previous one's;
+  // a malformed one again is this function's.
+  CallResult again = attempt(f, inputs, count);
+  if (again.kind == CallResult::Kind::kMalformed) return result;
+  faults_.push_back({previous, "wrote more after its answer, read during the next call (" +
+                                   result.message + ")"});
+  return again;
+}
+
+CallResult Implementation::attempt(const FunctionSpec& f, const std::vector<double>& inputs,
+                                   int count) {
+  CallResult result;
   if (!child_) {
     try {
       start();
@@ -90,6 +109,7 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
       return result;
   }
   const Reply reply = parse_reply(f, exchange.reply, count);
+  if (reply.kind != Reply::Kind::kMalformed) ++answered_;
   switch (reply.kind) {
     case Reply::Kind::kOk:
       result.kind = CallResult::Kind::kOk;

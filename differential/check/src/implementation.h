@@ -71,6 +71,8 @@ class Implementation {
   /// last function and replaced.
   void check_in_step();
   void fault(std::string message);
+  /// One exchange of a call, on the current child or a fresh one.
+  CallResult attempt(const FunctionSpec& f, const std::vector<double>& inputs, int count);
 
   std::vector<std::string> argv_;
   std::chrono::milliseconds timeout_;
@@ -78,6 +80,7 @@ class Implementation {
   std::set<std::string> provided_;
   std::string last_function_;
   std::vector<Fault> faults_;
+  int answered_ = 0;  // calls the current child answered in step
   int calls_ = 0;
   long samples_ = 0;
 };

@@ -35,9 +35,17 @@ std::variant<fs::path, std::string> report_target(const std::string& json_path) 
   }
   if (status.type() == fs::file_type::regular && ::access(target.c_str(), W_OK) != 0)
     return flag + "cannot write it: " + std::strerror(errno);
+  // Permission bits say little (root passes every access() check, /proc and
+  // a read-only mount refuse anyway): a file is created beside it and removed.
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    return flag + "cannot write into " + dir.string() + ": " + std::strerror(errno);
+  // (Appended, not "." + name + ...: GCC 12 warns falsely, -Wrestrict bug 105651.)
+  std::string probe_name(1, '.');
+  probe_name.append(target.filename().string()).append(".probe-XXXXXX");
+  std::string probe = (dir / probe_name).string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) return flag + "cannot create a file in " + dir.string() + ": " + std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
   return target;
 }
 
