@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -51,9 +52,11 @@ constexpr double kAgreementTolerance = 1e-12;
 // "[0.1672, 0.0306, 0.0000]", as the chapter's np.round(v, 4), without -0.
 std::string rounded4(const Vec3& v) {
   auto one = [](double x) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.4f", x + 0.0);
-    std::string text(buffer);
+    // Sized by a first snprintf: a 48-byte buffer cut the line from |x| >= 1e42.
+    const int length = std::snprintf(nullptr, 0, "%.4f", x + 0.0);
+    std::string text(static_cast<std::size_t>(std::max(length, 0)) + 1, '\0');
+    std::snprintf(text.data(), text.size(), "%.4f", x + 0.0);
+    text.pop_back();
     if (text == "-0.0000") text = "0.0000";
     return text;
   };
@@ -63,6 +66,26 @@ std::string rounded4(const Vec3& v) {
   text.append(one(v.x)).append(", ").append(one(v.y)).append(", ").append(one(v.z)).append("]");
   return text;
 }
+
+// Blocks the terminating signals a user or a supervisor sends (SIGKILL
+// cannot be) while it lives; a signal that came meanwhile is delivered when
+// it goes. (A stdout that blocks for ever, a full pipe, then delays SIGTERM
+// too: SIGKILL still works, and leaves the files as a crash does.)
+class TerminationHeld {
+ public:
+  TerminationHeld() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (const int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT}) sigaddset(&held, sig);
+    sigprocmask(SIG_BLOCK, &held, &before_);
+  }
+  ~TerminationHeld() { sigprocmask(SIG_SETMASK, &before_, nullptr); }
+  TerminationHeld(const TerminationHeld&) = delete;
+  TerminationHeld& operator=(const TerminationHeld&) = delete;
+
+ private:
+  sigset_t before_;
+};
 
 int report_io_error(const IoError& error) {
   std::cerr << "transforms_demo: error: " << error.message << '\n';
@@ -227,6 +250,12 @@ int run(const Options& options) {
              static_cast<unsigned long long>(options.samples), options.smoke ? " (smoke)" : "");
 
   const Computed computed = compute(options);
+  // From the first temporary file to the last rename and the report, a
+  // SIGTERM (or SIGINT, SIGHUP, SIGQUIT) waits: delivered in between, it left
+  // hidden temporary and backup files and could leave a new metrics.json
+  // beside the old transforms.svg. It takes effect when `held` goes, once
+  // the files are in place together or put back.
+  const TerminationHeld held;
   CreatedDirectories created;
   auto committed = write_all(options, computed.files, created);
   if (auto* error = std::get_if<IoError>(&committed)) return report_io_error(*error);

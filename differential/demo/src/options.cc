@@ -103,6 +103,20 @@ bool read_numbers(const CLI::Option& option, const std::string& text, const std:
   return value.has_value();
 }
 
+// Whether the first two numbers (X and Y, metres) lie within the range the
+// picture draws (kMaxTableMetres); false and a message naming the flag if not.
+template <std::size_t N>
+bool on_the_table(std::string_view flag, std::string_view what, const std::string& text,
+                  const std::array<double, N>& values, std::ostream& err) {
+  if (std::fabs(values[0]) <= kMaxTableMetres && std::fabs(values[1]) <= kMaxTableMetres)
+    return true;
+  char range[32];
+  std::snprintf(range, sizeof range, "%g", kMaxTableMetres);
+  fail(err, std::string(flag) + ": " + std::string(what) + " must each be within -" + range +
+                " to " + range + " m (the table the picture draws), got '" + text + "'");
+  return false;
+}
+
 }  // namespace
 
 std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv, std::ostream& out,
@@ -239,6 +253,10 @@ std::variant<Options, ParseExit> parse_options(int argc, const char* const* argv
                     options.pusher, err)) {
     return ParseExit{kExitBadInput};
   }
+  if (options.tee_pose && !on_the_table("--tee-pose", "X,Y", tee_pose_text, *options.tee_pose, err))
+    return ParseExit{kExitBadInput};
+  if (options.pusher && !on_the_table("--pusher", "X,Y", pusher_text, *options.pusher, err))
+    return ParseExit{kExitBadInput};
   return options;
 }
 

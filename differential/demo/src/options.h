@@ -15,6 +15,13 @@ namespace transforms::demo {
 /// The fixed sample count of --smoke, and the default of --samples.
 inline constexpr std::uint64_t kSmokeSamples = 512;
 
+/// How far from the world origin --tee-pose and --pusher may place things,
+/// in metres, on either axis. The picture draws the whole scene with a grid
+/// line every 0.05 m, so its size grows with the scene: at 10 m it is a few
+/// hundred lines (~100 KB); unbounded, --pusher=1e5,0 wrote a 754 MB SVG and
+/// 1e20 overflowed the grid's line numbers. The chapter's table is 0.3 m.
+inline constexpr double kMaxTableMetres = 10.0;
+
 /// A parsed, validated command line.
 struct Options {
   std::uint64_t seed = 0;
@@ -23,10 +30,12 @@ struct Options {
   std::filesystem::path out = "outputs/ch0.3-transforms";
   BreakMode break_mode = BreakMode::kNone;
   bool write_svg = true;
-  /// --tee-pose X,Y,DEG: the tee at (X, Y, 0) m turned DEG degrees about +z;
+  /// --tee-pose X,Y,DEG: the tee at (X, Y, 0) m turned DEG degrees about +z
+  /// (|X|, |Y| <= kMaxTableMetres);
   /// unset: the chapter code's pose (0.12, -0.05), 0.9 rad.
   std::optional<std::array<double, 3>> tee_pose;
-  /// --pusher X,Y: the pusher at (X, Y, 0) m in world; unset: (0.20, 0.10).
+  /// --pusher X,Y: the pusher at (X, Y, 0) m in world (|X|, |Y| <=
+  /// kMaxTableMetres); unset: (0.20, 0.10).
   std::optional<std::array<double, 2>> pusher;
 };
 

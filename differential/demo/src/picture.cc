@@ -31,6 +31,10 @@ constexpr double kPanelLeft = 628.0;  // legend and numbers, right part
 // --- scene drawing (metres) --------------------------------------------------
 constexpr double kAxisLength = 0.1;  // the chapter's arrows: basis * 0.1
 constexpr double kGridStep = 0.05;
+// At most this many grid lines per axis: the scene is bounded by the flags
+// (kMaxTableMetres, ~420 lines at its limit); a view wider than that (a caller
+// that does not check) gets no grid, not a picture whose size grows with it.
+constexpr double kMaxGridLines = 2000;
 constexpr double kMarginMetres = 0.045;  // room around the drawn points for labels
 // An axis whose projection onto the table is shorter than this fraction of its
 // length is pointing (nearly) along z: drawn end-on as a circle.
@@ -338,6 +342,14 @@ void draw_grid(svg::Document& svg, const View& view) {
   svg.begin_group("id=\"grid\"");
   svg.rect(Px{kPlotLeft, kPlotTop}, kPlotRight - kPlotLeft, kPlotBottom - kPlotTop,
            "fill=\"#fbfbf8\" " + stroke("#bbbbbb", 1.0));
+  const double lines_x = (view.max_x() - view.min_x()) / kGridStep;
+  const double lines_y = (view.max_y() - view.min_y()) / kGridStep;
+  if (!(lines_x <= kMaxGridLines && lines_y <= kMaxGridLines &&
+        std::fabs(view.min_x()) + std::fabs(view.max_x()) <= kMaxGridLines * kGridStep &&
+        std::fabs(view.min_y()) + std::fabs(view.max_y()) <= kMaxGridLines * kGridStep)) {
+    svg.end_group();
+    return;
+  }
   // (The 1e-9 keeps a grid line that lies on the window's edge up to rounding.)
   const long first_x = static_cast<long>(std::ceil(view.min_x() / kGridStep - 1e-9));
   const long last_x = static_cast<long>(std::floor(view.max_x() / kGridStep + 1e-9));

@@ -1,17 +1,23 @@
 #include "transforms_svg/svg.h"
 
+#include <algorithm>
 #include <charconv>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
 namespace transforms::svg {
 
 std::string fixed(double value, int decimals) {
-  char buffer[64];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  std::string text(buffer, result.ptr);
-  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  // Room for any double: a sign, up to 309 integer digits (DBL_MAX), the
+  // point and the decimals. (A 64-byte buffer was too small from 1e60 on:
+  // to_chars failed and the text was 64 bytes of uninitialised memory.)
+  constexpr int kMaxIntegerDigits = std::numeric_limits<double>::max_exponent10 + 1;
+  std::string text(static_cast<std::size_t>(kMaxIntegerDigits + std::max(decimals, 0) + 3), '\0');
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value,
+                                    std::chars_format::fixed, decimals);
+  text.resize(result.ec == std::errc{} ? static_cast<std::size_t>(result.ptr - text.data()) : 0);
+  if (!text.empty() && text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
   return text;
 }
 

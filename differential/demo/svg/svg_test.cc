@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,17 @@ TEST(SvgFixed, NegativeZeroIsWrittenAsZero) {
   EXPECT_EQ(fixed(-0.0, 2), "0.00");
   EXPECT_EQ(fixed(-0.001, 2), "0.00");  // rounds to -0.00
   EXPECT_EQ(fixed(-0.01, 2), "-0.01");
+}
+
+// From 1e60 the 64-byte buffer was too small: the text was uninitialised memory.
+TEST(SvgFixed, HugeValuesAreWrittenInFull) {
+  for (const double value : {1e60, -1e200, std::numeric_limits<double>::max()}) {
+    const std::string text = fixed(value, 3);
+    ASSERT_EQ(text.find_first_not_of("-0123456789."), std::string::npos) << text;
+    EXPECT_EQ(text.substr(text.size() - 4), ".000");
+    EXPECT_EQ(std::stod(text), value);
+  }
+  EXPECT_EQ(fixed(std::numeric_limits<double>::lowest(), 2).size(), 1u + 309u + 3u);
 }
 
 TEST(SvgEscape, ReplacesTheFourSpecialCharacters) {

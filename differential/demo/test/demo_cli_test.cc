@@ -367,6 +367,18 @@ TEST(Picture, IsAnSvgNextToTheMetricsLabellingThePusher) {
   EXPECT_NE(run.svg.find("world y (m)"), std::string::npos);
 }
 
+// At the edge of the table the flags allow, the picture stays small and
+// the pusher line prints its numbers in full.
+TEST(Picture, TheTablesEdgeGivesASmallPictureAndExactNumbers) {
+  constexpr std::size_t kMaxSvgBytes = 512 * 1024;  // ~420 grid lines per axis, ~100 KB
+  const DemoRun run({"--tee-pose=-10,10,90", "--pusher=10,-10"});
+  ASSERT_EQ(run.done.status, 0) << run.done.err;
+  EXPECT_LT(run.svg.size(), kMaxSvgBytes);
+  EXPECT_EQ(run.svg.find("nan"), std::string::npos);
+  EXPECT_NE(run.done.out.find("(recovered world: [10.0000, -10.0000, 0.0000])"), std::string::npos)
+      << run.done.out;
+}
+
 TEST(Picture, NoSvgSkipsItAndTheChaptersSpellingToo) {
   for (const char* flag : {"--no-svg", "--no-rerun"}) {
     const DemoRun run({flag});
@@ -563,6 +575,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"PusherThreeNumbers",
                  {"--pusher", "0.2,0.1,0", "--out", "@OUT"},
                  {"--pusher", "'0.2,0.1,0'", "X,Y"}},
+        // Off the table the picture draws: --pusher=1e5,0 wrote a 754 MB SVG,
+        // 1e60 put uninitialised memory in its labels.
+        BadInput{"PusherOffTheTable",
+                 {"--pusher=1e5,0", "--out", "@OUT"},
+                 {"--pusher", "'1e5,0'", "-10 to 10 m"}},
+        BadInput{"PusherFarOffTheTable",
+                 {"--pusher=0,-1e60", "--out", "@OUT"},
+                 {"--pusher", "'0,-1e60'", "-10 to 10 m"}},
+        BadInput{"TeePoseOffTheTable",
+                 {"--tee-pose=0.1,-10.5,26", "--out", "@OUT"},
+                 {"--tee-pose", "'0.1,-10.5,26'", "-10 to 10 m"}},
         // Issue 15: "--out --no-svg" made a folder named --no-svg.
         BadInput{"OutValueLooksLikeAFlag",
                  {"--out", "--no-svg"},

@@ -9,8 +9,13 @@
 // a file size limit (ulimit -f), which fails the same write(2) with EFBIG
 // instead of ENOSPC. /dev/full stands in for a full disk behind stdout.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/mount.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
 
 #include <cstdio>
 #include <filesystem>
@@ -240,6 +245,55 @@ TEST(Output, ConcurrentRunsCreatingTheSameOutAllSucceed) {
     EXPECT_NE(read_file(out / "metrics.json"), "");
     EXPECT_EQ(tree(out), (std::set<std::string>{"metrics.json"})) << "round " << round;
   }
+}
+
+// A SIGTERM at any moment of a run leaves one run's pair of files, the old
+// one or the new one, and nothing beside them. (Delivered between the
+// staging and the last rename, it left hidden temporary and backup files,
+// and a new metrics.json could sit beside the old transforms.svg.)
+TEST(Output, TerminatedRunsLeaveOnePairAndNothingElse) {
+  // Enough rounds to land in the renames' window (fsyncs on a real disk)
+  // many times over; the kill times spread over a whole run.
+  constexpr int kRounds = 150;
+  ScratchDirectory scratch;
+  std::vector<std::pair<std::string, std::string>> pairs;  // (metrics, svg) per seed
+  auto elapsed = std::chrono::steady_clock::duration::zero();
+  for (const char* seed : {"1", "2"}) {
+    const fs::path reference = scratch.path() / (std::string("reference") + seed);
+    const auto start = std::chrono::steady_clock::now();
+    const Completed done =
+        run_command(kDemo, {"--smoke", "--seed", seed, "--out", reference.string()}, scratch.path());
+    elapsed = std::max(elapsed, std::chrono::steady_clock::now() - start);
+    ASSERT_EQ(done.status, 0) << done.err;
+    pairs.emplace_back(read_file(reference / "metrics.json"), read_file(reference / "transforms.svg"));
+  }
+  ASSERT_NE(pairs[0], pairs[1]);
+  const fs::path out = scratch.path() / "out";
+  fs::create_directories(out);
+  write(out / "metrics.json", pairs[0].first);
+  write(out / "transforms.svg", pairs[0].second);
+  const auto run_us = std::chrono::duration_cast<std::chrono::microseconds>(elapsed).count();
+  std::mt19937 random(7);
+  std::uniform_int_distribution<long> delay_us(0, run_us + run_us / 4);
+  int terminated = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    const char* seed = round % 2 == 0 ? "2" : "1";
+    const fs::path capture = scratch.path() / "capture";
+    fs::create_directories(capture);
+    const Started started = start_command(kDemo, {"--smoke", "--seed", seed, "--out", out.string()},
+                                          scratch.path(), RunOptions{}, capture);
+    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(random)));
+    ::kill(started.pid, SIGTERM);
+    const Completed done = wait_command(started);
+    if (done.status == 128 + SIGTERM) ++terminated;
+    const std::pair<std::string, std::string> left{read_file(out / "metrics.json"),
+                                                   read_file(out / "transforms.svg")};
+    ASSERT_TRUE(left == pairs[0] || left == pairs[1])
+        << "round " << round << ": metrics.json and transforms.svg of different runs";
+    ASSERT_EQ(tree(out), (std::set<std::string>{"metrics.json", "transforms.svg"}))
+        << "round " << round << ": something left beside the outputs";
+  }
+  std::printf("%d of %d runs ended by SIGTERM\n", terminated, kRounds);
 }
 
 }  // namespace
