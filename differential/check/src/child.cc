@@ -25,6 +25,9 @@ namespace {
 // bomb outrunning the sweep for two seconds is given up on, not waited for.
 constexpr auto kSweepPause = std::chrono::milliseconds(2);
 constexpr auto kSweepLimit = std::chrono::seconds(2);
+// Deeper than any real process tree (Linux's pid_max is 4 M, but chains
+// are short); a walk up the parents stops there.
+constexpr int kMaxDepth = 4096;
 // Without a pidfd (Linux < 5.3) the child's end is polled this often.
 constexpr int kEndPollMs = 50;
 
@@ -71,7 +74,10 @@ std::vector<pid_t> descendants() {
   const auto parent_of = parents();
   std::vector<pid_t> out;
   for (const auto& [pid, parent] : parent_of) {
-    for (pid_t p = parent; p > 1;) {
+    // (Bounded: /proc is read one process at a time, so a reused pid could
+    // make the chain a loop.)
+    int depth = 0;
+    for (pid_t p = parent; p > 1 && depth < kMaxDepth; ++depth) {
       if (p == getpid()) {
         out.push_back(pid);
         break;

@@ -33,6 +33,9 @@ void Implementation::start() {
     std::string why =
         answer.status == Child::Status::kTimedOut
             ? "did not answer the hello within " + std::to_string(timeout_.count()) + " ms"
+        : answer.status == Child::Status::kFlooded
+            ? "wrote more than " + std::to_string(Child::kMaxReply >> 20) +
+                  " MB without answering the hello (stopped)"
             : "ended before answering the hello: " + child_->ending();
     throw LoadError{argv_.front() + " " + why + tail(child_->stderr_tail())};
   }
@@ -57,7 +60,7 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
   const std::string previous = last_function_;
   const bool answered_before = child_ && answered_ > 0;
   result = attempt(f, inputs, count);
-  if (result.kind != CallResult::Kind::kMalformed || !answered_before) return result;
+  if (!result.misread || !answered_before) return result;
   // Output the child wrote late, after its previous answer, reads as a
   // malformed answer to this call. Asked again of a fresh child: a good
   // answer then clears this function and the fault is the previous one's;
@@ -122,6 +125,7 @@ CallResult Implementation::attempt(const FunctionSpec& f, const std::vector<doub
     case Reply::Kind::kMalformed:
       result.kind = CallResult::Kind::kMalformed;
       result.message = "malformed answer: " + reply.message;
+      result.misread = true;
       child_.reset();  // it may be out of step with the protocol now
       break;
   }

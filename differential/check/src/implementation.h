@@ -27,6 +27,9 @@ struct CallResult {
   } kind = Kind::kError;
   std::vector<double> values;  ///< count * output_size numbers when kOk
   std::string message;         ///< what went wrong, in words
+  /// kMalformed by its text (not a flood): output left over from the
+  /// previous answer could explain it.
+  bool misread = false;
 };
 
 /// The implementation could not be started or did not speak the protocol (exit 2).
