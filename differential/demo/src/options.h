@@ -18,7 +18,7 @@ inline constexpr std::uint64_t kSmokeSamples = 512;
 /// How far from the world origin --tee-pose and --pusher may place things,
 /// in metres, on either axis. The picture draws the whole scene with a grid
 /// line every 0.05 m, so its size grows with the scene: at 10 m it is a few
-/// hundred lines (~100 KB); unbounded, --pusher=1e5,0 wrote a 754 MB SVG and
+/// hundred lines (~160 KB); unbounded, --pusher=1e5,0 wrote a 754 MB SVG and
 /// 1e20 overflowed the grid's line numbers. The chapter's table is 0.3 m.
 inline constexpr double kMaxTableMetres = 10.0;
 

@@ -370,7 +370,7 @@ TEST(Picture, IsAnSvgNextToTheMetricsLabellingThePusher) {
 // At the edge of the table the flags allow, the picture stays small and
 // the pusher line prints its numbers in full.
 TEST(Picture, TheTablesEdgeGivesASmallPictureAndExactNumbers) {
-  constexpr std::size_t kMaxSvgBytes = 512 * 1024;  // ~420 grid lines per axis, ~100 KB
+  constexpr std::size_t kMaxSvgBytes = 512 * 1024;  // ~420 grid lines per axis: 159 KB
   const DemoRun run({"--tee-pose=-10,10,90", "--pusher=10,-10"});
   ASSERT_EQ(run.done.status, 0) << run.done.err;
   EXPECT_LT(run.svg.size(), kMaxSvgBytes);
