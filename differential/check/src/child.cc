@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -30,6 +31,21 @@ constexpr auto kSweepLimit = std::chrono::seconds(2);
 constexpr int kMaxDepth = 4096;
 // Without a pidfd (Linux < 5.3) the child's end is polled this often.
 constexpr int kEndPollMs = 50;
+
+// A SIGTERM, SIGINT or SIGHUP to the checker (Ctrl-C, a CTest time-out, a
+// supervisor): noted here, and acted on in step(), where the checker waits
+// (poll() returns EINTR): the child and its descendants are killed first,
+// then the signal is raised again with its default action.
+volatile std::sig_atomic_t g_termination = 0;
+extern "C" void note_termination(int sig) { g_termination = sig; }
+
+void catch_termination() {
+  struct sigaction action {};
+  action.sa_handler = note_termination;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: poll() must return
+  for (const int sig : {SIGTERM, SIGINT, SIGHUP}) sigaction(sig, &action, nullptr);
+}
 
 void set_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK); }
 
@@ -111,6 +127,7 @@ Child::Child(const std::vector<std::string>& argv) {
   signal(SIGPIPE, SIG_IGN);
   // Orphaned descendants come to us, not to init, so kill() can find them.
   prctl(PR_SET_CHILD_SUBREAPER, 1);
+  catch_termination();
   int in[2], out[2], err[2];
   if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0)
     throw std::runtime_error("pipe failed");
@@ -170,6 +187,12 @@ Child::Step Child::step(std::string_view& pending, std::string& reply,
   const int wait_ms = pidfd_ >= 0 ? static_cast<int>(left.count())
                                   : std::min(static_cast<int>(left.count()), kEndPollMs);
   const int ready = poll(fds, count, wait_ms);
+  if (g_termination != 0) {
+    const int sig = g_termination;
+    kill();
+    signal(sig, SIG_DFL);
+    raise(sig);
+  }
   if (ready < 0 && errno != EINTR) return Step::kEnded;
   if (fds[1].revents & (POLLIN | POLLHUP)) read_stderr();
   if (writing && (fds[3].revents & (POLLOUT | POLLERR | POLLHUP))) {

@@ -10,7 +10,9 @@
 // the checker instead of init, and stop() kills every process descending
 // from the checker, found in /proc, until none is left. A descendant that
 // keeps the child's stdout open cannot hide the child's end either: the end
-// is seen on a pidfd, not only as end of file.
+// is seen on a pidfd, not only as end of file. A SIGTERM, SIGINT or SIGHUP
+// to the checker while it waits for the child stops them all first, then
+// ends the checker by that signal.
 #pragma once
 
 #include <chrono>

@@ -20,6 +20,8 @@ Modes (what happens on that call unless said otherwise):
   fork            leaves a child sleeping in its process group; answers right
   setsid_crash    a child calls setsid() and keeps stdout open; then SIGSEGV
   daemon          double fork + setsid, the grandchild sleeps; answers right
+  daemon_hang     a daemonized grandchild, then never answers (the suite
+                  sends the checker SIGTERM meanwhile)
   flood           300 MB without a newline
   huge_valid      a right answer padded with spaces to ~100 MB
   partial         half the answer's lines and half a line, then exits
@@ -117,6 +119,14 @@ def misbehave(count, lines):
         os.wait()
         send(right)
         return True
+    if MODE == "daemon_hang":
+        if os.fork() == 0:
+            os.setsid()
+            if os.fork() == 0:
+                sleep_forever()
+            os._exit(0)
+        os.wait()
+        sleep_forever()
     if MODE == "flood":
         chunk = b"7" * (1 << 20)
         for _ in range(300):

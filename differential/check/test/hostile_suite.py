@@ -32,6 +32,7 @@ import uuid
 TIMEOUT_MS = 1000
 QUICK = 20.0  # seconds: a run with at most a couple of stopped calls
 REFUSED = 5.0  # seconds: a refusal before the run starts
+STOPPED = 5.0  # seconds: the checker sent SIGTERM after 1.5 s, then its sweep
 FLOOD = 60.0  # seconds: 300 MB through a pipe and refused at 256 MB
 HUGE = 60.0  # seconds: a 100 MB answer read and parsed once (was 203 s)
 # The checker's default --timeout-ms: a flood must be refused, and a huge
@@ -40,11 +41,13 @@ FLOOD_TIMEOUT_MS = 20000
 
 
 def case(verdict, status, bound, argv=None, lib_mode=None, json=False, not_verdict=None,
-         prepare=None, check=None, stdout=None, mode=None, timeout_ms=TIMEOUT_MS):
-    """mode: hostile_child.py's mode (default: the case's name)."""
+         prepare=None, check=None, stdout=None, mode=None, timeout_ms=TIMEOUT_MS,
+         terminate_after=None):
+    """mode: hostile_child.py's mode (default: the case's name);
+    terminate_after: seconds after which the checker itself gets SIGTERM."""
     return dict(verdict=verdict, status=status, bound=bound, argv=argv, lib_mode=lib_mode,
                 json=json, not_verdict=not_verdict, prepare=prepare, check=check, stdout=stdout,
-                mode=mode, timeout_ms=timeout_ms)
+                mode=mode, timeout_ms=timeout_ms, terminate_after=terminate_after)
 
 
 FAIL = r"FAIL rotate_vector\.mju .*-- "
@@ -60,6 +63,10 @@ CASES = {
     # The grandchild holds the pipe open: still a crash, not a time-out.
     "setsid_crash": case(FAIL + r"crashed: .*SIGSEGV", 1, QUICK, not_verdict=r"timed out"),
     "daemon": case(r"result: CORRECT", 0, QUICK),
+    # The checker itself stopped (a CTest time-out, Ctrl-C) while its child
+    # hangs: it takes the child and the daemon with it, and ends by SIGTERM.
+    "daemon_hang": case(r"", -signal.SIGTERM, STOPPED, timeout_ms=FLOOD_TIMEOUT_MS,
+                        terminate_after=1.5),
     "flood": case(FAIL + r"malformed answer: wrote more than 256 MB", 1, FLOOD,
                   timeout_ms=FLOOD_TIMEOUT_MS),
     "huge_valid": case(r"result: CORRECT", 0, HUGE, timeout_ms=FLOOD_TIMEOUT_MS),
@@ -170,13 +177,19 @@ def main():
         stdout = open(c["stdout"], "wb") if c["stdout"] else subprocess.PIPE
         start = time.monotonic()
         # The bound is enforced here too (twice it): a checker that hangs fails.
+        process = subprocess.Popen(argv, env=env, stdout=stdout, stderr=subprocess.PIPE)
         try:
-            run = subprocess.run(argv, env=env, stdout=stdout, stderr=subprocess.PIPE,
-                                 timeout=2 * c["bound"] + 10)
-            status, out, err = run.returncode, run.stdout or b"", run.stderr
-        except subprocess.TimeoutExpired as e:
-            status, out, err = "killed after %.0f s" % (2 * c["bound"] + 10), e.stdout or b"", \
-                e.stderr or b""
+            if c["terminate_after"]:
+                try:
+                    process.wait(timeout=c["terminate_after"])
+                except subprocess.TimeoutExpired:
+                    process.send_signal(signal.SIGTERM)
+            out, err = process.communicate(timeout=2 * c["bound"] + 10)
+            status, out = process.returncode, out or b""
+        except subprocess.TimeoutExpired:
+            process.kill()
+            out, err = process.communicate()
+            status, out = "killed after %.0f s" % (2 * c["bound"] + 10), out or b""
         seconds = time.monotonic() - start
         left = tagged_processes(tag)
         for pid in left:  # so that a failing case does not leak into the next
