@@ -10,10 +10,9 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
-#include <optional>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include "diagnosis.h"
