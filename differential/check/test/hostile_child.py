@@ -33,6 +33,8 @@ Modes (what happens on that call unless said otherwise):
   escapes         stderr with an escape sequence and NUL bytes; then exits 3
   nul             "1\\0junk" as the first number
   provides_none   provides nothing at all
+  hello_flood     300 MB without a newline instead of the hello's answer
+  stderr_flood    200 MB on stderr, then a right answer
 """
 
 import math
@@ -127,6 +129,13 @@ def misbehave(count, lines):
             os._exit(0)
         os.wait()
         sleep_forever()
+    if MODE == "stderr_flood":
+        chunk = b"e" * (1 << 20)
+        for _ in range(200):
+            sys.stderr.buffer.write(chunk)
+        sys.stderr.flush()
+        send(right)
+        return True
     if MODE == "flood":
         chunk = b"7" * (1 << 20)
         for _ in range(300):
@@ -194,6 +203,11 @@ def main():
     stdin = sys.stdin.buffer
     if stdin.readline().strip() != b"transforms_check/1":
         return 3
+    if MODE == "hello_flood":
+        chunk = b"p" * (1 << 20)
+        for _ in range(300):
+            send(chunk)
+        sleep_forever()
     send(b"provides\n" if MODE == "provides_none" else b"provides rotate_vector\n")
     first = True
     while True:

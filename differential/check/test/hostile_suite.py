@@ -18,6 +18,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import signal
 import stat
 import subprocess
@@ -42,12 +43,13 @@ FLOOD_TIMEOUT_MS = 20000
 
 def case(verdict, status, bound, argv=None, lib_mode=None, json=False, not_verdict=None,
          prepare=None, check=None, stdout=None, mode=None, timeout_ms=TIMEOUT_MS,
-         terminate_after=None):
+         terminate_after=None, lib_path=None):
     """mode: hostile_child.py's mode (default: the case's name);
     terminate_after: seconds after which the checker itself gets SIGTERM."""
     return dict(verdict=verdict, status=status, bound=bound, argv=argv, lib_mode=lib_mode,
                 json=json, not_verdict=not_verdict, prepare=prepare, check=check, stdout=stdout,
-                mode=mode, timeout_ms=timeout_ms, terminate_after=terminate_after)
+                mode=mode, timeout_ms=timeout_ms, terminate_after=terminate_after,
+                lib_path=lib_path)
 
 
 FAIL = r"FAIL rotate_vector\.mju .*-- "
@@ -84,6 +86,9 @@ CASES = {
     "escapes": case(FAIL + r"crashed: .*its stderr: \\x1b\[2J\\x1b\]0;owned\\x07 nul:\\x00", 1,
                     QUICK, json=True),
     "nul": case(FAIL + r'malformed answer: .*sample 0: "1\\x00junk" is not a number', 1, QUICK),
+    "hello_flood": case(r"wrote more than 256 MB without answering the hello", 2, FLOOD,
+                        timeout_ms=FLOOD_TIMEOUT_MS),
+    "stderr_flood": case(r"result: CORRECT", 0, QUICK, timeout_ms=FLOOD_TIMEOUT_MS),
     "provides_none": case(r"provides none of the functions --only asks for", 2, REFUSED),
     # The C ABI runner with a hostile library.
     "lib_correct": case(r"result: CORRECT", 0, QUICK, lib_mode=""),
@@ -95,7 +100,7 @@ CASES = {
 
 
 # --- the checker's own outputs and arguments -------------------------------------
-def fifo(tmp):
+def fifo(tmp, _lib):
     os.mkfifo(os.path.join(tmp, "report.json"))
 
 
@@ -103,10 +108,14 @@ def still_fifo(tmp):
     assert stat.S_ISFIFO(os.stat(os.path.join(tmp, "report.json")).st_mode), "the FIFO was replaced"
 
 
-def symlink(tmp):
+def symlink(tmp, _lib):
     with open(os.path.join(tmp, "real.json"), "w") as f:
         f.write("old\n")
     os.symlink("real.json", os.path.join(tmp, "report.json"))
+
+
+def library_named_in_latin1(tmp, lib):
+    shutil.copy(lib, os.path.join(tmp, "\udcff.so"))  # the file name's byte 0xff
 
 
 def written_through(tmp):
@@ -118,6 +127,9 @@ def written_through(tmp):
 
 
 CASES.update({
+    # A path that is not UTF-8 is the user's, but the report must stay valid.
+    "lib_path_invalid_utf8": case(r"result: CORRECT", 0, QUICK, lib_mode="", json=True,
+                                  prepare=library_named_in_latin1, lib_path="{tmp}/\udcff.so"),
     "json_fifo": case(r"--json .*report\.json: exists and is not a regular file", 2, REFUSED,
                       argv=["--json", "{tmp}/report.json"], prepare=fifo, check=still_fifo, mode="correct"),
     "json_symlink": case(r"result: CORRECT", 0, QUICK, argv=["--json", "{tmp}/report.json"],
@@ -163,7 +175,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         env["TC_HOSTILE_ONCE"] = os.path.join(tmp, "misbehaved")
         if c["prepare"]:
-            c["prepare"](tmp)
+            c["prepare"](tmp, args.lib)
         argv = [args.checker, "--only", "rotate_vector", "--timeout-ms", str(c["timeout_ms"])]
         argv += [a.format(tmp=tmp) for a in (c["argv"] or [])]
         report = os.path.join(tmp, "report.json")
@@ -171,7 +183,7 @@ def main():
             argv += ["--json", report]
         if c["lib_mode"] is not None:
             env["TC_HOSTILE_LIB_MODE"] = c["lib_mode"]
-            argv += ["--lib", args.lib]
+            argv += ["--lib", (c["lib_path"] or args.lib).format(tmp=tmp)]
         else:
             argv += ["--", args.python, args.child, c["mode"] or name]
         stdout = open(c["stdout"], "wb") if c["stdout"] else subprocess.PIPE
