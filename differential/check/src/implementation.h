@@ -28,6 +28,9 @@ struct CallResult {
   } kind = Kind::kError;
   std::vector<double> values;  ///< count * output_size numbers when kOk
   std::string message;         ///< what went wrong, in words
+  /// kMalformed by its text (not a flood): output left over from the
+  /// previous answer could explain it.
+  bool misread = false;
 };
 
 /// The implementation could not be started or did not speak the protocol (exit 2).
@@ -55,13 +58,36 @@ class Implementation {
   using InputObserver = std::function<void(const FunctionSpec&, const std::vector<double>&, int)>;
   void observe_inputs(InputObserver observer) { observe_inputs_ = std::move(observer); }
 
+  /// A protocol violation found after a call had been judged: output after
+  /// a complete answer, or the child ending unasked. It belongs to the
+  /// function answered last, not to the next call (which gets a fresh
+  /// child instead).
+  struct Fault {
+    std::string function;
+    std::string message;
+  };
+  const std::vector<Fault>& faults() const { return faults_; }
+
+  /// How long a child has to end after "quit" before it is stopped.
+  static constexpr std::chrono::milliseconds kQuitTimeout{1000};
+
  private:
   void start();
+  /// Before a call (and before quit): a child that wrote more than it was
+  /// asked or has ended is out of step; it is recorded as a fault of the
+  /// last function and replaced.
+  void check_in_step();
+  void fault(std::string message);
+  /// One exchange of a call, on the current child or a fresh one.
+  CallResult attempt(const FunctionSpec& f, const std::vector<double>& inputs, int count);
 
   std::vector<std::string> argv_;
   std::chrono::milliseconds timeout_;
   std::unique_ptr<Child> child_;
   std::set<std::string> provided_;
+  std::string last_function_;
+  std::vector<Fault> faults_;
+  int answered_ = 0;  // calls the current child answered in step
   int calls_ = 0;
   long samples_ = 0;
   InputObserver observe_inputs_;

@@ -724,7 +724,12 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
       probe_inputs(f, s, in);
     }
     const CallResult call = impl.call(f, in, kProbeSamples);
-    if (call.kind != CallResult::Kind::kOk) continue;  // the checks report it
+    if (call.kind != CallResult::Kind::kOk) {  // a failure like any check's
+      Judge judge(std::string(f.name) + ".conventions", f, "probe: the convention hypotheses");
+      judge.call_failed(call);
+      c.euler_checks.push_back(judge.take());
+      continue;
+    }
     Probed p{&f, shows(f), {}, {}, in, call.values};
     const int wi = f.input_size(), wo = f.output_size();
     Numbers want(static_cast<std::size_t>(wo));

@@ -45,7 +45,9 @@ struct Conventions {
   std::map<std::string, std::string> fitted;
   std::string precision = "double";  ///< "double", "single", "worse"
   double agreement = 0.0;            ///< the largest relative difference of any fitted answer
-  /// The checks of the Euler functions (they have no comparison).
+  /// The checks of the Euler functions (they have no comparison), and a
+  /// `<function>.conventions` check for a probe call that crashed, hung or
+  /// answered malformed.
   std::vector<CheckResult> euler_checks;
 
   /// The `axis=value` tokens of every deviation (not the informational ones).
