@@ -111,3 +111,31 @@ class Checks:
 def read_json(path):
     with open(path, encoding="utf-8") as f:
         return json.load(f)
+
+
+def set_viewport(driver, width, height, touch=False):
+    """The page's viewport: width x height CSS px; touch=True emulates a phone
+    (a mobile viewport that honours <meta name="viewport">, device scale 3, touch
+    events). Load the page after this."""
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", {
+        "width": width, "height": height, "deviceScaleFactor": 3 if touch else 1,
+        "mobile": touch})
+    driver.execute_cdp_cmd("Emulation.setTouchEmulationEnabled",
+                           {"enabled": touch, "maxTouchPoints": 5} if touch else {"enabled": False})
+
+
+def viewport_screenshot(driver, folder, name):
+    """What the window shows, without scrolling, as folder/name.png."""
+    os.makedirs(folder, exist_ok=True)
+    shot = driver.execute_cdp_cmd("Page.captureScreenshot", {"format": "png"})
+    path = os.path.join(folder, name + ".png")
+    with open(path, "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+    return path
+
+
+def tap(driver, x, y):
+    """A touch tap at (x, y) CSS px of the viewport."""
+    point = [{"x": x, "y": y, "id": 1}]
+    driver.execute_cdp_cmd("Input.dispatchTouchEvent", {"type": "touchStart", "touchPoints": point})
+    driver.execute_cdp_cmd("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})

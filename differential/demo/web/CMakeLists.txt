@@ -29,7 +29,7 @@ if(TRANSFORMS_EMCC)
   file(GLOB wasm_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/include/transforms/*.h
        ${PROJECT_SOURCE_DIR}/lib/include/transforms/detail/*.h ${PROJECT_SOURCE_DIR}/lib/src/*.h
        ${reference_include}/transforms_reference/*.h)
-  set(exports _live_place _live_reset _live_move _live_turn _live_drag_start _live_drag_to
+  set(exports _live_place _live_reset _live_chapter_code _live_move _live_turn _live_drag_start _live_drag_to
       _live_readout)
   list(JOIN exports "," exports)
   # NODE_PATH: Debian's emcc 3.1.6 finds its acorn module only there.

@@ -2,20 +2,32 @@
 // (live_api.cc: the toolkit and the demo's scene code) returns and turns input
 // into calls of that module; it computes no rotation, frame or point itself.
 // Positions arrive in world metres and go straight into SVG attributes inside
-// the #world group, whose transform the browser applies.
+// the #world group; the script only fits that group to the figure's size and
+// places the text labels (in pixels) where they fit.
 "use strict";
 
 (function () {
   const BUGS = ["quat-convention", "compose-order", "point-vs-frame"];
   const BUG_NUMBER = {"quat-convention": 1, "compose-order": 2, "point-vs-frame": 3};
   const SVG_NS = "http://www.w3.org/2000/svg";
+  // The figure's margins (CSS px) around the view: the y ticks on the left,
+  // the x ticks below.
+  const MARGIN = {left: 44, right: 6, top: 6, bottom: 24};
+  // Ticks every other grid line (0.1 m).
+  const TICK_EVERY_GRID_LINES = 2;
 
   const byId = (id) => document.getElementById(id);
+
+  // "0.0000", never "-0.0000": a value that rounds to zero is shown unsigned.
+  function format(value, digits) {
+    const text = value.toFixed(digits);
+    return /^-0\.?0*$/.test(text) ? text.slice(1) : text;
+  }
 
   // A number cell: the rounded text a person reads, the full value for tests.
   function show(id, value, digits) {
     const cell = byId(id);
-    cell.textContent = value.toFixed(digits);
+    cell.textContent = format(value, digits);
     cell.dataset.value = String(value);
   }
 
@@ -31,11 +43,8 @@
     element.setAttribute("cy", at[1]);
   }
 
-  // Text inside the y-up #world group is flipped back upright at its anchor.
-  function setText(element, at, dx, dy) {
-    element.setAttribute("transform", `translate(${at[0]},${at[1]}) scale(1,-1)`);
-    element.setAttribute("dx", dx);
-    element.setAttribute("dy", dy);
+  function setPolygon(polygon, corners) {
+    polygon.setAttribute("points", corners.map((c) => `${c[0]},${c[1]}`).join(" "));
   }
 
   function svgElement(name, attributes) {
@@ -44,33 +53,166 @@
     return element;
   }
 
+  // --- the view: world metres to the figure's pixels -------------------------
+  // The #world group gets translate(ox, oy) scale(s, -s): the view (the table
+  // and its margin) as large as the figure allows, centred.
+  function fitView(scene, world, table) {
+    const width = scene.clientWidth, height = scene.clientHeight;
+    scene.setAttribute("viewBox", `0 0 ${width} ${height}`);
+    const margin = table.view_margin;
+    const min = [table.min[0] - margin, table.min[1] - margin];
+    const max = [table.max[0] + margin, table.max[1] + margin];
+    const plotWidth = width - MARGIN.left - MARGIN.right;
+    const plotHeight = height - MARGIN.top - MARGIN.bottom;
+    const s = Math.min(plotWidth / (max[0] - min[0]), plotHeight / (max[1] - min[1]));
+    const ox = MARGIN.left + 0.5 * (plotWidth - s * (max[0] - min[0])) - s * min[0];
+    const oy = MARGIN.top + 0.5 * (plotHeight - s * (max[1] - min[1])) + s * max[1];
+    world.setAttribute("transform", `translate(${ox},${oy}) scale(${s},${-s})`);
+    const view = {s, ox, oy, min, max,
+                  toPx: (p) => [ox + s * p[0], oy - s * p[1]]};
+    // The drawn view in pixels: every label stays inside it.
+    const [left, top] = view.toPx([min[0], max[1]]);
+    const [right, bottom] = view.toPx([max[0], min[1]]);
+    view.box = {left, top, right, bottom};
+    drawTicks(view, table.grid_step);
+    const bar = byId("scale-bar-svg");
+    const barPx = table.grid_step * s;
+    bar.setAttribute("width", barPx + 2);
+    byId("scale-bar-path").setAttribute("d", `M1,2 V10 M1,6 H${barPx + 1} M${barPx + 1},2 V10`);
+    scene.dataset.pxPerMetre = String(s);
+    return view;
+  }
+
+  // Tick labels in metres below and left of the view, every other grid line.
+  function drawTicks(view, step) {
+    const ticks = byId("ticks");
+    ticks.replaceChildren();
+    const every = step * TICK_EVERY_GRID_LINES;
+    const add = (x, y, text, anchor) => {
+      const t = svgElement("text", {x, y, "text-anchor": anchor, class: "tick"});
+      t.textContent = text;
+      ticks.append(t);
+    };
+    for (let i = Math.ceil(view.min[0] / every - 1e-9); i * every <= view.max[0] + 1e-9; ++i) {
+      const [x] = view.toPx([i * every, 0]);
+      add(x, view.box.bottom + 16, format(i * every, 1), "middle");
+    }
+    for (let i = Math.ceil(view.min[1] / every - 1e-9); i * every <= view.max[1] + 1e-9; ++i) {
+      const [, y] = view.toPx([0, i * every]);
+      add(view.box.left - 4, y + 5, format(i * every, 1), "end");
+    }
+    add(view.box.right - 2, view.box.bottom + 16, "x (m)", "end");
+    add(view.box.left - 4, view.box.top + 12, "y (m)", "end");
+  }
+
+  // --- labels: each placed where it fits -------------------------------------
+  // Candidate offsets (px) from a label's anchor point, nearest first; the
+  // first whose box is inside the view and clear of every box already placed
+  // (labels and the dots they name) wins. A label that fits nowhere takes the
+  // candidate it overlaps least.
+  const DIRECTIONS = [[1, -1], [1, 1], [-1, -1], [-1, 1], [0, -1], [0, 1], [1, 0], [-1, 0]];
+  const DISTANCES = [10, 22, 38, 58, 84];
+
+  function overlapArea(a, b) {
+    const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+    const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+    return w > 0 && h > 0 ? w * h : 0;
+  }
+
+  function inside(box, bounds) {
+    return box.left >= bounds.left + 2 && box.right <= bounds.right - 2 &&
+           box.top >= bounds.top + 2 && box.bottom <= bounds.bottom - 2;
+  }
+
+  function placeLabels(view, items, obstacles) {
+    const taken = obstacles.slice();
+    for (const item of items) {
+      const text = item.element;
+      text.setAttribute("x", 0);
+      text.setAttribute("y", 0);
+      const size = text.getBBox();  // at (0, 0): width, and the baseline's offset
+      const anchor = view.toPx(item.at);
+      let best = null;
+      for (const d of DISTANCES) {
+        for (const [dx, dy] of DIRECTIONS) {
+          // Box beside the anchor in the direction (dx, dy).
+          const cx = anchor[0] + dx * d, cy = anchor[1] + dy * d;
+          const left = dx > 0 ? cx : dx < 0 ? cx - size.width : cx - 0.5 * size.width;
+          const top = dy > 0 ? cy : dy < 0 ? cy - size.height : cy - 0.5 * size.height;
+          let box = {left, top, right: left + size.width, bottom: top + size.height};
+          let cost = taken.reduce((sum, other) => sum + overlapArea(box, other), 0);
+          if (!inside(box, view.box)) {
+            // Pushed back inside; counted as worse than any overlap-free spot.
+            const shiftX = Math.max(view.box.left + 2 - box.left, 0) + Math.min(view.box.right - 2 - box.right, 0);
+            const shiftY = Math.max(view.box.top + 2 - box.top, 0) + Math.min(view.box.bottom - 2 - box.bottom, 0);
+            box = {left: box.left + shiftX, right: box.right + shiftX,
+                   top: box.top + shiftY, bottom: box.bottom + shiftY};
+            cost = taken.reduce((sum, other) => sum + overlapArea(box, other), 0) + 1e-3;
+          }
+          if (!best || cost < best.cost) best = {box, cost};
+          if (cost === 0) break;
+        }
+        if (best.cost === 0) break;
+      }
+      text.setAttribute("x", best.box.left - size.x);
+      text.setAttribute("y", best.box.top - size.y);
+      taken.push(best.box);
+    }
+  }
+
+  // A box of `radius` px around a point in metres: a dot a label must not cover.
+  function dotBox(view, at, radius) {
+    const [x, y] = view.toPx(at);
+    return {left: x - radius, right: x + radius, top: y - radius, bottom: y + radius};
+  }
+
   function start(module) {
-    const readout = () => JSON.parse(module.UTF8ToString(module._live_readout()));
     const scene = byId("scene");
     const world = byId("world");
+    const status = byId("status");
+    let view = null;
+    let message = "";  // a refused address or a stopped move, until the next input
+
+    function readout() {
+      const text = module.UTF8ToString(module._live_readout());
+      const r = JSON.parse(text);
+      if (!r.finite) throw new Error("the toolkit returned a number that is not finite");
+      return r;
+    }
 
     function render() {
-      const r = readout();
+      let r;
+      try {
+        r = readout();
+      } catch (error) {
+        // Never a broken page: back to the caption, saying why.
+        module._live_reset();
+        r = readout();
+        message = `${error.message}; back to the caption's pose`;
+        console.warn("live figure:", error.message);
+      }
+      if (!view) view = fitView(scene, world, r.table);
       const tee = r.tee;
       const origin = tee.translation;
       const xyzw = byId("toggle-quat-convention").checked;
-      // Under bug #1 the tee's arrows are drawn with the misread quaternion,
-      // as the chapter's recording does; the right ones stay as a grey ghost.
-      const tips = xyzw ? r.bugs["quat-convention"].arrow_tips : tee.arrow_tips;
-      setLine(byId("tee-x-axis"), origin, tips[0]);
-      setLine(byId("tee-y-axis"), origin, tips[1]);
-      setLine(byId("tee-z-axis"), origin, tips[2]);  // end-on (zero length) unless tilted
+      // Under bug #1 the tee is drawn with the misread quaternion, as the
+      // chapter's recording does; the right one stays as a grey ghost.
+      const shown = xyzw ? r.bugs["quat-convention"] : tee;
+      setLine(byId("tee-x-axis"), origin, shown.arrow_tips[0]);
+      setLine(byId("tee-y-axis"), origin, shown.arrow_tips[1]);
+      setLine(byId("tee-z-axis"), origin, shown.arrow_tips[2]);  // end-on (zero length) unless tilted
+      setPolygon(byId("tee-outline"), shown.outline);
       byId("tee-ghost").toggleAttribute("hidden", !xyzw);
       setLine(byId("tee-ghost-x"), origin, tee.arrow_tips[0]);
       setLine(byId("tee-ghost-y"), origin, tee.arrow_tips[1]);
+      setPolygon(byId("tee-ghost-outline"), tee.outline);
       setAt(byId("tee-z-ring"), origin);
       setAt(byId("tee-origin"), origin);
-      setText(byId("tee-label"), origin, "0.006", "0.016");
       byId("tee-label").textContent = xyzw ? "tee (arrows wrong: xyzw)" : "tee";
       setAt(byId("pusher"), r.pusher_world);
-      setText(byId("pusher-label"), r.pusher_world, "0", "0.022");  // under the dot
       byId("pusher-label").textContent =
-          `pusher: (${r.pusher_tee[0].toFixed(3)}, ${r.pusher_tee[1].toFixed(3)}) in tee`;
+          `pusher: (${format(r.pusher_tee[0], 3)}, ${format(r.pusher_tee[1], 3)}) in tee`;
+      byId("table-edge").classList.toggle("at-edge", tee.at_edge);
 
       show("tee-x", origin[0], 3);
       show("tee-y", origin[1], 3);
@@ -82,8 +224,17 @@
 
       const markers = byId("bug-markers");
       markers.replaceChildren();
+      const labels = byId("labels");
+      for (const old of labels.querySelectorAll(".bug-label")) old.remove();
+      const items = [{element: byId("tee-label"), at: origin},
+                     {element: byId("pusher-label"), at: r.pusher_world},
+                     {element: byId("world-label"), at: [0, 0]}];
+      const obstacles = [dotBox(view, origin, 8), dotBox(view, r.pusher_world, 9),
+                         dotBox(view, [0, 0], 7)];
+      let anyOn = false;
       for (const bug of BUGS) {
         const on = byId(`toggle-${bug}`).checked;
+        anyOn = anyOn || on;
         const row = byId(`row-${bug}`);
         row.toggleAttribute("hidden", !on);
         const b = r.bugs[bug];
@@ -93,21 +244,44 @@
         show(`${bug}-wrong-y`, b.buggy[1], 4);
         show(`${bug}-error`, b.error, 4);
         if (!on) continue;
-        // Where the bug puts the corrupted quantity, joined to where it belongs.
-        const link = svgElement("line", {"stroke": "#e65100", "stroke-width": 1.5,
+        // Where the bug puts the corrupted quantity, joined to where it belongs;
+        // the label gives that line's length.
+        const link = svgElement("line", {"id": `link-${bug}`, "stroke": "#e65100", "stroke-width": 1.5,
                                          "stroke-dasharray": "5 3", "vector-effect": "non-scaling-stroke"});
         setLine(link, b.correct_world, b.buggy_world);
         const ring = svgElement("circle", {"id": `marker-${bug}`, "r": 0.007, "fill": "none",
                                            "stroke": "#e65100", "stroke-width": 2,
                                            "vector-effect": "non-scaling-stroke"});
         setAt(ring, b.buggy_world);
-        const label = svgElement("text", {"font-size": 0.010, "fill": "#b35900"});
-        setText(label, b.buggy_world, "0.010", "-0.010");
-        label.textContent = `bug #${BUG_NUMBER[bug]}: ${b.error.toFixed(4)} m off`;
-        markers.append(link, ring, label);
+        markers.append(link, ring);
+        const label = svgElement("text", {"id": `label-${bug}`, "class": "label bug-label",
+                                          "fill": "#b35900", "data-distance": String(b.distance)});
+        const seen = inside(dotBox(view, b.buggy_world, 0), view.box);
+        label.textContent = `bug #${BUG_NUMBER[bug]}: wrong by ${format(b.distance, 4)} m` +
+                            (seen ? "" : " (off the figure)");
+        labels.append(label);
+        const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
+        items.push({element: label, at: [clamp(b.buggy_world[0], view.min[0], view.max[0]),
+                                         clamp(b.buggy_world[1], view.min[1], view.max[1])]});
+        obstacles.push(dotBox(view, b.buggy_world, 9));
       }
+      byId("bugs").toggleAttribute("hidden", !anyOn);
+      placeLabels(view, items, obstacles);
+
+      const edge = `the tee stopped at the table's edge (x from ${format(r.table.min[0], 2)} to ` +
+                   `${format(r.table.max[0], 2)} m, y from ${format(r.table.min[1], 2)} to ` +
+                   `${format(r.table.max[1], 2)} m)`;
+      status.textContent = message || (tee.at_edge ? edge : "");
       scene.dataset.moveMetres = String(r.steps.move_metres);
       scene.dataset.turnDegrees = String(r.steps.turn_degrees);
+      return r;
+    }
+
+    // Input: each starts with no message, so that one stays until the next.
+    function act(action) {
+      message = "";
+      action();
+      render();
     }
 
     // The pointer in world metres, through the browser's own screen matrix.
@@ -120,6 +294,13 @@
     scene.addEventListener("pointerdown", (event) => {
       event.preventDefault();  // no text selection while dragging
       scene.focus();
+      if (event.target === byId("pusher")) {
+        // The pusher is fixed in the world: a drag on it must not move the tee.
+        message = "the pusher is fixed in the world: drag the tee (anywhere else on the table)";
+        render();
+        return;
+      }
+      message = "";
       const at = pointerInWorld(event);
       module._live_drag_start(at.x, at.y);
       dragging = event.pointerId;
@@ -140,34 +321,47 @@
     scene.addEventListener("pointerup", endDrag);
     scene.addEventListener("pointercancel", endDrag);
 
-    const KEYS = {
-      ArrowLeft: () => module._live_move(-1, 0),
-      ArrowRight: () => module._live_move(1, 0),
-      ArrowUp: () => module._live_move(0, 1),
-      ArrowDown: () => module._live_move(0, -1),
-      ",": () => module._live_turn(1),
-      ".": () => module._live_turn(-1),
+    const ACTIONS = {
+      "move-left": () => module._live_move(-1, 0),
+      "move-right": () => module._live_move(1, 0),
+      "move-up": () => module._live_move(0, 1),
+      "move-down": () => module._live_move(0, -1),
+      "turn-ccw": () => module._live_turn(1),
+      "turn-cw": () => module._live_turn(-1),
     };
-    scene.addEventListener("keydown", (event) => {
-      const action = KEYS[event.key];
-      if (!action) return;
+    const KEYS = {ArrowLeft: "move-left", ArrowRight: "move-right", ArrowUp: "move-up",
+                  ArrowDown: "move-down", ",": "turn-ccw", ".": "turn-cw"};
+    // On the whole page, from load on and after a click on any of its buttons
+    // or toggles; not while typing in a text field (the page has none, but a
+    // browser extension may add one).
+    const typing = (target) => target instanceof HTMLElement &&
+        (target.isContentEditable || target.matches("textarea, select, " +
+         "input:not([type=checkbox]):not([type=radio]):not([type=button]):not([type=reset])"));
+    document.addEventListener("keydown", (event) => {
+      const name = KEYS[event.key];
+      if (!name || event.ctrlKey || event.metaKey || event.altKey || typing(event.target)) return;
       event.preventDefault();  // arrows would scroll the page
-      action();
-      render();
+      act(ACTIONS[name]);
     });
+    for (const [name, action] of Object.entries(ACTIONS)) {
+      byId(name).addEventListener("click", () => act(action));
+    }
 
-    for (const bug of BUGS) byId(`toggle-${bug}`).addEventListener("change", render);
-    byId("reset").addEventListener("click", () => {
-      module._live_reset();
+    for (const bug of BUGS) byId(`toggle-${bug}`).addEventListener("change", () => act(() => {}));
+    byId("reset").addEventListener("click", () => act(() => module._live_reset()));
+    byId("chapter-code").addEventListener("click", () => act(() => module._live_chapter_code()));
+    new ResizeObserver(() => {
+      view = null;
       render();
-    });
+    }).observe(scene);
 
     // A pose in the address, e.g. live.html#pose=0.12,-0.05,51.566&pusher=0.2,0.1
-    // (metres, degrees): handed to the module as it is.
+    // (metres, degrees); the module refuses a value off the table, and the
+    // page names it.
     const hash = new URLSearchParams(window.location.hash.slice(1));
     if (hash.has("pose") || hash.has("pusher")) {
       const numbers = (text, count) => {
-        const values = (text || "").split(",").map(Number);
+        const values = (text || "").split(",").map((part) => part.trim() === "" ? NaN : Number(part));
         return values.length === count && values.every(Number.isFinite) ? values : null;
       };
       const first = readout();
@@ -175,10 +369,19 @@
                                     : [first.tee.translation[0], first.tee.translation[1], first.tee.yaw_degrees];
       const pusher = hash.has("pusher") ? numbers(hash.get("pusher"), 2) : first.pusher_world.slice(0, 2);
       if (pose && pusher) {
-        module._live_place(pose[0], pose[1], pose[2], pusher[0], pusher[1]);
+        const refused = module._live_place(pose[0], pose[1], pose[2], pusher[0], pusher[1]);
+        if (refused !== 0) {
+          const t = first.table;
+          const what = [["pose x", pose[0], `x from ${format(t.min[0], 2)} to ${format(t.max[0], 2)} m`],
+                        ["pose y", pose[1], `y from ${format(t.min[1], 2)} to ${format(t.max[1], 2)} m`],
+                        ["pose yaw", pose[2], `-${t.max_yaw_degrees} to ${t.max_yaw_degrees}°`],
+                        ["pusher x", pusher[0], `x from ${format(t.min[0], 2)} to ${format(t.max[0], 2)} m`],
+                        ["pusher y", pusher[1], `y from ${format(t.min[1], 2)} to ${format(t.max[1], 2)} m`]][refused - 1];
+          message = `refused the address: ${what[0]} = ${what[1]} is outside the table (${what[2]}); ` +
+                    "showing the caption's pose";
+        }
       } else {
-        byId("status").textContent =
-            "ignored the address's pose: expected #pose=X,Y,DEG&pusher=X,Y (finite numbers)";
+        message = "ignored the address's pose: expected #pose=X,Y,DEG&pusher=X,Y (finite numbers)";
       }
     }
 
@@ -188,7 +391,14 @@
     document.body.dataset.ready = "true";
   }
 
-  createLiveModule().then(start).catch((error) => {
+  createLiveModule().then((module) => {
+    try {
+      start(module);
+    } catch (error) {
+      byId("status").textContent = `the live figure failed: ${error}`;
+      console.error("live figure:", error);
+    }
+  }, (error) => {
     byId("status").textContent = `the WebAssembly module did not start: ${error}`;
     console.error("live figure:", error);
   });

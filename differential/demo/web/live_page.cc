@@ -12,6 +12,7 @@
 //
 // Exit status: 0 written; 2 bad input (a missing or unreadable file, an
 // unusable --out), one line on stderr, nothing written.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,8 +49,20 @@ constexpr int kExitBadInput = 2;
 // demo's default run checks this many.
 constexpr std::uint64_t kPosterSamples = 512;
 
-// Replaces the one occurrence of {{NAME}}; false if it is not there exactly once.
+// Replaces every occurrence of {{NAME}}; false if there is none.
 bool fill(std::string& page, const std::string& name, const std::string& value) {
+  const std::string key = "{{" + name + "}}";
+  if (page.find(key) == std::string::npos) return false;
+  for (std::size_t at = page.find(key); at != std::string::npos;
+       at = page.find(key, at + value.size())) {
+    page.replace(at, key.size(), value);
+  }
+  return true;
+}
+
+// Replaces the one occurrence of {{NAME}} (the module and the script, which
+// could themselves contain a "{{"); false if it is not there exactly once.
+bool fill_once(std::string& page, const std::string& name, const std::string& value) {
   const std::string key = "{{" + name + "}}";
   const std::size_t at = page.find(key);
   if (at == std::string::npos || page.find(key, at + key.size()) != std::string::npos) return false;
@@ -123,23 +136,58 @@ std::string poster_rows(const demo::Scene& scene) {
   return rows;
 }
 
-// A 0.05 m grid over the live figure's view (metres; see live.html's #world).
+namespace live = demo::live;
+
+// The live figure's view (metres): the table and live::kViewMarginMetres
+// around it, so that the tee's arrows and T stay inside wherever its origin is.
+constexpr double kViewMinX = live::kTableMinX - live::kViewMarginMetres;
+constexpr double kViewMaxX = live::kTableMaxX + live::kViewMarginMetres;
+constexpr double kViewMinY = live::kTableMinY - live::kViewMarginMetres;
+constexpr double kViewMaxY = live::kTableMaxY + live::kViewMarginMetres;
+
+// x, y, width and height attributes of a rectangle in metres.
+std::string rect(double min_x, double min_y, double max_x, double max_y) {
+  return "x=\"" + full(min_x) + "\" y=\"" + full(min_y) + "\" width=\"" + full(max_x - min_x) +
+         "\" height=\"" + full(max_y - min_y) + "\"";
+}
+
+// The grid over the view, one line every live::kGridStepMetres.
 std::string grid() {
-  constexpr int kCells = 12;
-  constexpr double kStep = 0.05;
-  constexpr double kLow = -0.15;
-  const double high = kLow + kCells * kStep;
+  const long first_x = std::lround(std::ceil(kViewMinX / live::kGridStepMetres - 1e-9));
+  const long last_x = std::lround(std::floor(kViewMaxX / live::kGridStepMetres + 1e-9));
+  const long first_y = std::lround(std::ceil(kViewMinY / live::kGridStepMetres - 1e-9));
+  const long last_y = std::lround(std::floor(kViewMaxY / live::kGridStepMetres + 1e-9));
+  // vector-effect is not inherited: each line keeps its 1 px stroke itself.
+  const std::string style = "\" vector-effect=\"non-scaling-stroke\"/>";
   std::string lines;
-  for (int i = 0; i <= kCells; ++i) {
-    const std::string at = fixed(kLow + i * kStep, 2);
-    // vector-effect is not inherited: each line keeps its 1 px stroke itself.
-    const std::string style = "\" vector-effect=\"non-scaling-stroke\"/>";
-    lines += "<line x1=\"" + at + "\" y1=\"" + fixed(kLow, 2) + "\" x2=\"" + at + "\" y2=\"" +
-             fixed(high, 2) + style;
-    lines += "<line x1=\"" + fixed(kLow, 2) + "\" y1=\"" + at + "\" x2=\"" + fixed(high, 2) +
+  for (long i = first_x; i <= last_x; ++i) {
+    const std::string at = fixed(static_cast<double>(i) * live::kGridStepMetres, 2);
+    lines += "<line x1=\"" + at + "\" y1=\"" + full(kViewMinY) + "\" x2=\"" + at + "\" y2=\"" +
+             full(kViewMaxY) + style;
+  }
+  for (long i = first_y; i <= last_y; ++i) {
+    const std::string at = fixed(static_cast<double>(i) * live::kGridStepMetres, 2);
+    lines += "<line x1=\"" + full(kViewMinX) + "\" y1=\"" + at + "\" x2=\"" + full(kViewMaxX) +
              "\" y2=\"" + at + style;
   }
   return lines;
+}
+
+// "0.097 / 0.091 / 0.138": the three bugs' errors (the chapter's break_max_err,
+// MuJoCo's long axis as the truth, as transforms_demo --break prints them).
+std::string bug_errors(const demo::Scene& scene) {
+  const demo::PusherReadout pusher = demo::read_pusher(scene);
+  std::string text;
+  for (const demo::BreakMode mode : demo::kBreakModes) {
+    if (mode == demo::BreakMode::kNone) continue;
+    if (!text.empty()) text += " / ";
+    text += fixed(demo::measure_break(scene, pusher, mode).max_error, 3);
+  }
+  return text;
+}
+
+std::string pair(double x, double y, int digits) {
+  return "(" + fixed(x, digits) + ", " + fixed(y, digits) + ")";
 }
 
 int fail(const std::string& message) {
@@ -181,14 +229,28 @@ int main(int argc, char** argv) {
   }
 
   const demo::Scene caption = demo::placed(demo::chapter_scene(), demo::caption_placement());
-  namespace live = demo::live;
-  const bool filled = fill(page, "MOVE_STEP_MM", fixed(live::kMoveStepMetres * 1000.0, 0)) &&
-                      fill(page, "TURN_STEP_DEG", fixed(live::kTurnStepDegrees, 0)) &&
-                      fill(page, "POSTER_ROWS", poster_rows(caption)) &&
-                      fill(page, "POSTER_SVG", poster_svg(caption)) && fill(page, "GRID", grid()) &&
-                      fill(page, "MODULE", module) && fill(page, "SCRIPT", script);
+  const demo::Scene code = demo::chapter_scene();
+  const transforms::Vec3 caption_pusher_tee = demo::read_pusher(caption).pusher_tee;
+  const bool filled =
+      fill(page, "MOVE_STEP_MM", fixed(live::kMoveStepMetres * 1000.0, 0)) &&
+      fill(page, "TURN_STEP_DEG", fixed(live::kTurnStepDegrees, 0)) &&
+      fill(page, "POSTER_ROWS", poster_rows(caption)) &&
+      fill(page, "POSTER_SVG", poster_svg(caption)) && fill(page, "GRID", grid()) &&
+      fill(page, "VIEW_RECT", rect(kViewMinX, kViewMinY, kViewMaxX, kViewMaxY)) &&
+      fill(page, "TABLE_RECT",
+           rect(live::kTableMinX, live::kTableMinY, live::kTableMaxX, live::kTableMaxY)) &&
+      fill(page, "GRID_STEP_M", fixed(live::kGridStepMetres, 2)) &&
+      fill(page, "CAPTION_ERRORS", bug_errors(caption)) &&
+      fill(page, "CODE_ERRORS", bug_errors(code)) &&
+      fill(page, "CODE_TEE",
+           pair(code.world_from_tee.translation().x, code.world_from_tee.translation().y, 2)) &&
+      fill(page, "CODE_YAW", fixed(code.tee_yaw, 1)) &&
+      fill(page, "CODE_PUSHER", pair(code.pusher_world.x, code.pusher_world.y, 2)) &&
+      fill(page, "CAPTION_PUSHER_TEE", pair(caption_pusher_tee.x, caption_pusher_tee.y, 4)) &&
+      fill(page, "CAPTION_PUSHER_TEE_3", pair(caption_pusher_tee.x, caption_pusher_tee.y, 3)) &&
+      fill_once(page, "MODULE", module) && fill_once(page, "SCRIPT", script);
   if (!filled)
-    return fail((web_dir / "live.html").string() + ": a {{PLACEHOLDER}} is missing or repeated");
+    return fail((web_dir / "live.html").string() + ": a {{PLACEHOLDER}} is missing");
 
   const fs::path out = out_text;
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
