@@ -156,15 +156,18 @@ struct Row {
 
 // The one table writer: <table attributes>, the header row `header` (HTML
 // cells; none if empty), then a <tr> per row.
+// Inside a box that scrolls sideways, so that a wide table (the kill matrix)
+// never makes the page wider than the window.
 std::string table(const std::string& attributes, const std::string& header,
                   const std::vector<Row>& rows) {
-  std::string html = "<table" + (attributes.empty() ? "" : " " + attributes) + ">\n";
+  std::string html =
+      "<div class=\"wide\"><table" + (attributes.empty() ? "" : " " + attributes) + ">\n";
   if (!header.empty()) html += "<tr>" + header + "</tr>\n";
   for (const Row& row : rows) {
     html += (row.id.empty() ? "<tr>" : "<tr id=\"" + row.id + "\">") + "<th scope=\"row\">" +
             escape(row.name) + "</th>" + row.cells + "</tr>\n";
   }
-  return html + "</table>\n";
+  return html + "</table></div>\n";
 }
 
 // A whole-number cell.
@@ -416,8 +419,13 @@ int main(int argc, char** argv) {
     body += generated_section(files.generated_kill_matrix, ok);
   if (!files.coverage.empty()) body += coverage_section(files.coverage, ok);
   if (!bench_plot.empty()) {
+    // The plot's path as seen from the page (not the path of the machine that
+    // wrote it): the page may be copied, with its tree, elsewhere.
+    const fs::path page_dir = fs::absolute(fs::path(out)).parent_path();
+    const std::string shown =
+        fs::absolute(fs::path(bench_plot)).lexically_normal().lexically_relative(page_dir).string();
     body += section("bench", "Benchmark: throughput against N",
-                    "<p>From " + escape(bench_plot) + ".</p>\n" +
+                    "<p>From <span id=\"bench-plot-path\">" + escape(shown) + "</span> (relative to this page).</p>\n" +
                         picture("bench-plot", bench_plot, "the benchmark's plot", ok));
   }
   if (!files.demo.empty()) body += demo_section(files.demo, ok);
@@ -435,6 +443,9 @@ int main(int argc, char** argv) {
       "table { border-collapse: collapse; margin: 0.5em 0; }\n"
       "td, th { padding: 2px 8px; border-bottom: 1px solid #eee; text-align: right; "
       "font-variant-numeric: tabular-nums; }\n"
+      // A number never breaks ("1.00e-" / "14"); a table wider than the
+      // window scrolls inside its own box.
+      "td { white-space: nowrap; }\n.wide { max-width: 100%; overflow-x: auto; }\n"
       "th { text-align: left; }\n.pass { color: #1b5e20; }\n.fail { color: #b71c1c; "
       "font-weight: 700; }\n.missing { color: #b71c1c; }\n"
       ".grid td.cell { text-align: center; padding: 2px 3px; }\n"

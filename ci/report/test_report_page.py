@@ -8,6 +8,9 @@ Makes the inputs the main job would have, as far as a test can afford them: a
 suites.tsv, a real (short) differential run's report, a real demo run, and a small
 kill matrix in the mutation suite's schema (the real one takes the whole mutation suite).
 Writes the text summary and the HTML report from them, then checks in the browser:
+  - at 1280 x 800 the page is no wider than the window (a wide table scrolls in its own
+    box), no number breaks across lines, and the benchmark's path is given relative to
+    the page (not the path of the machine that wrote it);
   - the page renders every section (suites, differential, kill matrix, benchmark plot,
     demo with its picture, live figure link), with no console errors or warnings;
   - every number on it equals the JSON's (this script reads and aggregates the JSON
@@ -36,11 +39,20 @@ def id_of(text):
     return "".join(c if c.isascii() and c.isalnum() else "-" for c in text)
 
 
+# The real kill matrix has a column per suite, about this many: wider than a laptop's
+# window.
+EXTRA_SUITES = 60
+# A laptop's window, where the page must fit.
+LAPTOP = (1280, 800)
+
+
 def kill_matrix():
-    """A small kill matrix in the schema transforms.kill_matrix/1 (mutants/driver/report.cc)."""
+    """A kill matrix in the schema transforms.kill_matrix/1 (mutants/driver/report.cc):
+    five mutants, as many suites as the real one (the extra ones survive every mutant)."""
     suites = [{"name": "unit_frame_test", "label": "unit"},
               {"name": "properties_frame", "label": "property"},
               {"name": "differential_mujoco_frame_test", "label": "differential"}]
+    suites += [{"name": f"unit_extra_{i:02d}_test", "label": "unit"} for i in range(EXTRA_SUITES)]
     mutants = [
         {"id": "compose-order", "kind": "chapter", "outcome": "killed", "signature_ok": True,
          "scene": {"compose_order": 0.09122, "compose_rotation_bit_identical": True}},
@@ -65,6 +77,8 @@ def kill_matrix():
         "conjugate-flips-w": {"unit_frame_test": "survived", "properties_frame": "survived",
                               "differential_mujoco_frame_test": "survived"},
     }
+    for row in matrix.values():
+        row.update({suite["name"]: "survived" for suite in suites[3:]})
     return {"schema": "transforms.kill_matrix/1", "passed": False, "suites": suites,
             "mutants": mutants, "matrix": matrix,
             "score": {"mutants": 5, "killed": 2, "crashed": 1, "hung": 0, "survived": 1,
@@ -126,8 +140,29 @@ def run(args):
 
     driver = chromium.start()
     try:
+        chromium.set_viewport(driver, *LAPTOP)
         driver.get("file://" + os.path.abspath(page))
         problems = chromium.console_problems(driver)
+        width = driver.execute_script("return document.documentElement.scrollWidth")
+        checks.check(f"at {LAPTOP[0]} x {LAPTOP[1]} the page is no wider than the window",
+                     width <= LAPTOP[0], f"{width} px wide")
+        broken = driver.execute_script("""
+          const range = document.createRange();
+          return [...document.querySelectorAll('td')].filter(td => /\\d/.test(td.textContent))
+            .filter(td => { range.selectNodeContents(td);
+                            return new Set([...range.getClientRects()].map(r => Math.round(r.top))).size > 1; })
+            .map(td => td.textContent);""")
+        checks.check("no number breaks across lines", not broken, f"broken: {broken[:5]}")
+        shown = driver.find_element(By.CSS_SELECTOR, "#bench p").text
+        path = next((w.rstrip(".,") for w in shown.split() if w.rstrip(".,").endswith(".svg")), "")
+        resolved = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(page)), path))
+        checks.check("the benchmark's path is relative to the page",
+                     path and not os.path.isabs(path) and resolved == os.path.abspath(args.bench_plot),
+                     f"{path!r} -> {resolved}")
+        chromium.viewport_screenshot(driver, args.screenshots, "report-1280x800")
+        driver.execute_script("document.getElementById('kill-matrix').scrollIntoView()")
+        chromium.viewport_screenshot(driver, args.screenshots, "report-1280x800-kill-matrix")
+        driver.execute_script("window.scrollTo(0, 0)")
         checks.check("no console errors or warnings", not problems, str(problems))
         for section in SECTIONS:
             found = driver.find_elements(By.ID, section)

@@ -59,7 +59,7 @@ if(TRANSFORMS_EMCC)
     OUTPUT ${TRANSFORMS_LIVE_PAGE}
     COMMAND transforms_live_page --out ${TRANSFORMS_LIVE_PAGE}
     DEPENDS transforms_live_page ${TRANSFORMS_LIVE_MODULE} ${CMAKE_CURRENT_SOURCE_DIR}/live.html
-            ${CMAKE_CURRENT_SOURCE_DIR}/live.js
+            ${CMAKE_CURRENT_SOURCE_DIR}/live.js ${CMAKE_CURRENT_SOURCE_DIR}/live_steps.h
     COMMENT "the live figure page"
     VERBATIM)
   add_custom_target(transforms_live_figure ALL DEPENDS ${TRANSFORMS_LIVE_PAGE})
@@ -69,5 +69,13 @@ transforms_add_browser_test(browser_live_figure
   SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_figure.py
   ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
        --signatures ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json
+       --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
+  NEEDS emcc)
+
+# The same page as a new user meets it: four screens (one a phone), touch, keys
+# from load, the chapter's scene, hostile addresses.
+transforms_add_browser_test(browser_live_layout
+  SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_layout.py
+  ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
        --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
   NEEDS emcc)

@@ -92,6 +92,7 @@
       const t = svgElement("text", {x, y, "text-anchor": anchor, class: "tick"});
       t.textContent = text;
       ticks.append(t);
+      return t;
     };
     for (let i = Math.ceil(view.min[0] / every - 1e-9); i * every <= view.max[0] + 1e-9; ++i) {
       const [x] = view.toPx([i * every, 0]);
@@ -101,15 +102,21 @@
       const [, y] = view.toPx([0, i * every]);
       add(view.box.left - 4, y + 5, format(i * every, 1), "end");
     }
-    add(view.box.right - 2, view.box.bottom + 16, "x (m)", "end");
-    add(view.box.left - 4, view.box.top + 12, "y (m)", "end");
+    // The axis titles, and no tick label under them.
+    const titles = [add(view.box.right - 2, view.box.bottom + 16, "x (m)", "end"),
+                    add(view.box.left - 4, view.box.top + 12, "y (m)", "end")].map((t) => t.getBBox());
+    for (const tick of [...ticks.children].slice(0, -2)) {
+      const box = tick.getBBox();
+      const b = {left: box.x, right: box.x + box.width, top: box.y, bottom: box.y + box.height};
+      if (titles.some((t) => overlapArea(b, {left: t.x, right: t.x + t.width, top: t.y,
+                                             bottom: t.y + t.height}) > 0)) tick.remove();
+    }
   }
 
   // --- labels: each placed where it fits -------------------------------------
-  // Candidate offsets (px) from a label's anchor point, nearest first; the
-  // first whose box is inside the view and clear of every box already placed
-  // (labels and the dots they name) wins. A label that fits nowhere takes the
-  // candidate it overlaps least.
+  // Candidate offsets (px) from a label's anchor point; the cheapest wins:
+  // inside the view, clear of the labels already placed, covering as little of
+  // the dots and lines as it can, near its anchor.
   const DIRECTIONS = [[1, -1], [1, 1], [-1, -1], [-1, 1], [0, -1], [0, 1], [1, 0], [-1, 0]];
   const DISTANCES = [10, 22, 38, 58, 84];
 
@@ -124,8 +131,16 @@
            box.top >= bounds.top + 2 && box.bottom <= bounds.bottom - 2;
   }
 
+  // Covering another label costs this much more than covering a line or a dot
+  // (per px² covered); each px away from the anchor costs DISTANCE_COST, so a
+  // label stays near what it names unless that spot covers too much.
+  const LABEL_ON_LABEL = 1000;
+  const DISTANCE_COST = 2;
+
   function placeLabels(view, items, obstacles) {
-    const taken = obstacles.slice();
+    const placed = [];
+    const cost = (box) => obstacles.reduce((sum, other) => sum + overlapArea(box, other), 0) +
+                          LABEL_ON_LABEL * placed.reduce((sum, other) => sum + overlapArea(box, other), 0);
     for (const item of items) {
       const text = item.element;
       text.setAttribute("x", 0);
@@ -140,23 +155,22 @@
           const left = dx > 0 ? cx : dx < 0 ? cx - size.width : cx - 0.5 * size.width;
           const top = dy > 0 ? cy : dy < 0 ? cy - size.height : cy - 0.5 * size.height;
           let box = {left, top, right: left + size.width, bottom: top + size.height};
-          let cost = taken.reduce((sum, other) => sum + overlapArea(box, other), 0);
+          let extra = 0;
           if (!inside(box, view.box)) {
-            // Pushed back inside; counted as worse than any overlap-free spot.
+            // Pushed back inside; a little worse than a spot that needs no push.
             const shiftX = Math.max(view.box.left + 2 - box.left, 0) + Math.min(view.box.right - 2 - box.right, 0);
             const shiftY = Math.max(view.box.top + 2 - box.top, 0) + Math.min(view.box.bottom - 2 - box.bottom, 0);
             box = {left: box.left + shiftX, right: box.right + shiftX,
                    top: box.top + shiftY, bottom: box.bottom + shiftY};
-            cost = taken.reduce((sum, other) => sum + overlapArea(box, other), 0) + 1e-3;
+            extra = 1e-3;
           }
-          if (!best || cost < best.cost) best = {box, cost};
-          if (cost === 0) break;
+          const c = cost(box) + extra + DISTANCE_COST * d;
+          if (!best || c < best.cost) best = {box, cost: c};
         }
-        if (best.cost === 0) break;
       }
       text.setAttribute("x", best.box.left - size.x);
       text.setAttribute("y", best.box.top - size.y);
-      taken.push(best.box);
+      placed.push(best.box);
     }
   }
 
@@ -164,6 +178,20 @@
   function dotBox(view, at, radius) {
     const [x, y] = view.toPx(at);
     return {left: x - radius, right: x + radius, top: y - radius, bottom: y + radius};
+  }
+
+  // A drawn line from `from` to `to` (metres) as small boxes every few pixels
+  // along it, so that a label avoids covering it where it can.
+  const LINE_SAMPLE_PX = 6;
+  function lineBoxes(view, from, to) {
+    const a = view.toPx(from), b = view.toPx(to);
+    const steps = Math.max(1, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / LINE_SAMPLE_PX));
+    const boxes = [];
+    for (let i = 0; i <= steps; ++i) {
+      const x = a[0] + (b[0] - a[0]) * i / steps, y = a[1] + (b[1] - a[1]) * i / steps;
+      boxes.push({left: x - 2, right: x + 2, top: y - 2, bottom: y + 2});
+    }
+    return boxes;
   }
 
   function start(module) {
@@ -231,6 +259,12 @@
                      {element: byId("world-label"), at: [0, 0]}];
       const obstacles = [dotBox(view, origin, 8), dotBox(view, r.pusher_world, 9),
                          dotBox(view, [0, 0], 7)];
+      const segments = [[[0, 0], [0.1, 0]], [[0, 0], [0, 0.1]],
+                        [origin, shown.arrow_tips[0]], [origin, shown.arrow_tips[1]]];
+      if (xyzw) segments.push([origin, tee.arrow_tips[0]], [origin, tee.arrow_tips[1]]);
+      const [t0, t1] = [r.table.min, r.table.max];  // the table's dashed edge
+      segments.push([t0, [t1[0], t0[1]]], [[t1[0], t0[1]], t1], [t1, [t0[0], t1[1]]], [[t0[0], t1[1]], t0]);
+      shown.outline.forEach((corner, i) => segments.push([corner, shown.outline[(i + 1) % shown.outline.length]]));
       let anyOn = false;
       for (const bug of BUGS) {
         const on = byId(`toggle-${bug}`).checked;
@@ -257,15 +291,17 @@
         const label = svgElement("text", {"id": `label-${bug}`, "class": "label bug-label",
                                           "fill": "#b35900", "data-distance": String(b.distance)});
         const seen = inside(dotBox(view, b.buggy_world, 0), view.box);
-        label.textContent = `bug #${BUG_NUMBER[bug]}: wrong by ${format(b.distance, 4)} m` +
+        label.textContent = `bug #${BUG_NUMBER[bug]}: ${format(b.distance, 4)} m apart` +
                             (seen ? "" : " (off the figure)");
         labels.append(label);
         const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
         items.push({element: label, at: [clamp(b.buggy_world[0], view.min[0], view.max[0]),
                                          clamp(b.buggy_world[1], view.min[1], view.max[1])]});
         obstacles.push(dotBox(view, b.buggy_world, 9));
+        segments.push([b.correct_world, b.buggy_world]);
       }
       byId("bugs").toggleAttribute("hidden", !anyOn);
+      for (const [from, to] of segments) obstacles.push(...lineBoxes(view, from, to));
       placeLabels(view, items, obstacles);
 
       const edge = `the tee stopped at the table's edge (x from ${format(r.table.min[0], 2)} to ` +
@@ -371,13 +407,16 @@
       if (pose && pusher) {
         const refused = module._live_place(pose[0], pose[1], pose[2], pusher[0], pusher[1]);
         if (refused !== 0) {
+          // Named as the address wrote it.
+          const written = [...(hash.get("pose") || ",,").split(","), ...(hash.get("pusher") || ",").split(",")];
           const t = first.table;
-          const what = [["pose x", pose[0], `x from ${format(t.min[0], 2)} to ${format(t.max[0], 2)} m`],
-                        ["pose y", pose[1], `y from ${format(t.min[1], 2)} to ${format(t.max[1], 2)} m`],
-                        ["pose yaw", pose[2], `-${t.max_yaw_degrees} to ${t.max_yaw_degrees}°`],
-                        ["pusher x", pusher[0], `x from ${format(t.min[0], 2)} to ${format(t.max[0], 2)} m`],
-                        ["pusher y", pusher[1], `y from ${format(t.min[1], 2)} to ${format(t.max[1], 2)} m`]][refused - 1];
-          message = `refused the address: ${what[0]} = ${what[1]} is outside the table (${what[2]}); ` +
+          const xs = `x from ${format(t.min[0], 2)} to ${format(t.max[0], 2)} m`;
+          const ys = `y from ${format(t.min[1], 2)} to ${format(t.max[1], 2)} m`;
+          const [name, range] = [["pose x", `off the table: ${xs}`], ["pose y", `off the table: ${ys}`],
+                                 ["pose yaw", `beyond -${t.max_yaw_degrees} to ${t.max_yaw_degrees}°`],
+                                 ["pusher x", `off the table: ${xs}`],
+                                 ["pusher y", `off the table: ${ys}`]][refused - 1];
+          message = `refused the address: ${name} = ${written[refused - 1].trim()} is ${range}; ` +
                     "showing the caption's pose";
         }
       } else {

@@ -53,8 +53,8 @@ METRICS_TOLERANCE = 5e-7 + 1e-12
 # A pose after a few key presses: each step is one addition or one composition of
 # yaws, a few ulps of values ~0.1 m (or ~30 degrees) at most.
 STEP_TOLERANCE = 1e-12
-# A drag: the pointer lands on whole CSS pixels, and the page's scale is 1600 px/m
-# (live.html's #world); one and a half pixels of slack.
+# A drag: the pointer lands on whole CSS pixels (the page's scale, ~1000 px/m, is read
+# from live.html's #world); one and a half pixels of slack.
 DRAG_TOLERANCE_PX = 1.5
 # How long the page may take to start its module on a loaded machine.
 READY_SECONDS = 90
@@ -189,7 +189,7 @@ def run(args):
         world_group = driver.find_element(By.ID, "world")
         # CSS pixels per metre: the group's screen matrix (x scale).
         px_per_m = driver.execute_script("return arguments[0].getScreenCTM().a", world_group)
-        drag_px = (-120, 60)  # left and down on the screen
+        drag_px = (-120, -60)  # left and up on the screen (the table's edge is below)
         ActionChains(driver).move_to_element_with_offset(scene, 40, 40).click_and_hold() \
             .move_by_offset(drag_px[0] // 2, drag_px[1] // 2) \
             .move_by_offset(drag_px[0] - drag_px[0] // 2, drag_px[1] - drag_px[1] // 2) \

@@ -150,8 +150,9 @@ def check_screen(checks, driver, url, shots, screen):
                      box is not None and layout["scrollY"] == 0 and inside(box, window),
                      f"{part} {box and (round(box['left']), round(box['top']), round(box['right']), round(box['bottom']))}"
                      f" in a {layout['inner'][0]} x {layout['inner'][1]} window")
-    checks.check(f"{name}: laid out at the device's width (a viewport meta)",
-                 layout["client"] == width, f"layout width {layout['client']} px for a {width} px screen")
+    if touch:  # (a desktop's layout width is the window's less any scroll bar)
+        checks.check(f"{name}: laid out at the device's width (a viewport meta)",
+                     layout["client"] == width, f"layout width {layout['client']} px for a {width} px screen")
     small = [f for f in layout["fonts"] if f[1] < MIN_TEXT_PX]
     checks.check(f"{name}: text >= {MIN_TEXT_PX} px", layout["fonts"] and not small,
                  f"smaller: {small[:6]}" if small else f"{len(layout['fonts'])} elements")
@@ -168,6 +169,8 @@ def check_screen(checks, driver, url, shots, screen):
     # The labels at the poses the issue found them clipped or on each other.
     check_labels_and_objects(checks, driver, f"{name} caption pose")
     set_bugs(driver, BUGS)
+    wide = driver.execute_script("return document.documentElement.scrollWidth")
+    checks.check(f"{name}: no wider than the screen, every bug on", wide <= width, f"{wide} px wide")
     check_labels_and_objects(checks, driver, f"{name} caption pose, all bugs")
     chromium.viewport_screenshot(driver, shots, f"layout-{name}-caption-all-bugs")
     set_bugs(driver, ("quat-convention",))
@@ -274,6 +277,7 @@ def check_pusher_drag(checks, driver, url):
 def check_table_edge(checks, driver, url):
     page = figure.Page(driver)
     load(driver, url)
+    driver.find_element(By.ID, "scene").click()  # focus, for a page whose keys need it
     for _ in range(40):  # 0.40 m to the right: past any table
         ActionChains(driver).send_keys(Keys.ARROW_RIGHT).perform()
     x = page.value("tee-x")
