@@ -57,7 +57,9 @@
   // The #world group gets translate(ox, oy) scale(s, -s): the view (the table
   // and its margin) as large as the figure allows, centred.
   function fitView(scene, world, table) {
-    const width = scene.clientWidth, height = scene.clientHeight;
+    // (A figure not laid out yet, or hidden, has no size: fitted to a nominal
+    // one until the ResizeObserver reports its real size.)
+    const width = scene.clientWidth || 720, height = scene.clientHeight || 560;
     scene.setAttribute("viewBox", `0 0 ${width} ${height}`);
     const margin = table.view_margin;
     const min = [table.min[0] - margin, table.min[1] - margin];

@@ -125,6 +125,7 @@ def check_labels_and_objects(checks, driver, name):
 
 def check_screen(checks, driver, url, shots, screen):
     name, width, height, touch = screen
+    chromium.console_problems(driver)  # (reading empties the log)
     chromium.set_viewport(driver, width, height, touch)
     checks.check(f"{name}: the page starts", load(driver, url))
     layout = driver.execute_script("""
@@ -187,6 +188,8 @@ def check_screen(checks, driver, url, shots, screen):
         chromium.viewport_screenshot(driver, shots, f"layout-{name}-{pose_name.replace(' ', '-')}-xyzw")
     if touch:
         check_touch(checks, driver, url, name)
+    problems = chromium.console_problems(driver)
+    checks.check(f"{name}: no console errors or warnings", not problems, str(problems[:3]))
 
 
 def check_touch(checks, driver, url, name):
