@@ -154,11 +154,11 @@ def check_screen(checks, driver, url, shots, screen):
     if touch:  # (a desktop's layout width is the window's less any scroll bar)
         checks.check(f"{name}: laid out at the device's width (a viewport meta)",
                      layout["client"] == width, f"layout width {layout['client']} px for a {width} px screen")
-    small = [f for f in layout["fonts"] if f[1] < MIN_TEXT_PX]
-    checks.check(f"{name}: text >= {MIN_TEXT_PX} px", layout["fonts"] and not small,
-                 f"smaller: {small[:6]}" if small else f"{len(layout['fonts'])} elements")
     # A page laid out wider than the screen is shown scaled down by this much.
     scale = width / layout["client"]
+    small = [(f[0], round(f[1] * scale, 1)) for f in layout["fonts"] if f[1] * scale < MIN_TEXT_PX]
+    checks.check(f"{name}: text >= {MIN_TEXT_PX} px as shown", layout["fonts"] and not small,
+                 f"smaller: {small[:6]}" if small else f"{len(layout['fonts'])} elements")
     checks.check(f"{name}: checkboxes >= {MIN_CHECKBOX_PX} px",
                  layout["checkboxes"] and min(layout["checkboxes"]) * scale >= MIN_CHECKBOX_PX,
                  f"{[round(c * scale, 1) for c in layout['checkboxes']]} px")
@@ -222,17 +222,18 @@ def check_figure_parts(checks, driver, url):
       const legend = document.querySelectorAll('#legend li');
       return {ticks, outline: outline ? outline.points.length : 0,
               bar: bar ? bar.getBBox().width : 0, barText: bar ? document.getElementById('scale-bar-text').textContent : '',
-              pxPerMetre: parseFloat(document.getElementById('scene').dataset.pxPerMetre),
+              pxPerMetre: parseFloat(document.getElementById('scene').dataset.pxPerMetre || 'NaN'),
               legend: [...legend].map(l => l.textContent.trim())};
     """)
     numeric = [t for t in parts["ticks"] if re.fullmatch(r"-?\d+\.\d+", t)]
     checks.check("the view has axis ticks in metres", len(numeric) >= 8 and
                  any("(m)" in t for t in parts["ticks"]), f"ticks {parts['ticks']}")
     step = float(parts["barText"].split()[0]) if parts["barText"] else math.nan
-    length_m = (parts["bar"] - 0) / parts["pxPerMetre"] if parts["bar"] else math.nan
+    px_per_metre = parts["pxPerMetre"] if parts["pxPerMetre"] is not None else math.nan
+    length_m = parts["bar"] / px_per_metre if parts["bar"] else math.nan
     # The bar's path spans its length plus one stroke-free pixel at each end cap.
     checks.check("a scale bar as long as the grid step it names",
-                 abs(length_m - step) * parts["pxPerMetre"] <= 1.0,
+                 abs(length_m - step) * px_per_metre <= 1.0,
                  f"bar {parts['bar']} px = {length_m:.4f} m, labelled {parts['barText']!r}")
     checks.check("a legend", len(parts["legend"]) >= 6, f"{parts['legend']}")
     checks.check("the tee is drawn as a T (8 corners)", parts["outline"] == 8, f"{parts['outline']} corners")
