@@ -133,15 +133,20 @@
            box.top >= bounds.top + 2 && box.bottom <= bounds.bottom - 2;
   }
 
-  // Covering another label costs this much more than covering a line or a dot
-  // (per px² covered); each px away from the anchor costs DISTANCE_COST, so a
+  // Per px² covered: another label costs LABEL_ON_LABEL, a line or a dot
+  // ON_LINE_OR_DOT; each px away from the anchor costs DISTANCE_COST, so a
   // label stays near what it names unless that spot covers too much.
   const LABEL_ON_LABEL = 1000;
+  const ON_LINE_OR_DOT = 1.5;
+  // A label this far (px) from what it names gets a thin leader line to it.
+  const LEADER_FROM_PX = 30;
   const DISTANCE_COST = 2;
 
   function placeLabels(view, items, obstacles) {
     const placed = [];
-    const cost = (box) => obstacles.reduce((sum, other) => sum + overlapArea(box, other), 0) +
+    const leaders = byId("leaders");
+    leaders.replaceChildren();
+    const cost = (box) => ON_LINE_OR_DOT * obstacles.reduce((sum, other) => sum + overlapArea(box, other), 0) +
                           LABEL_ON_LABEL * placed.reduce((sum, other) => sum + overlapArea(box, other), 0);
     for (const item of items) {
       const text = item.element;
@@ -167,12 +172,20 @@
             extra = 1e-3;
           }
           const c = cost(box) + extra + DISTANCE_COST * d;
-          if (!best || c < best.cost) best = {box, cost: c};
+          if (!best || c < best.cost) best = {box, cost: c, d};
         }
       }
       text.setAttribute("x", best.box.left - size.x);
       text.setAttribute("y", best.box.top - size.y);
       placed.push(best.box);
+      if (best.d >= LEADER_FROM_PX) {
+        // From the anchor to the nearest point of the label's box.
+        const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
+        const to = [clamp(anchor[0], best.box.left, best.box.right),
+                    clamp(anchor[1], best.box.top, best.box.bottom)];
+        leaders.append(svgElement("line", {x1: anchor[0], y1: anchor[1], x2: to[0], y2: to[1],
+                                           stroke: "#999", "stroke-width": 1}));
+      }
     }
   }
 
