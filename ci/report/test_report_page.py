@@ -217,10 +217,14 @@ def run(args):
         # Kill matrix.
         matrix = chromium.read_json(os.path.join(args.work, "kill_matrix.json"))
         wrong = []
+        # Every cell's classes in one call (one call per cell takes ~0.1 s each).
+        classes = driver.execute_script(
+            "const out = {}; for (const td of document.querySelectorAll('td[id^=cell-]'))"
+            " out[td.id] = td.className; return out;")
         for mutant, row in matrix["matrix"].items():
             for suite, cell in row.items():
-                element = driver.find_elements(By.ID, f"cell-{id_of(mutant)}--{id_of(suite)}")
-                if not element or cell not in element[0].get_attribute("class").split():
+                found = classes.get(f"cell-{id_of(mutant)}--{id_of(suite)}")
+                if found is None or cell not in found.split():
                     wrong.append(f"{mutant} x {suite}")
         for m in matrix["mutants"]:
             base = f"mutant-{id_of(m['id'])}"
