@@ -75,7 +75,7 @@ transforms_add_browser_test(browser_live_figure
 # The same page as a new user meets it (test_live_layout.py), in two tests
 # that each fit the browser tests' timeout: the four screens (one a phone,
 # touch), then at 1280 x 800 the figure's parts, keys from load, the chapter's
-# scene and hostile addresses.
+# scene, a narrow window and hostile addresses.
 transforms_add_browser_test(browser_live_screens
   SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_layout.py
   ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
@@ -86,5 +86,5 @@ transforms_add_browser_test(browser_live_input
   SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_layout.py
   ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
        --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
-       "--only=figure parts,keys,pusher drag,table edge,signs and header,bug labels,chapter scene,hostile addresses"
+       "--only=figure parts,keys,pusher drag,table edge,signs and header,bug labels,chapter scene,narrow window,hostile addresses"
   NEEDS emcc)

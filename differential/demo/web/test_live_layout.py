@@ -15,6 +15,7 @@ scale 3), each freshly loaded:
   - a bug's label gives the length of the dashed line it names (right point to wrong one);
   - screenshots of the window (what the user sees without scrolling).
 On the phone: a tap on the turn and move buttons turns and moves the tee by one step.
+In a 700 px window: the drawing fills the figure (its viewBox has the figure's shape).
 At 1280 x 800: the keys work right after load, after a click on a toggle and after a click
 on a button; a drag that starts on the pusher moves nothing; the tee stops at the table's
 edge and the page says so; no "-0.000"; no bug table while no bug is on; the chapter-code
@@ -213,6 +214,28 @@ def check_touch(checks, driver, url, name):
                      figure.close_to(after, expected, figure.STEP_TOLERANCE), f"{before} -> {after}")
 
 
+# A narrow desktop window, below the width at which the page stacks.
+NARROW = (700, 900)
+# The drawing fills the figure when its viewBox has the figure's shape (to layout rounding).
+ASPECT_TOLERANCE = 0.01
+
+
+def check_narrow_window(checks, driver, url, shots):
+    chromium.set_viewport(driver, *NARROW)
+    load(driver, url)
+    shape = driver.execute_script("""
+      const scene = document.getElementById('scene'), r = scene.getBoundingClientRect();
+      const vb = scene.viewBox.baseVal;
+      return [r.width, r.height, vb.width, vb.height, document.documentElement.scrollWidth];""")
+    box, drawn = shape[0] / shape[1], shape[2] / shape[3]
+    checks.check(f"a {NARROW[0]} px window: the drawing fills the figure (not letterboxed)",
+                 abs(box / drawn - 1) <= ASPECT_TOLERANCE,
+                 f"figure {shape[0]:.0f} x {shape[1]:.0f} px, drawing {shape[2]:.0f} x {shape[3]:.0f}")
+    checks.check(f"a {NARROW[0]} px window: the page is no wider", shape[4] <= NARROW[0], f"{shape[4]} px")
+    chromium.viewport_screenshot(driver, shots, f"narrow-{NARROW[0]}x{NARROW[1]}")
+    chromium.set_viewport(driver, 1280, 800)
+
+
 def check_figure_parts(checks, driver, url):
     load(driver, url)
     parts = driver.execute_script("""
@@ -404,6 +427,7 @@ def run(args):
                                    ("signs and header", check_signs_and_header, ()),
                                    ("bug labels", check_bug_labels, ()),
                                    ("chapter scene", check_chapter_scene, (args.demo, shots)),
+                                   ("narrow window", check_narrow_window, (shots,)),
                                    ("hostile addresses", check_hostile, ())):
             if only is None or name in only:
                 guarded(checks, name, check, driver, url, *extra)
