@@ -209,6 +209,7 @@ void live_turn(int steps) {
   const Frame turn(transforms::yaw_quaternion(steps * kTurnStepDegrees * kRadiansPerDegree),
                    Vec3{});
   g_scene.world_from_tee = g_scene.world_from_tee.compose(turn);
+  g_stopped_at_edge = false;  // (a turn keeps the origin where it is)
 }
 
 /// A drag starts with the pointer at (x, y) in world metres.
