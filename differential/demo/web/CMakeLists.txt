@@ -29,7 +29,7 @@ if(TRANSFORMS_EMCC)
   file(GLOB wasm_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/include/transforms/*.h
        ${PROJECT_SOURCE_DIR}/lib/include/transforms/detail/*.h ${PROJECT_SOURCE_DIR}/lib/src/*.h
        ${reference_include}/transforms_reference/*.h)
-  set(exports _live_place _live_reset _live_move _live_turn _live_drag_start _live_drag_to
+  set(exports _live_place _live_reset _live_chapter_code _live_move _live_turn _live_drag_start _live_drag_to
       _live_readout)
   list(JOIN exports "," exports)
   # NODE_PATH: Debian's emcc 3.1.6 finds its acorn module only there.
@@ -59,7 +59,7 @@ if(TRANSFORMS_EMCC)
     OUTPUT ${TRANSFORMS_LIVE_PAGE}
     COMMAND transforms_live_page --out ${TRANSFORMS_LIVE_PAGE}
     DEPENDS transforms_live_page ${TRANSFORMS_LIVE_MODULE} ${CMAKE_CURRENT_SOURCE_DIR}/live.html
-            ${CMAKE_CURRENT_SOURCE_DIR}/live.js
+            ${CMAKE_CURRENT_SOURCE_DIR}/live.js ${CMAKE_CURRENT_SOURCE_DIR}/live_steps.h
     COMMENT "the live figure page"
     VERBATIM)
   add_custom_target(transforms_live_figure ALL DEPENDS ${TRANSFORMS_LIVE_PAGE})
@@ -70,4 +70,21 @@ transforms_add_browser_test(browser_live_figure
   ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
        --signatures ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json
        --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
+  NEEDS emcc)
+
+# The same page as a new user meets it (test_live_layout.py), in two tests
+# that each fit the browser tests' timeout: the four screens (one a phone,
+# touch), then at 1280 x 800 the figure's parts, keys from load, the chapter's
+# scene, a narrow window and hostile addresses.
+transforms_add_browser_test(browser_live_screens
+  SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_layout.py
+  ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
+       --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
+       --only 1280x800,1366x768,1920x1080,phone-390x844
+  NEEDS emcc)
+transforms_add_browser_test(browser_live_input
+  SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_live_layout.py
+  ARGS --page ${TRANSFORMS_LIVE_PAGE} --demo $<TARGET_FILE:transforms_demo>
+       --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots
+       "--only=figure parts,keys,pusher drag,table edge,signs and header,bug labels,chapter scene,narrow window,hostile addresses"
   NEEDS emcc)
