@@ -251,7 +251,7 @@ Diagnosis diagnose(const std::vector<CatalogEntry>& catalog,
   }
   const std::string found = conventions.line();
   for (const Finding& f : conventions.findings)
-    if (!f.informational && !f.functions.empty()) d.scoped.push_back(f.token());
+    if (!f.informational && !f.abi_value && !f.functions.empty()) d.scoped.push_back(f.token());
   // The failures the conventions leave: of functions no fitted hypothesis
   // explains. The explained ones are set aside (not provided, for the catalog).
   const auto in = [](const std::vector<std::string>& list, const std::string& name) {

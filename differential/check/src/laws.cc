@@ -518,6 +518,7 @@ double matrix_to_quat_inverts(const double* in, const double* got, Numbers& e, d
   const Mat3 want = mat_of(in);
   const Mat3 back = reference::matrix_of(quat_of(got));
   e.assign(in, in + 9);
+  show(back);  // M(matrix_to_quat(M)), against M
   scale = kTwoRoundings;  // the answer's rounding, then our matrix's
   return reference::max_abs_diff(back, want);
 }
@@ -557,6 +558,7 @@ const Law axis_angle_adds_angles = derived(
     [](const LawSample& s, const double* got, Numbers& e, double& scale) {
       const Quaternion sum = reference::hamilton(quat_of(got), quat_of(got + 4));
       fill(e, got + 8, 4);
+      show(sum);  // q(n, a) q(n, b), against q(n, a + b)
       // sin and cos lose |angle| x eps to argument reduction.
       scale = 1.0 + std::fabs(s.x[3]) + std::fabs(second_angle(s));
       return reference::rotation_diff(sum, quat_of(got + 8));
@@ -627,6 +629,11 @@ const Law log_inverts_exp = derived(
 // exp(log(q)) = q up to sign, exp ours (QuatLog.ExpInvertsLog).
 double exp_inverts_log(const double* in, const double* got, Numbers& e, double& scale) {
   e.assign(in, in + 4);
+  const Quaternion back = exp_of(vec_of(got));
+  // exp(log q), against q (up to sign: shown with q's).
+  show(reference::max_abs_diff(back, quat_of(in)) <= reference::max_abs_diff(reference::negated(back), quat_of(in))
+           ? back
+           : reference::negated(back));
   scale = kTwoRoundings;
   return reference::rotation_diff(exp_of(vec_of(got)), quat_of(in));
 }
@@ -808,6 +815,7 @@ const Law compose_yaws_share_rotation = derived(
     },
     [](const LawSample&, const double* got, Numbers& e, double&) {
       fill(e, got + 10, 4);
+      show({got[3], got[4], got[5], got[6]});  // the rotation of a b, against b a's
       return reference::rotation_diff(quat_of(got + 3), quat_of(got + 10));
     },
     kTwoRoundings);

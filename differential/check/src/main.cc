@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
                  "time limit of one batch call; the child is stopped after it")
       ->check(CLI::Range(100, 3600000));
   app.add_option("--json", json_path,
-                 "also write the JSON report (schema transforms.check/1) here");
+                 "also write the JSON report (schema transforms.check/2) here");
   app.add_option("--catalog", catalog, "the mutant catalog to diagnose with")
       ->check(CLI::ExistingFile);
   app.add_option("--runner", runner, "the C ABI runner (default: next to this command)");

@@ -661,7 +661,8 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
     c.euler_checks.push_back(judge.take());
     return;
   }
-  const double bound = c.precision == "double" ? kEulerRebuildDouble : kEulerRebuildSingle;
+  const double bound =
+      c.precision == "double" || c.precision_scoped() ? kEulerRebuildDouble : kEulerRebuildSingle;
   for (int i = 0; i < count; ++i) {
     const double* angles = call.values.data() + 3 * i;
     Quaternion q = euler_quat(seq, angles);
@@ -685,7 +686,7 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
 std::vector<std::string> Conventions::tokens() const {
   std::vector<std::string> t;
   for (const Finding& f : findings)
-    if (!f.informational) t.push_back(f.token());
+    if (!f.informational && !f.abi_value) t.push_back(f.token());
   if (precision != "double") t.push_back("precision=" + precision);
   return t;
 }
@@ -705,8 +706,14 @@ std::string Conventions::line() const {
     text += (text.empty() ? "" : "; ") + words;
   }
   if (precision != "double") {
-    text += (text.empty() ? "" : "; ") + precision + " precision: every answer within " +
-            sci(agreement) + " relative; the ABI is double";
+    std::string where;
+    if (precision_scoped()) {
+      for (const std::string& n : coarse) where += (where.empty() ? "in " : ", ") + n;
+      where += " only: ";
+    }
+    text += (text.empty() ? "" : "; ") + where + precision + " precision: " +
+            (where.empty() ? "every answer" : "answers") + " within " + sci(agreement) +
+            " relative; the ABI is double";
   }
   return text;
 }
@@ -785,6 +792,7 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
     });
     c.fitted[std::string(p.f->name)] = hypothesis_text(fit.h, p.axes) + " (within " + sci(fit.error) + ")";
     c.agreement = std::max(c.agreement, fit.error);
+    if (fit.error > kDoubleAgreement) c.coarse.emplace_back(p.f->name);
     // Where the ABI fixes the sign: an answer that fits only up to it, with
     // w >= 0 throughout, is canonicalised (quat_sign=w>=0).
     bool canonical = false;
@@ -844,7 +852,11 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
     std::string text = finding_text(axis, value);
     if (axis == "quat_input_order") text = "reads its quaternions as " + perm_words(value);
     if (axis == "quat_output_order") text = "writes its quaternions as " + perm_words(value);
-    c.findings.push_back({axis, value, functions, text, false});
+    const auto abi = std::find_if(kAxes.begin(), kAxes.end(),
+                                  [&](const Axis& a) { return axis == a.name; });
+    const bool is_abi = abi != kAxes.end() && value == abi->abi;
+    if (is_abi) text += " (the ABI's)";
+    c.findings.push_back({axis, value, functions, text, false, is_abi});
   }
   const auto order_of = [&](const std::string& name) {
     Perm p = kAbiOrder;

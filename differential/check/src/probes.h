@@ -26,7 +26,10 @@ struct Finding {
   std::string axis, value;
   std::vector<std::string> functions;  ///< empty: every function that shows the axis
   std::string text;                    ///< "stores [x, y, z, w]"
-  bool informational = false;          ///< never a deviation (quat_sign, euler_*)
+  bool informational = false;          ///< never a deviation (euler_*)
+  /// The ABI's own value, found in functions off the vote (the others
+  /// differ): said in words, never named as a token.
+  bool abi_value = false;
   std::string token() const { return axis + "=" + value; }
 };
 
@@ -44,6 +47,10 @@ struct Conventions {
   /// Per probed function, the hypothesis that fits, in words.
   std::map<std::string, std::string> fitted;
   std::string precision = "double";  ///< "double", "single", "worse"
+  /// The functions whose fitted answers are coarser than double; when only
+  /// some are, the precision finding is said of them alone.
+  std::vector<std::string> coarse;
+  bool precision_scoped() const { return !coarse.empty() && coarse.size() < fitted.size(); }
   double agreement = 0.0;            ///< the largest relative difference of any fitted answer
   /// The checks of the Euler functions (they have no comparison), and a
   /// `<function>.conventions` check for a probe call that crashed, hung or

@@ -1,5 +1,5 @@
 // The checker's two outputs from one Run: the human summary and the JSON
-// report (schema transforms.check/1, documented in differential/check/README.md).
+// report (schema transforms.check/2, documented in differential/check/README.md).
 #pragma once
 
 #include <iosfwd>
