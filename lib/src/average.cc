@@ -16,10 +16,18 @@ struct MeanSolve {
 };
 
 MeanSolve solve(std::span<const Quaternion> rotations, std::span<const double> weights) {
+  // The weights divided by 2^e, the largest in [1, 2): a scale of all the
+  // weights is no scale of the mean, but unscaled, tiny weights lose their
+  // digits in w q q^T (a subnormal keeps few) and huge ones overflow their
+  // sum. A power of two divides exactly (up to weights below 2^-1022 times
+  // the largest, which are negligible beside it).
+  double largest = 0.0;
+  for (const double w : weights) largest = std::fmax(largest, w);
+  const int exponent = largest > 0.0 && std::isfinite(largest) ? std::ilogb(largest) : 0;
   detail::Matrix4 a{};
   double total = 0.0;
   for (std::size_t n = 0; n < rotations.size(); ++n) {
-    const double weight = weights.empty() ? 1.0 : weights[n];
+    const double weight = weights.empty() ? 1.0 : std::ldexp(weights[n], -exponent);
     const Quaternion& q = rotations[n];
     const double c[4] = {q.w, q.x, q.y, q.z};
     for (int r = 0; r < 4; ++r) {

@@ -81,8 +81,16 @@ Result<Quaternion> euler_to_quat_checked(EulerSequence sequence, const EulerAngl
   return euler_to_quat(sequence, angles);
 }
 
-EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence) {
-  TRANSFORMS_ASSERT_UNIT(q);
+namespace {
+
+// quat_to_euler without its Debug door check, for quat_to_rpy (which checks
+// its own argument under its own name).
+EulerDecomposition euler_of(const Quaternion& antipode, EulerSequence sequence) {
+  // One of q, -q, the same one for both: the angles below come from atan2s
+  // whose values for -q differ from q's by pi, which wrap() removes only in
+  // exact arithmetic (on a half turn it left +pi for q, -pi for -q). With
+  // the sign fixed first, q and -q give the same angles bit for bit.
+  const Quaternion q = canonical(antipode);
   // Work with the intrinsic form q = e_i(alpha) e_j(beta) e_l(gamma): an
   // extrinsic sequence is the intrinsic one read backwards, angles reversed.
   const bool intrinsic = sequence.intrinsic();
@@ -108,8 +116,8 @@ EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence) {
     c = qj + w;
     d = qk + eps * qi;
   }
-  // Every angle from atan2 of lengths: q and -q give the same beta, and
-  // alpha, gamma differ by 2 pi at most, which wrap() removes.
+  // Every angle from atan2 of lengths (beta) or of components (the outer
+  // ones, which is why q's sign is fixed above).
   const double beta = 2.0 * std::atan2(std::hypot(c, d), std::hypot(a, b));  // in [0, pi]
   const double half_sum = std::atan2(b, a);
   const double half_difference = std::atan2(eps * d, c);
@@ -143,6 +151,13 @@ EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence) {
   return EulerDecomposition{angles, lock};
 }
 
+}  // namespace
+
+EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence) {
+  TRANSFORMS_ASSERT_UNIT(q);
+  return euler_of(q, sequence);
+}
+
 Result<EulerDecomposition> quat_to_euler_checked(const Quaternion& q, EulerSequence sequence) {
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
     return Error{ErrorCode::kNonFinite, "quat_to_euler_checked: quaternion " +
@@ -161,7 +176,8 @@ Quaternion rpy_to_quat(const RollPitchYaw& rpy) {
 }
 
 RollPitchYaw quat_to_rpy(const Quaternion& q, bool* gimbal_lock) {
-  const EulerDecomposition e = quat_to_euler(q, "xyz");
+  TRANSFORMS_ASSERT_UNIT(q);
+  const EulerDecomposition e = euler_of(q, "xyz");
   if (gimbal_lock != nullptr) *gimbal_lock = e.gimbal_lock;
   return RollPitchYaw{e.angles.first, e.angles.second, e.angles.third};
 }

@@ -54,6 +54,10 @@ Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
 Frame Frame::compose(const Frame& b_from_c) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::compose");
   TRANSFORMS_ASSERT_UNIT_IN(b_from_c.rotation_, "Frame::compose");
+  return compose_unchecked(b_from_c);
+}
+
+Frame Frame::compose_unchecked(const Frame& b_from_c) const {
   // a_from_c: R_ac = R_ab R_bc, and c's origin (t_bc, in b) sent through a_from_b.
   return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_),
                Unchecked{});

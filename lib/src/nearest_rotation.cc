@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "rotation_internal.h"
 #include "transforms/detail/symmetric_eigen.h"
 #include "transforms/rotation.h"
 #include "transforms/tolerances.h"
@@ -31,7 +32,26 @@ std::string format_matrix(const Mat3& m) {
   return buffer;
 }
 
-NearestSolve solve(const Mat3& m) {
+// M / 2^e with its largest entry in [1, 2): the nearest rotation of s M is
+// that of M for every s > 0, but K's entries are sums of three of M's (which
+// overflow for entries near DBL_MAX) and |M|_F is a sum of squares (which
+// underflows for entries below 1e-162, or overflows above 1e154). A power of
+// two scales exactly, bar entries below 2^-1022 of the largest (negligible
+// beside it). A non-finite M is left as it is: K carries its NaN or inf.
+Mat3 scaled_to_unit_range(const Mat3& m) {
+  double largest = 0.0;
+  for (const double e : m.row_major()) largest = std::fmax(largest, std::fabs(e));
+  if (!(largest > 0.0) || !std::isfinite(largest)) return m;
+  const int exponent = std::ilogb(largest);
+  Mat3 scaled = m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) scaled(r, c) = std::ldexp(m(r, c), -exponent);
+  }
+  return scaled;
+}
+
+NearestSolve solve(const Mat3& unscaled) {
+  const Mat3 m = scaled_to_unit_range(unscaled);
   // tr(R(q)^T M) = q^T K q with, in the order (w, x, y, z), the entries of
   // R(q) from quat_to_matrix expanded (each is quadratic in q):
   const double m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2);
@@ -43,6 +63,8 @@ NearestSolve solve(const Mat3& m) {
       {m02 - m20, m01 + m10, m11 - m00 - m22, m12 + m21},
       {m10 - m01, m02 + m20, m12 + m21, m22 - m00 - m11},
   }};
+  // A NaN or inf in M gives every component of v NaN (symmetric_eigen4), and
+  // so the NaN the header promises.
   const detail::SymmetricEigen4 eigen = detail::symmetric_eigen4(k);
   const auto& v = eigen.vectors[0];
   // Jacobi's eigenvectors are unit to rounding; normalize keeps the promise
@@ -60,7 +82,12 @@ NearestSolve solve(const Mat3& m) {
 
 Quaternion nearest_rotation_quat(const Mat3& m) { return solve(m).q; }
 
-Mat3 nearest_rotation(const Mat3& m) { return quat_to_matrix(nearest_rotation_quat(m)); }
+Mat3 nearest_rotation(const Mat3& m) {
+  // The quaternion is unit by construction (or NaN for a non-finite m, the
+  // documented answer): the function's own, not a caller's, so not checked
+  // again (detail/assert.h).
+  return detail::matrix_of(nearest_rotation_quat(m));
+}
 
 Result<Quaternion> nearest_rotation_checked(const Mat3& m) {
   if (!all_finite(m)) {

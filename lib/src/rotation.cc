@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rotation_internal.h"
 #include "transforms/detail/assert.h"
 #include "transforms/tolerances.h"
 
@@ -9,6 +10,10 @@ namespace transforms {
 
 Mat3 quat_to_matrix(const Quaternion& q) {
   TRANSFORMS_ASSERT_UNIT(q);
+  return detail::matrix_of(q);
+}
+
+Mat3 detail::matrix_of(const Quaternion& q) {
   const double w = q.w, x = q.x, y = q.y, z = q.z;
   // Every entry is quadratic in the components: the exact expansion of
   // q (0, v) q* collected into a matrix. The diagonal uses 1 - 2(..), which

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "format.h"
+#include "frame_internal.h"
 #include "lie_internal.h"
 #include "transforms/detail/assert.h"
 #include "transforms/lie.h"
@@ -30,19 +31,31 @@ Frame frame_exp(const Twist& twist) {
   const Vec3& omega = twist.rotation;
   const Vec3& upsilon = twist.translation;
   const double t = norm(omega);
-  double b, c;  // B = (1 - cos t)/t^2, C = (t - sin t)/t^3
+  Vec3 translation;
   if (t < kSeriesAngle) {
-    b = 0.5 - t * t / 24.0;
-    c = 1.0 / 6.0 - t * t / 120.0;
+    const double b = 0.5 - t * t / 24.0;  // B = (1 - cos t)/t^2
+    const double c = 1.0 / 6.0 - t * t / 120.0;  // C = (t - sin t)/t^3
+    const Vec3 w_cross_u = cross(omega, upsilon);
+    translation = scaled_add(upsilon, c, cross(omega, w_cross_u), b, w_cross_u);
   } else {
-    // 1 - cos t as 2 sin^2(t/2): no cancellation near t = 0.
-    const double half_sinc = std::sin(0.5 * t) / (0.5 * t);
-    b = 0.5 * half_sinc * half_sinc;
-    c = (t - std::sin(t)) / (t * t * t);
+    // With the unit axis n = omega / t: B [omega]x = (B t) [n]x and
+    // C [omega]x^2 = (C t^2) [n]x^2, where B t = sin^2(t/2) / (t/2) (1 - cos t
+    // as 2 sin^2(t/2): no cancellation near t = 0) and C t^2 = 1 - sin(t)/t
+    // are both in [0, 1.3] for every t. B, C and the powers of omega apart
+    // over- and underflow for a huge t (t^3 overflows above 5.6e102, and then
+    // 0 * inf is NaN). The [n]x^2 term goes first: u + (C t^2) n x (n x u) is
+    // u's axial part plus (sin t / t) its perpendicular part, no larger than
+    // |u|, so no intermediate sum overflows where the result does not.
+    const Vec3 n{omega.x / t, omega.y / t, omega.z / t};
+    const double half = 0.5 * t, sin_half = std::sin(half);
+    const double bt = sin_half * (sin_half / half);
+    const double ct2 = 1.0 - std::sin(t) / t;
+    const Vec3 n_cross_u = cross(n, upsilon);
+    translation = scaled_add(upsilon, ct2, cross(n, n_cross_u), bt, n_cross_u);
   }
-  const Vec3 w_cross_u = cross(omega, upsilon);
-  const Vec3 translation = scaled_add(upsilon, b, w_cross_u, c, cross(omega, w_cross_u));
-  return Frame(quat_exp(omega), translation);
+  // The rotation is unit by construction (NaN for a non-finite twist, the
+  // documented answer), not a caller's: not checked (detail/assert.h).
+  return detail::FrameAccess::unchecked(quat_exp(omega), translation);
 }
 
 Result<Frame> frame_exp_checked(const Twist& twist) {
@@ -71,15 +84,22 @@ Twist log_of_frame(const Frame& frame) {
   // quat_log takes), exact near t = pi where cos and sin of t/2 computed
   // from t would not be.
   const double t = norm(omega);
-  double d;
   if (t < kSeriesAngle) {
-    d = 1.0 / 12.0 + t * t / 720.0;
-  } else {
-    const double half_cot = 0.5 * t * std::fabs(q.w) / norm(q.vec());
-    d = (1.0 - half_cot) / (t * t);
+    const double d = 1.0 / 12.0 + t * t / 720.0;
+    const Vec3 w_cross_p = cross(omega, translation);
+    return Twist{omega, scaled_add(translation, d, cross(omega, w_cross_p), -0.5, w_cross_p)};
   }
-  const Vec3 w_cross_p = cross(omega, translation);
-  return Twist{omega, scaled_add(translation, -0.5, w_cross_p, d, cross(omega, w_cross_p))};
+  // As in frame_exp, in terms of the unit axis n = omega / t: -1/2 [omega]x =
+  // -(t/2) [n]x and D [omega]x^2 = (D t^2) [n]x^2 with D t^2 = 1 - half_cot
+  // in [0, 1] (1 at t = pi): with omega's powers, |omega|^2 |p| overflowed
+  // for a half turn from |p| ~ 5e307, where upsilon (at most (pi/2) |p|)
+  // does not. The [n]x^2 term first: p + (D t^2) n x (n x p) is no larger
+  // than |p|.
+  const double half_cot = 0.5 * t * std::fabs(q.w) / norm(q.vec());
+  const Vec3 n{omega.x / t, omega.y / t, omega.z / t};
+  const Vec3 n_cross_p = cross(n, translation);
+  return Twist{omega,
+               scaled_add(translation, 1.0 - half_cot, cross(n, n_cross_p), -0.5 * t, n_cross_p)};
 }
 
 }  // namespace
@@ -93,7 +113,9 @@ Frame interpolate(const Frame& a, const Frame& b, double t) {
   TRANSFORMS_ASSERT_UNIT(a.rotation());
   TRANSFORMS_ASSERT_UNIT(b.rotation());
   const Twist xi = log_of_frame(a.between(b));
-  return a.compose(frame_exp(Twist{t * xi.rotation, t * xi.translation}));
+  // The step is frame_exp's own Frame (NaN for a NaN t), not a caller's:
+  // composed without checking it (a is checked above).
+  return detail::FrameAccess::compose(a, frame_exp(Twist{t * xi.rotation, t * xi.translation}));
 }
 
 }  // namespace transforms

@@ -7,14 +7,40 @@
 namespace transforms::detail {
 
 SymmetricEigen4 symmetric_eigen4(const Matrix4& input) {
+  SymmetricEigen4 result;
+  // The largest magnitude of the upper triangle, which is all that is read.
+  // A NaN or inf anywhere has no eigenpairs to speak of: all NaN, at once
+  // (left to the sweeps, a NaN on the diagonal of a diagonal matrix, or an
+  // inf anywhere, came out as a finite eigenpair).
+  double largest = 0.0;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = r; c < 4; ++c) {
+      if (!std::isfinite(input[r][c])) {
+        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+        for (int n = 0; n < 4; ++n) {
+          result.values[n] = kNaN;
+          for (int k = 0; k < 4; ++k) result.vectors[n][k] = kNaN;
+        }
+        return result;
+      }
+      largest = std::fmax(largest, std::fabs(input[r][c]));
+    }
+  }
+  // Work on A / 2^e with the largest entry in [1, 2): the stopping test below
+  // compares sums of squares, which overflow for |A| above ~1e77 (then
+  // eps^4 * inf = inf and sweep 0 "converged") and underflow below ~1e-162
+  // (off = 0, converged again). A power of two scales exactly (except where
+  // entries below 2^-1022 |A| lose bits, far below what the sweeps resolve),
+  // so the eigenvectors of A and of 2^k A are the same bit for bit and the
+  // eigenvalues scale back exactly (unless they overflow or become subnormal).
+  const int exponent = largest > 0.0 ? std::ilogb(largest) : 0;
   Matrix4 a{};
   for (int r = 0; r < 4; ++r) {
-    for (int c = r; c < 4; ++c) a[r][c] = a[c][r] = input[r][c];
+    for (int c = r; c < 4; ++c) a[r][c] = a[c][r] = std::ldexp(input[r][c], -exponent);
   }
   Matrix4 v{};  // columns are the eigenvectors, accumulated rotation by rotation
   for (int r = 0; r < 4; ++r) v[r][r] = 1.0;
 
-  SymmetricEigen4 result;
   for (; result.sweeps < kMaxJacobiSweeps; ++result.sweeps) {
     double off = 0.0, diagonal = 0.0;
     for (int r = 0; r < 4; ++r) {
@@ -23,8 +49,9 @@ SymmetricEigen4 symmetric_eigen4(const Matrix4& input) {
     }
     // Converged when the off-diagonal part is below rounding of the diagonal:
     // (eps^2 / 16)^2 relative in squares, i.e. each a_pq < ~eps^2 |A|. Beyond
-    // that a rotation changes nothing representable. (A NaN off the diagonal runs
-    // to kMaxJacobiSweeps; one only on the diagonal of a diagonal matrix stops here.)
+    // that a rotation changes nothing representable. With |a| <= 2 (scaled
+    // above; the rotations keep |A|_F) neither sum overflows, and an off part
+    // that underflows to 0 is far below the test anyway.
     constexpr double kEps = std::numeric_limits<double>::epsilon();
     if (off <= kEps * kEps * kEps * kEps * diagonal || off == 0.0) break;
     for (int p = 0; p < 3; ++p) {
@@ -67,7 +94,7 @@ SymmetricEigen4 symmetric_eigen4(const Matrix4& input) {
     }
   }
   for (int n = 0; n < 4; ++n) {
-    result.values[n] = a[order[n]][order[n]];
+    result.values[n] = std::ldexp(a[order[n]][order[n]], exponent);
     for (int r = 0; r < 4; ++r) result.vectors[n][r] = v[r][order[n]];
   }
   return result;

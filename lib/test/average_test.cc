@@ -97,5 +97,44 @@ TEST(QuatMeanCheckedTest, NamesTheProblem) {
   EXPECT_TRUE(quat_mean_checked(q).ok());
 }
 
+// The mean is invariant to scaling every weight: the solver's stopping test
+// once overflowed above weights ~1e153 and underflowed below ~1e-162, and
+// stopped before the first sweep (the identity, or kNotUnique from the
+// checked variant; the total of {DBL_MAX, DBL_MAX} overflowed too).
+TEST(QuatMeanTest, ScalingTheWeightsChangesNothing) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), normalize(Quaternion{0.6, 0.3, -0.5, 0.2})};
+  const std::vector<double> w{3.0, 1.0};
+  const Quaternion expected = quat_mean(q, w);
+  for (const double s : {std::numeric_limits<double>::denorm_min(), 1e-320, 1e-300, 1e-163, 1e155,
+                         1e300, std::numeric_limits<double>::max() / 4}) {
+    const std::vector<double> scaled{s * w[0], s * w[1]};
+    expect_near(quat_mean(q, scaled), expected, kMeanTol);
+    const auto checked = quat_mean_checked(q, scaled);
+    ASSERT_TRUE(checked) << "scale " << s << ": " << checked.error().message;
+    expect_near(checked.value(), expected, kMeanTol);
+  }
+}
+
+TEST(QuatMeanCheckedTest, ExtremeWeightsAreWeights) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(pi / 2)};
+  const double big = std::numeric_limits<double>::max();
+  const std::vector<double> largest{big, big};
+  const auto mean = quat_mean_checked(q, largest);
+  ASSERT_TRUE(mean) << mean.error().message;
+  expect_near(mean.value(), yaw_quaternion(pi / 4), kMeanTol);
+  // The smallest weight against zero: the first rotation alone.
+  const std::vector<double> smallest{std::numeric_limits<double>::denorm_min(), 0.0};
+  const auto first = quat_mean_checked(q, smallest);
+  ASSERT_TRUE(first) << first.error().message;
+  expect_near(first.value(), Quaternion::identity(), kMeanTol);
+}
+
+// A non-unit q counts as weight |q|^2 (the doc): 1e150 q is q, weighted 1e300.
+TEST(QuatMeanTest, LargeNonUnitQuaternionIsItsRotation) {
+  const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
+  const std::vector<Quaternion> big{Quaternion{1e150 * q.w, 1e150 * q.x, 1e150 * q.y, 1e150 * q.z}};
+  expect_near(quat_mean(big), canonical(q), kMeanTol);
+}
+
 }  // namespace
 }  // namespace transforms

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <limits>
 #include <vector>
 
 #include "transforms/transforms.h"
@@ -91,7 +92,10 @@ TEST(DebugAbortTest, Euler) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   const EulerSequence zyx = EulerSequence::parse("ZYX").value();
   EXPECT_DEATH(static_cast<void>(quat_to_euler(kOff, zyx)), requires_unit("quat_to_euler"));
+  // quat_to_rpy's own name, not that of quat_to_euler, which it calls.
+  EXPECT_DEATH(static_cast<void>(quat_to_rpy(kOff)), requires_unit("quat_to_rpy"));
   EXPECT_NO_ABORT(static_cast<void>(quat_to_euler(kUnit, zyx)));
+  EXPECT_NO_ABORT(static_cast<void>(quat_to_rpy(kUnit)));
 }
 
 TEST(DebugAbortTest, FrameConstructorAndMembers) {
@@ -129,6 +133,20 @@ TEST(DebugAbortTest, Se3) {
   EXPECT_DEATH(static_cast<void>(interpolate(good, bad, 0.5)), requires_unit("interpolate"));
   EXPECT_NO_ABORT(static_cast<void>(frame_log(good)));
   EXPECT_NO_ABORT(static_cast<void>(interpolate(good, good, 0.5)));
+}
+
+// Where a doc says non-finite input gives NaN, it does, in Debug builds too:
+// the NaN quaternion is the function's own (quat_exp's, the eigenvector's),
+// not a caller's, so no check at a door inside may abort on it (they once
+// did, naming Frame, Frame::compose or quat_to_matrix).
+TEST(DebugAbortTest, NonFiniteInputGivesNaNNotAnAbort) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Frame good(kUnit, Vec3{1.0, 2.0, 3.0});
+  Mat3 nan_matrix = Mat3::identity();
+  nan_matrix(0, 1) = nan;
+  EXPECT_NO_ABORT(static_cast<void>(frame_exp(Twist{{nan, 0.0, 0.0}, {1.0, 2.0, 3.0}})));
+  EXPECT_NO_ABORT(static_cast<void>(interpolate(good, good, nan)));
+  EXPECT_NO_ABORT(static_cast<void>(nearest_rotation(nan_matrix)));
 }
 
 TEST(DebugAbortTest, Batch) {

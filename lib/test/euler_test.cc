@@ -62,6 +62,25 @@ TEST(QuatToEulerTest, AntipodeGivesSameAngles) {
   EXPECT_NEAR(a.angles.third, b.angles.third, kAngleTol);
 }
 
+// The doc: q and -q give the same angles, bit for bit. On a half turn the
+// first angle was +pi for q and -pi for -q ("ZYX", [0, 0, 0, 1]); next to
+// one, pi - 1 ulp against -pi + 1 ulp.
+TEST(QuatToEulerTest, AntipodeGivesSameAnglesOnAndNextToHalfTurns) {
+  const double r = std::sqrt(0.5);
+  for (const Quaternion q :
+       {Quaternion{0, 0, 0, 1}, Quaternion{0, 1, 0, 0}, Quaternion{0, 0, 1, 0},
+        Quaternion{0, r, r, 0}, Quaternion{0, r, 0, -r}, normalize(Quaternion{0, 1, 2, 3}),
+        normalize(Quaternion{1e-17, 0, 0, 1}), normalize(Quaternion{1e-12, 0.6, 0.8, 0}),
+        euler_to_quat("ZYX", {pi, 0.3, -pi}), euler_to_quat("xzx", {pi, 2.0, pi})}) {
+    for (const EulerSequence s : all_euler_sequences()) {
+      const EulerDecomposition a = quat_to_euler(q, s), b = quat_to_euler(quat_negate(q), s);
+      EXPECT_EQ(a.angles, b.angles) << s.name() << " [" << q.w << ", " << q.x << ", " << q.y
+                                    << ", " << q.z << "]";
+      EXPECT_EQ(a.gimbal_lock, b.gimbal_lock) << s.name();
+    }
+  }
+}
+
 TEST(QuatToEulerTest, GimbalLockSetsThirdToZero) {
   for (const EulerSequence s : all_euler_sequences()) {
     for (const double offset : {0.0, 1e-8, -1e-8}) {

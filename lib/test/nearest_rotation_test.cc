@@ -46,6 +46,50 @@ TEST(NearestRotationTest, NoisyMatrixComesBackOrthonormal) {
   EXPECT_LT(angular_distance(matrix_to_quat(r), q), 3e-3);
 }
 
+// s R has the nearest rotation R for every s > 0: the solver's stopping test
+// once overflowed (s >= 1e155: the identity), K's sums overflowed (s near
+// 1e308: NaN), and |M|_F underflowed (s <= 1e-163: the identity, and
+// kNotUnique from the checked variant, for a subnormal times I too).
+TEST(NearestRotationTest, ScaledRotationAtAnyScale) {
+  const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
+  const Mat3 r = quat_to_matrix(q);
+  for (const double s : {1e-305, 1e-200, 1e-163, 1e155, 1e200, 1e300, 1e308,
+                         std::numeric_limits<double>::max()}) {
+    const Mat3 m = scaled_columns(r, s, s, s);
+    expect_near(nearest_rotation_quat(m), canonical(q), kEigenTol);
+    const auto checked = nearest_rotation_checked(m);
+    ASSERT_TRUE(checked) << "scale " << s << ": " << checked.error().message;
+    expect_near(checked.value(), canonical(q), kEigenTol);
+  }
+  for (const double s : {std::numeric_limits<double>::denorm_min(), 1e-320}) {
+    const Mat3 m = scaled_columns(Mat3::identity(), s, s, s);
+    EXPECT_EQ(nearest_rotation_quat(m), Quaternion::identity()) << "scale " << s;
+    const auto checked = nearest_rotation_checked(m);
+    ASSERT_TRUE(checked) << "scale " << s << ": " << checked.error().message;
+    EXPECT_EQ(checked.value(), Quaternion::identity());
+  }
+}
+
+bool is_nan(const Quaternion& q) {
+  return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
+}
+
+// The doc: non-finite M gives NaN. An inf anywhere, or a NaN on the diagonal,
+// once gave a finite rotation.
+TEST(NearestRotationTest, NonFiniteEntryGivesNaN) {
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    for (int entry = 0; entry < 9; ++entry) {
+      Mat3 m = Mat3::identity();
+      m(entry / 3, entry % 3) = bad;
+      EXPECT_TRUE(is_nan(nearest_rotation_quat(m))) << bad << " at entry " << entry;
+      const Mat3 r = nearest_rotation(m);
+      for (const double e : r.row_major()) EXPECT_TRUE(std::isnan(e)) << bad << " at " << entry;
+    }
+  }
+}
+
 TEST(NearestRotationCheckedTest, RejectsNonFiniteAndNonUnique) {
   Mat3 bad = Mat3::identity();
   bad(1, 2) = std::numeric_limits<double>::quiet_NaN();

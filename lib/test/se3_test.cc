@@ -35,6 +35,57 @@ TEST(FrameExpTest, QuarterTurnScrew) {
   expect_near(x.translation(), (Vec3{2 / pi, 2 / pi, 0.25}), kTwistTol);
 }
 
+// For a huge angle t = |omega| the translation V upsilon is upsilon's part
+// along the axis plus terms of size |upsilon| / t: C = (t - sin t)/t^3 once
+// went to 0 when t^3 overflowed (t > 5.6e102: the translation off by the
+// perpendicular part, ~1), and from t ~ 1e154 C times [omega]x^2 upsilon was
+// 0 * inf = NaN, which frame_exp_checked returned as ok.
+TEST(FrameExpTest, HugeRotationVectorKeepsTheAxialPart) {
+  const Vec3 axis = normalize3(Vec3{1, 2, 2});
+  const Vec3 upsilon{1, 2, 3};
+  const Vec3 axial = dot(axis, upsilon) * axis;
+  for (const double t : {1e103, 1e154, 1e200, 1e300, std::numeric_limits<double>::max()}) {
+    const Twist xi{t * axis, upsilon};
+    // The perpendicular terms are below 2 |upsilon| / t < 1e-102.
+    expect_near(frame_exp(xi).translation(), axial, kTwistTol);
+    const auto checked = frame_exp_checked(xi);
+    ASSERT_TRUE(checked) << "t " << t;
+    expect_near(checked.value().translation(), axial, kTwistTol);
+    expect_near(checked.value().rotation(), quat_exp(t * axis), 0.0);
+  }
+}
+
+// Half a turn about z with the origin far away: upsilon = V^-1 t is
+// (0, -pi/2 p, q) for t = (p, 0, q), below DBL_MAX; |omega|^2 |t| once
+// overflowed to inf (and NaN) from |t| ~ 5e307.
+TEST(FrameLogTest, HalfTurnFarFromOrigin) {
+  constexpr double p = 5e307, q = 1e307;
+  const Twist xi = frame_log(Frame(Quaternion{0, 0, 0, 1}, Vec3{p, 0, q}));
+  expect_near(xi.rotation, (Vec3{0, 0, pi}), kUnitTol);
+  // A few roundings of |upsilon| ~ 8e307.
+  const double tol = kTwistTol * p;
+  EXPECT_NEAR(xi.translation.x, 0.0, tol);
+  EXPECT_NEAR(xi.translation.y, -0.5 * pi * p, tol);
+  EXPECT_NEAR(xi.translation.z, q, tol);
+}
+
+bool is_nan(const Frame& f) {
+  const Quaternion& q = f.rotation();
+  const Vec3& t = f.translation();
+  return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z) &&
+         std::isnan(t.x) && std::isnan(t.y) && std::isnan(t.z);
+}
+
+// The doc: non-finite input gives NaN (and in Debug builds no abort: the
+// Frame is the function's own result, not a caller's rotation).
+TEST(FrameExpTest, NonFiniteGivesNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(is_nan(frame_exp(Twist{{0, nan, 0}, {1, 2, 3}})));
+  const Frame a(yaw_quaternion(0.2), Vec3{1, 0, 0});
+  const Frame b(yaw_quaternion(1.4), Vec3{0, 2, 1});
+  EXPECT_TRUE(is_nan(interpolate(a, b, nan)));
+}
+
 TEST(FrameLogTest, InvertsExpIncludingTinyAndNearPi) {
   for (const Twist xi : {Twist{{0.3, -1.1, 2.0}, {0.5, 0.2, -1.0}},
                          Twist{{1e-9, 2e-9, 0}, {1, 2, 3}}, Twist{{0, 0, 0}, {1, 2, 3}},

@@ -20,9 +20,11 @@ namespace transforms {
 /// `weights` empty means all 1; otherwise it has one non-negative weight per
 /// quaternion: weights of another length throw std::invalid_argument naming
 /// both lengths (as the batch functions do). Precondition: unit quaternions
-/// (a non-unit q_i counts as weight |q_i|^2 on its rotation), weights
-/// non-negative; checked by quat_mean_checked, not here. No quaternions (or
-/// all weights 0) gives the identity. If the top eigenvalue of A is not simple (e.g. two rotations
+/// (a non-unit q_i, |q_i| up to 1e150, counts as weight |q_i|^2 on its
+/// rotation), weights non-negative; checked by quat_mean_checked, not here.
+/// Scaling every weight by one factor, subnormal to DBL_MAX in the result,
+/// changes the mean only by rounding (by a power of two: not at all). No
+/// quaternions (or all weights 0) gives the identity. If the top eigenvalue of A is not simple (e.g. two rotations
 /// a half turn apart, equally weighted) the mean is not unique and one of the candidates is
 /// returned, deterministically.
 Quaternion quat_mean(std::span<const Quaternion> rotations, std::span<const double> weights = {});

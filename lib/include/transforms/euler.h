@@ -124,7 +124,8 @@ Quaternion euler_to_quat(EulerSequence sequence, const EulerAngles& angles);
 Result<Quaternion> euler_to_quat_checked(EulerSequence sequence, const EulerAngles& angles);
 
 /// The Euler angles of a unit quaternion in `sequence`, in the ranges above;
-/// q and -q give the same angles. Computed from q directly (no matrix, no
+/// q and -q give the same angles, bit for bit (q's sign is fixed first, so
+/// a half turn gets one of +pi and -pi, not both). Computed from q directly (no matrix, no
 /// acos: every angle is an atan2 of two quaternion-derived lengths, so the
 /// middle angle is accurate to ~1 ulp even next to gimbal lock, where an acos
 /// would lose half its digits). At gimbal lock see the top of this file; just
@@ -152,7 +153,8 @@ Quaternion rpy_to_quat(const RollPitchYaw& rpy);
 /// Roll, pitch, yaw of a unit quaternion: roll and yaw in [-pi, pi], pitch in
 /// [-pi/2, pi/2]. At gimbal lock (pitch within kGimbalLockAngle of +-pi/2)
 /// yaw is set to 0 and roll carries the rest; *gimbal_lock (if given) says
-/// whether that happened. Precondition: q unit (checked in debug builds).
+/// whether that happened; q and -q give the same angles. Precondition: q unit
+/// (checked in debug builds, naming quat_to_rpy).
 RollPitchYaw quat_to_rpy(const Quaternion& q, bool* gimbal_lock = nullptr);
 
 }  // namespace transforms

@@ -18,6 +18,10 @@
 
 namespace transforms {
 
+namespace detail {
+struct FrameAccess;  // the library's own unchecked construction (src/frame_internal.h)
+}  // namespace detail
+
 /// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in
 /// debug builds when a Frame is constructed, and by each method below on its
 /// own frames, naming the method). compose() does not renormalize and does not
@@ -83,11 +87,15 @@ class Frame {
   friend bool operator==(const Frame&, const Frame&) = default;
 
  private:
+  friend struct detail::FrameAccess;
   struct Unchecked {};
   // compose's result: its rotation is a product of two checked ones, and is
   // not checked again (see detail/assert.h).
   Frame(const Quaternion& rotation, const Vec3& translation, Unchecked)
       : rotation_(rotation), translation_(translation) {}
+  // compose without the check of b_from_c (this is still checked, by
+  // transform_point), for a b_from_c the library made itself.
+  Frame compose_unchecked(const Frame& b_from_c) const;
 
   Quaternion rotation_;
   Vec3 translation_;

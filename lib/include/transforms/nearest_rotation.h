@@ -20,14 +20,20 @@
 namespace transforms {
 
 /// The unit quaternion (w >= 0) of the rotation nearest to M in the Frobenius
-/// norm. Any finite M. Accurate to ~eps |M| / (s2 + s3) (see above): for a
+/// norm. Any finite M, entries subnormal to DBL_MAX: s M has the nearest
+/// rotation of M for every s > 0 (bit for bit when s is a power of two and
+/// no nonzero entry becomes subnormal), since M is first scaled exactly to
+/// entries below 2. Accurate to ~eps |M| / (s2 + s3) (see above): for a
 /// matrix within 1e-3 of a rotation, a few ulps. If the nearest rotation is
 /// not unique (s2 + s3 == 0, e.g. M = 0 or rank 1) one of them is returned,
-/// deterministically; nearest_rotation_checked says so instead. Non-finite M
-/// gives NaN (use nearest_rotation_checked).
+/// deterministically; nearest_rotation_checked says so instead. A NaN or an
+/// infinity anywhere in M gives all four components NaN (use
+/// nearest_rotation_checked).
 Quaternion nearest_rotation_quat(const Mat3& m);
 
-/// The same rotation as a matrix: quat_to_matrix(nearest_rotation_quat(M)).
+/// The same rotation as a matrix: quat_to_matrix(nearest_rotation_quat(M)),
+/// all nine entries NaN for a non-finite M (and no Debug abort: the NaN
+/// quaternion is this function's own answer, not a caller's).
 Mat3 nearest_rotation(const Mat3& m);
 
 /// Below this relative gap, (s2 + s3) / |M|_F (see the top of this file), the
@@ -37,7 +43,9 @@ inline constexpr double kNearestRotationMinGap = 1e-8;
 
 /// nearest_rotation_quat, or an Error: kNonFinite, or kNotUnique if M is too
 /// close to a matrix whose nearest rotation is not unique (relative gap below
-/// kNearestRotationMinGap, which includes M = 0).
+/// kNearestRotationMinGap, which includes M = 0). The gap is relative, so the
+/// answer is the same for every scale of M (a subnormal times I is the
+/// identity).
 Result<Quaternion> nearest_rotation_checked(const Mat3& m);
 
 /// matrix_to_quat for a matrix that may not be a rotation: an Error if any

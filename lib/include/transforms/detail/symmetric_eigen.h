@@ -21,13 +21,16 @@ struct SymmetricEigen4 {
 
 /// Sweeps after which the solver stops whatever the off-diagonal size. Jacobi
 /// converges quadratically once the off-diagonal part is small; a 4x4 matrix
-/// needs 4 to 6 sweeps, so 32 is reached only by non-finite input.
+/// needs 4 to 6 sweeps; 32 is a guard that finite input does not reach.
 inline constexpr int kMaxJacobiSweeps = 32;
 
 /// The eigenvalues and eigenvectors of the symmetric matrix `a` (only its
 /// upper triangle is read). Each eigenpair satisfies |A v - lambda v| <~ a few
 /// eps |A|; an eigenvector is accurate to ~eps |A| / (gap to the nearest other
-/// eigenvalue). Non-finite entries give non-finite output (callers check).
+/// eigenvalue). The same for any scale of `a`, subnormal to DBL_MAX: the
+/// sweeps run on a / 2^e with the largest entry in [1, 2), so 2^k a has the
+/// same eigenvectors bit for bit. A NaN or inf entry gives every value and
+/// every vector component NaN, and no sweep.
 SymmetricEigen4 symmetric_eigen4(const Matrix4& a);
 
 }  // namespace transforms::detail
