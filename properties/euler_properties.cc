@@ -120,5 +120,35 @@ TRANSFORMS_PROPERTY(EulerToQuat, ExtrinsicIsIntrinsicReversed, (const EulerInput
   REQUIRE_WITHIN("max |q(seq, a, b, c) -+ q(reversed, c, b, a)|", rotation_diff(a, b), kComposeTol);
 }
 
+// quat_to_euler's doc: q and -q give the same angles, bit for bit (and the
+// same lock flag), on every hard case the generator mixes in (half turns,
+// where +pi against -pi once told them apart; next to half turns, pi - 1 ulp
+// against -pi + 1 ulp). Cannot catch angles wrong for both signs alike
+// (AnglesRebuildTheRotation).
+TRANSFORMS_PROPERTY(QuatToEuler, SameAnglesForQAndMinusQ, (const Quaternion& q)) {
+  for (const EulerSequence& s : kEulerSequences) {
+    const EulerDecomposition a = quat_to_euler(q, s), b = quat_to_euler(negated(q), s);
+    require(a.angles == b.angles && a.gimbal_lock == b.gimbal_lock, [&] {
+      return std::string(s.name()) + ": angles of q " +
+             vector_token(Vec3{a.angles.first, a.angles.second, a.angles.third}) + ", of -q " +
+             vector_token(Vec3{b.angles.first, b.angles.second, b.angles.third});
+    });
+  }
+}
+
+/// One product of three turns of unit quaternions: unit to ~4 eps, whatever
+/// the angles (sin and cos of any finite double are correctly reduced).
+constexpr double kUnitTol = 8 * kEps;
+
+// euler_to_quat's doc: any finite angles, up to 1e300 and subnormal, give a
+// unit quaternion. Cannot catch the wrong rotation (IsProductOfAxisTurns).
+TRANSFORMS_PROPERTY(EulerToQuat, UnitForAnyFiniteAngles, (const FullRangeVec3& angles)) {
+  for (const EulerSequence& s : kEulerSequences) {
+    const Quaternion q = euler_to_quat(s, EulerAngles{angles.v.x, angles.v.y, angles.v.z});
+    REQUIRE_WITHIN("| |euler_to_quat| - 1 |", std::fabs(length(q) - 1.0), kUnitTol,
+                   [&] { return std::string(s.name()) + ": q = " + quaternion_token(q); });
+  }
+}
+
 }  // namespace
 }  // namespace transforms::properties

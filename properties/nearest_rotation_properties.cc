@@ -4,7 +4,9 @@
 // accepts rotations and refuses drift and reflections.
 #include "harness/property.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "generators/all.h"
@@ -86,6 +88,88 @@ TRANSFORMS_PROPERTY(MatrixToQuatChecked, AcceptsRotationsRefusesTheRest, (const 
   const Result<Quaternion> r = matrix_to_quat_checked(reflected);
   require(!r.ok() && r.error().code == ErrorCode::kReflection,
           [&] { return std::string("-R(q) was not refused as a reflection"); });
+}
+
+// --- the whole double range ---
+
+Mat3 scaled_matrix(const Mat3& m, double s) {
+  Mat3 r = m;
+  for (double& e : r.m) e *= s;
+  return r;
+}
+
+/// 2^k with k from a full-range scale, limited so that every nonzero entry of
+/// m stays normal and every entry below DBL_MAX / 4: then scaling is exact.
+double exact_power_of_two_scale(const Mat3& m, double drawn) {
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+  for (const double e : m.m) {
+    if (e != 0.0) smallest = std::fmin(smallest, std::fabs(e));
+    largest = std::fmax(largest, std::fabs(e));
+  }
+  const int low = std::numeric_limits<double>::min_exponent - std::ilogb(smallest);
+  const int high = std::numeric_limits<double>::max_exponent - 3 - std::ilogb(largest);
+  return std::ldexp(1.0, std::clamp(std::ilogb(std::fabs(drawn)), low, high));
+}
+
+// The doc's "any finite M": the nearest rotation of s M is that of M for every
+// s > 0, bit for bit for a power of two, from subnormal entries to DBL_MAX / 4
+// (the solver's stopping test once overflowed from s ~ 1e155 and underflowed
+// below 1e-163: the identity; K's sums overflowed near 1e308: NaN). The
+// checked variant too: the same Result. Cannot catch a nearest rotation wrong
+// at every scale alike (the laws above).
+TRANSFORMS_PROPERTY(NearestRotation, PowerOfTwoScaleChangesNothing,
+                    (const NoisyMatrix& m, const FullRangeScale& s)) {
+  const Mat3 target = m.matrix();
+  const double scale = exact_power_of_two_scale(target, s.s);
+  const Mat3 scaled = scaled_matrix(target, scale);
+  const Quaternion a = nearest_rotation_quat(target), b = nearest_rotation_quat(scaled);
+  require(a == b, [&] {
+    return "times " + number_token(scale) + ": " + quaternion_token(b) + ", unscaled " +
+           quaternion_token(a);
+  });
+  const Result<Quaternion> ca = nearest_rotation_checked(target);
+  const Result<Quaternion> cb = nearest_rotation_checked(scaled);
+  require(ca.ok() == cb.ok() && (!ca.ok() || ca.value() == cb.value()), [&] {
+    return "nearest_rotation_checked times " + number_token(scale) + ": " +
+           (cb.ok() ? quaternion_token(cb.value()) : cb.error().message) + ", unscaled " +
+           (ca.ok() ? quaternion_token(ca.value()) : ca.error().message);
+  });
+}
+
+/// A unit quaternion from normalize: within ~2 eps of unit.
+constexpr double kUnitTol = 4 * kEps;
+
+// The doc: any finite M, each entry zero, subnormal or up to 1e300 (three
+// full-range rows), has a nearest rotation: a unit quaternion, never NaN.
+// Cannot catch the wrong rotation (the laws above, numpy's SVD).
+TRANSFORMS_PROPERTY(NearestRotation, UnitForAnyFiniteMatrix,
+                    (const FullRangeVec3& row0, const FullRangeVec3& row1,
+                     const FullRangeVec3& row2)) {
+  const Mat3 m{{row0.v.x, row0.v.y, row0.v.z, row1.v.x, row1.v.y, row1.v.z, row2.v.x, row2.v.y,
+                row2.v.z}};
+  const Quaternion q = nearest_rotation_quat(m);
+  REQUIRE_WITHIN("| |nearest_rotation_quat(M)| - 1 |", std::fabs(safe_length(q) - 1.0), kUnitTol,
+                 [&] { return "nearest = " + quaternion_token(q); });
+}
+
+// The doc: a non-finite M gives NaN (every component), where an inf entry or
+// a NaN on the diagonal once gave a finite rotation. Cannot catch anything
+// about finite input.
+TRANSFORMS_PROPERTY(NearestRotation, NonFiniteEntryGivesNaN, (const NoisyMatrix& m)) {
+  constexpr double kBad[3] = {std::numeric_limits<double>::quiet_NaN(),
+                              std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity()};
+  for (std::size_t entry = 0; entry < 9; ++entry) {
+    for (const double bad : kBad) {
+      Mat3 target = m.matrix();
+      target.m[entry] = bad;
+      const Quaternion q = nearest_rotation_quat(target);
+      require(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z), [&] {
+        return number_token(bad) + " at entry " + std::to_string(entry) + ": " +
+               quaternion_token(q);
+      });
+    }
+  }
 }
 
 }  // namespace

@@ -120,5 +120,92 @@ TRANSFORMS_PROPERTY(FrameBetween, ComposeUndoesIt,
                  [&] { return "a.between(b) = " + frame_token(a_from_b); });
 }
 
+// --- the whole double range (every component zero, subnormal, or up to 1e300) ---
+
+/// exp's translation against our own decomposition of it, relative to
+/// |upsilon|: frame_exp's two cross products with the unit axis and two
+/// multiply-adds (~6 eps of |upsilon|), our axial projection and the length
+/// of the rest (~6 eps), and the sin(t/2) / (t/2) factor (~2 eps).
+constexpr double kAxialTol = 32 * kEps;
+
+/// a - s b in our own arithmetic.
+Vec3 minus_scaled(const Vec3& a, double s, const Vec3& b) {
+  return Vec3{a.x - s * b.x, a.y - s * b.y, a.z - s * b.z};
+}
+
+// frame_exp's doc: any finite twist. V(omega) upsilon keeps upsilon's part
+// along the axis n = omega / |omega| and turns its perpendicular part, shrunk
+// by sin(t/2) / (t/2), t = |omega|: both checked here without a cross product
+// (so without a convention for its sign). Cannot catch a perpendicular part
+// turned by the wrong angle (InvertsLog and the scipy oracle do).
+TRANSFORMS_PROPERTY(FrameExp, KeepsAxialPartAndShrinksTheRestForAnyFiniteTwist,
+                    (const FullRangeVec3& omega, const FullRangeVec3& upsilon)) {
+  const Frame x = frame_exp(Twist{omega.v, upsilon.v});
+  require_unit("exp(xi).rotation", x.rotation());
+  const Vec3& u = upsilon.v;
+  const Vec3& got = x.translation();
+  require(all_finite(got), [&] { return "translation " + vector_token(got) + " is not finite"; });
+  const double t = safe_length(omega.v);
+  const double size = safe_length(u);
+  if (t == 0.0) {
+    require(got == u, [&] { return "omega = 0 but translation " + vector_token(got); });
+    return;
+  }
+  const Vec3 n = reference::unit(omega.v);
+  const double axial = reference::dot(n, u), got_axial = reference::dot(n, got);
+  const double perpendicular = safe_length(minus_scaled(u, axial, n));
+  const double got_perpendicular = safe_length(minus_scaled(got, got_axial, n));
+  // sin(t/2) / (t/2), 1 to double accuracy below 1e-8.
+  const double half = 0.5 * t;
+  const double shrink = half < 1e-8 ? 1.0 : std::fabs(std::sin(half)) / half;
+  const double tol = kAxialTol * size + kSubnormalSteps;
+  REQUIRE_WITHIN("|n . exp(xi).translation - n . upsilon|", std::fabs(got_axial - axial), tol,
+                 [&] { return "translation = " + vector_token(got); });
+  REQUIRE_WITHIN("|perpendicular part - sin(t/2)/(t/2) |upsilon_perp||",
+                 std::fabs(got_perpendicular - shrink * perpendicular), tol,
+                 [&] { return "translation = " + vector_token(got); });
+}
+
+// frame_log at any distance from the origin: V^-1 is at most pi/2 in size
+// (at a half turn), so a translation up to 1e300 has a finite twist that
+// exp takes back. Cannot catch log and exp wrong consistently (InvertsExp).
+TRANSFORMS_PROPERTY(FrameLog, InvertedByExpAtAnyDistance,
+                    (const Quaternion& q, const FullRangeVec3& p)) {
+  const Frame x(q, p.v);
+  const Twist xi = frame_log(x);
+  require(all_finite(xi.rotation) && all_finite(xi.translation),
+          [&] { return "frame_log = " + twist_token(xi) + " is not finite"; });
+  const Frame back = frame_exp(xi);
+  const double tol = kFrameTol * (1.0 + safe_length(p.v)) + kSubnormalSteps;
+  REQUIRE_WITHIN("max |exp(log(X)) - X|", frame_diff(back, x), tol,
+                 [&] { return "log = " + twist_token(xi) + "\nexp(log) = " + frame_token(back); });
+}
+
+// frame_log's doc: omega is quat_log's, which gives q and -q the same answer;
+// so does frame_log, bit for bit, except at exactly a half turn (w = 0), where
+// quat_log takes the axis sign from q's vector part. Cannot catch a twist
+// wrong for both signs alike (InvertedByExpAtAnyDistance).
+TRANSFORMS_PROPERTY(FrameLog, SameForQAndMinusQ, (const Quaternion& q, const FullRangeVec3& p)) {
+  if (q.w == 0.0) return;
+  const Twist a = frame_log(Frame(q, p.v)), b = frame_log(Frame(negated(q), p.v));
+  require(a == b, [&] { return "log(q) = " + twist_token(a) + "\nlog(-q) = " + twist_token(b); });
+}
+
+// between at any scale of translation: R_a^T (t_b - t_a), its difference
+// within 2e300. Cannot catch between and compose wrong consistently (ComposeUndoesIt).
+TRANSFORMS_PROPERTY(FrameBetween, ComposeUndoesItAtAnyDistance,
+                    (const Quaternion& qa, const FullRangeVec3& ta, const Quaternion& qb,
+                     const FullRangeVec3& tb)) {
+  const Frame world_from_a(qa, ta.v), world_from_b(qb, tb.v);
+  const Frame a_from_b = world_from_a.between(world_from_b);
+  require(all_finite(a_from_b.translation()),
+          [&] { return "a.between(b) = " + frame_token(a_from_b) + " is not finite"; });
+  const Frame back = world_from_a.compose(a_from_b);
+  const double tol =
+      kFrameTol * (1.0 + safe_length(ta.v) + safe_length(tb.v)) + kSubnormalSteps;
+  REQUIRE_WITHIN("max |a.compose(a.between(b)) - b|", frame_diff(back, world_from_b), tol,
+                 [&] { return "a.between(b) = " + frame_token(a_from_b); });
+}
+
 }  // namespace
 }  // namespace transforms::properties
