@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang-14, -fsanitize=fuzzer,address,undefined,
 # the library's Debug checks on) in their own build folder and runs each for a
-# bounded time over its checked-in corpus: about 60 s in all. Any finding (a
+# bounded time over its checked-in corpus: about 60 s in all (11 targets x 5 s,
+# and the build). Any finding (a
 # broken invariant, a sanitizer report, a crash, a Debug-check abort) fails the
 # script; libFuzzer saves the input as <artifacts>/<target>-crash-<sha1>.
 #
-#   ci/fuzz.sh                              # seed 1, 7 s per target
+#   ci/fuzz.sh                              # seed 1, 5 s per target
 #   TRANSFORMS_FUZZ_SEED=42 ci/fuzz.sh      # another seed (printed either way)
 #   TRANSFORMS_FUZZ_SECONDS=60 ci/fuzz.sh   # longer per target
 # Replay a finding: build/fuzz/<dir>/fuzz_<family> <artifact>
@@ -16,14 +17,15 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/clang.sh"  # root, clang_cmake_args, clang_prepare
 build_dir="${TRANSFORMS_FUZZ_BUILD_DIR:-$root/build/fuzz}"
 seed="${TRANSFORMS_FUZZ_SEED:-1}"
-seconds="${TRANSFORMS_FUZZ_SECONDS:-7}"
+seconds="${TRANSFORMS_FUZZ_SECONDS:-5}"
 
 clang_prepare
 # -O1 keeps the Debug checks (no NDEBUG) and runs several times faster than -O0.
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "${clang_cmake_args[@]}" \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DTRANSFORMS_FUZZ=ON >/dev/null
 cmake --build "$build_dir" --parallel "${TRANSFORMS_JOBS:-$(nproc)}" --target fuzz_quaternion \
-  fuzz_rotation fuzz_lie fuzz_kinematics fuzz_frame fuzz_batch fuzz_options
+  fuzz_rotation fuzz_lie fuzz_kinematics fuzz_frame fuzz_batch fuzz_euler fuzz_se3 fuzz_average \
+  fuzz_nearest_rotation fuzz_options
 
 artifacts="$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
@@ -48,7 +50,7 @@ run() {  # run <binary> <checked-in corpus>
     failed+=("$name")
   fi
 }
-for family in quaternion rotation lie kinematics frame batch; do
+for family in quaternion rotation lie kinematics frame batch euler se3 average nearest_rotation; do
   run "$build_dir/lib/test/fuzz/fuzz_$family" "$root/lib/test/fuzz/corpus/$family"
 done
 run "$build_dir/differential/demo/fuzz_options" "$root/differential/demo/test/fuzz/corpus"
@@ -57,4 +59,4 @@ if ((${#failed[@]} > 0)); then
   echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}"
   exit 1
 fi
-echo "fuzz: all 7 targets ran clean"
+echo "fuzz: all 11 targets ran clean"

@@ -9,7 +9,12 @@
 #   fuzz_kinematics  kinematics.h
 #   fuzz_frame       frame.h (tagged_frame.h adds only compile-time names)
 #   fuzz_batch       batch.h
-foreach(family IN ITEMS quaternion rotation lie kinematics frame batch)
+#   fuzz_euler       euler.h
+#   fuzz_se3         se3.h, Frame::between
+#   fuzz_average     average.h
+#   fuzz_nearest_rotation  nearest_rotation.h
+foreach(family IN ITEMS quaternion rotation lie kinematics frame batch euler se3 average
+                        nearest_rotation)
   add_executable(fuzz_${family} fuzz_${family}.cc)
   target_link_libraries(fuzz_${family} PRIVATE transforms::transforms)
   target_link_options(fuzz_${family} PRIVATE -fsanitize=fuzzer)

@@ -70,6 +70,44 @@ write("frame", "L6_compose_drift", d(*TILTED) + d(1, 2, 3) + d(1, 0, 0) + u(TILT
 write("frame", "bad_rotation", d(0, 0, 0, 0) + d(1, 2, 3) + d(1, 0, 0) + u(I) + u(I))
 write("frame", "nan_translation", d(*I) + d(math.nan, 0, 0) + d(1, 0, 0) + u(I) + u(I))
 
+# euler: sequence byte, angles, q (unit), raw q
+HALF_Z = (0.0, 0.0, 0.0, 1.0)
+write("euler", "ordinary", bytes([11]) + d(0.4, -0.6, -2.5) + u(TILTED) + d(*TILTED))
+write("euler", "half_turn_zyx", bytes([11]) + d(0, 0, 0) + u(HALF_Z) + d(*HALF_Z))
+write("euler", "rpy_off_unit", bytes([18]) + d(1e300, -5e-324, math.nan) + u(TILTED, DRIFT_6E10) + d(2, 0, 0, 0))
+
+# se3: omega, upsilon; q, t (log); a rotation, a translation, b rotation, b translation
+# (normalized, no drift byte); a, b rotations again (unit, drift byte), fraction
+def se3(omega, upsilon, q, t, fraction=0.5):
+    return (d(*omega) + d(*upsilon) + d(*q) + d(*t) + d(*TILTED) + d(1, 0, 0) + d(*I) + d(0, 2, 1)
+            + u(TILTED, DRIFT_6E10) + u(I) + d(fraction))
+
+write("se3", "ordinary", se3((0, 0, 1.5707963267948966), (1, 0, 0.25), TILTED, (1, 2, 3)))
+write("se3", "exp_huge_angle", se3((1e103, 2e103, 2e103), (1, 2, 3), I, (0, 0, 0)))
+write("se3", "exp_angle_1e154", se3((1e154, 0, 0), (1, 2, 3), I, (0, 0, 0)))
+write("se3", "log_half_turn_far", se3((0, 0, 0), (0, 0, 0), HALF_Z, (5e306, 0, 1e306)))
+write("se3", "nan_fraction", se3((0, 0, 0), (0, 0, 0), I, (0, 0, 0), math.nan))
+
+# average: n byte, weighted byte, then per quaternion q (unit) [and weight], sign bytes, scale byte
+def average(qs, weights=None, signs=0, scale=128):
+    body = b"".join(u(q) + (d(w) if weights else b"") for q, w in zip(qs, weights or [0] * len(qs)))
+    return bytes([len(qs) - 1, 1 if weights else 0]) + body + bytes([signs] * len(qs)) + bytes([scale])
+
+YAW_90 = (0.7071067811865476, 0.0, 0.0, 0.7071067811865476)
+write("average", "ordinary", average([I, TILTED, YAW_90], [3, 1, 2]))
+write("average", "dbl_max_weights", average([I, YAW_90], [1.7976931348623157e308] * 2))
+write("average", "subnormal_weight", average([TILTED, YAW_90], [5e-324, 0]))
+write("average", "tiny_weights", average([I, TILTED], [1e-170, 3e-170], signs=1, scale=0))
+
+# nearest_rotation: the 9 entries row by row, scale byte
+R_TILTED = (0.64, -0.34, 0.69, 0.46, 0.88, 0.1, -0.6, 0.3, 0.74)
+write("nearest_rotation", "ordinary", d(*R_TILTED) + bytes([128]))
+write("nearest_rotation", "scaled_1e155", d(*(1e155 * e for e in R_TILTED)) + bytes([0]))
+write("nearest_rotation", "scaled_1e308", d(*(1e308 * e for e in R_TILTED)) + bytes([0]))
+write("nearest_rotation", "subnormal_identity", d(5e-324, 0, 0, 0, 5e-324, 0, 0, 0, 5e-324) + bytes([255]))
+write("nearest_rotation", "inf_entry", d(1, 0, 0, 0, INF, 0, 0, 0, 1) + bytes([128]))
+write("nearest_rotation", "nan_diagonal", d(1, 0, 0, 0, math.nan, 0, 0, 0, 1) + bytes([128]))
+
 # batch: size word, q (unit), n byte, vectors
 def batch(word, q, vectors, drift=NO_DRIFT):
     return struct.pack("<Q", word) + u(q, drift) + bytes([len(vectors)]) + b"".join(d(*v) for v in vectors)
