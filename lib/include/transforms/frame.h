@@ -28,7 +28,9 @@ struct FrameAccess;  // the library's own unchecked construction (src/frame_inte
 /// check its result: a long chain drifts by ~1 ulp per step, and composing
 /// frames that are each just within kUnitNormTolerance may give one just
 /// beyond it, which the next method that uses it rejects in Debug; call
-/// normalized() where that matters.
+/// normalized() where that matters. The one exception to the invariant is
+/// documented NaN: frame_exp and interpolate return a Frame holding NaN for
+/// non-finite input (se3.h), without a Debug abort.
 class Frame {
  public:
   /// The identity transform.
