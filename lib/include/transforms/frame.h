@@ -18,13 +18,19 @@
 
 namespace transforms {
 
+namespace detail {
+struct FrameAccess;  // the library's own unchecked construction (src/frame_internal.h)
+}  // namespace detail
+
 /// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in
 /// debug builds when a Frame is constructed, and by each method below on its
 /// own frames, naming the method). compose() does not renormalize and does not
 /// check its result: a long chain drifts by ~1 ulp per step, and composing
 /// frames that are each just within kUnitNormTolerance may give one just
 /// beyond it, which the next method that uses it rejects in Debug; call
-/// normalized() where that matters.
+/// normalized() where that matters. The one exception to the invariant is
+/// documented NaN: frame_exp and interpolate return a Frame holding NaN for
+/// non-finite input (se3.h), without a Debug abort.
 class Frame {
  public:
   /// The identity transform.
@@ -83,11 +89,15 @@ class Frame {
   friend bool operator==(const Frame&, const Frame&) = default;
 
  private:
+  friend struct detail::FrameAccess;
   struct Unchecked {};
   // compose's result: its rotation is a product of two checked ones, and is
   // not checked again (see detail/assert.h).
   Frame(const Quaternion& rotation, const Vec3& translation, Unchecked)
       : rotation_(rotation), translation_(translation) {}
+  // compose without the check of b_from_c (this is still checked, by
+  // transform_point), for a b_from_c the library made itself.
+  Frame compose_unchecked(const Frame& b_from_c) const;
 
   Quaternion rotation_;
   Vec3 translation_;
