@@ -60,5 +60,13 @@ for config in Release Debug; do
       exit 1
     fi
     echo "consumer: transforms_add_check ran the installed transforms_check: $(grep -m1 -o 'diagnosis: .*' "$scratch/check.log" || true)"
+    # A copied atlas adapter (MuJoCo's glue) passes; with its deriv_world
+    # mistake compiled in, the checker names the convention it breaks.
+    if ! ctest --test-dir "$scratch/build-$config" -R '^consumer_glue' >"$scratch/glue.log" 2>&1; then
+      cat "$scratch/glue.log"
+      echo "consumer.sh: the copied atlas adapter's checks did not pass" >&2
+      exit 1
+    fi
+    echo "consumer: a copied atlas adapter checked with transforms_add_check: $(grep -c 'Passed' "$scratch/glue.log") of 2 as expected"
   fi
 done

@@ -24,6 +24,10 @@ packages=(
   llvm-14                      # ... llvm-symbolizer for their reports, and the llvm-ar etc. CMake picks
   gcovr                        # line and branch coverage of lib/ (ci/coverage.sh)
   valgrind                     # a CPU without AVX-512 for the batch tests (lib/CMakeLists.txt)
+  # The conventions atlas (differential/check/atlas/): the libraries its adapters glue
+  libglm-dev liborocos-kdl-dev libbullet-dev libtf2-dev libode-dev libopencv-core-dev
+  libassimp-dev libogre-1.12-dev libignition-math-dev qtbase5-dev libmrpt-math-dev
+  python3-transforms3d
 )
 
 if [ "${1:-}" = --list ]; then # the list itself, one a line (ci/deps-check.sh reads it)

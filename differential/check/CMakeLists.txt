@@ -143,6 +143,18 @@ transforms_check_add_test_library(transforms_check_xyzw_impl test/xyzw_impl.cc)
 transforms_check_expect(check_xyzw_implementation STATUS 1
   REGEX "diagnosis: quat-convention \\(.*once fed its quaternions as \\[x, y, z, w\\]"
   COMMAND --lib $<TARGET_FILE:transforms_check_xyzw_impl>)
+# No false alarm: our toolkit, Eigen (the coeffs() seam) and the numpy example
+# are correct at seeds 1 to 9 too (seed 0 is the tests above and below).
+foreach(seed RANGE 1 9)
+  transforms_check_expect(check_toolkit_seed_${seed} STATUS 0 REGEX "result: CORRECT"
+    COMMAND --lib $<TARGET_FILE:transforms_check_toolkit> --seed ${seed})
+  transforms_check_expect(check_eigen_seed_${seed} STATUS 0 REGEX "result: CORRECT"
+    COMMAND --lib $<TARGET_FILE:transforms_check_eigen_impl> --seed ${seed})
+  transforms_check_expect(check_python_seed_${seed} STATUS 0 REGEX "result: CORRECT"
+    COMMAND --seed ${seed} -- ${TRANSFORMS_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/transforms_check_adapter.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/python/chapter_transforms.py)
+endforeach()
+
 # The ABI as a contract both ways: every input the checker sends, fixed or
 # drawn, for every function and law, meets abi.h's preconditions.
 transforms_check_expect(check_inputs_meet_preconditions STATUS 0 REGEX "result: CORRECT"
@@ -221,9 +233,10 @@ transforms_check_expect(check_rejects_two_implementations STATUS 2 REGEX "exactl
 # into every convention value, pairs of them and the catalog's bugs.
 add_subdirectory(corpus)
 
-# The conventions atlas (atlas/): adapters over other libraries, label atlas.
-# Off by default until CI installs their packages (ci/install-deps.sh).
-option(TRANSFORMS_ATLAS "build the conventions atlas's adapters (atlas/)" OFF)
+# The conventions atlas (atlas/): adapters over sixteen other libraries, label
+# atlas (their packages are in ci/install-deps.sh; -DTRANSFORMS_ATLAS=OFF
+# builds without them).
+option(TRANSFORMS_ATLAS "build the conventions atlas's adapters (atlas/)" ON)
 if(TRANSFORMS_ATLAS)
   add_subdirectory(atlas)
 endif()
@@ -241,6 +254,10 @@ install(TARGETS transforms_check transforms_check_runner EXPORT transformsCheckT
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT transformsCheckTargets NAMESPACE transforms:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/transforms)
 install(FILES include/transforms_check/abi.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/transforms_check)
+# The atlas's adapters, as starting points for a user's own glue
+# (atlas/README.md, "checking code built on X"; ci/consumer/ builds one).
+install(DIRECTORY atlas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/transforms/check/atlas
+  FILES_MATCHING PATTERN "adapter.*" PATTERN "library.json" PATTERN "README.md")
 install(FILES ${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json shim/toolkit_shim.cc PROTOCOL.md
   python/transforms_check_adapter.py python/chapter_transforms.py
   DESTINATION ${CMAKE_INSTALL_DATADIR}/transforms/check)

@@ -48,6 +48,15 @@ void Implementation::start() {
   provided_ = std::set<std::string>(names->begin(), names->end());
 }
 
+CallResult Implementation::call_outside_contract(const FunctionSpec& f,
+                                                 const std::vector<double>& inputs, int count) {
+  InputObserver observer = std::move(observe_inputs_);
+  observe_inputs_ = nullptr;
+  CallResult result = call(f, inputs, count);
+  observe_inputs_ = std::move(observer);
+  return result;
+}
+
 CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>& inputs,
                                 int count) {
   CallResult result;
@@ -61,6 +70,18 @@ CallResult Implementation::call(const FunctionSpec& f, const std::vector<double>
   const std::string previous = last_function_;
   const bool answered_before = child_ && answered_ > 0;
   result = attempt(f, inputs, count);
+  // A child that ended cleanly (exit status 0) after answering, before or
+  // as this call was sent, ended unasked: a failure of the function answered
+  // last, as check_in_step says when it sees the end first (a race on a
+  // loaded machine). Asked again of a fresh child; a crash again is this one's.
+  if (result.kind == CallResult::Kind::kCrashed && answered_before &&
+      result.message.find(": exit status 0") != std::string::npos) {
+    CallResult again = attempt(f, inputs, count);
+    if (again.kind == CallResult::Kind::kCrashed) return result;
+    faults_.push_back({previous, "ended after its answer without being asked to (" +
+                                     result.message + ")"});
+    return again;
+  }
   if (!result.misread || !answered_before) return result;
   // Output the child wrote late, after its previous answer, reads as a
   // malformed answer to this call. Asked again of a fresh child: a good

@@ -49,6 +49,11 @@ class Implementation {
   const std::set<std::string>& provided() const { return provided_; }
   /// `count` samples of `f`: inputs holds count * f.input_size() numbers.
   CallResult call(const FunctionSpec& f, const std::vector<double>& inputs, int count);
+  /// The same for inputs outside abi.h's preconditions, on purpose (an
+  /// informational probe: does it normalise a non-unit quaternion?): not
+  /// shown to the input observer.
+  CallResult call_outside_contract(const FunctionSpec& f, const std::vector<double>& inputs,
+                                   int count);
   /// The protocol calls made so far, and how many samples they carried.
   int calls() const { return calls_; }
   long samples() const { return samples_; }

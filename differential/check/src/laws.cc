@@ -610,7 +610,18 @@ const Law log_same_for_antipodes = derived(
     [](const LawSample& s, const double* got, Numbers& e, double& scale) {
       if (s.x[0] == 0.0) return std::numeric_limits<double>::quiet_NaN();
       scale = std::numbers::pi;
-      return expect_equal(Shape::kVec3, got, got + 3, e);
+      const double same = expect_equal(Shape::kVec3, got, got + 3, e);
+      // Within the run's half-turn slack of pi (a float library's w there is
+      // noise), log(-q) may be the other branch: r - 2 pi r / |r|.
+      const double n = std::hypot(got[0], got[1], got[2]);
+      if (n > 0.0 && std::numbers::pi - n <= s.o.half_turn_slack) {
+        const double step = 2.0 * std::numbers::pi / n;
+        double other = 0.0;
+        for (int k = 0; k < 3; ++k)
+          other = std::max(other, std::fabs(got[3 + k] - (got[k] - step * got[k])));
+        return std::min(same, other);
+      }
+      return same;
     },
     1.0);
 

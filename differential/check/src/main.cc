@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
                                   ? transforms::check::kSingleAgreement
                                   : transforms::check::kFits;
       again.only.clear();
-      for (const char* f : {"quat_log", "quat_to_vel", "sub_quat"})
+      for (const char* f : {"quat_log", "quat_to_vel", "sub_quat"})  // with their laws
         if (selected(f)) again.only.emplace_back(f);
       if (!again.only.empty()) {
         for (transforms::check::CheckResult& redone : transforms::check::run_checks(impl, again)) {

@@ -681,6 +681,46 @@ void probe_euler(Implementation& impl, const RunOptions& options, const Hypothes
   c.euler_checks.push_back(judge.take());
 }
 
+// Informational, outside the contract on purpose: rotate_vector fed 2 q
+// (abi.h promises unit quaternions). An answer R(q) v normalises its input;
+// |q|^2 R(q) v is the sandwich taken as it is. Asked only of a rotate_vector
+// the probes fitted.
+void probe_normalization(Implementation& impl, const RunOptions& options, const Hypothesis& global,
+                         Conventions& c) {
+  const FunctionSpec* f = find_function("rotate_vector");
+  if (!impl.provides(f->name) || !c.fitted.contains("rotate_vector")) return;
+  constexpr int kSamples = 8;
+  constexpr double kScale = 2.0;
+  Numbers in, unit_in;
+  for (int i = 0; i < kSamples; ++i) {
+    diff::Sampler s(options.seed, diff::stream_id("check/conventions/normalization"),
+                    static_cast<std::uint64_t>(i));
+    const Quaternion q = s.uniform_rotation();
+    const Vec3 v = s.unit_vector();
+    put(unit_in, q);
+    put(unit_in, v);
+    put(in, ref::scaled(q, kScale));
+    put(in, v);
+  }
+  const CallResult call = impl.call_outside_contract(*f, in, kSamples);
+  if (call.kind != CallResult::Kind::kOk) return;
+  double as_unit = 0.0, as_given = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    double want[3];
+    evaluate(*f, global, unit_in.data() + 7 * i, want);
+    const double* got = call.values.data() + 3 * i;
+    for (int k = 0; k < 3; ++k) {
+      as_unit = std::max(as_unit, std::fabs(got[k] - want[k]));
+      as_given = std::max(as_given, std::fabs(got[k] - kScale * kScale * want[k]));
+    }
+  }
+  const std::string value = as_unit <= kFits ? "yes" : as_given <= kFits ? "no" : "other";
+  const std::string text = value == "yes"   ? "normalises a non-unit quaternion argument"
+                           : value == "no" ? "takes a non-unit quaternion as it is (|q|^2 R v)"
+                                           : "answers neither R v nor |q|^2 R v for a non-unit q";
+  c.findings.push_back({"input_normalization", value, {"rotate_vector"}, text, true});
+}
+
 }  // namespace
 
 std::vector<std::string> Conventions::tokens() const {
@@ -866,6 +906,8 @@ Conventions probe_conventions(Implementation& impl, const RunOptions& options,
   };
   global.in = order_of(in);
   global.out = order_of(out);
+  global.passive = chosen["rotation"] == "passive";
+  probe_normalization(impl, options, global, c);
   probe_euler(impl, options, global, c);
   return c;
 }
