@@ -17,7 +17,9 @@ reports written by run_mistakes.py).
 
 The same reports give byte-identical files: no timings, no paths of this
 machine, everything sorted. --out writes atlas.md and atlas.json there;
---check compares them with the committed copies and exits 1 showing a diff;
+--check compares them with the committed copies and exits 1 showing a diff,
+or naming every failing check that no weakness_test confirms and that is not
+single-precision rounding alone (the table lists them, "unconfirmed");
 --results-file rewrites the committed copies. Exit 2 on bad invocation.
 
 What a documentation entry can add (library.json "docs": {axis: {...}}):
@@ -233,14 +235,18 @@ def weaknesses(report, library, library_dir):
                     tests.append({"test": w["test"],
                                   "found": test_found(library_dir, w["test"])})
         witness = check.get("first_failure") or {}
+        rounding_alone = (function in imprecise and conventions.get("precision") != "double"
+                          and within_rounding(check))
         failing.append({
             "check": check.get("name"), "function": function, "outcome": check.get("outcome"),
             "failures": check.get("failures"), "samples": check.get("samples"),
             "worst_error": check.get("worst_error"), "worst_allowed": check.get("worst_allowed"),
             "worst_ratio": check.get("worst_ratio"),
             "message": check.get("message") or "",
-            "rounding_alone": (function in imprecise and conventions.get("precision") != "double"
-                               and within_rounding(check)),
+            "rounding_alone": rounding_alone,
+            # The project's rule: a failing check is the library's, shown by a
+            # test on the library alone, or single-precision rounding alone.
+            "confirmed": rounding_alone or any(t["found"] for t in tests),
             "witness": {k: witness.get(k) for k in ("sample", "family", "inputs", "got",
                                                     "expected", "error", "allowed", "note")
                         if k in witness},
@@ -348,6 +354,7 @@ def library_entry(name, library, report, mistake_reports, version):
                          "short": short_verdict(diagnosis.get("line", "")),
                          "named": list(diagnosis.get("named") or [])},
                 weaknesses=failing, stated_not_failing=not_failing,
+                unconfirmed=[w["check"] for w in failing if not w["confirmed"]],
                 explained_by_conventions=by_convention,
                 disagreements=disagreements(name, library, columns))
 
@@ -397,6 +404,15 @@ def markdown(atlas):
         out.append(f"| {link} | {cell(e['version'])} | {e['build']} | {len(e['provided'])} | "
                    + " | ".join(cells) + f" | {cell(e['verdict']['short'])} | "
                    f"{weakness_count(e)} |")
+    out += ["", "## Failing checks without a confirming test", "",
+            "A failing check of a correct glue is a weakness of the library, stated in "
+            "library.json and shown by a test on the library alone (weakness_test), or "
+            "single-precision rounding alone; one that is neither is listed here "
+            "(and marked unconfirmed in its library's section).", ""]
+    if atlas["unconfirmed"]:
+        out += [f"- **{u['library']}**: `{u['check']}`" for u in atlas["unconfirmed"]]
+    else:
+        out.append("None.")
     out += ["", "## Documentation against the probes", "",
             "An axis whose documentation, read through the glue, predicts another value than "
             "the probes found (the prediction is the ABI's value where the glue crosses the "
@@ -469,6 +485,8 @@ def library_markdown(e):
             wit = w["witness"]
             tests = ", ".join(f"`{t['test']}`" + ("" if t["found"] else " (not in weakness_test)")
                               for t in w["tests"]) or "not in library.json"
+            if not w["confirmed"]:
+                tests = "**unconfirmed**: " + tests
             outcome = "" if w["outcome"] == "fail" else f"{w['outcome']}: "
             first = (f"{number(wit['error'])} ({number(wit.get('allowed'))})" if "error" in wit
                      else NONE)
@@ -500,7 +518,9 @@ def build_atlas(reports, mistake_reports):
         version = package_version(library.get("package", "")) if library.get("package") else ""
         entries.append(library_entry(name, library, report, mistake_reports, version))
     return {"schema": SCHEMA, "libraries": entries,
-            "disagreements": [d for e in entries for d in e.get("disagreements", [])]}
+            "disagreements": [d for e in entries for d in e.get("disagreements", [])],
+            "unconfirmed": [{"library": e["name"], "check": c}
+                            for e in entries for c in e.get("unconfirmed", [])]}
 
 
 def main():
@@ -542,6 +562,11 @@ def main():
         print("make_atlas.py: " + ("the committed atlas is up to date" if status == 0 else
                                    "the committed atlas differs from the reports: regenerate it "
                                    "with --results-file"))
+        if atlas["unconfirmed"]:
+            status = 1
+            print("make_atlas.py: failing checks no test confirms (state the weakness in "
+                  "library.json and show it in weakness_test, or fix what fails): "
+                  + ", ".join(f"{u['library']} {u['check']}" for u in atlas["unconfirmed"]))
     return status
 
 

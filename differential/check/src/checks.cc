@@ -334,11 +334,12 @@ bool up_to_sign(const FunctionSpec& f) {
 }
 
 // Whether the answer q has the other sign than the expected e: told by w
-// where w is clearly nonzero (so that a wrong answer with the right w, say
-// the product taken the other way, keeps its w part right), else by q . e.
+// where both w are clearly nonzero (so that a wrong answer with the right w,
+// say the product taken the other way, keeps its w part right), else by q . e.
 constexpr double kClearlyNonzero = 1e-6;
 bool opposite_sign(const double* q, const double* e) {
-  if (std::fabs(e[0]) > kClearlyNonzero) return (q[0] < 0.0) != (e[0] < 0.0);
+  if (std::fabs(e[0]) > kClearlyNonzero && std::fabs(q[0]) > kClearlyNonzero)
+    return (q[0] < 0.0) != (e[0] < 0.0);
   return q[0] * e[0] + q[1] * e[1] + q[2] * e[2] + q[3] * e[3] < 0.0;
 }
 

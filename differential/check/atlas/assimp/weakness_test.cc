@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -60,6 +61,58 @@ TEST(AssimpFromToMatrix, DoubleTemplateRoundsToFloat) {
   EXPECT_NEAR(turned.x, 0.60000002384185791, kRecordTolerance);  // assimp's answer
   EXPECT_NEAR(turned.y, 0.80000001192092896, kRecordTolerance);
   EXPECT_GT((turned - to).Length(), kCheckerTolerance);  // the true answer turns +z onto `to`
+}
+
+namespace {
+
+// The shortest arc taking +z onto the unit vector `to`: the turn by the angle
+// between them about z x to (the ABI's quat_z_to_vec, mju_quatZ2Vec).
+Quat shortest_arc_from_z(const Vec& to) {
+  Vec axis(-to.y, to.x, 0.0);  // z x to
+  const double angle = std::atan2(axis.Length(), to.z);
+  axis.Normalize();
+  return Quat(axis, angle);
+}
+
+// The largest component difference of two rotations, up to the sign.
+double quaternion_difference(const Quat& a, const Quat& b) {
+  const double same = std::max({std::fabs(a.w - b.w), std::fabs(a.x - b.x), std::fabs(a.y - b.y), std::fabs(a.z - b.z)});
+  const double opposite = std::max({std::fabs(a.w + b.w), std::fabs(a.x + b.x), std::fabs(a.y + b.y), std::fabs(a.z + b.z)});
+  return std::min(same, opposite);
+}
+
+}  // namespace
+
+// Within |from . to| > 1 - 1e-5 of parallel or antiparallel (about 4.5e-3
+// rad) FromToMatrix builds its matrix from two reflections (Moeller and
+// Hughes's "almost parallel" case): it turns +z onto `to`, but it is not
+// the shortest arc. For `to` 6.5e-6 rad from -z (the checker's sample 1065)
+// it answers a half turn about x, [0, 1, 3.2e-6, 3.2e-6], where the
+// shortest arc is (nearly) a half turn about y: the two differ by a half
+// turn about z.
+TEST(AssimpFromToMatrix, NearAntiparallelIsNotTheShortestArc) {
+  Vec to(2507719.405334518, 1.3592326350659578, -388178036150.4531);
+  to.Normalize();
+  Mat3 m;
+  Mat3::FromToMatrix(Vec(0, 0, 1), to, m);
+  const Quat q(m);
+  EXPECT_NEAR(q.x, 0.99999999999478317, kRecordTolerance);  // assimp's answer
+  EXPECT_NEAR(q.y, 3.2301149986037924e-06, kRecordTolerance);
+  EXPECT_LT((m * Vec(0, 0, 1) - to).Length(), 1e-6);  // it does turn +z onto `to` (to float rounding)
+  EXPECT_GT(quaternion_difference(q, shortest_arc_from_z(to)), 0.99);
+}
+
+// Near parallel the same branch adds a twist about `to` of about the angle
+// itself: for `to` 1e-3 rad from +z (about y) assimp answers z = 5e-4,
+// where the shortest arc has none.
+TEST(AssimpFromToMatrix, NearParallelAddsATwist) {
+  const double off = 1e-3;
+  const Vec to(std::sin(off), 0.0, std::cos(off));
+  Mat3 m;
+  Mat3::FromToMatrix(Vec(0, 0, 1), to, m);
+  const Quat q(m);
+  EXPECT_NEAR(q.z, 4.9999991e-4, 1e-6);  // assimp's answer (float temporaries)
+  EXPECT_GT(quaternion_difference(q, shortest_arc_from_z(to)), 1e-4);
 }
 
 // Decompose(scaling, axis, angle, position) divides the vector part by

@@ -7,4 +7,9 @@ transforms_atlas_adapter(bullet_float SOURCES adapter.cc LIBRARIES PkgConfig::BU
   MISTAKES rows_of_4 quat_times_vector)
 
 # The weaknesses are in the code both builds share; ../bullet_double/ tests
-# them in double precision, where they are not rounding.
+# them in double precision, where they are not rounding. This test shows the
+# ones that float makes far larger than its rounding.
+add_executable(transforms_atlas_bullet_float_weakness_test weakness_test.cc)
+target_link_libraries(transforms_atlas_bullet_float_weakness_test PRIVATE PkgConfig::BULLET_FLOAT GTest::gtest_main)
+add_test(NAME atlas_bullet_float_weaknesses COMMAND transforms_atlas_bullet_float_weakness_test)
+set_tests_properties(atlas_bullet_float_weaknesses PROPERTIES LABELS atlas)

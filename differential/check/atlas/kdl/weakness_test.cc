@@ -1,11 +1,13 @@
 // Orocos KDL 1.5's weaknesses that transforms_check found through the atlas
 // adapter, confirmed here by calling KDL directly: each test states the
 // input, KDL's answer (measured on Debian 12, amd64) and the true one, and
-// passes while KDL still answers so. One test per weakness.
+// passes while KDL still answers so. One test per weakness (and a twin
+// where it shows that double can do better).
 #include <kdl/frames.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -87,4 +89,57 @@ TEST(KdlNormalize, RefusesShortVectors) {
   EXPECT_EQ(v, KDL::Vector(1.0, 0.0, 0.0));  // KDL's answer
   const KDL::Vector true_direction(0.0, 1.0, 0.0);
   EXPECT_GT(length(v - true_direction), kCheckerTolerance);
+}
+
+namespace {
+
+// The largest component difference of two rotations, up to the sign.
+double quaternion_difference(const KDL::Rotation& a, const double q_wxyz[4]) {
+  double x, y, z, w;
+  a.GetQuaternion(x, y, z, w);
+  const double got[4] = {w, x, y, z};
+  double same = 0, opposite = 0;
+  for (int i = 0; i < 4; ++i) {
+    same = std::max(same, std::fabs(got[i] - q_wxyz[i]));
+    opposite = std::max(opposite, std::fabs(got[i] + q_wxyz[i]));
+  }
+  return std::min(same, opposite);
+}
+
+// transforms_check's bound on an Euler rebuild in double (kEulerRebuildDouble
+// in src/probes.cc): asin keeps half the digits near gimbal lock, sqrt(eps)
+// = 1.5e-8, with room for the extraction's conditioning.
+constexpr double kEulerRebuildTolerance = 1e-6;
+
+}  // namespace
+
+// GetRPY takes its gimbal-lock branch only within 1e-12 of pitch +-pi/2;
+// just outside it, roll = atan2(r21, r22) and yaw = atan2(r10, r00) are
+// ratios of elements of size cos(pitch) ~ 1e-12 that carry 1e-16 of
+// rounding each, so the angles are good to about 1e-4 and rebuild the
+// rotation only to 1.9e-5 (the checker's gimbal-lock sample 2170, pitch
+// 1.1e-12 short of pi/2). A cut at sqrt(eps) ~ 1e-8 would cost at most that
+// much: the twin below is KDL's own lock branch on the same matrix.
+TEST(KdlGetRPY, JustOutsideTheGimbalLockCutLosesDigits) {
+  const double q[4] = {0.3716517254069768, -0.601560466621198, 0.3716517254076219, 0.6015604666216368};
+  const KDL::Rotation r = from_wxyz(q[0], q[1], q[2], q[3]);
+  double roll, pitch, yaw;
+  r.GetRPY(roll, pitch, yaw);
+  EXPECT_NEAR(M_PI / 2 - pitch, 1.1e-12, 1e-13);  // outside the 1e-12 cut
+  EXPECT_NEAR(roll, 1.5270110643857271, kRecordTolerance);  // KDL's answer
+  EXPECT_NEAR(yaw, -2.7214731485108321, kRecordTolerance);
+  constexpr double kKdlRebuildError = 1.8965e-05;
+  EXPECT_NEAR(quaternion_difference(KDL::Rotation::RPY(roll, pitch, yaw), q), kKdlRebuildError, 1e-8);
+  EXPECT_GT(quaternion_difference(KDL::Rotation::RPY(roll, pitch, yaw), q), kEulerRebuildTolerance);
+}
+
+// Its twin: KDL's lock branch (roll 0, yaw = atan2(-r01, r11)) on the same
+// matrix rebuilds it to 5e-13, so double can do it here.
+TEST(KdlGetRPY, TheLockBranchWouldRebuildIt) {
+  const double q[4] = {0.3716517254069768, -0.601560466621198, 0.3716517254076219, 0.6015604666216368};
+  const KDL::Rotation r = from_wxyz(q[0], q[1], q[2], q[3]);
+  double roll, pitch, yaw;
+  r.GetRPY(roll, pitch, yaw);
+  const double lock_yaw = std::atan2(-r.data[1], r.data[4]);
+  EXPECT_LT(quaternion_difference(KDL::Rotation::RPY(0.0, pitch, lock_yaw), q), 1e-11);
 }

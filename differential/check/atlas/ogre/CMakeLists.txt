@@ -3,5 +3,7 @@
 find_package(OGRE 1.12 CONFIG REQUIRED)
 transforms_atlas_adapter(ogre SOURCES adapter.cc LIBRARIES OgreMain MISTAKES rotation_to_reversed degree_angle)
 
-# No weakness test: the float build hides everything below single rounding,
-# and the checker found nothing beyond it.
+add_executable(transforms_atlas_ogre_weakness_test weakness_test.cc)
+target_link_libraries(transforms_atlas_ogre_weakness_test PRIVATE OgreMain GTest::gtest_main)
+add_test(NAME atlas_ogre_weaknesses COMMAND transforms_atlas_ogre_weakness_test)
+set_tests_properties(atlas_ogre_weaknesses PROPERTIES LABELS atlas)
