@@ -19,8 +19,9 @@
 // multiplies and 12 adds each), or build the matrix once (quat_to_matrix's
 // entries) and spend 9 multiplies and 6 adds per vector. BatchMethod::kAuto
 // takes the matrix from kMatrixCrossover vectors on, the sandwich below it.
+// [promise: batch.auto_crossover]
 // For pairs every rotation is used once and the sandwich is always cheaper,
-// so kAuto is the sandwich.
+// so kAuto is the sandwich. [promise: batch.pairs_auto_sandwich]
 //
 // ROUNDING. Both methods are exact rotations up to rounding (a few ulps of |v|)
 // and are not bit-identical to each other, so the result for a given vector may
@@ -28,9 +29,11 @@
 // the method. With a kernel without FMA (BatchKernel::kSse2 in a build without
 // FMA, such as the default one), kSandwich gives exactly rotate_vector_fast
 // (and so mju_rotVecQuat) and kMatrix exactly rotate_by_matrix(quat_to_matrix
-// (q), v). The kernels with FMA (kAvx2, kAvx512, or any under -march=native)
+// (q), v). [promise: batch.sse2_bits]
+// The kernels with FMA (kAvx2, kAvx512, or any under -march=native)
 // contract a * b + c and agree with them to rounding only: within 16 eps |v|
-// (lib/test/batch_test.cc, kAgreementTol). So results may differ in their last
+// (lib/test/batch_test.cc, kAgreementTol). [promise: batch.fma_agreement]
+// So results may differ in their last
 // bits between machines; force BatchKernel::kSse2 where bits must repeat.
 //
 // KERNELS. The loops are compiled for several instruction sets and the widest
@@ -38,9 +41,11 @@
 //
 // BAD INPUT. Arrays of unequal length, or an output that overlaps an input
 // other than exactly (in place), throw std::invalid_argument naming the
-// problem, before anything is written. A non-unit quaternion is a violated
-// precondition: checked (abort) in debug builds, in release builds the
-// result is not a rotation. NaN in, NaN out.
+// problem (the arrays by name, e.g. v_b.y, and both lengths), before anything
+// is written. [promise: batch.bad_input_nothing_written] A non-unit
+// quaternion is a violated precondition: checked (abort) in debug builds, in
+// release builds the
+// result is not a rotation. NaN in, NaN out. [promise: batch.nan]
 #pragma once
 
 #include <cstddef>
@@ -66,8 +71,9 @@ enum class BatchMethod {
 /// The instruction set of the loops behind rotate_vectors and rotate_pairs.
 /// The library carries one set of loops per kernel and picks at run time:
 /// the widest this CPU supports, unless the environment variable
-/// TRANSFORMS_BATCH_KERNEL (auto, sse2, avx2, avx512) or set_batch_kernel says
-/// otherwise. Every kernel computes the same formulas in the same order; those
+/// TRANSFORMS_BATCH_KERNEL (auto, sse2, avx2, avx512; empty is the same as
+/// unset) or set_batch_kernel says otherwise. [promise: batch.kernel_env]
+/// Every kernel computes the same formulas in the same order; those
 /// with FMA round differently (see ROUNDING above).
 enum class BatchKernel {
   kAuto,    ///< the default choice: TRANSFORMS_BATCH_KERNEL, else the widest supported
@@ -77,24 +83,26 @@ enum class BatchKernel {
 };
 
 /// "auto", "sse2", "avx2" or "avx512": also the values TRANSFORMS_BATCH_KERNEL
-/// takes. A value outside the enum (cast from an integer) is "?".
+/// takes. A value outside the enum (cast from an integer) is "?". [promise: batch.kernel_name]
 const char* batch_kernel_name(BatchKernel kernel);
 
 /// True if this CPU (and OS) can run the kernel; kAuto and kSse2 always.
 /// kAvx2 and kAvx512 exist on x86 only; a value outside the enum, never.
+/// [promise: batch.kernel_supported]
 bool batch_kernel_supported(BatchKernel kernel);
 
 /// The kernel the batch functions use now (never kAuto). The default choice is
 /// made at the first call: throws std::invalid_argument naming the variable and
 /// its value if TRANSFORMS_BATCH_KERNEL names no kernel, or one this CPU cannot
 /// run (as then does every batch function, until the choice is forced).
+/// [promise: batch.kernel_env_bad]
 BatchKernel batch_kernel();
 
 /// Forces `kernel` for every later batch call in the process, from any thread;
 /// kAuto goes back to the default choice. Throws std::invalid_argument, and
 /// changes nothing, if this CPU cannot run it (the message lists those it
 /// can) or it is no BatchKernel (a value cast from an integer outside the
-/// enum). For tests and measurement: the default choice is the fastest.
+/// enum). [promise: batch.set_kernel] For tests and measurement: the default choice is the fastest.
 void set_batch_kernel(BatchKernel kernel);
 
 /// From this many vectors on, kAuto builds the matrix for one rotation.
@@ -171,7 +179,7 @@ constexpr std::size_t staggered_stride(std::size_t n) {
 /// staggered_stride(n) for a buffer of `arrays` such arrays, checked before
 /// any arithmetic: std::length_error (naming `type` and n) if arrays * stride
 /// doubles could not be one object (PTRDIFF_MAX bytes). A size that passes
-/// may still be more than the machine has: the allocation then throws
+/// may still be more than the machine has: the allocation then throws [promise: batch.too_many]
 /// std::bad_alloc.
 [[noreturn, gnu::cold]] void throw_too_many(const char* type, std::size_t n, std::size_t max_n);
 
@@ -187,7 +195,7 @@ inline std::size_t checked_staggered_stride(std::size_t n, std::size_t arrays, c
 
 /// n 3-vectors stored as three arrays (struct of arrays), owning. The three
 /// arrays share one allocation, each starts on a cache line, and they never
-/// start a multiple of 4 KiB apart (see detail::staggered_stride).
+/// start a multiple of 4 KiB apart (see detail::staggered_stride). [promise: batch.arrays_layout]
 class Vec3Arrays {
  public:
   Vec3Arrays() = default;
@@ -233,7 +241,8 @@ class Vec3Arrays {
 class QuaternionArrays {
  public:
   QuaternionArrays() = default;
-  /// n identity quaternions. Throws std::length_error if n quaternions cannot
+  /// n identity quaternions. [promise: batch.quaternion_arrays_identity]
+  /// Throws std::length_error if n quaternions cannot
   /// be one buffer, std::bad_alloc if there is not the memory.
   explicit QuaternionArrays(std::size_t n)
       : n_(n),
@@ -275,25 +284,28 @@ class QuaternionArrays {
 /// length, or if an output array overlaps an input array other than exactly
 /// (out.x == in.x etc. for all three, in place, is allowed), or if
 /// TRANSFORMS_BATCH_KERNEL is bad (see batch_kernel); nothing is written
-/// then. `method` as BatchMethod.
+/// then. `method` as BatchMethod. [promise: batch.rotate_vectors_checks]
 void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView v_a,
                     BatchMethod method = BatchMethod::kAuto);
 
 /// As above for arrays of Vec3 (slower layout). In place (same data) allowed;
 /// any other overlap, or unequal lengths, throw std::invalid_argument.
+/// [promise: batch.rotate_vectors_aos_checks]
 void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Vec3> v_a,
                     BatchMethod method = BatchMethod::kAuto);
 
 /// out[i] = q[i] v[i] for every i: n rotations, each applied to its own vector
 /// (struct of arrays; the fast layout). Precondition: every q[i] is unit
 /// (checked in debug builds). Throws std::invalid_argument for unequal lengths
+/// [promise: batch.debug_checks]
 /// or an output overlapping an input other than exactly (in place, out == v).
+/// [promise: batch.rotate_pairs_checks]
 /// kAuto is kSandwich here: a matrix would be built to be used once.
 void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3ArraysView out,
                   BatchMethod method = BatchMethod::kAuto);
 
 /// As above for arrays of Quaternion and Vec3 (slower layout). In place
-/// (out and v the same data) allowed.
+/// (out and v the same data) allowed. [promise: batch.rotate_pairs_aos_checks]
 void rotate_pairs(std::span<const Quaternion> q, std::span<const Vec3> v, std::span<Vec3> out,
                   BatchMethod method = BatchMethod::kAuto);
 

@@ -4,22 +4,23 @@
 //
 //   intrinsic, UPPERCASE ("ZYX"): turn about the body's own axes, which move
 //     with it: first about Z, then about the new Y, then about the newest X.
-//     q = e_Z(a0) * e_Y(a1) * e_X(a2).
+//     q = e_Z(a0) * e_Y(a1) * e_X(a2). [promise: euler.intrinsic]
 //   extrinsic, lowercase ("xyz"): turn about the fixed axes of the outer
 //     frame: first about x, then about (fixed) y, then about (fixed) z.
-//     q = e_z(a2) * e_y(a1) * e_x(a0).
+//     q = e_z(a2) * e_y(a1) * e_x(a0). [promise: euler.extrinsic]
 //
-// So "xyz" with (a, b, c) and "ZYX" with (c, b, a) are the same rotation.
+// So "xyz" with (a, b, c) and "ZYX" with (c, b, a) are the same rotation. [promise: euler.reversal]
 // The quaternion is a_from_b for a rotated body b in the reference frame a
 // (rotate_vector(q, v_b) = v_a), as everywhere in the toolkit.
 //
 // Angles are radians. quat_to_euler returns the first and third angle in
 // [-pi, pi], the middle one in [0, pi] (proper) or [-pi/2, pi/2] (Tait-Bryan).
+// [promise: euler.ranges]
 // GIMBAL LOCK: when the middle angle is within kGimbalLockAngle of 0 or pi
 // (proper) or of +-pi/2 (Tait-Bryan), only the sum or the difference of the
 // outer angles is determined. Then, as scipy 1.10 does, the THIRD angle as
-// written is set to 0 and the first carries the sum/difference, and the
-// result says gimbal_lock = true.
+// written is set to 0 (+0.0, never -0.0) and the first carries the
+// sum/difference, and the result says gimbal_lock = true. [promise: euler.gimbal_lock]
 #pragma once
 
 #include <array>
@@ -41,14 +42,15 @@ class EulerSequence {
  public:
   /// A sequence from a string literal, checked at compile time:
   /// EulerSequence("ZYX") compiles, EulerSequence("ZZX") does not.
+  /// [promise: euler.literal_compile_time]
   consteval EulerSequence(const char (&name)[4])  // NOLINT: implicit, reads like scipy
       : EulerSequence(from_valid(checked_literal(name))) {}
 
   /// A sequence from a string known only at run time; an Error
-  /// (kBadSequence) naming it if it is not one of the 24.
+  /// (kBadSequence) naming it if it is not one of the 24. [promise: euler.parse]
   static Result<EulerSequence> parse(std::string_view name);
 
-  /// True if `name` spells one of the 24 conventions.
+  /// True if `name` spells one of the 24 conventions. [promise: euler.is_valid_name]
   static constexpr bool is_valid_name(std::string_view name) {
     if (name.size() != 3) return false;
     const bool upper = name[0] >= 'X' && name[0] <= 'Z';
@@ -64,7 +66,7 @@ class EulerSequence {
   constexpr bool intrinsic() const { return intrinsic_; }
   /// True for the proper Euler sequences (first axis == third axis).
   constexpr bool proper() const { return axes_[0] == axes_[2]; }
-  /// scipy's spelling, e.g. "ZYX" or "xyz".
+  /// scipy's spelling, e.g. "ZYX" or "xyz". [promise: euler.sequence_accessors]
   constexpr std::string_view name() const { return std::string_view(name_.data(), 3); }
 
   friend constexpr bool operator==(const EulerSequence& a, const EulerSequence& b) {
@@ -95,7 +97,7 @@ class EulerSequence {
   bool intrinsic_ = true;
 };
 
-/// The 24 conventions: the 12 intrinsic ones, then the 12 extrinsic.
+/// The 24 conventions: the 12 intrinsic ones, then the 12 extrinsic. [promise: euler.all_sequences]
 std::array<EulerSequence, 24> all_euler_sequences();
 
 /// Three angles in radians, about the sequence's axes in the order written.
@@ -115,27 +117,30 @@ struct EulerDecomposition {
 
 /// The unit quaternion of three Euler angles in `sequence` (see the top of
 /// this file for intrinsic against extrinsic): two Hamilton products of
-/// single-axis turns. Any finite angles; non-finite ones give NaN (use
+/// single-axis turns. Any finite angles; non-finite ones give NaN [promise: euler.to_quat_nan] (use
 /// euler_to_quat_checked where that may happen). The sign of the result is
 /// whatever the products give (not canonical).
 Quaternion euler_to_quat(EulerSequence sequence, const EulerAngles& angles);
 
-/// euler_to_quat, or an Error (kNonFinite) naming the angles.
+/// euler_to_quat, or an Error (kNonFinite) naming the angles. [promise: euler.to_quat_checked]
 Result<Quaternion> euler_to_quat_checked(EulerSequence sequence, const EulerAngles& angles);
 
 /// The Euler angles of a unit quaternion in `sequence`, in the ranges above;
 /// q and -q give the same angles, bit for bit (q's sign is fixed first, so
-/// a half turn gets one of +pi and -pi, not both). Computed from q directly (no matrix, no
-/// acos: every angle is an atan2 of two quaternion-derived lengths, so the
-/// middle angle is accurate to ~1 ulp even next to gimbal lock, where an acos
-/// would lose half its digits). At gimbal lock see the top of this file; just
+/// a half turn gets one of +pi and -pi, not both, and always the same one).
+/// [promise: euler.sign_insensitive]
+/// Computed from q directly (no matrix, no acos: every angle is an atan2 of
+/// two quaternion-derived lengths, so the middle angle is accurate to ~1 ulp
+/// even next to gimbal lock, where an acos would lose half its digits).
+/// [promise: euler.middle_accurate] At gimbal lock see the top of this file; just
 /// outside it the outer angles are accurate only to ~eps / (distance to the
 /// singularity), as for any method. Precondition: q unit (checked in debug
+/// [promise: euler.debug_checks]
 /// builds); use quat_to_euler_checked for input that may be bad.
 EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence);
 
 /// quat_to_euler, or an Error: kNonFinite, or kNotUnit if | |q| - 1 | >
-/// kUnitNormTolerance.
+/// kUnitNormTolerance. [promise: euler.checked_errors]
 Result<EulerDecomposition> quat_to_euler_checked(const Quaternion& q, EulerSequence sequence);
 
 /// Roll, pitch, yaw as Drake's RollPitchYaw defines them: R = Rz(yaw) Ry(pitch)
@@ -148,12 +153,15 @@ struct RollPitchYaw {
 };
 
 /// The unit quaternion world_from_body of roll, pitch, yaw (see RollPitchYaw).
+/// [promise: rpy.to_quat]
 Quaternion rpy_to_quat(const RollPitchYaw& rpy);
 
 /// Roll, pitch, yaw of a unit quaternion: roll and yaw in [-pi, pi], pitch in
-/// [-pi/2, pi/2]. At gimbal lock (pitch within kGimbalLockAngle of +-pi/2)
-/// yaw is set to 0 and roll carries the rest; *gimbal_lock (if given) says
-/// whether that happened; q and -q give the same angles. Precondition: q unit
+/// [-pi/2, pi/2]. [promise: rpy.ranges] At gimbal lock (pitch within kGimbalLockAngle of +-pi/2)
+/// yaw is set to 0 (+0.0) and roll carries the rest; [promise: rpy.gimbal_lock]
+/// *gimbal_lock (if given) says
+/// whether that happened; q and -q give the same angles. [promise: rpy.sign_insensitive]
+/// Precondition: q unit
 /// (checked in debug builds, naming quat_to_rpy).
 RollPitchYaw quat_to_rpy(const Quaternion& q, bool* gimbal_lock = nullptr);
 

@@ -24,11 +24,13 @@ struct FrameAccess;  // the library's own unchecked construction (src/frame_inte
 
 /// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in
 /// debug builds when a Frame is constructed, and by each method below on its
-/// own frames, naming the method). compose() does not renormalize and does not
+/// own frames, naming the method). [promise: frame.debug_checks]
+/// compose() does not renormalize and does not
 /// check its result: a long chain drifts by ~1 ulp per step, and composing
 /// frames that are each just within kUnitNormTolerance may give one just
 /// beyond it, which the next method that uses it rejects in Debug; call
-/// normalized() where that matters. The one exception to the invariant is
+/// normalized() where that matters. [promise: frame.compose_no_renormalize]
+/// The one exception to the invariant is
 /// documented NaN: frame_exp and interpolate return a Frame holding NaN for
 /// non-finite input (se3.h), without a Debug abort.
 class Frame {
@@ -38,7 +40,7 @@ class Frame {
 
   /// a_from_b with rotation a_from_b (unit) and translation = b's origin in a.
   /// Precondition: rotation is unit (checked in debug builds only); use
-  /// make_checked for input that may be bad.
+  /// make_checked for input that may be bad. [promise: frame.construct]
   Frame(const Quaternion& rotation, const Vec3& translation);
 
   /// The identity transform.
@@ -46,44 +48,47 @@ class Frame {
 
   /// A Frame from possibly bad input: an Error if any component is non-finite
   /// (kNonFinite) or the rotation is too small to normalize (kZeroNorm);
-  /// otherwise the rotation is normalized.
+  /// otherwise the rotation is normalized. [promise: frame.make_checked]
   static Result<Frame> make_checked(const Quaternion& rotation, const Vec3& translation);
 
   const Quaternion& rotation() const { return rotation_; }
   const Vec3& translation() const { return translation_; }
 
-  /// The rotation as a row-major matrix.
+  /// The rotation as a row-major matrix. [promise: frame.rotation_matrix]
   Mat3 rotation_matrix() const;
 
   /// p_a = R p_b + t: a point in b's coordinates, returned in a's.
   /// Rotates first, then translates (translating first would rotate the offset).
+  /// [promise: frame.transform_point]
   Vec3 transform_point(const Vec3& p_b) const;
 
   /// v_a = R v_b: a direction (free vector) in b's coordinates, returned in
-  /// a's. Directions do not translate.
+  /// a's. Directions do not translate. [promise: frame.transform_vector]
   Vec3 transform_vector(const Vec3& v_b) const;
 
   /// p_b = R^T (p_a - t): a point in a's coordinates expressed in b's. The same
   /// as inverse().transform_point(p_a), without building the inverse.
+  /// [promise: frame.inverse_transform_point]
   Vec3 inverse_transform_point(const Vec3& p_a) const;
 
   /// this = a_from_b, b_from_c -> a_from_c. Rotations multiply (this first in
   /// the product, so b_from_c acts first on a point); c's origin rides through
-  /// this transform.
+  /// this transform. [promise: frame.compose]
   Frame compose(const Frame& b_from_c) const;
 
   /// this = a_from_b -> b_from_a: rotation conjugated, translation -R^T t
-  /// (rotated into b, not merely negated).
+  /// (rotated into b, not merely negated). [promise: frame.inverse]
   Frame inverse() const;
 
   /// this = world_from_a, other = world_from_b -> a_from_b = this^-1 * other:
   /// the relative transform, b seen from a (Sophus' and GTSAM's between). The
   /// outer names must match (both world_from_...); the result cancels them.
   /// Computed directly (rotation a* b, translation R_a^T (t_b - t_a)), not as
-  /// inverse().compose(other), saving one rotation's rounding.
+  /// inverse().compose(other), saving one rotation's rounding. [promise: frame.between]
   Frame between(const Frame& other) const;
 
   /// The same transform with its rotation renormalized (normalize's rules).
+  /// [promise: frame.normalized]
   Frame normalized() const;
 
   friend bool operator==(const Frame&, const Frame&) = default;

@@ -13,7 +13,7 @@
 
 namespace transforms {
 
-/// A row-major 3x3 matrix; element (r, c) is m[3 * r + c].
+/// A row-major 3x3 matrix; element (r, c) is m[3 * r + c]. [promise: mat3.row_major]
 struct Mat3 {
   std::array<double, 9> m{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
 
@@ -36,6 +36,7 @@ struct Mat3 {
   }
 
   /// Column c as a vector: for a rotation a_from_b, the image of b's axis c in a.
+  /// [promise: mat3.column_row]
   constexpr Vec3 column(int c) const { return {(*this)(0, c), (*this)(1, c), (*this)(2, c)}; }
   /// Row r as a vector.
   constexpr Vec3 row(int r) const { return {(*this)(r, 0), (*this)(r, 1), (*this)(r, 2)}; }
@@ -43,13 +44,13 @@ struct Mat3 {
   friend constexpr bool operator==(const Mat3&, const Mat3&) = default;
 };
 
-/// Matrix product a * b.
+/// Matrix product a * b. [promise: mat3.product]
 Mat3 operator*(const Mat3& a, const Mat3& b);
 
-/// Transpose; for a rotation matrix this is its inverse.
+/// Transpose; for a rotation matrix this is its inverse. [promise: mat3.transpose]
 Mat3 transpose(const Mat3& a);
 
-/// Determinant.
+/// Determinant. [promise: mat3.determinant]
 double determinant(const Mat3& a);
 
 }  // namespace transforms

@@ -20,39 +20,42 @@
 namespace transforms {
 
 /// The unit quaternion (w >= 0) of the rotation nearest to M in the Frobenius
+/// [promise: nearest.nearest_w_nonnegative]
 /// norm. Any finite M, entries subnormal to DBL_MAX: s M has the nearest
 /// rotation of M for every s > 0 (bit for bit when s is a power of two and
 /// no nonzero entry becomes subnormal), since M is first scaled exactly to
-/// entries below 2. Accurate to ~eps |M| / (s2 + s3) (see above): for a
-/// matrix within 1e-3 of a rotation, a few ulps. If the nearest rotation is
+/// entries below 2. [promise: nearest.scale] Accurate to ~eps |M| / (s2 + s3) (see above): for a
+/// matrix within 1e-3 of a rotation, a few ulps. [promise: nearest.accuracy]
+/// If the nearest rotation is
 /// not unique (s2 + s3 == 0, e.g. M = 0 or rank 1) one of them is returned,
-/// deterministically; nearest_rotation_checked says so instead. A NaN or an
-/// infinity anywhere in M gives all four components NaN (use
+/// deterministically; nearest_rotation_checked says so instead.
+/// [promise: nearest.not_unique_deterministic] A NaN or an
+/// infinity anywhere in M gives all four components NaN (use [promise: nearest.nan]
 /// nearest_rotation_checked).
 Quaternion nearest_rotation_quat(const Mat3& m);
 
 /// The same rotation as a matrix: quat_to_matrix(nearest_rotation_quat(M)),
 /// all nine entries NaN for a non-finite M (and no Debug abort: the NaN
-/// quaternion is this function's own answer, not a caller's).
+/// quaternion is this function's own answer, not a caller's). [promise: nearest.matrix]
 Mat3 nearest_rotation(const Mat3& m);
 
 /// Below this relative gap, (s2 + s3) / |M|_F (see the top of this file), the
 /// nearest rotation is not determined to better than ~eps / gap = 2e-8 and
-/// nearest_rotation_checked reports kNotUnique.
+/// nearest_rotation_checked reports kNotUnique. [promise: nearest.checked_gap]
 inline constexpr double kNearestRotationMinGap = 1e-8;
 
 /// nearest_rotation_quat, or an Error: kNonFinite, or kNotUnique if M is too
 /// close to a matrix whose nearest rotation is not unique (relative gap below
 /// kNearestRotationMinGap, which includes M = 0). The gap is relative, so the
 /// answer is the same for every scale of M (a subnormal times I is the
-/// identity).
+/// identity). [promise: nearest.checked]
 Result<Quaternion> nearest_rotation_checked(const Mat3& m);
 
 /// matrix_to_quat for a matrix that may not be a rotation: an Error if any
 /// entry is non-finite (kNonFinite), if R^T R differs from I by more than
 /// kOrthonormalTolerance in some entry (kNotOrthonormal; use nearest_rotation
 /// for such matrices), or if R is orthonormal with det R < 0 (kReflection).
-/// Otherwise matrix_to_quat(R).
+/// Otherwise matrix_to_quat(R). [promise: m2q.checked]
 Result<Quaternion> matrix_to_quat_checked(const Mat3& rotation);
 
 }  // namespace transforms

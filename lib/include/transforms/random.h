@@ -2,7 +2,7 @@
 //
 // The draws use only the generator's raw 64-bit output and our own arithmetic
 // (no std::*_distribution, whose output differs between standard libraries),
-// so a seed gives the same quaternions on every platform.
+// so a seed gives the same quaternions on every platform. [promise: random.portable]
 #pragma once
 
 #include <cmath>
@@ -22,7 +22,7 @@ concept Uniform64BitGenerator = requires(G& g) {
 }
 &&G::min() == 0 && G::max() == std::numeric_limits<std::uint64_t>::max();
 
-/// A double uniform on [0, 1), from the generator's top 53 bits.
+/// A double uniform on [0, 1), from the generator's top 53 bits. [promise: random.unit_interval]
 template <Uniform64BitGenerator G>
 double uniform_unit_interval(G& generator) {
   constexpr double kTwoToMinus53 = 1.0 / 9007199254740992.0;  // 2^-53
@@ -31,7 +31,7 @@ double uniform_unit_interval(G& generator) {
 
 /// A unit quaternion uniform over rotations (Haar measure), by Shoemake's
 /// subgroup algorithm: three uniform draws, two circles mixed by a square root.
-/// Unit to rounding; w may have either sign.
+/// Unit to rounding; w may have either sign. [promise: random.unit_quaternion]
 template <Uniform64BitGenerator G>
 Quaternion random_unit_quaternion(G& generator) {
   const double u1 = uniform_unit_interval(generator);

@@ -4,6 +4,7 @@
 // ...) return Result<T> instead of producing NaN or a silently wrong value from
 // bad input. Accessing value() of a failed Result throws BadResultAccess, whose
 // message carries the original error, so a forgotten check still fails loudly.
+// [promise: result.bad_access_message]
 #pragma once
 
 #include <stdexcept>
@@ -30,9 +31,11 @@ enum class ErrorCode {
 
 /// Short stable name of an error code, e.g. "zero_norm"; "unknown" for a value
 /// outside the enum (cast from an integer, say from a newer version's log).
+/// [promise: result.error_names]
 std::string_view to_string(ErrorCode code);
 
 /// An error: its code and a one-line message naming the input and the problem.
+/// [promise: result.message_names_input]
 struct Error {
   ErrorCode code;
   std::string message;
@@ -58,7 +61,7 @@ class Result {
   bool ok() const { return std::holds_alternative<T>(state_); }
   explicit operator bool() const { return ok(); }
 
-  /// The value; throws BadResultAccess if this holds an Error.
+  /// The value; throws BadResultAccess if this holds an Error. [promise: result.value_throws]
   const T& value() const& {
     if (!ok()) throw BadResultAccess(std::get<Error>(state_));
     return std::get<T>(state_);

@@ -1,5 +1,5 @@
 // TaggedFrame<To, From> and Point<F>: Frame with its frames in the type, so
-// the two classic direction bugs do not compile.
+// the two classic direction bugs do not compile. [promise: tagged.direction_bugs_do_not_compile]
 //
 //   struct World {}; struct Tee {}; struct Pusher {};
 //   TaggedFrame<World, Tee> world_from_tee(Frame(q, t));
@@ -10,7 +10,8 @@
 //   world_from_tee.transform_point(pusher_world);      // does not compile: wants Point<Tee>
 //   Point<Tee> pusher_tee = world_from_tee.inverse().transform_point(pusher_world);
 //
-// A thin layer over Frame: no extra state, no extra arithmetic. What it cannot
+// A thin layer over Frame: no extra state, no extra arithmetic. [promise: tagged.thin_layer]
+// What it cannot
 // check: that the numbers you wrap really are the frames you name.
 #pragma once
 
