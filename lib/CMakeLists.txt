@@ -123,11 +123,13 @@ if(TRANSFORMS_BUILD_HARNESS)
     endforeach()
   endfunction()
   # TaggedFrame: the two direction bugs must not compile.
+  # checks: tagged.direction_bugs_do_not_compile
   transforms_add_compile_cases(tagged_frame tagged_frame_names.cc
     COMPOSE_REVERSED:fails:compose COMPOSE_IN_ORDER:compiles:
     POINT_FORWARD:fails:Point POINT_THROUGH_INVERSE:compiles:)
   # An EulerSequence literal is checked at compile time (euler.h): a bad one is
   # a compile error raised in checked_literal, a good one compiles.
+  # checks: euler.literal_compile_time
   transforms_add_compile_cases(euler_literal euler_literal.cc
     GOOD_LITERAL:compiles: NEIGHBOURS_EQUAL:fails:checked_literal MIXED_CASE:fails:checked_literal)
   set(snippet_args ${compile_args}

@@ -39,6 +39,7 @@ TRANSFORMS_PROPERTY(QuatMean, OfCopiesIsThatRotation,
 }
 
 // Cannot catch an error that does not depend on the signs.
+// checks: mean.sign_insensitive
 TRANSFORMS_PROPERTY(QuatMean, IgnoresSigns, (const RotationSet& set)) {
   // Exact: each q_i enters only through q_i q_i^T, and (-a)(-b) == a b bit for
   // bit, so flipping every sign gives the same matrix and the same answer.
@@ -95,6 +96,7 @@ RotationSet with_weights(const RotationSet& set, double scale) {
 // bit, from subnormal-sized to near-DBL_MAX weights (above 1e153 or below
 // 1e-162 the solver once stopped before its first sweep). Cannot catch a
 // mean wrong at every scale alike (the laws above).
+// checks: mean.weight_scale
 TRANSFORMS_PROPERTY(QuatMean, PowerOfTwoScaleOfTheWeightsChangesNothing,
                     (const RotationSet& set, const FullRangeScale& s)) {
   const double scale = exact_power_of_two_scale(set, s.s);

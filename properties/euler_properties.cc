@@ -47,6 +47,7 @@ Quaternion own_turn(transforms::Axis axis, double angle) {
 }
 
 // Cannot catch a wrong meaning shared with this law (scipy's is checked by the oracle).
+// checks: euler.intrinsic
 TRANSFORMS_PROPERTY(EulerToQuat, IsProductOfAxisTurns, (const EulerInput& e)) {
   const Quaternion q = euler_to_quat(e.sequence, e.angles);
   const Quaternion first = own_turn(e.sequence.axis(0), e.angles.first);
@@ -76,6 +77,7 @@ TRANSFORMS_PROPERTY(QuatToEuler, InvertsEulerToQuatAwayFromLock, (const EulerInp
 }
 
 // Cannot catch angles outside the documented ranges that still rebuild q (previous law).
+// checks: euler.ranges
 TRANSFORMS_PROPERTY(QuatToEuler, AnglesRebuildTheRotation, (const Quaternion& q)) {
   for (const EulerSequence& s : kEulerSequences) {
     const EulerDecomposition e = quat_to_euler(q, s);
@@ -90,6 +92,7 @@ TRANSFORMS_PROPERTY(QuatToEuler, AnglesRebuildTheRotation, (const Quaternion& q)
 }
 
 // Cannot catch a lock threshold slightly off 1e-7 (inputs are within 1e-8 of the lock or far).
+// checks: euler.gimbal_lock
 TRANSFORMS_PROPERTY(QuatToEuler, GimbalLockFlaggedWithThirdAngleZero, (const EulerInput& e)) {
   // Only inputs at or within 1e-8 of the lock (well inside kGimbalLockAngle).
   if (gimbal_distance(e) > 1e-8) return;
@@ -104,6 +107,7 @@ TRANSFORMS_PROPERTY(QuatToEuler, GimbalLockFlaggedWithThirdAngleZero, (const Eul
 }
 
 // Cannot catch intrinsic and extrinsic swapped together (IsProductOfAxisTurns does).
+// checks: euler.extrinsic, euler.reversal
 TRANSFORMS_PROPERTY(EulerToQuat, ExtrinsicIsIntrinsicReversed, (const EulerInput& e)) {
   // "xyz" (a, b, c) is "ZYX" (c, b, a): the reversed letters, other case.
   const std::string_view n = e.sequence.name();
@@ -125,6 +129,7 @@ TRANSFORMS_PROPERTY(EulerToQuat, ExtrinsicIsIntrinsicReversed, (const EulerInput
 // where +pi against -pi once told them apart; next to half turns, pi - 1 ulp
 // against -pi + 1 ulp). Cannot catch angles wrong for both signs alike
 // (AnglesRebuildTheRotation).
+// checks: euler.sign_insensitive
 TRANSFORMS_PROPERTY(QuatToEuler, SameAnglesForQAndMinusQ, (const Quaternion& q)) {
   for (const EulerSequence& s : kEulerSequences) {
     const EulerDecomposition a = quat_to_euler(q, s), b = quat_to_euler(negated(q), s);
@@ -142,6 +147,7 @@ constexpr double kUnitTol = 8 * kEps;
 
 // euler_to_quat's doc: any finite angles, up to 1e300 and subnormal, give a
 // unit quaternion. Cannot catch the wrong rotation (IsProductOfAxisTurns).
+// checks: euler.to_quat_nan
 TRANSFORMS_PROPERTY(EulerToQuat, UnitForAnyFiniteAngles, (const FullRangeVec3& angles)) {
   for (const EulerSequence& s : kEulerSequences) {
     const Quaternion q = euler_to_quat(s, EulerAngles{angles.v.x, angles.v.y, angles.v.z});

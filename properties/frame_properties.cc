@@ -52,6 +52,7 @@ void require_identity(const std::string& what, const Frame& frame, double scale)
 }
 
 // Cannot catch compose and inverse wrong consistently.
+// checks: frame.inverse
 TRANSFORMS_PROPERTY(Frame, ComposeWithInverseIsIdentity, (const Frame& a_from_b)) {
   require_identity("a o a^-1", a_from_b.compose(a_from_b.inverse()),
                    length(a_from_b.translation()));
@@ -64,6 +65,7 @@ TRANSFORMS_PROPERTY(Frame, InverseComposeIsIdentity, (const Frame& a_from_b)) {
 
 // ---- points -------------------------------------------------------------------------
 
+// checks: frame.transform_point
 TRANSFORMS_PROPERTY(Frame, TransformPointRoundTrips, (const Frame& a_from_b, const Vec3& p_b)) {
   const Vec3 p_a = a_from_b.transform_point(p_b);
   const Vec3 back = a_from_b.inverse().transform_point(p_a);
@@ -73,6 +75,7 @@ TRANSFORMS_PROPERTY(Frame, TransformPointRoundTrips, (const Frame& a_from_b, con
                  });
 }
 
+// checks: frame.inverse_transform_point
 TRANSFORMS_PROPERTY(Frame, InverseTransformPointMatchesInverse,
                     (const Frame& a_from_b, const Vec3& p_a)) {
   const Vec3 direct = a_from_b.inverse_transform_point(p_a);
@@ -85,6 +88,7 @@ TRANSFORMS_PROPERTY(Frame, InverseTransformPointMatchesInverse,
                  });
 }
 
+// checks: frame.transform_vector
 TRANSFORMS_PROPERTY(Frame, TransformVectorIgnoresTranslation,
                     (const Frame& a_from_b, const Vec3& v_b)) {
   // A direction is the difference of two points: a(v) - a(0).
@@ -99,6 +103,7 @@ TRANSFORMS_PROPERTY(Frame, TransformVectorIgnoresTranslation,
 
 // ---- composition -----------------------------------------------------------------------
 
+// checks: frame.compose
 TRANSFORMS_PROPERTY(Frame, ComposeActsInOrder,
                     (const Frame& a_from_b, const Frame& b_from_c, const Vec3& p_c)) {
   // a_from_c(p) = a_from_b(b_from_c(p)): the inner names meet.
@@ -188,6 +193,7 @@ TEST(FrameChapterCase, ComposeOrderMovesOnlyTheTranslation) {
 
 // ---- the checked constructor ----------------------------------------------------------------
 
+// checks: frame.make_checked
 TRANSFORMS_PROPERTY(Frame, MakeCheckedRejectsBadInput, (const BadFrameInput& input)) {
   const Result<Frame> got = Frame::make_checked(input.rotation, input.translation);
   // The translation is checked first; a bad rotation passes on normalize_checked's code.
@@ -197,6 +203,7 @@ TRANSFORMS_PROPERTY(Frame, MakeCheckedRejectsBadInput, (const BadFrameInput& inp
   require_rejected(got, expected, "Frame::make_checked", frame_token);
 }
 
+// checks: frame.make_checked
 TRANSFORMS_PROPERTY(Frame, MakeCheckedAcceptsUsableInput, (const UsableFrameInput& input)) {
   const Frame got = require_accepted(Frame::make_checked(input.rotation, input.translation));
   require(got.translation() == input.translation,

@@ -58,6 +58,7 @@ TRANSFORMS_PROPERTY(QuatToVel, InvertsExp, (const RotationVector& r, const TimeS
                  });
 }
 
+// checks: kin.vel_short_way
 TRANSFORMS_PROPERTY(QuatToVel, NeverTurnsMoreThanHalfATurn,
                     (const Quaternion& q, const TimeStep& step)) {
   // q and -q are one rotation: the velocity that reaches it in dt takes the
@@ -71,6 +72,7 @@ TRANSFORMS_PROPERTY(QuatToVel, NeverTurnsMoreThanHalfATurn,
                  });
 }
 
+// checks: kin.sub_quat
 TRANSFORMS_PROPERTY(SubQuat, InvertsExpOnTheRight,
                     (const Quaternion& qb, const RotationVector& r)) {
   // qb exp(r) "minus" qb, in qb's local frame, is r.
@@ -80,6 +82,7 @@ TRANSFORMS_PROPERTY(SubQuat, InvertsExpOnTheRight,
                  [&] { return "sub_quat = " + vector_token(difference); });
 }
 
+// checks: kin.integrate
 TRANSFORMS_PROPERTY(QuatIntegrate, MatchesExponential,
                     (const Quaternion& q, const RotationVector& r, const TimeStep& step)) {
   // Turning at body rate r / dt for dt seconds is q exp(r).
@@ -108,6 +111,7 @@ TRANSFORMS_PROPERTY(DerivQuat, NormIsHalfTheAngularSpeed, (const Quaternion& q, 
                  kSpeedTol * length(w), [&] { return "dq/dt = " + quaternion_token(dq); });
 }
 
+// checks: kin.mul_quat_axis
 TRANSFORMS_PROPERTY(MulQuatAxis, MatchesProductWithPureQuaternion,
                     (const Quaternion& q, const Vec3& v)) {
   // Exact: the same Hamilton product, with a zero scalar part.
@@ -133,6 +137,7 @@ constexpr double kAnyVelocityTol = 8 * kEps;
 // quat_to_vel's doc: the axis is u / |u| however short u is, "a turn of 1e-200
 // keeps its axis" (it took +x below 1e-15, and gave 0 below ~1e-162, before
 // issue 15). Cannot tell the two axes apart for a turn below ~1e-323.
+// checks: kin.vel_tiny_axis
 TRANSFORMS_PROPERTY(QuatToVel, KeepsTheAxisOfTinyTurns, (const TinyRotationVector& r)) {
   const double angle = safe_length(r.r);
   const Quaternion q = turn(unit(r.r), angle);
@@ -158,6 +163,7 @@ TRANSFORMS_PROPERTY(SubQuat, KeepsTheAxisOfTinyDifferences, (const TinyRotationV
 
 // quat_to_vel's doc: for q = identity the result is exactly zero, for every
 // dt != 0 (subnormal to 1e300, either sign).
+// checks: kin.vel_identity_zero
 TRANSFORMS_PROPERTY(QuatToVel, IdentityIsExactlyZero, (const FullRangeScale& dt)) {
   const Vec3 got = quat_to_vel(Quaternion::identity(), dt.s);
   require(got == Vec3{0.0, 0.0, 0.0},
@@ -167,6 +173,7 @@ TRANSFORMS_PROPERTY(QuatToVel, IdentityIsExactlyZero, (const FullRangeScale& dt)
 // quat_integrate's doc: vel == 0 returns normalize(q), whatever the scale,
 // infinite included (it was NaN for an infinite scale before issue 15), for
 // any finite q. Bit for bit: nothing is computed but normalize(q).
+// checks: kin.integrate_zero_vel
 TRANSFORMS_PROPERTY(QuatIntegrate, ZeroVelocityIsExactlyNormalize,
                     (const FullRangeQuaternion& q, const FullRangeScale& scale)) {
   const Quaternion expected = normalize(q.q);
@@ -186,6 +193,7 @@ TRANSFORMS_PROPERTY(QuatIntegrate, ZeroVelocityIsExactlyNormalize,
 // 1 rad about +x; it was NaN, or +x below 1e-15, before issue 15): tiny vel
 // times huge scale, huge vel times tiny scale. Cannot reach a vel whose
 // angle / |vel| is not finite (|vel| subnormal below angle / DBL_MAX).
+// checks: kin.integrate_axis_any_length
 TRANSFORMS_PROPERTY(QuatIntegrate, TurnsAboutAnyVelocityByItsAngle,
                     (const FullRangeVec3& vel, const Yaw& yaw)) {
   const double speed = safe_length(vel.v);

@@ -53,6 +53,7 @@ constexpr double kExpAxisTol = 8 * kEps;
 
 // quat_exp's doc: any finite r, subnormal to DBL_MAX components; unit to
 // rounding (it was NaN for {1e155, 0, 0} before issue 15).
+// checks: lie.exp_full_range
 TRANSFORMS_PROPERTY(QuatExp, UnitForAnyFiniteVector, (const FullRangeVec3& r)) {
   const Quaternion q = quat_exp(r.v);
   REQUIRE_WITHIN("| |exp(r)| - 1 |", std::fabs(safe_length(q) - 1.0), kExpNormTol,
@@ -62,6 +63,7 @@ TRANSFORMS_PROPERTY(QuatExp, UnitForAnyFiniteVector, (const FullRangeVec3& r)) {
 // quat_exp's doc: [cos(|r|/2), sin(|r|/2) r/|r|]: the vector part is along r
 // at every magnitude. Cannot check the angle itself above ~1e16 (one ulp of
 // |r| is more than a turn there; the sign of sin(|r|/2) is not checked).
+// checks: lie.exp
 TRANSFORMS_PROPERTY(QuatExp, TurnsAboutTheDirectionOfAnyFiniteVector, (const FullRangeVec3& r)) {
   if (r.v == Vec3{0.0, 0.0, 0.0}) return;  // no direction (UnitForAnyFiniteVector covers it)
   const Quaternion q = quat_exp(r.v);
@@ -75,6 +77,7 @@ TRANSFORMS_PROPERTY(QuatExp, TurnsAboutTheDirectionOfAnyFiniteVector, (const Ful
 
 // quat_log's doc: accurate for tiny rotations too, a vector part of 1e-300 is
 // not rounded to zero (it returned 0 below |u| ~ 2e-162 before issue 15).
+// checks: lie.log_tiny
 TRANSFORMS_PROPERTY(QuatLog, InvertsExpForTinyRotations, (const TinyRotationVector& r)) {
   const Quaternion q = quat_exp(r.r);
   require_unit("exp(r)", q);
@@ -101,6 +104,7 @@ TRANSFORMS_PROPERTY(QuatLog, RoundTripsExpOfAnyFiniteVector, (const FullRangeVec
 }
 
 // Cannot catch log and exp wrong consistently.
+// checks: lie.log_inverts_exp
 TRANSFORMS_PROPERTY(QuatExp, LogInvertsExp, (const RotationVector& r)) {
   const Quaternion q = quat_exp(r.r);
   require_unit("exp(r)", q);
@@ -119,6 +123,7 @@ TRANSFORMS_PROPERTY(QuatLog, ExpInvertsLog, (const Quaternion& q)) {
   });
 }
 
+// checks: lie.log_range_sign
 TRANSFORMS_PROPERTY(QuatLog, SameForAntipodes, (const Quaternion& q)) {
   // Exact: log takes the w >= 0 form of q, so q and -q give the same bits;
   // at exactly half a turn (w == 0) either axis sign is the same rotation,
@@ -134,6 +139,7 @@ TRANSFORMS_PROPERTY(QuatLog, SameForAntipodes, (const Quaternion& q)) {
 // ---- slerp ----------------------------------------------------------------------------
 
 // Cannot catch a wrong path between the ends (next law).
+// checks: lie.slerp
 TRANSFORMS_PROPERTY(Slerp, HitsEndpoints, (const RotationPair& p)) {
   const Quaternion start = slerp(p.a, p.b, 0.0);
   const Quaternion end = slerp(p.a, p.b, 1.0);
@@ -144,6 +150,7 @@ TRANSFORMS_PROPERTY(Slerp, HitsEndpoints, (const RotationPair& p)) {
 }
 
 // Cannot catch a constant-speed walk along the wrong great circle of the same length.
+// checks: lie.slerp
 TRANSFORMS_PROPERTY(Slerp, TurnsAtConstantSpeed,
                     (const RotationPair& p, const Fraction& s, const Fraction& t)) {
   // The angle walked between parameters s and t is |s - t| times the whole
@@ -163,6 +170,7 @@ TRANSFORMS_PROPERTY(Slerp, TurnsAtConstantSpeed,
 
 // ---- angular distance ----------------------------------------------------------------
 
+// checks: lie.angular_distance
 TRANSFORMS_PROPERTY(AngularDistance, SameForAntipodes, (const RotationPair& p)) {
   // Exact: a* (-b) is -(a* b) bit for bit, and the distance uses |w| and |u|.
   const double d = angular_distance(p.a, p.b);

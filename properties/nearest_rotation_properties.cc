@@ -49,6 +49,7 @@ TRANSFORMS_PROPERTY(NearestRotation, OfRotationIsItself, (const Quaternion& q)) 
 }
 
 // Cannot catch errors that only a non-symmetric perturbation shows (next law).
+// checks: nearest.accuracy
 TRANSFORMS_PROPERTY(NearestRotation, RemovesSymmetricStretch, (const NearRotationMatrix& m)) {
   // R S with S symmetric positive definite: the polar factor is R.
   const Quaternion nearest = nearest_rotation_quat(m.matrix());
@@ -57,6 +58,7 @@ TRANSFORMS_PROPERTY(NearestRotation, RemovesSymmetricStretch, (const NearRotatio
 }
 
 // Cannot catch a distant better rotation that no sampled d reaches (numpy's SVD does).
+// checks: nearest.nearest_w_nonnegative
 TRANSFORMS_PROPERTY(NearestRotation, NoNearbyRotationIsCloser,
                     (const NoisyMatrix& m, const RotationVector& d)) {
   // The nearest rotation, turned a little further by d (|d| < pi): never
@@ -71,6 +73,7 @@ TRANSFORMS_PROPERTY(NearestRotation, NoNearbyRotationIsCloser,
 }
 
 // Cannot catch a tolerance off by less than the 10x gap between 1e-9 and the 1e-8 drawn.
+// checks: m2q.checked
 TRANSFORMS_PROPERTY(MatrixToQuatChecked, AcceptsRotationsRefusesTheRest, (const NoisyMatrix& m)) {
   // Accepted: an exact rotation (to rounding). Refused: noise an entry of
   // which exceeds 1e-8, well past kOrthonormalTolerance's 1e-9 on R^T R (which
@@ -117,6 +120,7 @@ double exact_power_of_two_scale(const Mat3& m, double drawn) {
 // below 1e-163: the identity; K's sums overflowed near 1e308: NaN). The
 // checked variant too: the same Result. Cannot catch a nearest rotation wrong
 // at every scale alike (the laws above).
+// checks: nearest.scale
 TRANSFORMS_PROPERTY(NearestRotation, PowerOfTwoScaleChangesNothing,
                     (const NoisyMatrix& m, const FullRangeScale& s)) {
   const Mat3 target = m.matrix();
@@ -155,6 +159,7 @@ TRANSFORMS_PROPERTY(NearestRotation, UnitForAnyFiniteMatrix,
 // The doc: a non-finite M gives NaN (every component), where an inf entry or
 // a NaN on the diagonal once gave a finite rotation. Cannot catch anything
 // about finite input.
+// checks: nearest.nan
 TRANSFORMS_PROPERTY(NearestRotation, NonFiniteEntryGivesNaN, (const NoisyMatrix& m)) {
   constexpr double kBad[3] = {std::numeric_limits<double>::quiet_NaN(),
                               std::numeric_limits<double>::infinity(),

@@ -41,6 +41,7 @@ constexpr double kIdempotentTol = 4 * kEps;
 // ---- the Hamilton product -------------------------------------------------------------
 
 // Cannot catch a product that is unit but wrong (b a for a b).
+// checks: quat.multiply_norm
 TRANSFORMS_PROPERTY(QuatMultiply, PreservesUnitNorm, (const Quaternion& a, const Quaternion& b)) {
   const Quaternion ab = quat_multiply(a, b);
   REQUIRE_WITHIN("| |a b| - 1 |", std::fabs(length(ab) - 1.0), kProductNormTol,
@@ -93,6 +94,7 @@ TRANSFORMS_WITNESS(QuatMultiply, NotCommutative, (const Quaternion& a, const Qua
 
 // Cannot catch a conjugate off by the sign of all four components (mutant conjugate-flips-w passes:
 // -q* rotates like q*).
+// checks: quat.conjugate
 TRANSFORMS_PROPERTY(QuatConjugate, UndoesRotation, (const Quaternion& q, const Vec3& v)) {
   const Vec3 there = rotate_vector(q, v);
   const Vec3 back = rotate_vector(quat_conjugate(q), there);
@@ -125,6 +127,7 @@ TRANSFORMS_PROPERTY(Normalize, ReturnsUnitAlongInput, (const UsableQuaternion& i
 }
 
 // Cannot probe the threshold itself (1e-15, where rounding may decide).
+// checks: quat.normalize_tiny_identity
 TRANSFORMS_PROPERTY(Normalize, TinyBecomesIdentity, (const TinyQuaternion& input)) {
   // Documented (mju_normalize4's rule): below kMinNorm there is no direction
   // to keep, and the answer is exactly the identity.
@@ -136,6 +139,7 @@ TRANSFORMS_PROPERTY(Normalize, TinyBecomesIdentity, (const TinyQuaternion& input
 
 // quat_norm's doc: accurate for any finite q (no overflow or underflow of the squares).
 // Cannot catch an error of a few eps (the tolerance is ours plus the library's).
+// checks: quat.norm_full_range
 TRANSFORMS_PROPERTY(QuatNorm, AccurateOverTheWholeRange, (const FullRangeQuaternion& input)) {
   const double got = quat_norm(input.q);
   const double expected = safe_length(input.q);
@@ -166,12 +170,14 @@ TRANSFORMS_PROPERTY(Normalize, UnitAlongAnyFiniteQuaternion, (const FullRangeQua
 }
 
 // Cannot check the message's wording beyond its prefix.
+// checks: quat.normalize_checked_errors
 TRANSFORMS_PROPERTY(NormalizeChecked, RejectsZeroAndNonFinite, (const BadQuaternion& input)) {
   const Result<Quaternion> got = normalize_checked(input.q);
   const ErrorCode expected = all_finite(input.q) ? ErrorCode::kZeroNorm : ErrorCode::kNonFinite;
   require_rejected(got, expected, "normalize_checked", quaternion_token);
 }
 
+// checks: quat.normalize_checked_no_nan
 TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuaternion& input)) {
   const Quaternion got = require_accepted(normalize_checked(input.q));
   const Quaternion expected = scaled(input.q, 1.0 / safe_length(input.q));
@@ -182,6 +188,7 @@ TRANSFORMS_PROPERTY(NormalizeChecked, AcceptsFiniteNonzero, (const UsableQuatern
 // ---- the canonical sign ------------------------------------------------------------------
 
 // Cannot catch a canonical that picks the wrong one of the two consistently (the next law does).
+// checks: quat.canonical_w_nonnegative
 TRANSFORMS_PROPERTY(Canonical, SameForAntipodes, (const Quaternion& q)) {
   // Exact: canonical only negates, and negation is exact.
   const Quaternion from_q = canonical(q);
@@ -192,6 +199,7 @@ TRANSFORMS_PROPERTY(Canonical, SameForAntipodes, (const Quaternion& q)) {
   });
 }
 
+// checks: quat.canonical_w_nonnegative
 TRANSFORMS_PROPERTY(Canonical, PicksTheNonNegativeForm, (const Quaternion& q)) {
   const Quaternion c = canonical(q);
   require(c == q || c == negated(q),

@@ -72,6 +72,7 @@ constexpr Vec3 kZ{0.0, 0.0, 1.0};
 // ---- quaternion to matrix ---------------------------------------------------------
 
 // Cannot catch a reflection (next law) or the wrong rotation.
+// checks: rot.quat_to_matrix
 TRANSFORMS_PROPERTY(QuatToMatrix, IsOrthonormal, (const Quaternion& q)) {
   const Mat3 r = quat_to_matrix(q);
   const Mat3 rrt = product(r, transposed(r));
@@ -79,6 +80,7 @@ TRANSFORMS_PROPERTY(QuatToMatrix, IsOrthonormal, (const Quaternion& q)) {
 }
 
 // Cannot catch a proper rotation that is the wrong one.
+// checks: mat3.determinant
 TRANSFORMS_PROPERTY(QuatToMatrix, HasDeterminantOne, (const Quaternion& q)) {
   // An orthonormal matrix with determinant -1 is a reflection, not a rotation.
   const double det = determinant(quat_to_matrix(q));
@@ -87,6 +89,7 @@ TRANSFORMS_PROPERTY(QuatToMatrix, HasDeterminantOne, (const Quaternion& q)) {
 }
 
 // Cannot catch a matrix and product that are wrong consistently (e.g. both reversed).
+// checks: quat.multiply_b_first
 TRANSFORMS_PROPERTY(QuatToMatrix, IsMultiplicative, (const Quaternion& a, const Quaternion& b)) {
   const Quaternion ab = quat_multiply(a, b);
   require_unit("a b", ab);
@@ -108,6 +111,7 @@ TRANSFORMS_PROPERTY(QuatToMatrix, SameForAntipodes, (const Quaternion& q)) {
 
 // Cannot catch a missing normalization (exact rotation matrices are orthonormal to rounding; next
 // law).
+// checks: rot.matrix_to_quat_inverts
 TRANSFORMS_PROPERTY(MatrixToQuat, InvertsQuatToMatrix, (const Quaternion& q)) {
   const Quaternion back = matrix_to_quat(quat_to_matrix(q));
   REQUIRE_WITHIN("max |matrix_to_quat(R(q)) -+ q|", rotation_diff(back, q), kMatrixToQuatTol,
@@ -115,6 +119,7 @@ TRANSFORMS_PROPERTY(MatrixToQuat, InvertsQuatToMatrix, (const Quaternion& q)) {
 }
 
 // Cannot say whether the quaternion is the nearest one.
+// checks: rot.matrix_to_quat_unit
 TRANSFORMS_PROPERTY(MatrixToQuat, ReturnsAUnitQuaternion, (const NearRotationMatrix& m)) {
   // Documented: a nearly orthonormal matrix still gives a unit quaternion
   // (normalized at the end, as mju_mat2Quat does).
@@ -179,6 +184,7 @@ TRANSFORMS_PROPERTY(RotateVector, AgreesWithMatrix, (const Quaternion& q, const 
 // evaluates the same expression as rotate_vector_fast today, so comparing the
 // two could not fail on a slip they share. Cannot catch a fast form that is
 // wrong only for non-unit q (the generators give unit ones).
+// checks: rot.rotate_vector_sandwich
 TRANSFORMS_PROPERTY(RotateVectorFast, AgreesWithSandwich, (const Quaternion& q, const Vec3& v)) {
   const Vec3 fast = rotate_vector_fast(q, v);
   const Vec3 sandwich = hamilton(hamilton(q, Quaternion{0.0, v.x, v.y, v.z}), conjugated(q)).vec();
@@ -197,6 +203,7 @@ TRANSFORMS_PROPERTY(RotateByMatrix, MatchesOurMatrixProduct, (const Quaternion& 
 }
 
 // Cannot catch both transposed alike.
+// checks: rot.by_matrix, rot.by_matrix_transpose
 TRANSFORMS_PROPERTY(RotateByMatrixTranspose, UndoesRotateByMatrix,
                     (const Quaternion& q, const Vec3& v)) {
   const Mat3 r = quat_to_matrix(q);
@@ -208,6 +215,7 @@ TRANSFORMS_PROPERTY(RotateByMatrixTranspose, UndoesRotateByMatrix,
 // ---- building rotations from angles -----------------------------------------------------
 
 // Cannot catch both wrong alike.
+// checks: rot.yaw
 TRANSFORMS_PROPERTY(YawQuaternion, MatchesAxisAngleAboutZ, (const Yaw& yaw)) {
   // Exact: both take cos and sin of the same half angle; multiplying by the
   // axis components 0 and 1 is exact.
@@ -222,6 +230,7 @@ TRANSFORMS_PROPERTY(YawQuaternion, MatchesAxisAngleAboutZ, (const Yaw& yaw)) {
 
 // Cannot catch a wrong but group-like map (full angle, swapped axis components: both pass;
 // YawQuaternion and QuatIntegrate catch them).
+// checks: rot.axis_angle
 TRANSFORMS_PROPERTY(AxisAngleToQuat, AddsAnglesAboutOneAxis,
                     (const Axis& axis, const Yaw& a, const Yaw& b)) {
   // Turns about one axis form a one-parameter group: q(a) q(b) = q(a + b).
@@ -262,6 +271,7 @@ TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoTheDirection, (const UsableVec3& input
 // mju_axisAngle2Quat), for any axis, of any length, zero included: bit for
 // bit, so no -0.0 component either (sin(0) times a negative component would
 // give one). Cannot catch a wrong result for angles near 0.
+// checks: rot.axis_angle_zero_exact
 TRANSFORMS_PROPERTY(AxisAngleToQuat, ZeroAngleIsExactlyTheIdentity, (const FullRangeVec3& axis)) {
   for (const double zero : {0.0, -0.0}) {
     const Quaternion got = axis_angle_to_quat(axis.v, zero);
@@ -276,6 +286,7 @@ TRANSFORMS_PROPERTY(AxisAngleToQuat, ZeroAngleIsExactlyTheIdentity, (const FullR
 
 // quat_z_to_vec's doc: "any finite v" (it gave the identity for {1e200, 1e200, 0}
 // before issue 15); exactly the identity below kMinNorm. Cannot probe kMinNorm itself.
+// checks: rot.z_to_vec
 TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoAnyFiniteDirection, (const FullRangeVec3& input)) {
   const Quaternion q = quat_z_to_vec(input.v);
   const double n = safe_length(input.v);
@@ -293,6 +304,7 @@ TRANSFORMS_PROPERTY(QuatZToVec, TurnsZOntoAnyFiniteDirection, (const FullRangeVe
 // [0, 1, 0, 0], exactly, and v along +z the identity, at any length (it gave
 // the identity for {0, 0, -1e200} before issue 15). Cannot catch another
 // fixed half turn that is also documented (none is).
+// checks: rot.z_to_vec_tiny_identity, rot.z_to_vec_antiparallel
 TRANSFORMS_PROPERTY(QuatZToVec, AlongZIsExactlyIdentityOrHalfTurnAboutX,
                     (const FullRangeScale& length_of_v)) {
   const double s = std::fabs(length_of_v.s);

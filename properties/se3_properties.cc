@@ -48,6 +48,7 @@ double half_turn_conditioning(const Frame& a, const Frame& b) {
 }
 
 // Cannot catch exp and log wrong consistently (V and V^-1 both wrong the same way).
+// checks: se3.log_inverts_exp
 TRANSFORMS_PROPERTY(FrameLog, InvertsExp, (const TwistInput& t)) {
   const Frame x = frame_exp(t.xi);
   require_unit("exp(xi).rotation", x.rotation());
@@ -61,6 +62,7 @@ TRANSFORMS_PROPERTY(FrameLog, InvertsExp, (const TwistInput& t)) {
 }
 
 // Cannot catch a twist convention other than Sophus' that is self-consistent.
+// checks: se3.exp_inverts_log
 TRANSFORMS_PROPERTY(FrameExp, InvertsLog, (const Frame& x)) {
   const Frame back = frame_exp(frame_log(x));
   REQUIRE_WITHIN("max |exp(log(X)).rotation -+ q|", rotation_diff(back.rotation(), x.rotation()),
@@ -84,6 +86,7 @@ TRANSFORMS_PROPERTY(FrameExp, AddsCommutingTwists, (const CommutingTwists& c)) {
 }
 
 // Cannot catch a wrong path between the ends (next law).
+// checks: se3.interpolate
 TRANSFORMS_PROPERTY(Interpolate, HitsEndpoints, (const Frame& a, const Frame& b)) {
   // At t = 0 the twist is zero and exp of it the identity: exactly a.
   const Frame start = interpolate(a, b, 0.0);
@@ -95,6 +98,7 @@ TRANSFORMS_PROPERTY(Interpolate, HitsEndpoints, (const Frame& a, const Frame& b)
 }
 
 // Cannot catch a constant-speed motion along another screw with the same end points.
+// checks: se3.interpolate
 TRANSFORMS_PROPERTY(Interpolate, MovesAtConstantSpeed,
                     (const Frame& a, const Frame& b, const Fraction& s, const Fraction& t)) {
   // The motion from the interpolant at s to the one at t is (t - s) times
@@ -111,6 +115,7 @@ TRANSFORMS_PROPERTY(Interpolate, MovesAtConstantSpeed,
 }
 
 // Cannot catch between and compose wrong consistently (the unit test checks inverse().compose).
+// checks: frame.between
 TRANSFORMS_PROPERTY(FrameBetween, ComposeUndoesIt,
                     (const Frame& world_from_a, const Frame& world_from_b)) {
   const Frame a_from_b = world_from_a.between(world_from_b);
@@ -138,6 +143,7 @@ Vec3 minus_scaled(const Vec3& a, double s, const Vec3& b) {
 // by sin(t/2) / (t/2), t = |omega|: both checked here without a cross product
 // (so without a convention for its sign). Cannot catch a perpendicular part
 // turned by the wrong angle (InvertsLog and the scipy oracle do).
+// checks: se3.exp_full_range
 TRANSFORMS_PROPERTY(FrameExp, KeepsAxialPartAndShrinksTheRestForAnyFiniteTwist,
                     (const FullRangeVec3& omega, const FullRangeVec3& upsilon)) {
   const Frame x = frame_exp(Twist{omega.v, upsilon.v});
@@ -169,6 +175,7 @@ TRANSFORMS_PROPERTY(FrameExp, KeepsAxialPartAndShrinksTheRestForAnyFiniteTwist,
 // frame_log at any distance from the origin: V^-1 is at most pi/2 in size
 // (at a half turn), so a translation up to 1e300 has a finite twist that
 // exp takes back. Cannot catch log and exp wrong consistently (InvertsExp).
+// checks: se3.exp_inverts_log
 TRANSFORMS_PROPERTY(FrameLog, InvertedByExpAtAnyDistance,
                     (const Quaternion& q, const FullRangeVec3& p)) {
   const Frame x(q, p.v);
@@ -185,6 +192,7 @@ TRANSFORMS_PROPERTY(FrameLog, InvertedByExpAtAnyDistance,
 // so does frame_log, bit for bit, except at exactly a half turn (w = 0), where
 // quat_log takes the axis sign from q's vector part. Cannot catch a twist
 // wrong for both signs alike (InvertedByExpAtAnyDistance).
+// checks: se3.log_sign_insensitive
 TRANSFORMS_PROPERTY(FrameLog, SameForQAndMinusQ, (const Quaternion& q, const FullRangeVec3& p)) {
   if (q.w == 0.0) return;
   const Twist a = frame_log(Frame(q, p.v)), b = frame_log(Frame(negated(q), p.v));

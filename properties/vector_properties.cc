@@ -17,6 +17,7 @@ namespace {
 constexpr double kMatrixProductTol = 4 * kEps;
 
 // Cannot catch an error in both.
+// checks: mat3.product
 TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns,
                     (const NearRotationMatrix& a, const NearRotationMatrix& b)) {
   // The inputs are nearly orthonormal matrices built in our own arithmetic, so
@@ -26,6 +27,7 @@ TRANSFORMS_PROPERTY(Mat3, ProductMatchesRowsTimesColumns,
   REQUIRE_WITHIN("max |A * B - (A B)|", max_abs_diff(got, expected), kMatrixProductTol);
 }
 
+// checks: mat3.transpose
 TRANSFORMS_PROPERTY(Mat3, TransposeSwapsRowsAndColumns, (const NearRotationMatrix& m)) {
   // Exact: a transpose only moves entries.
   REQUIRE_WITHIN("max |transpose(M) - M^T|",
@@ -46,6 +48,7 @@ TRANSFORMS_PROPERTY(Normalize3, ReturnsUnitAlongInput, (const UsableVec3& input)
 // norm's doc: accurate for any finite v, subnormal to DBL_MAX components (it
 // overflowed above ~1.3e154 and underflowed below ~1.5e-154 before issue 15).
 // Cannot catch an error of a few eps (the tolerance is ours plus the library's).
+// checks: vec.norm_full_range
 TRANSFORMS_PROPERTY(Norm, AccurateOverTheWholeRange, (const FullRangeVec3& input)) {
   const double got = norm(input.v);
   const double expected = safe_length(input.v);
@@ -57,6 +60,7 @@ TRANSFORMS_PROPERTY(Norm, AccurateOverTheWholeRange, (const FullRangeVec3& input
 // normalize3's doc: (1, 0, 0) below kMinNorm, exactly; the direction of any
 // other finite v. Cannot probe kMinNorm itself (skipped between kTinyNormMax
 // and kUsableNormMin, where rounding may decide).
+// checks: vec.normalize3_full_range
 TRANSFORMS_PROPERTY(Normalize3, DirectionOfAnyFiniteVector, (const FullRangeVec3& input)) {
   const double n = safe_length(input.v);
   const Vec3 got = normalize3(input.v);
@@ -73,6 +77,7 @@ TRANSFORMS_PROPERTY(Normalize3, DirectionOfAnyFiniteVector, (const FullRangeVec3
   });
 }
 
+// checks: vec.normalize3_checked_errors
 TRANSFORMS_PROPERTY(Normalize3Checked, RejectsZeroAndNonFinite, (const BadVec3& input)) {
   const Result<Vec3> got = normalize3_checked(input.v);
   const ErrorCode expected = all_finite(input.v) ? ErrorCode::kZeroNorm : ErrorCode::kNonFinite;

@@ -26,6 +26,7 @@ constexpr double kProductRounding = 1e-15;
 // in the parent frame; our deriv_quat is 1/2 q (0, vel), for a local one. This
 // pins both facts, so that a change on either side shows here first (and the
 // adapter's note and deriv_quat_local change with it).
+// checks: kin.deriv_quat
 TEST(DerivQuat, MujocoTakesParentFrameVelocity) {
   // The two differ by u x vel (u = q's vector part): (0, 0.5, 0.5) here.
   const Quaternion q{0.5, 0.5, -0.5, 0.5};
@@ -42,6 +43,7 @@ TEST(DerivQuat, MujocoTakesParentFrameVelocity) {
 // Regression (lib/src/kinematics.cc, 52b97fa): quat_integrate normalised q
 // before the product; mju_quatIntegrate normalises after it, so a q shorter
 // than mjMINVAL gives the identity there, whatever the velocity.
+// checks: kin.integrate_normalizes
 TEST(QuatIntegrate, BelowMinNormGivesIdentityLikeMujoco) {
   const Quaternion tiny{1e-20, 0.0, 0.0, 0.0};
   const Vec3 vel{1.0, 0.0, 0.0};
@@ -70,6 +72,7 @@ void expect_relatively_near(const Vec3& actual, const Vec3& expected) {
 
 const Vec3 kTinyAxes[] = {{0.0, 1.0, 0.0}, {0.0, 0.0, -1.0}, {0.6, 0.0, 0.8}};
 
+// checks: kin.vel_tiny_axis
 TEST(TinyAxisRegion, QuatToVelKeepsTheAxisMujocoTakesX) {
   constexpr double kDt = 1e-12;
   for (const Vec3& axis : kTinyAxes) {

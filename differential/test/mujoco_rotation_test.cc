@@ -15,6 +15,7 @@ namespace mj = transforms::mujoco;
 
 // mju_rotVecQuat copies v for the exact identity and returns 0 for a zero v;
 // ours reaches the same values by arithmetic, exactly.
+// checks: rot.rotate_vector_fast_mujoco_bits
 TEST(RotVecQuat, FastPathsAreExactOnBothSides) {
   for (const Vec3& v : FixedCases::vectors()) {
     EXPECT_EQ(mj::rot_vec_quat(Quaternion::identity(), v), v);

@@ -115,6 +115,7 @@ void expect_thrown(const std::exception_ptr& thrown, const std::string& fragment
 
 constexpr std::size_t kTooMany = std::size_t{1} << 62;  // > PTRDIFF_MAX bytes in 3 or 4 arrays
 
+// checks: batch.too_many
 TEST(AllocationFailureTest, TheBatchArraysSizeMessage) {
   expect_thrown<std::length_error>(
       expect_bad_alloc_at_each_allocation([] { Vec3Arrays too_large(kTooMany); }),
@@ -148,6 +149,7 @@ TEST(AllocationFailureTest, ValueOfAFailedResult) {
 
 // Only where some kernel is missing (a CPU without AVX-512, such as
 // valgrind's: see unit_alloc_failure_test_without_avx512).
+// checks: batch.set_kernel
 TEST(AllocationFailureTest, RefusingAKernelThisCpuCannotRun) {
   int refused = 0;
   for (BatchKernel k : {BatchKernel::kAvx2, BatchKernel::kAvx512}) {

@@ -20,6 +20,7 @@ TEST(QuatMeanTest, OfIdenticalIsThatRotation) {
   expect_near(quat_mean(same), canonical(q), kMeanTol);
 }
 
+// checks: mean.sign_insensitive, mean.no_weights_all_one
 TEST(QuatMeanTest, SignInsensitive) {
   const std::vector<Quaternion> a{yaw_quaternion(0.2), yaw_quaternion(0.6)};
   const std::vector<Quaternion> b{quat_negate(yaw_quaternion(0.2)), yaw_quaternion(0.6)};
@@ -27,6 +28,7 @@ TEST(QuatMeanTest, SignInsensitive) {
   expect_near(quat_mean(a), yaw_quaternion(0.4), kMeanTol);
 }
 
+// checks: mean.chordal
 TEST(QuatMeanTest, WeightsPull) {
   const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
   const std::vector<double> w{3.0, 1.0};
@@ -36,10 +38,12 @@ TEST(QuatMeanTest, WeightsPull) {
   expect_near(quat_mean(q, w), yaw_quaternion(t), kMeanTol);
 }
 
+// checks: mean.empty_is_identity
 TEST(QuatMeanTest, EmptyIsIdentity) { EXPECT_EQ(quat_mean({}), Quaternion::identity()); }
 
 // Weights of another length are refused, naming both lengths, not averaged
 // against the wrong rotations (or read past the end).
+// checks: mean.weight_length_throws
 TEST(QuatMeanTest, WeightsOfAnotherLengthThrow) {
   const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
   const std::vector<double> one{1.0};
@@ -65,6 +69,7 @@ TEST(QuatMeanCheckedTest, SmallWeightsAreWeights) {
 }
 
 // A non-finite component anywhere is kNonFinite (not a unit-norm failure).
+// checks: mean_checked.errors
 TEST(QuatMeanCheckedTest, NonFiniteInAnyComponent) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < 4; ++k) {
@@ -77,6 +82,7 @@ TEST(QuatMeanCheckedTest, NonFiniteInAnyComponent) {
   }
 }
 
+// checks: mean_checked.errors
 TEST(QuatMeanCheckedTest, NamesTheProblem) {
   const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
   EXPECT_EQ(quat_mean_checked({}).error().code, ErrorCode::kEmpty);
@@ -101,6 +107,7 @@ TEST(QuatMeanCheckedTest, NamesTheProblem) {
 // once overflowed above weights ~1e153 and underflowed below ~1e-162, and
 // stopped before the first sweep (the identity, or kNotUnique from the
 // checked variant; the total of {DBL_MAX, DBL_MAX} overflowed too).
+// checks: mean.weight_scale
 TEST(QuatMeanTest, ScalingTheWeightsChangesNothing) {
   const std::vector<Quaternion> q{yaw_quaternion(0.0), normalize(Quaternion{0.6, 0.3, -0.5, 0.2})};
   const std::vector<double> w{3.0, 1.0};
@@ -130,6 +137,7 @@ TEST(QuatMeanCheckedTest, ExtremeWeightsAreWeights) {
 }
 
 // A non-unit q counts as weight |q|^2 (the doc): 1e150 q is q, weighted 1e300.
+// checks: mean.non_unit_weight
 TEST(QuatMeanTest, LargeNonUnitQuaternionIsItsRotation) {
   const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
   const std::vector<Quaternion> big{Quaternion{1e150 * q.w, 1e150 * q.x, 1e150 * q.y, 1e150 * q.z}};

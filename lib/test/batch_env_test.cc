@@ -12,6 +12,7 @@
 namespace transforms {
 namespace {
 
+// checks: batch.kernel_env
 TEST(BatchKernelAutoTest, AutoFromTheEnvironmentIsTheWidestSupported) {
   ASSERT_EQ(setenv("TRANSFORMS_BATCH_KERNEL", "auto", 1), 0);
   BatchKernel widest = BatchKernel::kSse2;

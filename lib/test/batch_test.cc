@@ -164,6 +164,7 @@ class RotatePairsTest : public EveryKernel {};
 INSTANTIATE_TEST_SUITE_P(Kernel, RotateVectorsTest, ::testing::ValuesIn(kAllKernels), kernel_name);
 INSTANTIATE_TEST_SUITE_P(Kernel, RotatePairsTest, ::testing::ValuesIn(kAllKernels), kernel_name);
 
+// checks: batch.kernel_name, batch.kernel_supported
 TEST(BatchKernelTest, NamesAndTheAlwaysAvailable) {
   EXPECT_STREQ(batch_kernel_name(BatchKernel::kAuto), "auto");
   EXPECT_STREQ(batch_kernel_name(BatchKernel::kSse2), "sse2");
@@ -203,6 +204,7 @@ std::string supported_kernels() {
 
 // Where every kernel runs (AVX-512 here), this skips: the ctest entry
 // unit_batch_test_without_avx512 runs it on valgrind's CPU, which has none.
+// checks: batch.set_kernel
 TEST(BatchKernelTest, ForcingAnUnsupportedKernelThrowsAndChangesNothing) {
   set_batch_kernel(BatchKernel::kSse2);
   int unsupported = 0;
@@ -221,6 +223,7 @@ TEST(BatchKernelTest, ForcingAnUnsupportedKernelThrowsAndChangesNothing) {
 // Documented for a value cast from an integer outside the enum (a scoped enum
 // holds any int): no name but "?", never supported, and forcing it is refused
 // by name, not as a kernel this CPU lacks.
+// checks: batch.kernel_name, batch.kernel_supported, batch.set_kernel
 TEST(BatchKernelTest, AValueOutsideTheEnum) {
   constexpr auto kStray = static_cast<BatchKernel>(7);
   EXPECT_STREQ(batch_kernel_name(kStray), "?");
@@ -235,6 +238,7 @@ TEST(BatchKernelTest, AValueOutsideTheEnum) {
 // Run by CTest with TRANSFORMS_BATCH_KERNEL set (unit_batch_kernel_env_*): the
 // variable chooses the kernel, or, naming none this CPU can run, makes
 // batch_kernel() and every batch call throw naming the variable and its value.
+// checks: batch.kernel_env, batch.kernel_env_bad
 TEST(BatchKernelEnvTest, TheVariableChoosesTheKernel) {
   const char* value = std::getenv("TRANSFORMS_BATCH_KERNEL");
   if (value == nullptr) GTEST_SKIP() << "TRANSFORMS_BATCH_KERNEL is not set";
@@ -292,6 +296,7 @@ TEST_P(RotateVectorsTest, YawQuarterTurnEveryMethodAndLayout) {
   }
 }
 
+// checks: batch.fma_agreement
 TEST_P(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
   // The reference is the literal sandwich, two Hamilton products: a formula
   // the batch does not share, so a bug common to both batch methods still shows.
@@ -314,6 +319,7 @@ TEST_P(RotateVectorsTest, AgreesWithTheChaptersSandwich) {
   }
 }
 
+// checks: batch.sse2_bits
 TEST_P(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
   const Cases c = make_cases(200);
   const Vec3Arrays in = Vec3Arrays::from_vec3s(c.vectors);
@@ -338,6 +344,7 @@ TEST_P(RotateVectorsTest, SandwichIsRotateVectorFastMatrixIsRotateByMatrix) {
   }
 }
 
+// checks: batch.auto_crossover
 TEST_P(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
   // kAuto must give exactly the forced method's bits (same kernel) for each n.
   // That can only fail if the two methods differ, so the batch is made of
@@ -375,6 +382,7 @@ TEST_P(RotateVectorsTest, AutoTakesTheMatrixFromTheCrossoverOn) {
   }
 }
 
+// checks: batch.rotate_vectors_checks
 TEST_P(RotateVectorsTest, InPlaceEqualsOutOfPlace) {
   const Cases c = make_cases(100);
   const Quaternion q = c.rotations.back();
@@ -403,6 +411,7 @@ TEST_P(RotateVectorsTest, EmptyBatchIsANoOp) {
   EXPECT_EQ(none.size(), 0u);
 }
 
+// checks: batch.nan
 TEST_P(RotateVectorsTest, NanPropagates) {
   const std::vector<Vec3> in = {Vec3{std::nan(""), 0, 0}, Vec3{1, 0, 0}};
   std::vector<Vec3> out(2);
@@ -413,6 +422,8 @@ TEST_P(RotateVectorsTest, NanPropagates) {
   }
 }
 
+// checks: batch.bad_input_nothing_written, batch.rotate_vectors_checks
+// checks: batch.rotate_vectors_aos_checks
 TEST_P(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
   const Vec3 sentinel{7, 7, 7};
   Vec3Arrays in(4);
@@ -433,6 +444,8 @@ TEST_P(RotateVectorsTest, UnequalLengthsThrowAndWriteNothing) {
   for (const Vec3& v : out_aos) EXPECT_EQ(v, sentinel);
 }
 
+// checks: batch.bad_input_nothing_written, batch.rotate_vectors_checks
+// checks: batch.rotate_vectors_aos_checks
 TEST_P(RotateVectorsTest, PartialOverlapThrows) {
   // One buffer of 8 doubles holding both input and output arrays, staggered.
   std::vector<double> buffer(8, 1.0);
@@ -462,6 +475,7 @@ TEST_P(RotateVectorsTest, PartialOverlapThrows) {
 
 // Arrays that touch but do not overlap (one buffer, input then output) are
 // allowed: an overlap test with <= would reject them.
+// checks: batch.rotate_vectors_checks
 TEST_P(RotateVectorsTest, AdjacentArraysAreNotAnOverlap) {
   std::vector<double> buffer(8, 0.0);
   const std::span<double> whole(buffer);
@@ -520,6 +534,7 @@ PairsRotated rotate_pairs_both_layouts(const Cases& c, BatchMethod method) {
   return out;
 }
 
+// checks: batch.pairs_auto_sandwich
 TEST_P(RotatePairsTest, EachPairIsRotateVectorFast) {
   const Cases c = make_cases(300);
   const auto [out, out_aos] = rotate_pairs_both_layouts(c, BatchMethod::kAuto);
@@ -546,6 +561,7 @@ TEST_P(RotatePairsTest, MatrixMethodAgreesToRounding) {
   }
 }
 
+// checks: batch.rotate_pairs_checks, batch.rotate_pairs_aos_checks
 TEST_P(RotatePairsTest, InPlaceEqualsOutOfPlace) {
   const Cases c = make_cases(100);
   const QuaternionArrays q = QuaternionArrays::from_quaternions(c.rotations);
@@ -563,6 +579,7 @@ TEST_P(RotatePairsTest, InPlaceEqualsOutOfPlace) {
   }
 }
 
+// checks: batch.rotate_pairs_checks, batch.rotate_pairs_aos_checks
 TEST_P(RotatePairsTest, BadArgumentsThrow) {
   QuaternionArrays q(4);
   Vec3Arrays v(4), out(4);
@@ -594,6 +611,7 @@ TEST(Vec3ArraysTest, RoundTripsThroughVec3s) {
   EXPECT_EQ(soa.to_vec3s(), vs);
 }
 
+// checks: batch.arrays_layout
 TEST(Vec3ArraysTest, ArraysStartOnCacheLinesNeverAMultipleOf4KiBApart) {
   // 4096 doubles is 32 KiB: packed back to back, x[i], y[i] and z[i] (and a
   // QuaternionArrays' four) would share a cache set; measured, the batch then
@@ -617,6 +635,7 @@ TEST(Vec3ArraysTest, ArraysStartOnCacheLinesNeverAMultipleOf4KiBApart) {
   }
 }
 
+// checks: batch.quaternion_arrays_identity
 TEST(QuaternionArraysTest, DefaultsToIdentityAndRoundTrips) {
   const QuaternionArrays ids(2);
   EXPECT_EQ(ids.get(1), Quaternion::identity());

@@ -16,6 +16,7 @@
 namespace transforms {
 namespace {
 
+// checks: quat.normalize_tiny_identity
 TEST(KMinNormBoundaryTest, NormalizeKeepsTheDirectionAtKMinNormItself) {
   // A single nonzero component: its norm is exactly |component|.
   ASSERT_EQ(quat_norm(Quaternion{0.0, kMinNorm, 0.0, 0.0}), kMinNorm);
@@ -25,6 +26,7 @@ TEST(KMinNormBoundaryTest, NormalizeKeepsTheDirectionAtKMinNormItself) {
   EXPECT_EQ(normalize3(Vec3{0.0, 0.5 * kMinNorm, 0.0}), (Vec3{1.0, 0.0, 0.0}));
 }
 
+// checks: tol.min_norm
 TEST(KMinNormBoundaryTest, CheckedVariantsAcceptKMinNormItself) {
   const auto q = normalize_checked(Quaternion{0.0, 0.0, kMinNorm, 0.0});
   ASSERT_TRUE(q) << q.error().message;
@@ -38,6 +40,7 @@ TEST(KMinNormBoundaryTest, CheckedVariantsAcceptKMinNormItself) {
 
 // | |q| - 1 | <= kUnitNormTolerance, on the norm: 0.8 tolerance off is unit
 // (its squared norm is 1.6 tolerances off), 1.2 tolerances off is not.
+// checks: quat.is_unit
 TEST(IsUnitBoundaryTest, ToleranceIsOnTheNormNotItsSquare) {
   const double inside = 0.8 * kUnitNormTolerance;
   const double outside = 1.2 * kUnitNormTolerance;
@@ -53,6 +56,7 @@ TEST(IsUnitBoundaryTest, ToleranceIsOnTheNormNotItsSquare) {
 // Beyond 2^500 the components are rescaled by a power of two first; the
 // answers are exact multiples of the ordinary ones (3-4-5 and 1-2-2-4 with
 // norms 5 and 5), so any slip in the rescaling shows.
+// checks: quat.norm_full_range
 TEST(RescaledNormTest, HugeComponentsGiveExactNormsAndDirections) {
   constexpr double kHuge = 0x1p+900;  // far above 2^500, |v|^2 would overflow
   EXPECT_EQ(norm(Vec3{3.0 * kHuge, 4.0 * kHuge, 0.0}), 5.0 * kHuge);
@@ -81,6 +85,7 @@ TEST(RescaledNormTest, TinyComponentsGiveExactNormsAndDirections) {
 constexpr double kStatedUnitNormTolerance = 1e-9;
 constexpr double kStatedMinGap = 1e-8;
 
+// checks: tol.unit_norm
 TEST(StatedThresholdTest, IsUnitAtTheStatedTolerance) {
   EXPECT_TRUE(is_unit(Quaternion{1.0 + 0.5 * kStatedUnitNormTolerance, 0.0, 0.0, 0.0}));
   EXPECT_FALSE(is_unit(Quaternion{1.0 + 1.5 * kStatedUnitNormTolerance, 0.0, 0.0, 0.0}));
@@ -103,6 +108,7 @@ void expect_unique_down_to_the_stated_gap(AtGap at_gap) {
 // The identity and a half turn about x, weighted 1 + g and 1 - g: sum w q q^T
 // is diag(1 + g, 1 - g, 0, 0), whose two largest eigenvalues are 2 g apart
 // over a total weight of 2: a relative gap of g, to rounding (~1e-16).
+// checks: mean_checked.not_unique_gap
 TEST(StatedThresholdTest, QuatMeanIsUniqueDownToTheStatedGap) {
   const std::array<Quaternion, 2> rotations{Quaternion::identity(), Quaternion{0.0, 1.0, 0.0, 0.0}};
   expect_unique_down_to_the_stated_gap([&rotations](double gap) {
@@ -114,6 +120,7 @@ TEST(StatedThresholdTest, QuatMeanIsUniqueDownToTheStatedGap) {
 // diag(1, g, 0): singular values 1, g, 0, so s2 + s3 = g over |M|_F =
 // sqrt(1 + g^2) = 1 to rounding: a relative gap of g. Its nearest rotation is
 // the identity (the polar factor keeps the diagonal's signs).
+// checks: nearest.checked_gap
 TEST(StatedThresholdTest, NearestRotationIsUniqueDownToTheStatedGap) {
   expect_unique_down_to_the_stated_gap([](double gap) {
     return nearest_rotation_checked(Mat3{{1.0, 0.0, 0.0, 0.0, gap, 0.0, 0.0, 0.0, 0.0}});

@@ -56,6 +56,7 @@ TEST(DebugAbortTest, OffUnitFrameIsBeyondTheTolerance) {
   EXPECT_FALSE(is_unit(off_unit_frame().rotation()));
 }
 
+// checks: rot.debug_checks
 TEST(DebugAbortTest, Rotation) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   const Vec3 v{1.0, 2.0, 3.0};
@@ -67,6 +68,7 @@ TEST(DebugAbortTest, Rotation) {
   EXPECT_NO_ABORT(static_cast<void>(rotate_vector_fast(kUnit, v)));
 }
 
+// checks: lie.debug_checks
 TEST(DebugAbortTest, Lie) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   EXPECT_DEATH(static_cast<void>(quat_log(kOff)), requires_unit("quat_log"));
@@ -79,6 +81,7 @@ TEST(DebugAbortTest, Lie) {
   EXPECT_NO_ABORT(static_cast<void>(angular_distance(kUnit, kUnit)));
 }
 
+// checks: kin.debug_checks
 TEST(DebugAbortTest, Kinematics) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   EXPECT_DEATH(static_cast<void>(quat_to_vel(kOff, 0.1)), requires_unit("quat_to_vel"));
@@ -88,6 +91,7 @@ TEST(DebugAbortTest, Kinematics) {
   EXPECT_NO_ABORT(static_cast<void>(sub_quat(kUnit, kUnit)));
 }
 
+// checks: euler.debug_checks
 TEST(DebugAbortTest, Euler) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   const EulerSequence zyx = EulerSequence::parse("ZYX").value();
@@ -98,6 +102,7 @@ TEST(DebugAbortTest, Euler) {
   EXPECT_NO_ABORT(static_cast<void>(quat_to_rpy(kUnit)));
 }
 
+// checks: frame.debug_checks
 TEST(DebugAbortTest, FrameConstructorAndMembers) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   const Vec3 v{1.0, 2.0, 3.0};
@@ -139,6 +144,7 @@ TEST(DebugAbortTest, Se3) {
 // the NaN quaternion is the function's own (quat_exp's, the eigenvector's),
 // not a caller's, so no check at a door inside may abort on it (they once
 // did, naming Frame, Frame::compose or quat_to_matrix).
+// checks: se3.exp_nan, se3.interpolate_nan
 TEST(DebugAbortTest, NonFiniteInputGivesNaNNotAnAbort) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Frame good(kUnit, Vec3{1.0, 2.0, 3.0});
@@ -149,6 +155,7 @@ TEST(DebugAbortTest, NonFiniteInputGivesNaNNotAnAbort) {
   EXPECT_NO_ABORT(static_cast<void>(nearest_rotation(nan_matrix)));
 }
 
+// checks: batch.debug_checks
 TEST(DebugAbortTest, Batch) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   constexpr std::size_t kN = 5;

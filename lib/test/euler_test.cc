@@ -23,12 +23,14 @@ double angle_between(const Quaternion& a, const Quaternion& b) {
                           std::fabs(quat_multiply(quat_conjugate(a), b).w));
 }
 
+// checks: euler.intrinsic
 TEST(EulerToQuatTest, IntrinsicZyxIsProductOfBodyTurns) {
   const Quaternion expected =
       quat_multiply(quat_multiply(turn(kZ, 0.3), turn(kY, -0.7)), turn(kX, 1.2));
   expect_near(euler_to_quat("ZYX", {0.3, -0.7, 1.2}), expected, kComposeTol);
 }
 
+// checks: euler.extrinsic, euler.reversal
 TEST(EulerToQuatTest, ExtrinsicIsIntrinsicReversed) {
   // "xyz" (a, b, c) and "ZYX" (c, b, a) are the same rotation (scipy's rule).
   for (const EulerSequence s : all_euler_sequences()) {
@@ -43,6 +45,7 @@ TEST(EulerToQuatTest, ExtrinsicIsIntrinsicReversed) {
   }
 }
 
+// checks: euler.ranges
 TEST(QuatToEulerTest, RoundTripEverySequence) {
   for (const EulerSequence s : all_euler_sequences()) {
     const EulerAngles angles{0.4, s.proper() ? 1.1 : -0.6, -2.5};
@@ -54,6 +57,7 @@ TEST(QuatToEulerTest, RoundTripEverySequence) {
   }
 }
 
+// checks: euler.sign_insensitive
 TEST(QuatToEulerTest, AntipodeGivesSameAngles) {
   const Quaternion q = euler_to_quat("YXZ", {2.9, 0.3, -3.0});
   const EulerDecomposition a = quat_to_euler(q, "YXZ"), b = quat_to_euler(quat_negate(q), "YXZ");
@@ -65,6 +69,7 @@ TEST(QuatToEulerTest, AntipodeGivesSameAngles) {
 // The doc: q and -q give the same angles, bit for bit. On a half turn the
 // first angle was +pi for q and -pi for -q ("ZYX", [0, 0, 0, 1]); next to
 // one, pi - 1 ulp against -pi + 1 ulp.
+// checks: euler.sign_insensitive
 TEST(QuatToEulerTest, AntipodeGivesSameAnglesOnAndNextToHalfTurns) {
   const double r = std::sqrt(0.5);
   for (const Quaternion q :
@@ -81,6 +86,7 @@ TEST(QuatToEulerTest, AntipodeGivesSameAnglesOnAndNextToHalfTurns) {
   }
 }
 
+// checks: euler.gimbal_lock
 TEST(QuatToEulerTest, GimbalLockSetsThirdToZero) {
   for (const EulerSequence s : all_euler_sequences()) {
     for (const double offset : {0.0, 1e-8, -1e-8}) {
@@ -99,6 +105,7 @@ TEST(QuatToEulerTest, GimbalLockSetsThirdToZero) {
   }
 }
 
+// checks: euler.middle_accurate
 TEST(QuatToEulerTest, JustOutsideGimbalLockKeepsAllThree) {
   const EulerAngles angles{0.3, 0.5 * pi - 1e-6, 0.5};
   const EulerDecomposition e = quat_to_euler(euler_to_quat("ZYX", angles), "ZYX");
@@ -107,6 +114,7 @@ TEST(QuatToEulerTest, JustOutsideGimbalLockKeepsAllThree) {
   EXPECT_NEAR(e.angles.third, 0.5, kNearLockAngleTol);
 }
 
+// checks: euler.parse
 TEST(EulerSequenceTest, ParseRejectsBadNames) {
   EXPECT_TRUE(EulerSequence::parse("ZYX").ok());
   EXPECT_TRUE(EulerSequence::parse("xzx").ok());
@@ -118,6 +126,7 @@ TEST(EulerSequenceTest, ParseRejectsBadNames) {
   EXPECT_EQ(all_euler_sequences().size(), 24u);
 }
 
+// checks: euler.to_quat_checked, euler.checked_errors
 TEST(EulerCheckedTest, RejectsBadInput) {
   EXPECT_EQ(
       euler_to_quat_checked("XYZ", {std::numeric_limits<double>::quiet_NaN(), 0, 0}).error().code,
@@ -130,6 +139,7 @@ TEST(EulerCheckedTest, RejectsBadInput) {
       ErrorCode::kNonFinite);
 }
 
+// checks: rpy.to_quat, rpy.ranges, rpy.sign_insensitive
 TEST(RollPitchYawTest, IsDrakesRzRyRx) {
   const RollPitchYaw rpy{0.2, -0.4, 1.3};
   const Mat3 expected = quat_to_matrix(turn(kZ, 1.3)) * quat_to_matrix(turn(kY, -0.4)) *

@@ -13,12 +13,14 @@ namespace {
 const Frame kWorldFromTee(yaw_quaternion(0.9), Vec3{0.12, -0.05, 0.0});
 constexpr Vec3 kPusherWorld{0.20, 0.10, 0.0};
 
+// checks: frame.construct, frame.transform_point
 TEST(FrameTest, TransformPointRotatesThenTranslates) {
   const Frame a_from_b(yaw_quaternion(pi / 2), Vec3{1, 0, 0});
   expect_near(a_from_b.transform_point(Vec3{1, 0, 0}), Vec3{1, 1, 0}, kUnitTol);
   expect_near(a_from_b.transform_vector(Vec3{1, 0, 0}), Vec3{0, 1, 0}, kUnitTol);
 }
 
+// checks: frame.transform_point
 TEST(FrameTest, PusherInTeeFrameMatchesPlanarTrig) {
   // Independent of the quaternion code: undo a planar rotation by hand.
   const double c = std::cos(0.9), s = std::sin(0.9);
@@ -28,6 +30,7 @@ TEST(FrameTest, PusherInTeeFrameMatchesPlanarTrig) {
   expect_near(kWorldFromTee.inverse_transform_point(kPusherWorld), expected, kUnitTol);
 }
 
+// checks: frame.compose
 TEST(FrameTest, ComposeCancelsInnerNames) {
   const Frame tee_from_pusher(yaw_quaternion(0.7), Vec3{0.05, 0.02, 0.0});
   const Frame world_from_pusher = kWorldFromTee.compose(tee_from_pusher);
@@ -36,6 +39,7 @@ TEST(FrameTest, ComposeCancelsInnerNames) {
               kWorldFromTee.transform_point(tee_from_pusher.transform_point(p_pusher)), kUnitTol);
 }
 
+// checks: frame.inverse
 TEST(FrameTest, InverseRotatesTheTranslation) {
   const Frame a_from_b(yaw_quaternion(pi / 2), Vec3{1, 0, 0});
   const Frame b_from_a = a_from_b.inverse();
@@ -47,6 +51,7 @@ TEST(FrameTest, InverseRotatesTheTranslation) {
   expect_near(round.translation(), Vec3{0, 0, 0}, kUnitTol);
 }
 
+// checks: frame.make_checked
 TEST(FrameMakeCheckedTest, RejectsBadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto zero = Frame::make_checked(Quaternion{0, 0, 0, 0}, Vec3{});
@@ -61,6 +66,7 @@ TEST(FrameMakeCheckedTest, RejectsBadInput) {
   EXPECT_EQ(scaled.value().rotation(), (Quaternion{0, 0, 0, 1}));
 }
 
+// checks: frame.normalized
 TEST(FrameTest, NormalizedRemovesDrift) {
   Frame f(normalize(Quaternion{1, 1e-3, 0, 0}), Vec3{1, 2, 3});
   for (int i = 0; i < 1000; ++i) f = f.compose(Frame(normalize(Quaternion{1, 1e-3, 0, 0}), Vec3{}));
@@ -73,6 +79,7 @@ TEST(FrameTest, NormalizedRemovesDrift) {
 namespace transforms {
 namespace {
 
+// checks: frame.make_checked
 TEST(FrameMakeCheckedTest, HugeRotationIsNormalizedNotZeroed) {
   const auto frame = Frame::make_checked(Quaternion{0, 0, 0, 1e200}, Vec3{1, 2, 3});
   ASSERT_TRUE(frame.ok());

@@ -36,6 +36,7 @@ Quaternion drifted(const Quaternion& unit) {
 
 // --- L1: the norm neither overflows nor underflows for finite input ---------
 
+// checks: vec.norm_full_range
 TEST(FullRangeNormTest, AboveSqrtOfDblMaxIsExact) {
   // 3-4-5 scaled by 1e200: the sum of squares is 2.5e401, far beyond DBL_MAX.
   const double n = norm(Vec3{3e200, 4e200, 0.0});
@@ -44,6 +45,7 @@ TEST(FullRangeNormTest, AboveSqrtOfDblMaxIsExact) {
   EXPECT_NEAR(quat_norm(Quaternion{0.0, 3e200, 0.0, 4e200}), 5e200, kNormRelTol * 5e200);
 }
 
+// checks: vec.norm_full_range
 TEST(FullRangeNormTest, SubnormalIsExact) {
   // 3-4-5 at 2^-1060: every value is exactly representable (subnormal), so the
   // norm is exact; the plain sum of squares underflows to 0.
@@ -54,6 +56,7 @@ TEST(FullRangeNormTest, SubnormalIsExact) {
   EXPECT_EQ(norm(Vec3{0.0, tiny, 0.0}), tiny);
 }
 
+// checks: quat.norm_nan, vec.norm_nan
 TEST(FullRangeNormTest, NonFinitePropagates) {
   EXPECT_TRUE(std::isnan(norm(Vec3{std::numeric_limits<double>::quiet_NaN(), 1e300, 0.0})));
   EXPECT_EQ(norm(Vec3{std::numeric_limits<double>::infinity(), 1e300, 0.0}),
@@ -62,6 +65,7 @@ TEST(FullRangeNormTest, NonFinitePropagates) {
       quat_norm(Quaternion{1e-300, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0})));
 }
 
+// checks: lie.exp_full_range
 TEST(FullRangeL1Test, QuatExpOfHugeVectorIsItsRotation) {
   const Quaternion q = quat_exp(Vec3{1e155, 0.0, 0.0});
   const double half = 0.5e155;
@@ -76,6 +80,7 @@ TEST(FullRangeL1Test, QuatZToVecOfHugeVectorIsTheOrdinaryOne) {
               kUnitTol);
 }
 
+// checks: kin.integrate_axis_any_length
 TEST(FullRangeL1Test, QuatIntegrateHugeSpeedTinyTime) {
   // |vel| scale = 1 rad about +x.
   const Quaternion q = quat_integrate(Quaternion::identity(), Vec3{1e200, 0.0, 0.0}, 1e-200);
@@ -97,6 +102,7 @@ TEST(FullRangeL1Test, QuatIntegrateSubnormalSpeedKeepsTheAngle) {
 
 // --- L2: vel == 0 returns normalize(q), whatever the scale -------------------
 
+// checks: kin.integrate_zero_vel
 TEST(FullRangeL2Test, ZeroVelocityInfiniteScaleIsNormalizedQ) {
   const Quaternion q{0.9, 0.1, -0.3, 0.2};
   EXPECT_EQ(quat_integrate(q, Vec3{0.0, 0.0, 0.0}, std::numeric_limits<double>::infinity()),
@@ -105,11 +111,13 @@ TEST(FullRangeL2Test, ZeroVelocityInfiniteScaleIsNormalizedQ) {
 
 // --- L3: a tiny nonzero vector keeps its direction ---------------------------
 
+// checks: kin.integrate_axis_any_length
 TEST(FullRangeL3Test, QuatIntegrateTinyVelocityKeepsItsAxis) {
   const Quaternion q = quat_integrate(Quaternion::identity(), Vec3{0.0, 1e-16, 0.0}, 1e16);
   expect_near(q, axis_angle_to_quat(Vec3{0.0, 1.0, 0.0}, 1.0), 2 * kUnitTol);
 }
 
+// checks: kin.vel_tiny_axis
 TEST(FullRangeL3Test, QuatToVelTinyRotationKeepsItsAxis) {
   // [1, 0, s, 0] with s = 1e-16 is a turn of 2 s about +y (w rounds to 1).
   const Vec3 vel = quat_to_vel(Quaternion{1.0, 0.0, 1e-16, 0.0}, 1e-12);
@@ -120,6 +128,7 @@ TEST(FullRangeL3Test, QuatToVelTinyRotationKeepsItsAxis) {
 
 // --- L4: quat_log of a tiny rotation is not zero -----------------------------
 
+// checks: lie.log_tiny
 TEST(FullRangeL4Test, LogOfTinyRotationRoundTrips) {
   for (const double angle : {1.88e-183, 1e-300, 1e-310}) {
     const Vec3 r = quat_log(quat_exp(Vec3{angle, 0.0, 0.0}));
@@ -132,6 +141,7 @@ TEST(FullRangeL4Test, LogOfTinyRotationRoundTrips) {
 
 // --- L5: batch container sizes are checked before any arithmetic ------------
 
+// checks: batch.too_many
 TEST(FullRangeL5Test, ImpossibleSizesThrowLengthError) {
   EXPECT_THROW(Vec3Arrays(SIZE_MAX), std::length_error);
   EXPECT_THROW(Vec3Arrays(SIZE_MAX / 3 + 1), std::length_error);
@@ -154,6 +164,7 @@ TEST(FullRangeL5Test, ImpossibleSizesThrowLengthError) {
 
 const Quaternion kTilted = normalize(Quaternion{0.9, 0.1, -0.3, 0.2});
 
+// checks: frame.compose_no_renormalize
 TEST(FullRangeL6Test, DriftWithinToleranceNeverAbortsInside) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   const Quaternion q = drifted(kTilted);
@@ -183,6 +194,7 @@ TEST(FullRangeL6Test, SE3OfDriftedFramesNeverAbortsInside) {
                "interpolate requires a unit quaternion");
 }
 
+// checks: frame.debug_checks
 TEST(FullRangeL6Test, DriftedFrameIsRejectedByThePublicMethod) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   const Frame f(drifted(kTilted), Vec3{1.0, 2.0, 3.0});
@@ -193,6 +205,7 @@ TEST(FullRangeL6Test, DriftedFrameIsRejectedByThePublicMethod) {
   EXPECT_DEATH(static_cast<void>(ff.inverse()), "Frame::inverse requires a unit quaternion");
 }
 
+// checks: kin.debug_checks
 TEST(FullRangeL7Test, SubQuatChecksItsOwnArguments) {
   SKIP_WITHOUT_DEBUG_CHECKS();
   EXPECT_DEATH(

@@ -7,6 +7,7 @@
 namespace transforms {
 namespace {
 
+// checks: kin.mul_quat_axis
 TEST(MulQuatAxisTest, IsProductWithPureQuaternion) {
   const Quaternion q = normalize(Quaternion{0.3, -0.1, 0.8, 0.2});
   const Vec3 axis{0.5, -2, 1};
@@ -18,16 +19,19 @@ TEST(QuatToVelTest, QuarterTurnAboutYOverHalfSecond) {
   expect_near(quat_to_vel(q, 0.5), Vec3{0, pi, 0}, 4 * kUnitTol);
 }
 
+// checks: kin.vel_identity_zero
 TEST(QuatToVelTest, IdentityIsZero) {
   EXPECT_EQ(quat_to_vel(Quaternion::identity(), 0.01), (Vec3{0, 0, 0}));
 }
 
+// checks: kin.vel_short_way
 TEST(QuatToVelTest, PastPiGoesTheShortWay) {
   // 270 degrees about +z is -90 degrees about +z.
   const Quaternion q = axis_angle_to_quat(Vec3{0, 0, 1}, 1.5 * pi);
   expect_near(quat_to_vel(q, 1.0), Vec3{0, 0, -pi / 2}, 4 * kUnitTol);
 }
 
+// checks: kin.sub_quat
 TEST(SubQuatTest, InvertsIntegration) {
   const Quaternion qb = normalize(Quaternion{0.9, 0.1, -0.3, 0.2});
   const Vec3 r{0.2, -0.4, 0.1};
@@ -35,16 +39,19 @@ TEST(SubQuatTest, InvertsIntegration) {
   expect_near(sub_quat(qa, qb), r, 4 * kUnitTol);
 }
 
+// checks: kin.deriv_quat
 TEST(DerivQuatTest, IsHalfProduct) {
   const Quaternion q{0, 0, 0, 1};
   // 1/2 k (0, 2, 0, 0) = 1/2 (2 k i) = j.
   EXPECT_EQ(deriv_quat(q, Vec3{2, 0, 0}), (Quaternion{0, 0, 1, 0}));
 }
 
+// checks: kin.integrate_zero_vel
 TEST(QuatIntegrateTest, ZeroVelocityNormalizesOnly) {
   EXPECT_EQ(quat_integrate(Quaternion{2, 0, 0, 0}, Vec3{0, 0, 0}, 1.0), Quaternion::identity());
 }
 
+// checks: kin.integrate
 TEST(QuatIntegrateTest, BodyFrameVelocity) {
   // Yaw 90 degrees, then spin about the body's x axis (world y) by 90 degrees.
   const Quaternion q = yaw_quaternion(pi / 2);

@@ -7,11 +7,13 @@
 namespace transforms {
 namespace {
 
+// checks: lie.exp
 TEST(QuatExpTest, MatchesAxisAngle) {
   const Vec3 axis = normalize3(Vec3{1, -2, 2});
   expect_near(quat_exp(0.7 * axis), axis_angle_to_quat(axis, 0.7), kUnitTol);
 }
 
+// checks: lie.exp_small
 TEST(QuatExpTest, ZeroAndTiny) {
   EXPECT_EQ(quat_exp(Vec3{0, 0, 0}), Quaternion::identity());
   // |r|^2 underflows to zero here; the series keeps the direction.
@@ -20,11 +22,13 @@ TEST(QuatExpTest, ZeroAndTiny) {
   EXPECT_EQ(q.x, 0.5e-170);
 }
 
+// checks: lie.log_inverts_exp
 TEST(QuatLogTest, InvertsExp) {
   const Vec3 r{0.3, -1.1, 2.0};
   expect_near(quat_log(quat_exp(r)), r, 8 * kUnitTol);
 }
 
+// checks: lie.log_range_sign
 TEST(QuatLogTest, AntipodeGivesSameVector) {
   const Quaternion q = quat_exp(Vec3{0.3, -1.1, 2.0});
   expect_near(quat_log(quat_negate(q)), quat_log(q), 8 * kUnitTol);
@@ -32,6 +36,7 @@ TEST(QuatLogTest, AntipodeGivesSameVector) {
 
 TEST(QuatLogTest, IdentityIsZero) { EXPECT_EQ(quat_log(Quaternion::identity()), (Vec3{0, 0, 0})); }
 
+// checks: lie.slerp
 TEST(SlerpTest, EndPointsAndMidpoint) {
   const Quaternion a = Quaternion::identity();
   const Quaternion b = yaw_quaternion(pi / 2);
@@ -46,6 +51,7 @@ TEST(SlerpTest, TakesShorterArcAcrossAntipode) {
   expect_near(canonical(slerp(a, b, 0.5)), yaw_quaternion(0.4), kUnitTol);
 }
 
+// checks: lie.angular_distance
 TEST(AngularDistanceTest, KnownAngles) {
   EXPECT_NEAR(angular_distance(yaw_quaternion(0.1), yaw_quaternion(0.5)), 0.4, 4 * kUnitTol);
   EXPECT_NEAR(angular_distance(yaw_quaternion(0.1), quat_negate(yaw_quaternion(0.1))), 0.0,

@@ -20,6 +20,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// checks: result.error_names
 TEST(ErrorNameTest, EveryCodeHasItsStableName) {
   const std::vector<std::pair<ErrorCode, std::string>> names = {
       {ErrorCode::kZeroNorm, "zero_norm"},
@@ -39,6 +40,7 @@ TEST(ErrorNameTest, EveryCodeHasItsStableName) {
   EXPECT_EQ(to_string(static_cast<ErrorCode>(-1)), "unknown");
 }
 
+// checks: result.message_names_input
 TEST(ErrorMessageTest, NormalizeCheckedPrintsTheQuaternionInWxyzOrder) {
   EXPECT_TRUE(testing::is_error(
       normalize_checked(Quaternion{kNaN, 1.5, -2.25, 3.0}), ErrorCode::kNonFinite,
@@ -50,6 +52,7 @@ TEST(ErrorMessageTest, NormalizeCheckedPrintsTheQuaternionInWxyzOrder) {
       "below 1e-15)"));
 }
 
+// checks: result.message_names_input
 TEST(ErrorMessageTest, Normalize3CheckedPrintsTheVectorInXyzOrder) {
   EXPECT_TRUE(
       testing::is_error(normalize3_checked(Vec3{0.5, kInf, -0.25}), ErrorCode::kNonFinite,
@@ -59,6 +62,7 @@ TEST(ErrorMessageTest, Normalize3CheckedPrintsTheVectorInXyzOrder) {
       "normalize3_checked: vector (0, 0, 0) is too short to normalize (norm below 1e-15)"));
 }
 
+// checks: result.message_names_input
 TEST(ErrorMessageTest, FrameMakeCheckedNamesTranslationAndRotation) {
   EXPECT_TRUE(testing::is_error(
       Frame::make_checked(Quaternion::identity(), Vec3{1.0, 2.0, kNaN}), ErrorCode::kNonFinite,
@@ -70,6 +74,7 @@ TEST(ErrorMessageTest, FrameMakeCheckedNamesTranslationAndRotation) {
       "small to normalize (norm below 1e-15)"));
 }
 
+// checks: result.message_names_input
 TEST(ErrorMessageTest, QuatToEulerCheckedPrintsTheQuaternion) {
   const EulerSequence zyx = EulerSequence::parse("ZYX").value();
   EXPECT_TRUE(testing::is_error(
@@ -81,6 +86,7 @@ TEST(ErrorMessageTest, QuatToEulerCheckedPrintsTheQuaternion) {
       "quat_to_euler_checked: quaternion [1, 0.5, nan, 0.125] has a non-finite component"));
 }
 
+// checks: result.message_names_input
 TEST(ErrorMessageTest, FrameExpCheckedPrintsBothHalvesOfTheTwist) {
   EXPECT_TRUE(testing::is_error(
       frame_exp_checked(Twist{Vec3{0.5, 0.25, 0.125}, Vec3{1.0, kNaN, 3.0}}), ErrorCode::kNonFinite,
@@ -98,6 +104,7 @@ TEST(ErrorMessageTest, QuatMeanCheckedNamesTheQuaternionAndItsIndex) {
       << r.error().message;
 }
 
+// checks: euler.parse
 TEST(ErrorMessageTest, EulerSequenceParseSaysWhatASequenceIs) {
   EXPECT_TRUE(testing::is_error(
       EulerSequence::parse("XXY"), ErrorCode::kBadSequence,
@@ -105,6 +112,7 @@ TEST(ErrorMessageTest, EulerSequenceParseSaysWhatASequenceIs) {
       "for intrinsic or all lowercase for extrinsic, no axis twice in a row)"));
 }
 
+// checks: result.message_names_input
 TEST(ErrorMessageTest, NearestRotationCheckedPrintsTheMatrixRowMajor) {
   const Mat3 m = Mat3::from_row_major(std::array<double, 9>{1, 2, 3, 4, 5, 6, 7, 8, kNaN});
   EXPECT_TRUE(testing::is_error(

@@ -21,12 +21,14 @@ Mat3 scaled_columns(const Mat3& m, double a, double b, double c) {
   return r;
 }
 
+// checks: nearest.nearest_w_nonnegative
 TEST(NearestRotationTest, RotationIsItsOwnNearest) {
   const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
   expect_near(nearest_rotation_quat(quat_to_matrix(q)), canonical(q), kEigenTol);
   EXPECT_EQ(nearest_rotation_quat(Mat3::identity()), Quaternion::identity());
 }
 
+// checks: nearest.accuracy
 TEST(NearestRotationTest, PolarFactorOfRotationTimesSymmetric) {
   // M = R S with S symmetric positive definite (here diagonal): the nearest
   // rotation is R, whatever the stretch.
@@ -35,6 +37,7 @@ TEST(NearestRotationTest, PolarFactorOfRotationTimesSymmetric) {
   expect_near(nearest_rotation_quat(m), canonical(q), kEigenTol);
 }
 
+// checks: nearest.matrix
 TEST(NearestRotationTest, NoisyMatrixComesBackOrthonormal) {
   const Quaternion q = normalize(Quaternion{0.2, 0.8, -0.1, 0.5});
   Mat3 m = quat_to_matrix(q);
@@ -50,6 +53,7 @@ TEST(NearestRotationTest, NoisyMatrixComesBackOrthonormal) {
 // once overflowed (s >= 1e155: the identity), K's sums overflowed (s near
 // 1e308: NaN), and |M|_F underflowed (s <= 1e-163: the identity, and
 // kNotUnique from the checked variant, for a subnormal times I too).
+// checks: nearest.scale
 TEST(NearestRotationTest, ScaledRotationAtAnyScale) {
   const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
   const Mat3 r = quat_to_matrix(q);
@@ -76,6 +80,7 @@ bool is_nan(const Quaternion& q) {
 
 // The doc: non-finite M gives NaN. An inf anywhere, or a NaN on the diagonal,
 // once gave a finite rotation.
+// checks: nearest.nan
 TEST(NearestRotationTest, NonFiniteEntryGivesNaN) {
   for (const double bad :
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
@@ -90,6 +95,7 @@ TEST(NearestRotationTest, NonFiniteEntryGivesNaN) {
   }
 }
 
+// checks: nearest.checked
 TEST(NearestRotationCheckedTest, RejectsNonFiniteAndNonUnique) {
   Mat3 bad = Mat3::identity();
   bad(1, 2) = std::numeric_limits<double>::quiet_NaN();
@@ -102,6 +108,7 @@ TEST(NearestRotationCheckedTest, RejectsNonFiniteAndNonUnique) {
   EXPECT_TRUE(nearest_rotation_checked(Mat3::identity()).ok());
 }
 
+// checks: m2q.checked
 TEST(MatrixToQuatCheckedTest, AcceptsRotationsRejectsTheRest) {
   const Quaternion q = normalize(Quaternion{0.2, 0.8, -0.1, 0.5});
   expect_near(matrix_to_quat_checked(quat_to_matrix(q)).value(), matrix_to_quat(quat_to_matrix(q)),

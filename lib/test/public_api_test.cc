@@ -37,6 +37,7 @@ Quaternion quat_of(const std::array<double, 4>& c) { return Quaternion{c[0], c[1
 const std::array<double, 3> kAngles{0.3, -1.1, 2.0};
 const std::array<double, 4> kUnitish{0.5, -0.3, 0.7, 0.2};
 
+// checks: euler.to_quat_checked
 TEST(CheckedSuccessTest, EulerToQuatCheckedIsEulerToQuat) {
   const EulerAngles angles{kAngles[0], kAngles[1], kAngles[2]};
   for (const EulerSequence s : all_euler_sequences()) {
@@ -46,6 +47,7 @@ TEST(CheckedSuccessTest, EulerToQuatCheckedIsEulerToQuat) {
   }
 }
 
+// checks: euler.checked_errors
 TEST(CheckedSuccessTest, QuatToEulerCheckedIsQuatToEuler) {
   const Quaternion q = normalize(quat_of(kUnitish));
   for (const EulerSequence s : all_euler_sequences()) {
@@ -142,6 +144,7 @@ TEST(EqualityTest, EachMemberCounts) {
   EXPECT_FALSE(t == (Twist{Vec3{0.0, 2.0, 3.0}, Vec3{4.0, 5.0, 6.0}}));
 }
 
+// checks: euler.sequence_accessors
 TEST(EulerSequenceTest, EqualByName) {
   const EulerSequence zyx("ZYX");
   EXPECT_TRUE(zyx == EulerSequence("ZYX"));
@@ -152,6 +155,7 @@ TEST(EulerSequenceTest, EqualByName) {
 }
 
 // is_valid_name is public and constexpr: every way a name can be wrong.
+// checks: euler.is_valid_name
 TEST(EulerSequenceTest, IsValidNameRejectsEachWayOfBeingWrong) {
   EXPECT_TRUE(EulerSequence::is_valid_name("ZYX"));
   EXPECT_TRUE(EulerSequence::is_valid_name("xyz"));
@@ -171,6 +175,7 @@ TEST(EulerSequenceTest, IsValidNameRejectsEachWayOfBeingWrong) {
 }
 
 // A non-finite weight is kBadWeight like a negative one (quat_mean_checked's doc).
+// checks: mean_checked.errors
 TEST(QuatMeanCheckedTest, NonFiniteWeightIsBad) {
   const std::array<Quaternion, 2> q{Quaternion::identity(), normalize(quat_of(kUnitish))};
   for (const double bad : {kNaN, kInf}) {
@@ -202,6 +207,7 @@ bool all_finite(std::initializer_list<double> c) {
 // "Non-finite input propagates (NaN in, NaN out)" (normalize's and
 // normalize3's docs): NaN anywhere makes every component NaN; an infinite
 // component never gives a finite (silently wrong) direction.
+// checks: quat.normalize_nan, vec.normalize3_nan
 TEST(NonFiniteTest, NormalizePropagatesNonFinite) {
   for (std::size_t i = 0; i < 4; ++i) {
     const Quaternion n = normalize(quat_of(with4(kUnitish, i, kInf)));
@@ -226,6 +232,7 @@ TEST(NonFiniteTest, NormalizePropagatesNonFinite) {
 // quat_integrate's q "need not be unit": one near DBL_MAX is normalized before
 // the product (whose x = qw s + qx c would overflow here), so the answer is
 // the unit q's, bit for bit.
+// checks: kin.integrate_normalizes
 TEST(QuatIntegrateTest, HugeQIsNormalizedFirst) {
   const Quaternion huge{1.7e308, 1.7e308, 0.0, 0.0};
   const Vec3 vel{1.0, 0.0, 0.0};
@@ -235,6 +242,7 @@ TEST(QuatIntegrateTest, HugeQIsNormalizedFirst) {
   for (const double c : {got.w, got.x, got.y, got.z}) EXPECT_TRUE(std::isfinite(c));
 }
 
+// checks: quat.default_identity
 TEST(FrameTest, DefaultIsTheIdentity) {
   const std::vector<Frame> frames(1);  // value-initialized through Frame()
   const Frame& f = frames[0];
@@ -244,6 +252,7 @@ TEST(FrameTest, DefaultIsTheIdentity) {
   EXPECT_EQ(f.transform_point(p), p);
 }
 
+// checks: quat.dot
 TEST(QuatDotTest, FourTermsInWxyzPairs) {
   // Distinct powers of two: every pairing of components gives another sum.
   EXPECT_EQ(quat_dot(Quaternion{1.0, 2.0, 4.0, 8.0}, Quaternion{16.0, 32.0, 64.0, -128.0}),
@@ -252,6 +261,7 @@ TEST(QuatDotTest, FourTermsInWxyzPairs) {
 
 // value() of a failed Result throws BadResultAccess carrying the error, on
 // both overloads (the lvalue and the rvalue one).
+// checks: result.bad_access_message, result.value_throws
 TEST(ResultTest, ValueOfAFailedResultThrowsWithTheError) {
   const auto failed = normalize_checked(Quaternion{0.0, 0.0, 0.0, 0.0});
   ASSERT_FALSE(failed.ok());

@@ -12,6 +12,7 @@ constexpr Quaternion kI{0, 1, 0, 0};
 constexpr Quaternion kJ{0, 0, 1, 0};
 constexpr Quaternion kK{0, 0, 0, 1};
 
+// checks: quat.multiply_b_first
 TEST(QuatMultiplyTest, HamiltonUnits) {
   // i j = k, j k = i, k i = j, and i^2 = j^2 = k^2 = ijk = -1.
   EXPECT_EQ(quat_multiply(kI, kJ), kK);
@@ -28,16 +29,19 @@ TEST(QuatMultiplyTest, IdentityIsNeutral) {
   EXPECT_EQ(quat_multiply(q, Quaternion::identity()), q);
 }
 
+// checks: quat.conjugate
 TEST(QuatConjugateTest, InvertsUnitQuaternion) {
   const Quaternion q{0.5, -0.5, 0.5, 0.5};
   EXPECT_EQ(quat_conjugate(q), (Quaternion{0.5, 0.5, -0.5, -0.5}));
   expect_near(quat_multiply(q, quat_conjugate(q)), Quaternion::identity(), kUnitTol);
 }
 
+// checks: quat.negate
 TEST(QuatNegateTest, NegatesAllFour) {
   EXPECT_EQ(quat_negate(Quaternion{1, -2, 3, -4}), (Quaternion{-1, 2, -3, 4}));
 }
 
+// checks: quat.from_wxyz, quat.from_xyzw, quat.to_wxyz, quat.to_xyzw
 TEST(QuaternionOrderTest, WxyzAndXyzwCrossings) {
   const double wxyz[4] = {0.1, 0.2, 0.3, 0.4};
   const double xyzw[4] = {0.2, 0.3, 0.4, 0.1};
@@ -53,10 +57,12 @@ TEST(NormalizeTest, ScalesToUnit) {
   EXPECT_EQ(quat_norm(Quaternion{1, 1, 1, 1}), 2.0);
 }
 
+// checks: quat.normalize_tiny_identity
 TEST(NormalizeTest, TinyBecomesIdentity) {
   EXPECT_EQ(normalize(Quaternion{0, 1e-16, 0, 0}), Quaternion::identity());
 }
 
+// checks: quat.normalize_checked_errors
 TEST(NormalizeCheckedTest, RejectsZero) {
   const auto result = normalize_checked(Quaternion{0, 0, 0, 0});
   ASSERT_FALSE(result.ok());
@@ -64,6 +70,7 @@ TEST(NormalizeCheckedTest, RejectsZero) {
   EXPECT_NE(result.error().message.find("too small"), std::string::npos) << result.error().message;
 }
 
+// checks: quat.normalize_checked_errors
 TEST(NormalizeCheckedTest, RejectsNonFinite) {
   for (double bad :
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
@@ -74,17 +81,20 @@ TEST(NormalizeCheckedTest, RejectsNonFinite) {
   }
 }
 
+// checks: quat.normalize_checked_no_nan
 TEST(NormalizeCheckedTest, AcceptsOrdinary) {
   expect_near(normalize_checked(Quaternion{0, 0, 0, -3}).value(), Quaternion{0, 0, 0, -1},
               kUnitTol);
 }
 
+// checks: quat.is_unit
 TEST(IsUnitTest, Boundaries) {
   EXPECT_TRUE(is_unit(Quaternion::identity()));
   EXPECT_FALSE(is_unit(Quaternion{1.0 + 1e-6, 0, 0, 0}));
   EXPECT_FALSE(is_unit(Quaternion{std::numeric_limits<double>::quiet_NaN(), 0, 0, 0}));
 }
 
+// checks: quat.canonical_w_zero
 TEST(CanonicalTest, MakesLeadingComponentPositive) {
   EXPECT_EQ(canonical(Quaternion{-0.5, 0.5, -0.5, 0.5}), (Quaternion{0.5, -0.5, 0.5, -0.5}));
   EXPECT_EQ(canonical(Quaternion{0, -1, 0, 0}), (Quaternion{0, 1, 0, 0}));

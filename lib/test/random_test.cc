@@ -8,6 +8,7 @@
 namespace transforms {
 namespace {
 
+// checks: random.unit_quaternion
 TEST(RandomUnitQuaternionTest, UnitAndReplayable) {
   std::mt19937_64 a(7), b(7);
   for (int i = 0; i < 1000; ++i) {
@@ -17,6 +18,7 @@ TEST(RandomUnitQuaternionTest, UnitAndReplayable) {
   }
 }
 
+// checks: random.unit_quaternion
 TEST(RandomUnitQuaternionTest, UniformOverRotations) {
   // Uniform over rotations means uniform on the 3-sphere, where each
   // component c has E[c] = 0 and E[c^4] = 3 / (4 * 6) = 1/8 (E[c^2] = 1/4
@@ -47,6 +49,7 @@ TEST(RandomUnitQuaternionTest, UniformOverRotations) {
 // (the header promises the same quaternions for a seed on every platform: only
 // the generator's raw bits and our own arithmetic; the sin/cos/sqrt of the
 // platform's libm may move the last bits, hence kUnitTol for the quaternions).
+// checks: random.portable
 TEST(RandomUnitQuaternionTest, SeedGivesPinnedQuaternions) {
   std::mt19937_64 generator(2024);
   testing::expect_near(random_unit_quaternion(generator),
@@ -61,12 +64,14 @@ TEST(RandomUnitQuaternionTest, SeedGivesPinnedQuaternions) {
 
 // "From the generator's top 53 bits", exactly: seed 2024's first raw output
 // is 11302035004393361974; its top 53 bits times 2^-53 is this double.
+// checks: random.unit_interval
 TEST(UniformUnitIntervalTest, TopFiftyThreeBitsExactly) {
   std::mt19937_64 raw(2024), generator(2024);
   ASSERT_EQ(raw(), 11302035004393361974u);
   EXPECT_EQ(uniform_unit_interval(generator), 0x1.39b1c9e957cb2p-1);
 }
 
+// checks: random.unit_interval
 TEST(UniformUnitIntervalTest, InRange) {
   std::mt19937_64 generator(1);
   for (int i = 0; i < 10000; ++i) {

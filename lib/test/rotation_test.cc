@@ -9,6 +9,7 @@ namespace {
 
 const double kSqrtHalf = std::sqrt(0.5);
 
+// checks: rot.quat_to_matrix
 TEST(QuatToMatrixTest, YawQuarterTurn) {
   // +90 degrees about z: x -> y, y -> -x.
   const Mat3 r = quat_to_matrix(Quaternion{kSqrtHalf, 0, 0, kSqrtHalf});
@@ -19,10 +20,12 @@ TEST(QuatToMatrixTest, IdentityIsExact) {
   EXPECT_EQ(quat_to_matrix(Quaternion::identity()), Mat3::identity());
 }
 
+// checks: rot.quat_to_matrix
 TEST(QuatToMatrixTest, HalfTurnAboutX) {
   expect_near(quat_to_matrix(Quaternion{0, 1, 0, 0}), Mat3{{1, 0, 0, 0, -1, 0, 0, 0, -1}}, 0.0);
 }
 
+// checks: rot.matrix_to_quat_inverts
 TEST(MatrixToQuatTest, EveryBranch) {
   // One rotation per branch: trace > 0 (w largest), then x, y, z largest
   // (half turns about each axis, trace = -1).
@@ -42,6 +45,7 @@ TEST(MatrixToQuatTest, EveryBranch) {
   }
 }
 
+// checks: rot.rotate_vector_sandwich
 TEST(RotateVectorTest, YawQuarterTurn) {
   const Quaternion q = yaw_quaternion(pi / 2);
   expect_near(rotate_vector(q, Vec3{1, 0, 0}), Vec3{0, 1, 0}, kUnitTol);
@@ -49,6 +53,7 @@ TEST(RotateVectorTest, YawQuarterTurn) {
   expect_near(rotate_vector(q, Vec3{0, 0, 2}), Vec3{0, 0, 2}, kUnitTol);
 }
 
+// checks: rot.rotate_vector_sandwich
 TEST(RotateVectorTest, ThirdOfATurnAboutDiagonalPermutesAxes) {
   // 120 degrees about (1,1,1)/sqrt(3) sends x -> y -> z -> x.
   const Quaternion q{0.5, 0.5, 0.5, 0.5};
@@ -57,18 +62,21 @@ TEST(RotateVectorTest, ThirdOfATurnAboutDiagonalPermutesAxes) {
   expect_near(rotate_vector_fast(q, Vec3{0, 0, 1}), Vec3{1, 0, 0}, kUnitTol);
 }
 
+// checks: rot.by_matrix, rot.by_matrix_transpose
 TEST(RotateByMatrixTest, AndItsTranspose) {
   const Mat3 r{{0, -1, 0, 1, 0, 0, 0, 0, 1}};
   EXPECT_EQ(rotate_by_matrix(r, Vec3{1, 2, 3}), (Vec3{-2, 1, 3}));
   EXPECT_EQ(rotate_by_matrix_transpose(r, Vec3{-2, 1, 3}), (Vec3{1, 2, 3}));
 }
 
+// checks: rot.axis_angle
 TEST(AxisAngleToQuatTest, HalfAngle) {
   expect_near(axis_angle_to_quat(Vec3{0, 1, 0}, pi / 3),
               Quaternion{std::cos(pi / 6), 0, std::sin(pi / 6), 0}, kUnitTol);
   EXPECT_EQ(axis_angle_to_quat(Vec3{0, 0, 0}, 0.0), Quaternion::identity());
 }
 
+// checks: rot.yaw
 TEST(YawQuaternionTest, IsAboutZ) {
   const Quaternion q = yaw_quaternion(0.9);
   EXPECT_EQ(q.x, 0.0);
@@ -76,12 +84,14 @@ TEST(YawQuaternionTest, IsAboutZ) {
   EXPECT_NEAR(2 * std::atan2(q.z, q.w), 0.9, kUnitTol);
 }
 
+// checks: rot.z_to_vec_tiny_identity, rot.z_to_vec_antiparallel
 TEST(QuatZ2VecTest, SpecialDirections) {
   EXPECT_EQ(quat_z_to_vec(Vec3{0, 0, 5}), Quaternion::identity());
   EXPECT_EQ(quat_z_to_vec(Vec3{0, 0, -5}), (Quaternion{0, 1, 0, 0}));
   EXPECT_EQ(quat_z_to_vec(Vec3{0, 0, 0}), Quaternion::identity());
 }
 
+// checks: rot.z_to_vec
 TEST(QuatZ2VecTest, TakesZToTheDirection) {
   for (const Vec3& v : {Vec3{1, 0, 0}, Vec3{0, -3, 0}, Vec3{1, 2, -3}, Vec3{-1e-3, 2e-3, 1}}) {
     const Quaternion q = quat_z_to_vec(v);

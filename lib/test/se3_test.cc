@@ -17,6 +17,7 @@ void expect_frame_near(const Frame& a, const Frame& b, double tol) {
   expect_near(a.translation(), b.translation(), tol);
 }
 
+// checks: se3.exp
 TEST(FrameExpTest, PureTranslationAndPureRotation) {
   const Frame moved = frame_exp(Twist{{0, 0, 0}, {1, -2, 3}});
   EXPECT_EQ(moved.rotation(), Quaternion::identity());
@@ -26,6 +27,7 @@ TEST(FrameExpTest, PureTranslationAndPureRotation) {
   EXPECT_EQ(turned.translation(), (Vec3{0, 0, 0}));
 }
 
+// checks: se3.exp
 TEST(FrameExpTest, QuarterTurnScrew) {
   // Rotate at pi/2 rad/s about +z while the body moves at (1, 0, 0) in its
   // own (turning) x direction for 1 s: the origin sweeps a quarter circle of
@@ -40,6 +42,7 @@ TEST(FrameExpTest, QuarterTurnScrew) {
 // went to 0 when t^3 overflowed (t > 5.6e102: the translation off by the
 // perpendicular part, ~1), and from t ~ 1e154 C times [omega]x^2 upsilon was
 // 0 * inf = NaN, which frame_exp_checked returned as ok.
+// checks: se3.exp_full_range
 TEST(FrameExpTest, HugeRotationVectorKeepsTheAxialPart) {
   const Vec3 axis = normalize3(Vec3{1, 2, 2});
   const Vec3 upsilon{1, 2, 3};
@@ -58,6 +61,7 @@ TEST(FrameExpTest, HugeRotationVectorKeepsTheAxialPart) {
 // Half a turn about z with the origin far away: upsilon = V^-1 t is
 // (0, -pi/2 p, q) for t = (p, 0, q), below DBL_MAX; |omega|^2 |t| once
 // overflowed to inf (and NaN) from |t| ~ 5e307.
+// checks: se3.exp_inverts_log
 TEST(FrameLogTest, HalfTurnFarFromOrigin) {
   constexpr double p = 5e307, q = 1e307;
   const Twist xi = frame_log(Frame(Quaternion{0, 0, 0, 1}, Vec3{p, 0, q}));
@@ -78,6 +82,7 @@ bool is_nan(const Frame& f) {
 
 // The doc: non-finite input gives NaN (and in Debug builds no abort: the
 // Frame is the function's own result, not a caller's rotation).
+// checks: se3.exp_nan
 TEST(FrameExpTest, NonFiniteGivesNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(is_nan(frame_exp(Twist{{0, nan, 0}, {1, 2, 3}})));
@@ -86,6 +91,7 @@ TEST(FrameExpTest, NonFiniteGivesNaN) {
   EXPECT_TRUE(is_nan(interpolate(a, b, nan)));
 }
 
+// checks: se3.exp_small, se3.log_inverts_exp
 TEST(FrameLogTest, InvertsExpIncludingTinyAndNearPi) {
   for (const Twist xi : {Twist{{0.3, -1.1, 2.0}, {0.5, 0.2, -1.0}},
                          Twist{{1e-9, 2e-9, 0}, {1, 2, 3}}, Twist{{0, 0, 0}, {1, 2, 3}},
@@ -98,6 +104,7 @@ TEST(FrameLogTest, InvertsExpIncludingTinyAndNearPi) {
   }
 }
 
+// checks: frame.between
 TEST(FrameBetweenTest, IsInverseCompose) {
   const Frame world_from_a(normalize(Quaternion{0.9, 0.1, -0.3, 0.2}), Vec3{1, 2, 3});
   const Frame world_from_b(normalize(Quaternion{0.1, 0.7, 0.3, -0.2}), Vec3{-2, 0.5, 4});
@@ -106,6 +113,7 @@ TEST(FrameBetweenTest, IsInverseCompose) {
   expect_frame_near(world_from_a.compose(a_from_b), world_from_b, kTwistTol);
 }
 
+// checks: se3.interpolate
 TEST(InterpolateTest, EndPointsAndMidpoint) {
   const Frame a(yaw_quaternion(0.2), Vec3{1, 0, 0});
   const Frame b(yaw_quaternion(1.4), Vec3{0, 2, 1});
@@ -117,6 +125,7 @@ TEST(InterpolateTest, EndPointsAndMidpoint) {
   expect_near(canonical(half.rotation()), yaw_quaternion(0.8), kTwistTol);
 }
 
+// checks: se3.exp_checked
 TEST(FrameExpCheckedTest, RejectsNonFinite) {
   EXPECT_EQ(frame_exp_checked(Twist{{0, std::numeric_limits<double>::quiet_NaN(), 0}, {0, 0, 0}})
                 .error()

@@ -33,6 +33,7 @@ static_assert(Transforms<WorldFromTee, Point<Tee>>);
 static_assert(!Transforms<WorldFromTee, Point<World>>, "point-vs-frame bug must not compile");
 static_assert(std::is_same_v<decltype(WorldFromTee().inverse()), TaggedFrame<Tee, World>>);
 
+// checks: tagged.thin_layer
 TEST(TaggedFrameTest, SameNumbersAsFrame) {
   const WorldFromTee world_from_tee(Frame(yaw_quaternion(0.9), Vec3{0.12, -0.05, 0}));
   const TeeFromPusher tee_from_pusher(Frame(yaw_quaternion(0.7), Vec3{0.1, 0.02, 0}));
@@ -47,6 +48,7 @@ TEST(TaggedFrameTest, SameNumbersAsFrame) {
 // Each operation is the Frame's own, checked directly rather than by a round
 // trip (a round trip passes when inverse() is dropped or compose's operands
 // swapped on both legs).
+// checks: tagged.thin_layer
 TEST(TaggedFrameTest, EachOperationIsTheFramesOwn) {
   const WorldFromTee world_from_tee(Frame(yaw_quaternion(0.9), Vec3{0.12, -0.05, 0.3}));
   const TeeFromPusher tee_from_pusher(Frame(yaw_quaternion(0.7), Vec3{0.1, 0.02, -0.4}));

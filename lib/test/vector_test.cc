@@ -9,6 +9,7 @@
 namespace transforms {
 namespace {
 
+// checks: vec.cross
 TEST(Vec3Test, CrossIsRightHanded) {
   EXPECT_EQ(cross(Vec3{1, 0, 0}, Vec3{0, 1, 0}), (Vec3{0, 0, 1}));
   EXPECT_EQ(cross(Vec3{0, 1, 0}, Vec3{0, 0, 1}), (Vec3{1, 0, 0}));
@@ -17,6 +18,7 @@ TEST(Vec3Test, CrossIsRightHanded) {
 
 // Every inline operator, component by component, on distinct components (so a
 // component read from its neighbour, or a sign or an operator swapped, shows).
+// checks: vec.array_order
 TEST(Vec3Test, InlineOperatorsComponentwise) {
   const Vec3 a{1.0, 2.0, 4.0};
   const Vec3 b{8.0, 16.0, 32.0};
@@ -34,16 +36,19 @@ TEST(Vec3Test, InlineOperatorsComponentwise) {
   EXPECT_EQ((Vec3{3.0, 5.0, 7.0}.to_array()), xyz);
 }
 
+// checks: vec.dot, vec.norm_plain_formula
 TEST(Vec3Test, DotAndNorm) {
   EXPECT_EQ(dot(Vec3{1, 2, 3}, Vec3{4, -5, 6}), 12.0);
   EXPECT_EQ(norm(Vec3{3, 4, 12}), 13.0);
 }
 
+// checks: vec.normalize3_tiny_x
 TEST(Normalize3Test, TinyVectorBecomesPlusX) {
   EXPECT_EQ(normalize3(Vec3{1e-16, 0, 0}), (Vec3{1, 0, 0}));
   expect_near(normalize3(Vec3{0, 0, -2}), Vec3{0, 0, -1}, kUnitTol);
 }
 
+// checks: vec.normalize3_checked_errors
 TEST(Normalize3CheckedTest, RejectsZeroAndNonFinite) {
   auto zero = normalize3_checked(Vec3{0, 0, 0});
   ASSERT_FALSE(zero.ok());
@@ -56,6 +61,7 @@ TEST(Normalize3CheckedTest, RejectsZeroAndNonFinite) {
   expect_near(normalize3_checked(Vec3{0, 3, 4}).value(), Vec3{0, 0.6, 0.8}, kUnitTol);
 }
 
+// checks: mat3.row_major, mat3.column_row
 TEST(Mat3Test, RowMajorLayout) {
   const double rows[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
   const Mat3 m = Mat3::from_row_major(rows);
@@ -67,6 +73,7 @@ TEST(Mat3Test, RowMajorLayout) {
   EXPECT_EQ(determinant(Mat3::identity()), 1.0);
 }
 
+// checks: mat3.product
 TEST(Mat3Test, ProductOrder) {
   const double a_rows[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};  // yaw +90 degrees
   const double b_rows[9] = {1, 0, 0, 0, 0, -1, 0, 1, 0};  // roll +90 degrees
@@ -81,6 +88,7 @@ TEST(Mat3Test, ProductOrder) {
 namespace transforms {
 namespace {
 
+// checks: vec.normalize3_full_range
 TEST(Normalize3Test, HugeFiniteDoesNotOverflowToZero) {
   testing::expect_near(normalize3(Vec3{0, 1e200, 0}), Vec3{0, 1, 0}, 0.0);
   testing::expect_near(normalize3_checked(Vec3{3e300, 4e300, 0}).value(), Vec3{0.6, 0.8, 0},

@@ -35,8 +35,10 @@ TEST_ROOTS = [REPO / "lib" / "test", REPO / "properties", REPO / "differential"]
 TABLE = REPO / "lib" / "results" / "promises.md"
 
 PROMISE = re.compile(r"\[promise: ([a-z0-9_.]+)\]")
-CHECKS = re.compile(r"^\s*//\s*checks:\s*(.+?)\s*$")
+CHECKS = re.compile(r"^\s*(?://|#)\s*checks:\s*(.+?)\s*$")
 TEST = re.compile(r"^\s*(TEST|TEST_P|TEST_F|TRANSFORMS_PROPERTY|TRANSFORMS_WITNESS)\(\s*(\w+),\s*(\w+)")
+# In a CMakeLists.txt: the must-not-compile cases, tests unit_<prefix>_compile_*.
+CMAKE_TEST = re.compile(r"^\s*transforms_add_compile_cases\((\w+)()")
 ID = re.compile(r"^[a-z0-9_]+(\.[a-z0-9_]+)+$")
 
 
@@ -101,8 +103,12 @@ def last_sentence(text):
 
 
 def read_checks(inv, ignore_test=None):
+    sources = [REPO / "lib" / "CMakeLists.txt"]  # the must-not-compile cases
     for root in TEST_ROOTS:
-        for source in sorted(list(root.rglob("*.cc")) + list(root.rglob("*.h"))):
+        sources += sorted(list(root.rglob("*.cc")) + list(root.rglob("*.h")))
+    if True:
+        for source in sources:
+            cmake = source.name == "CMakeLists.txt"
             pending = []  # (id, line) awaiting the test below
             for n, line in enumerate(source.read_text(errors="replace").splitlines(), 1):
                 m = CHECKS.match(line)
@@ -111,15 +117,16 @@ def read_checks(inv, ignore_test=None):
                         if pid:
                             pending.append((pid, n))
                     continue
-                t = TEST.match(line)
+                t = (CMAKE_TEST if cmake else TEST).match(line)
                 if t:
-                    name = f"{rel(source)}:{t.group(2)}.{t.group(3)}"
+                    name = (f"{rel(source)}:unit_{t.group(1)}_compile_*" if cmake else
+                            f"{rel(source)}:{t.group(2)}.{t.group(3)}")
                     if name != ignore_test:
                         for pid, _ in pending:
                             inv.checks.setdefault(pid, []).append(name)
                     pending = []
                     continue
-                if line.lstrip().startswith("//"):
+                if line.lstrip().startswith("#" if cmake else "//"):
                     continue  # still the comment block above the test
                 for pid, at in pending:
                     inv.problems.append(
