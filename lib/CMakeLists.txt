@@ -63,7 +63,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 if(TRANSFORMS_BUILD_HARNESS)
   foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
                     euler nearest_rotation se3 average symmetric_eigen full_range debug_abort
-                    messages boundary batch_env public_api alloc_failure)
+                    messages boundary batch_env batch_env_empty public_api alloc_failure)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
   # TRANSFORMS_BATCH_KERNEL chooses the batch kernel; a value naming none (or
@@ -97,6 +97,17 @@ if(TRANSFORMS_BUILD_HARNESS)
     set_tests_properties(unit_batch_kernel_env_avx512_without_avx512 PROPERTIES
       ENVIRONMENT TRANSFORMS_BATCH_KERNEL=avx512)
   endif()
+
+  # --- the promise inventory (lib/tools/promises.py) -------------------------------
+  # Every promise of the public headers' docs has a test that names it, no test
+  # names a promise that is gone, and lib/results/promises.md is the table the
+  # tags make; the selftest deletes one test's tags and adds a stale one, and
+  # the check must report both.
+  find_program(TRANSFORMS_PYTHON3 python3 REQUIRED)
+  add_test(NAME unit_promises COMMAND ${TRANSFORMS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/promises.py)
+  add_test(NAME unit_promises_selftest
+    COMMAND ${TRANSFORMS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/promises.py --selftest)
+  set_tests_properties(unit_promises unit_promises_selftest PROPERTIES LABELS unit TIMEOUT 60)
 
   # --- what must not compile (fmt-style) -------------------------------------------
   # unit_<prefix>_compile_<case>_<expect> for each NAME:<fails|compiles>:<regex>

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -142,6 +143,98 @@ TEST(QuatMeanTest, LargeNonUnitQuaternionIsItsRotation) {
   const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
   const std::vector<Quaternion> big{Quaternion{1e150 * q.w, 1e150 * q.x, 1e150 * q.y, 1e150 * q.z}};
   expect_near(quat_mean(big), canonical(q), kMeanTol);
+}
+
+// The mean has w >= 0 (the doc), whatever sign the eigenvector came out with:
+// 300 seeded sets of 1 to 5 rotations, each drawn with either sign, weighted
+// and not, through both entry points.
+// checks: mean.w_nonnegative
+TEST(QuatMeanTest, WIsNeverNegative) {
+  std::mt19937_64 rng(20261222);
+  for (int set = 0; set < 300; ++set) {
+    std::vector<Quaternion> q;
+    std::vector<double> w;
+    for (int n = 0; n < 1 + set % 5; ++n) {
+      q.push_back(random_unit_quaternion(rng));
+      w.push_back(0.25 + uniform_unit_interval(rng));
+    }
+    const Quaternion plain = quat_mean(q), weighted = quat_mean(q, w);
+    EXPECT_GE(plain.w, 0.0) << "set " << set;
+    EXPECT_GE(weighted.w, 0.0) << "set " << set;
+    const auto checked = quat_mean_checked(q, w);
+    if (checked) {
+      EXPECT_GE(checked.value().w, 0.0) << "set " << set;
+    }
+  }
+  // A single rotation with w < 0 comes back as its antipode, exactly canonical.
+  const Quaternion negative_w = normalize(Quaternion{-0.3, 0.5, -0.7, 0.2});
+  const std::vector<Quaternion> one{negative_w};
+  EXPECT_GE(quat_mean(one).w, 0.0);
+}
+
+// More weights than rotations are refused too, not the surplus ignored.
+// checks: mean.weight_length_throws, mean_checked.errors, mean_checked.message
+TEST(QuatMeanTest, SurplusWeightsAreRefused) {
+  const std::vector<Quaternion> q{yaw_quaternion(0.0), yaw_quaternion(1.0)};
+  const std::vector<double> three{1.0, 1.0, 1.0};
+  try {
+    (void)quat_mean(q, three);
+    FAIL() << "quat_mean accepted 3 weights for 2 rotations";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "transforms::quat_mean: weights has 3 elements but rotations has 2");
+  }
+  EXPECT_TRUE(testing::is_error(quat_mean_checked(q, three), ErrorCode::kSizeMismatch,
+                                "quat_mean_checked: 3 weights for 2 quaternions"));
+  const std::vector<double> one{1.0};
+  EXPECT_TRUE(testing::is_error(quat_mean_checked(q, one), ErrorCode::kSizeMismatch,
+                                "quat_mean_checked: 1 weights for 2 quaternions"));
+}
+
+// Each message names the offending index and its value, word for word; the
+// bad entry is never the first, so an index printed as 0 (or off by one) shows.
+// checks: mean_checked.message, mean_checked.errors
+TEST(QuatMeanCheckedTest, MessagesNameTheIndexAndTheValue) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Quaternion good = yaw_quaternion(0.5);
+  const std::vector<Quaternion> non_finite{good, good, Quaternion{0.5, nan, 0.25, -0.125}};
+  EXPECT_TRUE(testing::is_error(
+      quat_mean_checked(non_finite), ErrorCode::kNonFinite,
+      "quat_mean_checked: quaternion 2 [0.5, nan, 0.25, -0.125] has a non-finite component"));
+  const std::vector<Quaternion> not_unit{good, Quaternion{2.0, 0.5, -0.25, 0.125}, good};
+  EXPECT_TRUE(testing::is_error(
+      quat_mean_checked(not_unit), ErrorCode::kNotUnit,
+      "quat_mean_checked: quaternion 1 [2, 0.5, -0.25, 0.125] is not unit (| |q| - 1 | > 1e-9)"));
+  const std::vector<Quaternion> three{good, good, good};
+  const std::vector<double> negative{1.0, 2.0, -0.5};
+  EXPECT_TRUE(testing::is_error(
+      quat_mean_checked(three, negative), ErrorCode::kBadWeight,
+      "quat_mean_checked: weight 2 (-0.500000) is negative or not finite"));
+  const std::vector<double> infinite{1.0, std::numeric_limits<double>::infinity(), 1.0};
+  EXPECT_TRUE(testing::is_error(quat_mean_checked(three, infinite), ErrorCode::kBadWeight,
+                                "quat_mean_checked: weight 1 (inf) is negative or not finite"));
+  const std::vector<double> zeros{0.0, 0.0, 0.0};
+  EXPECT_TRUE(testing::is_error(quat_mean_checked(three, zeros), ErrorCode::kBadWeight,
+                                "quat_mean_checked: the weights sum to zero"));
+  EXPECT_TRUE(testing::is_error(quat_mean_checked({}), ErrorCode::kEmpty,
+                                "quat_mean_checked: no quaternions to average"));
+  const std::vector<Quaternion> tie{Quaternion::identity(), yaw_quaternion(pi)};
+  EXPECT_TRUE(testing::is_error(
+      quat_mean_checked(tie), ErrorCode::kNotUnique,
+      "quat_mean_checked: the mean is not unique (the two largest eigenvalues of sum w q q^T "
+      "are within a relative 1e-8 of each other)"));
+}
+
+// A tie (identity and the half turn about z, equally weighted: every turn
+// about z scores the same) still gives one of the candidates, and the same
+// one, bit for bit, on every call.
+// checks: mean.not_unique_deterministic
+TEST(QuatMeanTest, ATieGivesOneCandidateDeterministically) {
+  const std::vector<Quaternion> tie{Quaternion::identity(), yaw_quaternion(pi)};
+  const Quaternion first = quat_mean(tie);
+  EXPECT_EQ(quat_mean(tie), first);
+  EXPECT_NEAR(quat_norm(first), 1.0, kMeanTol);
+  EXPECT_NEAR(first.x, 0.0, kMeanTol);  // a turn about z
+  EXPECT_NEAR(first.y, 0.0, kMeanTol);
 }
 
 }  // namespace

@@ -645,5 +645,103 @@ TEST(QuaternionArraysTest, DefaultsToIdentityAndRoundTrips) {
   EXPECT_EQ(soa.view().z[1], 1.0);
 }
 
+// --- every array of a call is checked -----------------------------------------------
+
+// Each array of the struct-of-arrays calls made short in turn: the message
+// names it and the first array, with both lengths; nothing is written.
+// checks: batch.rotate_pairs_checks, batch.rotate_vectors_checks, batch.bad_input_nothing_written
+TEST(BatchArgumentsTest, EveryArrayIsLengthChecked) {
+  constexpr double kSentinel = 7.0;
+  const char* pair_names[] = {"q.w", "q.x", "q.y", "q.z", "v.x", "v.y", "v.z",
+                              "out.x", "out.y", "out.z"};
+  for (std::size_t shorter = 0; shorter < 10; ++shorter) {
+    std::vector<std::vector<double>> a(10, std::vector<double>(4, 0.0));
+    for (std::size_t k = 7; k < 10; ++k) a[k].assign(4, kSentinel);
+    a[shorter].resize(3, shorter < 7 ? 0.0 : kSentinel);
+    for (std::size_t k = 0; k < 4; ++k) a[0][k] = 1.0;  // q.w: unit quaternions
+    const QuaternionArraysConstView q{a[0], a[1], a[2], a[3]};
+    const Vec3ArraysConstView v{a[4], a[5], a[6]};
+    const Vec3ArraysView out{a[7], a[8], a[9]};
+    const std::string message =
+        shorter == 0 ? "transforms::rotate_pairs: q.x has 4 elements but q.w has 3"
+                     : std::string("transforms::rotate_pairs: ") + pair_names[shorter] +
+                           " has 3 elements but q.w has 4";
+    expect_invalid_argument([&] { rotate_pairs(q, v, out); }, message);
+    for (std::size_t k = 7; k < 10; ++k) {
+      for (const double x : a[k]) EXPECT_EQ(x, kSentinel) << pair_names[k];
+    }
+  }
+  const char* vector_names[] = {"v_b.x", "v_b.y", "v_b.z", "v_a.x", "v_a.y", "v_a.z"};
+  for (std::size_t shorter = 0; shorter < 6; ++shorter) {
+    std::vector<std::vector<double>> a(6, std::vector<double>(4, 1.0));
+    a[shorter].resize(3);
+    const std::string message =
+        shorter == 0 ? "transforms::rotate_vectors: v_b.y has 4 elements but v_b.x has 3"
+                     : std::string("transforms::rotate_vectors: ") + vector_names[shorter] +
+                           " has 3 elements but v_b.x has 4";
+    expect_invalid_argument(
+        [&] {
+          rotate_vectors(Quaternion::identity(), Vec3ArraysConstView{a[0], a[1], a[2]},
+                         Vec3ArraysView{a[3], a[4], a[5]});
+        },
+        message);
+  }
+}
+
+// Each output array laid over each input array that is not its own partner
+// (or over its partner while the others are elsewhere): refused by name.
+// checks: batch.rotate_pairs_checks, batch.rotate_vectors_checks
+TEST(BatchArgumentsTest, EveryOutputIsOverlapCheckedAgainstEveryInput) {
+  const char* names[] = {"q.w", "q.x", "q.y", "q.z", "v.x", "v.y", "v.z",
+                         "out.x", "out.y", "out.z"};
+  for (std::size_t output = 7; output < 10; ++output) {
+    for (std::size_t input = 0; input < 7; ++input) {
+      if (input == output - 3) continue;  // its partner: in place only if all three are
+      std::vector<std::vector<double>> a(10, std::vector<double>(4, 0.0));
+      for (std::size_t k = 0; k < 4; ++k) a[0][k] = 1.0;
+      std::vector<double>* arrays[10];
+      for (std::size_t k = 0; k < 10; ++k) arrays[k] = &a[k];
+      arrays[output] = &a[input];
+      const QuaternionArraysConstView q{*arrays[0], *arrays[1], *arrays[2], *arrays[3]};
+      const Vec3ArraysConstView v{*arrays[4], *arrays[5], *arrays[6]};
+      const Vec3ArraysView out{*arrays[7], *arrays[8], *arrays[9]};
+      expect_invalid_argument([&] { rotate_pairs(q, v, out); },
+                              std::string("transforms::rotate_pairs: output ") + names[output] +
+                                  " overlaps input " + names[input]);
+    }
+  }
+  const char* vector_names[] = {"v_b.x", "v_b.y", "v_b.z", "v_a.x", "v_a.y", "v_a.z"};
+  for (std::size_t output = 3; output < 6; ++output) {
+    for (std::size_t input = 0; input < 3; ++input) {
+      if (input == output - 3) continue;
+      std::vector<std::vector<double>> a(6, std::vector<double>(4, 1.0));
+      std::vector<double>* arrays[6];
+      for (std::size_t k = 0; k < 6; ++k) arrays[k] = &a[k];
+      arrays[output] = &a[input];
+      expect_invalid_argument(
+          [&] {
+            rotate_vectors(Quaternion::identity(),
+                           Vec3ArraysConstView{*arrays[0], *arrays[1], *arrays[2]},
+                           Vec3ArraysView{*arrays[3], *arrays[4], *arrays[5]});
+          },
+          std::string("transforms::rotate_vectors: output ") + vector_names[output] +
+              " overlaps input " + vector_names[input]);
+    }
+  }
+}
+
+// One past the last enumerator (kAvx512 + 1) is no BatchKernel either.
+// checks: batch.set_kernel, batch.kernel_name, batch.kernel_supported
+TEST(BatchKernelTest, OnePastTheLastIsNotAKernel) {
+  constexpr auto kOnePast = static_cast<BatchKernel>(static_cast<int>(BatchKernel::kAvx512) + 1);
+  EXPECT_STREQ(batch_kernel_name(kOnePast), "?");
+  EXPECT_FALSE(batch_kernel_supported(kOnePast));
+  set_batch_kernel(BatchKernel::kSse2);
+  expect_invalid_argument([] { set_batch_kernel(kOnePast); },
+                          "transforms::set_batch_kernel: 4 is not a BatchKernel");
+  EXPECT_EQ(batch_kernel(), BatchKernel::kSse2);
+  set_batch_kernel(BatchKernel::kAuto);
+}
+
 }  // namespace
 }  // namespace transforms

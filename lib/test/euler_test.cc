@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "expect.h"
 
@@ -98,6 +100,8 @@ TEST(QuatToEulerTest, GimbalLockSetsThirdToZero) {
         const EulerDecomposition e = quat_to_euler(q, s);
         EXPECT_TRUE(e.gimbal_lock) << s.name() << " middle " << middle;
         EXPECT_EQ(e.angles.third, 0.0) << s.name();
+        // +0.0, never -0.0 (which compares equal to 0.0 but prints as "-0").
+        EXPECT_FALSE(std::signbit(e.angles.third)) << s.name() << " middle " << middle;
         // The angles given back rebuild the rotation to within the offset.
         EXPECT_LT(angle_between(euler_to_quat(s, e.angles), q), 2e-8) << s.name();
       }
@@ -151,6 +155,96 @@ TEST(RollPitchYawTest, IsDrakesRzRyRx) {
   EXPECT_NEAR(back.roll, 0.2, kAngleTol);
   EXPECT_NEAR(back.pitch, -0.4, kAngleTol);
   EXPECT_NEAR(back.yaw, 1.3, kAngleTol);
+}
+
+// Within kGimbalLockAngle (1e-7) of the singular middle angle is gimbal lock,
+// beyond it not: 0.75 and 1.5 times the stated threshold (so a threshold
+// moved by x0.5 or by x2 shows), on both sides of both singular values, in
+// every sequence. (The middle angle is accurate to ~1 ulp there.)
+constexpr double kStatedGimbalLockAngle = 1e-7;
+// checks: tol.gimbal_lock
+TEST(QuatToEulerTest, GimbalLockIsFlaggedWithinTheStatedAngleOnly) {
+  for (const EulerSequence s : all_euler_sequences()) {
+    const double singular[2] = {s.proper() ? 0.0 : -0.5 * pi, s.proper() ? pi : 0.5 * pi};
+    for (int side = 0; side < 2; ++side) {
+      const double inward = side == 0 ? 1.0 : -1.0;  // towards the range's inside
+      for (const auto& [factor, locked] : {std::pair{0.75, true}, std::pair{1.5, false}}) {
+        const double middle = singular[side] + inward * factor * kStatedGimbalLockAngle;
+        const EulerDecomposition e = quat_to_euler(euler_to_quat(s, {0.3, middle, 0.5}), s);
+        EXPECT_EQ(e.gimbal_lock, locked) << s.name() << " middle " << middle;
+      }
+    }
+  }
+}
+
+// A half turn of an outer angle comes back as +pi or -pi, and always as the
+// same one: this table is today's choice per sequence (read from the library
+// on 2026-12-22, then frozen), so a changed wrap of +pi against -pi shows.
+// The input is the half turn written with +pi and with -pi (the same rotation
+// to rounding).
+// checks: euler.sign_insensitive, euler.ranges
+TEST(QuatToEulerTest, HalfTurnOfTheFirstAngleKeepsItsSign) {
+  // The sign of the first angle for euler_to_quat(s, {+-pi, middle, 0.2}).
+  const std::pair<const char*, double> expected[] = {
+      {"XYX", -1}, {"XZX", -1}, {"YXY", -1}, {"YZY", -1}, {"ZXZ", -1}, {"ZYZ", -1},
+      {"XYZ", -1}, {"XZY", +1}, {"YXZ", +1}, {"YZX", -1}, {"ZXY", -1}, {"ZYX", +1},
+      {"xyx", -1}, {"xzx", -1}, {"yxy", -1}, {"yzy", -1}, {"zxz", -1}, {"zyz", -1},
+      {"xyz", +1}, {"xzy", -1}, {"yxz", -1}, {"yzx", +1}, {"zxy", +1}, {"zyx", -1}};
+  for (const auto& [name, sign] : expected) {
+    const EulerSequence s = EulerSequence::parse(name).value();
+    const double middle = s.proper() ? 0.7 : 0.3;
+    for (const double first : {pi, -pi}) {
+      const Quaternion q = euler_to_quat(s, {first, middle, 0.2});
+      for (const Quaternion& r : {q, quat_negate(q)}) {
+        const EulerDecomposition e = quat_to_euler(r, s);
+        EXPECT_EQ(e.angles.first, sign * pi) << name << " from " << first;
+        EXPECT_EQ(quat_to_euler(r, s).angles.third, quat_to_euler(q, s).angles.third) << name;
+      }
+    }
+  }
+}
+
+// Roll-pitch-yaw exactly at gimbal lock (pitch +-pi/2): yaw is +0.0, the flag
+// is set, and roll carries the rest (roll - yaw at +pi/2's R, roll + yaw at
+// -pi/2's, by R = Rz(yaw) Ry(pitch) Rx(roll)). Just outside, no flag.
+// checks: rpy.gimbal_lock
+TEST(RollPitchYawTest, AtGimbalLockYawIsZeroAndRollCarriesTheRest) {
+  for (const double pitch : {0.5 * pi, -0.5 * pi}) {
+    bool lock = false;
+    const RollPitchYaw got = quat_to_rpy(rpy_to_quat({0.3, pitch, 0.2}), &lock);
+    EXPECT_TRUE(lock) << "pitch " << pitch;
+    EXPECT_EQ(got.yaw, 0.0) << "pitch " << pitch;
+    EXPECT_FALSE(std::signbit(got.yaw)) << "pitch " << pitch;
+    EXPECT_NEAR(got.roll, pitch > 0 ? 0.3 - 0.2 : 0.3 + 0.2, kAngleTol) << "pitch " << pitch;
+    EXPECT_NEAR(got.pitch, pitch, kAngleTol);
+    // The same with the flag not asked for.
+    const RollPitchYaw unflagged = quat_to_rpy(rpy_to_quat({0.3, pitch, 0.2}));
+    EXPECT_EQ(unflagged.yaw, 0.0);
+    EXPECT_EQ(unflagged.roll, got.roll);
+    const double outside = pitch - std::copysign(1.5 * kStatedGimbalLockAngle, pitch);
+    (void)quat_to_rpy(rpy_to_quat({0.3, outside, 0.2}), &lock);
+    EXPECT_FALSE(lock) << "pitch " << outside;
+  }
+}
+
+// checks: euler.all_sequences
+TEST(EulerSequenceTest, AllSequencesAreTheTwelveIntrinsicThenTheTwelveExtrinsic) {
+  const auto all = all_euler_sequences();
+  for (std::size_t n = 0; n < all.size(); ++n) {
+    EXPECT_EQ(all[n].intrinsic(), n < 12) << all[n].name();
+    EXPECT_TRUE(EulerSequence::is_valid_name(all[n].name()));
+    for (std::size_t m = 0; m < n; ++m) EXPECT_NE(all[n].name(), all[m].name());
+  }
+  EXPECT_EQ(all.size(), 24u);
+}
+
+// The checked conversions' messages name the input as documented.
+// checks: euler.to_quat_checked, result.message_names_input
+TEST(EulerCheckedTest, MessagesNameTheAngles) {
+  EXPECT_TRUE(testing::is_error(
+      euler_to_quat_checked("ZYX", {0.5, std::numeric_limits<double>::infinity(), -2.0}),
+      ErrorCode::kNonFinite,
+      "euler_to_quat_checked: angles (0.5, inf, -2) have a non-finite component"));
 }
 
 }  // namespace

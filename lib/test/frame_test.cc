@@ -86,5 +86,11 @@ TEST(FrameMakeCheckedTest, HugeRotationIsNormalizedNotZeroed) {
   EXPECT_EQ(frame.value().rotation(), (Quaternion{0, 0, 0, 1}));
 }
 
+// checks: frame.rotation_matrix
+TEST(FrameTest, RotationMatrixIsQuatToMatrixOfTheRotation) {
+  const Quaternion q = normalize(Quaternion{0.3, -0.5, 0.7, 0.2});
+  EXPECT_EQ(Frame(q, Vec3{1.0, 2.0, 3.0}).rotation_matrix(), quat_to_matrix(q));
+}
+
 }  // namespace
 }  // namespace transforms

@@ -59,5 +59,42 @@ TEST(QuatIntegrateTest, BodyFrameVelocity) {
   expect_near(out, quat_multiply(q, axis_angle_to_quat(Vec3{1, 0, 0}, pi / 2)), kUnitTol);
 }
 
+// A q far beyond unit in any one component (the others 0) is normalized
+// before the product, as q = unit would be: finite, and bit for bit the
+// unit q's answer. (A guard reading one component only would let three of
+// these overflow.)
+// checks: kin.integrate_normalizes
+TEST(QuatIntegrateTest, HugeInAnyComponentIsNormalizedFirst) {
+  const Vec3 vel{0.3, -0.2, 0.5};
+  for (int k = 0; k < 4; ++k) {
+    double c[4] = {0.0, 0.0, 0.0, 0.0};
+    c[k] = 1.7e308;
+    const Quaternion huge{c[0], c[1], c[2], c[3]};
+    const Quaternion got = quat_integrate(huge, vel, 1.5);
+    EXPECT_EQ(got, quat_integrate(normalize(huge), vel, 1.5)) << "component " << k;
+    for (const double x : {got.w, got.x, got.y, got.z}) EXPECT_TRUE(std::isfinite(x)) << k;
+  }
+}
+
+// A tiny angular velocity with three distinct components, for a time that
+// makes the angle ordinary: the turn is about its own direction (1, -2, 2)/3
+// by |vel| scale, the rescaled velocity's, in every component.
+constexpr double kTinyTurnTol = 8 * kUnitTol;
+// checks: kin.integrate_axis_any_length, kin.vel_tiny_axis
+TEST(QuatIntegrateTest, TinySpeedTurnsAboutItsOwnDirection) {
+  const Vec3 axis{1.0 / 3.0, -2.0 / 3.0, 2.0 / 3.0};
+  for (const double tiny : {1e-20, 1e-200, 1e-300}) {
+    const Vec3 vel{tiny, -2.0 * tiny, 2.0 * tiny};  // |vel| = 3 tiny
+    const double scale = 0.9 / (3.0 * tiny);
+    expect_near(quat_integrate(Quaternion::identity(), vel, scale), axis_angle_to_quat(axis, 0.9),
+                kTinyTurnTol);
+    // And back: a turn of 3 tiny about the axis has that velocity over dt = 1.
+    const Vec3 back = quat_to_vel(quat_exp(vel), 1.0);
+    EXPECT_NEAR(back.x / tiny, 1.0, kTinyTurnTol) << tiny;
+    EXPECT_NEAR(back.y / tiny, -2.0, 2 * kTinyTurnTol) << tiny;
+    EXPECT_NEAR(back.z / tiny, 2.0, 2 * kTinyTurnTol) << tiny;
+  }
+}
+
 }  // namespace
 }  // namespace transforms

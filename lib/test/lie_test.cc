@@ -61,5 +61,43 @@ TEST(AngularDistanceTest, KnownAngles) {
   EXPECT_NEAR(angular_distance(Quaternion::identity(), yaw_quaternion(1e-12)), 1e-12, 1e-27);
 }
 
+// At exactly pi (w = 0) the axis is q's vector part, with its sign: q and -q
+// give opposite rotation vectors there (and only there).
+// checks: lie.log_at_pi
+TEST(QuatLogTest, AtExactlyPiTheAxisIsTheVectorPart) {
+  const Quaternion q{0.0, 0.6, -0.8, 0.0};
+  expect_near(quat_log(q), Vec3{0.6 * pi, -0.8 * pi, 0.0}, 4 * kUnitTol);
+  expect_near(quat_log(quat_negate(q)), Vec3{-0.6 * pi, 0.8 * pi, 0.0}, 4 * kUnitTol);
+}
+
+// t outside [0, 1] keeps going at the same speed: t = 2 from identity to a
+// turn of 0.5 about z is a turn of 1.0; t = -1 is -0.5.
+// checks: lie.slerp_extrapolates
+TEST(SlerpTest, OutsideZeroOneExtrapolates) {
+  const Quaternion b = yaw_quaternion(0.5);
+  expect_near(slerp(Quaternion::identity(), b, 2.0), yaw_quaternion(1.0), 4 * kUnitTol);
+  expect_near(slerp(Quaternion::identity(), b, -1.0), yaw_quaternion(-0.5), 4 * kUnitTol);
+}
+
+// Half a turn apart: the arc is quat_log(a* b)'s, so halfway from the identity
+// to [0, 0, 0, 1] is the quarter turn about +z, and to [0, 0, 0, -1] about -z.
+// checks: lie.slerp_half_turn
+TEST(SlerpTest, HalfATurnApartTakesQuatLogsArc) {
+  expect_near(slerp(Quaternion::identity(), Quaternion{0, 0, 0, 1}, 0.5), yaw_quaternion(0.5 * pi),
+              4 * kUnitTol);
+  expect_near(slerp(Quaternion::identity(), Quaternion{0, 0, 0, -1}, 0.5),
+              yaw_quaternion(-0.5 * pi), 4 * kUnitTol);
+}
+
+// Near 0 the distance keeps its digits: 1e-10 rad to ~1e-16 relative (acos
+// of the dot product would give 0 or ~1.5e-8).
+// checks: lie.angular_distance_small
+TEST(AngularDistanceTest, TinyAnglesKeepTheirDigits) {
+  for (const double angle : {1e-5, 1e-10, 1e-150}) {
+    const double got = angular_distance(Quaternion::identity(), quat_exp(Vec3{0.0, angle, 0.0}));
+    EXPECT_NEAR(got / angle, 1.0, 4 * kUnitTol) << angle;
+  }
+}
+
 }  // namespace
 }  // namespace transforms

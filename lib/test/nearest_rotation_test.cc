@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "expect.h"
 
@@ -125,6 +126,84 @@ TEST(MatrixToQuatCheckedTest, AcceptsRotationsRejectsTheRest) {
   Mat3 rounded = Mat3::identity();
   rounded(0, 0) += 1e-12;
   EXPECT_TRUE(matrix_to_quat_checked(rounded).ok());
+}
+
+// R^T R - I is looked at entry by entry: each column's length (a column
+// scaled by 1 + d is off by ~2 d on the diagonal) and each pair of columns
+// (column a sheared by h towards axis b is off by h at (a, b)), at 0.75
+// and 1.5 times the stated tolerance, 1e-9 (so a threshold moved by x0.5 or
+// by x2 shows).
+constexpr double kStatedOrthonormalTolerance = 1e-9;
+// checks: m2q.checked, tol.orthonormal
+TEST(MatrixToQuatCheckedTest, EveryColumnLengthAndEveryPairIsLookedAt) {
+  for (int a = 0; a < 3; ++a) {
+    for (const auto& [factor, accepted] : {std::pair{0.75, true}, std::pair{1.5, false}}) {
+      const double off = factor * kStatedOrthonormalTolerance;
+      Mat3 longer = Mat3::identity();
+      longer(a, a) = 1.0 + 0.5 * off;  // |column a|^2 - 1 = off, to rounding
+      EXPECT_EQ(matrix_to_quat_checked(longer).ok(), accepted) << "column " << a << " " << off;
+      for (int b = 0; b < 3; ++b) {
+        if (b == a) continue;
+        Mat3 sheared = Mat3::identity();
+        sheared(b, a) = off;  // column a = e_a + off e_b: dot with column b is off
+        const auto r = matrix_to_quat_checked(sheared);
+        EXPECT_EQ(r.ok(), accepted) << "columns " << a << ", " << b << " " << off;
+        if (!accepted && !r.ok()) {
+          EXPECT_EQ(r.error().code, ErrorCode::kNotOrthonormal);
+        }
+      }
+    }
+  }
+}
+
+// checks: m2q.checked, result.message_names_input
+TEST(MatrixToQuatCheckedTest, MessagesNameTheMatrixAndTheDeviation) {
+  EXPECT_TRUE(testing::is_error(
+      matrix_to_quat_checked(Mat3{{1, 0, 0, 0, 1, 0, 0, 0, 1.5}}), ErrorCode::kNotOrthonormal,
+      "matrix_to_quat_checked: matrix [[1, 0, 0], [0, 1, 0], [0, 0, 1.5]] is not orthonormal "
+      "(max |R^T R - I| = 1.25 > 1e-9); nearest_rotation finds the closest rotation"));
+  EXPECT_TRUE(testing::is_error(
+      matrix_to_quat_checked(Mat3{{1, 0, 0, 0, 1, 0, 0, 0, -1}}), ErrorCode::kReflection,
+      "matrix_to_quat_checked: matrix [[1, 0, 0], [0, 1, 0], [0, 0, -1]] has determinant -1: a "
+      "reflection, not a rotation"));
+  EXPECT_TRUE(testing::is_error(
+      nearest_rotation_checked(Mat3{{1, 0, 0, 0, 0, 0, 0, 0, 0}}), ErrorCode::kNotUnique,
+      "nearest_rotation_checked: matrix [[1, 0, 0], [0, 0, 0], [0, 0, 0]] has no unique nearest "
+      "rotation (relative gap 0.000000 below 1e-8)"));
+}
+
+// The gap is relative to |M|_F: diag(1.5, 1.5 g, 0) times any power of two
+// s has the relative gap g (|M|_F = 1.5 s, to rounding), accepted at 1.5
+// times the stated 1e-8 and refused at 0.75 of it whatever s. (An absolute
+// gap of the exactly rescaled matrix, 1.5 g, would accept 0.75; one of M
+// itself would refuse every small s; a threshold moved by x0.5 or x2 shows.)
+constexpr double kStatedNearestMinGap = 1e-8;
+// checks: nearest.checked_gap, nearest.checked
+TEST(NearestRotationCheckedTest, TheGapIsRelativeAtEveryScale) {
+  for (const int e : {-1000, -500, -60, 0, 60, 500, 1000}) {
+    const double s = std::ldexp(1.5, e);
+    for (const auto& [factor, accepted] : {std::pair{1.5, true}, std::pair{0.75, false}}) {
+      const double g = factor * kStatedNearestMinGap;
+      const auto r = nearest_rotation_checked(Mat3{{s, 0, 0, 0, s * g, 0, 0, 0, 0}});
+      EXPECT_EQ(r.ok(), accepted) << "scale 2^" << e << " gap " << g;
+      if (r.ok()) {
+        EXPECT_EQ(r.value(), Quaternion::identity()) << "scale 2^" << e;
+      }
+    }
+  }
+}
+
+// Where the nearest rotation is not unique, one is returned: unit, and the
+// same bits on every call.
+// checks: nearest.not_unique_deterministic
+TEST(NearestRotationTest, NotUniqueGivesOneRotationDeterministically) {
+  for (const Mat3& m : {Mat3{{0, 0, 0, 0, 0, 0, 0, 0, 0}}, Mat3{{1, 0, 0, 0, 0, 0, 0, 0, 0}},
+                        Mat3{{0, 0, 0, 0, 0, 0, 0, 0, 2}}}) {
+    const Quaternion q = nearest_rotation_quat(m);
+    EXPECT_EQ(nearest_rotation_quat(m), q);
+    EXPECT_NEAR(quat_norm(q), 1.0, kEigenTol);
+    EXPECT_GE(q.w, 0.0);
+  }
 }
 
 }  // namespace

@@ -99,5 +99,19 @@ TEST(QuatZ2VecTest, TakesZToTheDirection) {
   }
 }
 
+// For a non-unit q the result is the documented expression v + 2 u x (u x v
+// + w v), not |q|^2 R v: q = 2 * (quarter turn about z) turns x into
+// x + 2 u x (u x x + w x) with u = (0, 0, sqrt 2), w = sqrt 2.
+// checks: rot.rotate_vector_non_unit
+TEST(RotateVectorTest, NonUnitIsTheDocumentedExpression) {
+  const double s = std::sqrt(2.0);
+  const Quaternion q{s, 0.0, 0.0, s};  // |q| = 2
+  const Vec3 v{1.0, 0.5, -0.25};
+  const Vec3 u = q.vec();
+  const Vec3 expected = v + 2.0 * cross(u, cross(u, v) + q.w * v);
+  expect_near(rotate_vector(q, v), expected, 16 * kUnitTol);
+  expect_near(rotate_vector_fast(q, v), expected, 16 * kUnitTol);
+}
+
 }  // namespace
 }  // namespace transforms

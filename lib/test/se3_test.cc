@@ -138,5 +138,41 @@ TEST(FrameExpCheckedTest, RejectsNonFinite) {
   EXPECT_TRUE(frame_exp_checked(Twist{{0, 0, 1}, {0, 0, 0}}).ok());
 }
 
+// t = 2 and t = -1 keep going along the same screw motion at the same speed.
+// checks: se3.interpolate_extrapolates
+TEST(InterpolateTest, OutsideZeroOneExtrapolates) {
+  const Frame a(yaw_quaternion(0.2), Vec3{1.0, 0.0, 0.5});
+  const Frame b(yaw_quaternion(0.6), Vec3{1.5, 0.4, 0.5});
+  const Twist step = frame_log(a.between(b));
+  for (const double t : {2.0, -1.0}) {
+    const Twist scaled{t * step.rotation, t * step.translation};
+    expect_frame_near(interpolate(a, b, t), a.compose(frame_exp(scaled)), kTwistTol);
+  }
+}
+
+// A half turn apart: the rotation halfway is quat_log's arc's (about +z for
+// [0, 0, 0, 1]), with the translation moving along with it.
+// checks: se3.interpolate_half_turn
+TEST(InterpolateTest, HalfATurnApartTakesQuatLogsArc) {
+  const Frame b(Quaternion{0.0, 0.0, 0.0, 1.0}, Vec3{0.0, 0.0, 2.0});
+  const Frame half = interpolate(Frame::identity(), b, 0.5);
+  expect_near(half.rotation(), yaw_quaternion(0.5 * pi), kTwistTol);
+  expect_near(half.translation(), Vec3{0.0, 0.0, 1.0}, kTwistTol);
+}
+
+// |upsilon| <= (pi/2) |translation|, nearest to equality next to a half turn
+// with the translation across the axis; finite for components up to 5e306.
+// checks: se3.log_bound
+TEST(FrameLogTest, UpsilonIsAtMostHalfPiTimesTheTranslation) {
+  for (const double angle : {0.0, 1e-8, 1.0, 3.0, pi - 1e-12, pi}) {
+    for (const double t : {1.0, 5e306}) {
+      const Frame f(axis_angle_to_quat(Vec3{0.0, 0.0, 1.0}, angle), Vec3{t, 0.0, 0.0});
+      const Twist xi = frame_log(f);
+      EXPECT_TRUE(std::isfinite(norm(xi.translation))) << angle << " " << t;
+      EXPECT_LE(norm(xi.translation), 0.5 * pi * t * (1.0 + 8 * kUnitTol)) << angle << " " << t;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace transforms

@@ -106,32 +106,31 @@ def read_checks(inv, ignore_test=None):
     sources = [REPO / "lib" / "CMakeLists.txt"]  # the must-not-compile cases
     for root in TEST_ROOTS:
         sources += sorted(list(root.rglob("*.cc")) + list(root.rglob("*.h")))
-    if True:
-        for source in sources:
-            cmake = source.name == "CMakeLists.txt"
-            pending = []  # (id, line) awaiting the test below
-            for n, line in enumerate(source.read_text(errors="replace").splitlines(), 1):
-                m = CHECKS.match(line)
-                if m:
-                    for pid in re.split(r"[,\s]+", m.group(1)):
-                        if pid:
-                            pending.append((pid, n))
-                    continue
-                t = (CMAKE_TEST if cmake else TEST).match(line)
-                if t:
-                    name = (f"{rel(source)}:unit_{t.group(1)}_compile_*" if cmake else
-                            f"{rel(source)}:{t.group(2)}.{t.group(3)}")
-                    if name != ignore_test:
-                        for pid, _ in pending:
-                            inv.checks.setdefault(pid, []).append(name)
-                    pending = []
-                    continue
-                if line.lstrip().startswith("#" if cmake else "//"):
-                    continue  # still the comment block above the test
-                for pid, at in pending:
-                    inv.problems.append(
-                        f"{rel(source)}:{at}: 'checks: {pid}' is not directly above a test")
+    for source in sources:
+        cmake = source.name == "CMakeLists.txt"
+        pending = []  # (id, line) awaiting the test below
+        for n, line in enumerate(source.read_text(errors="replace").splitlines(), 1):
+            m = CHECKS.match(line)
+            if m:
+                for pid in re.split(r"[,\s]+", m.group(1)):
+                    if pid:
+                        pending.append((pid, n))
+                continue
+            t = (CMAKE_TEST if cmake else TEST).match(line)
+            if t:
+                name = (f"{rel(source)}:unit_{t.group(1)}_compile_*" if cmake else
+                        f"{rel(source)}:{t.group(2)}.{t.group(3)}")
+                if name != ignore_test:
+                    for pid, _ in pending:
+                        inv.checks.setdefault(pid, []).append(name)
                 pending = []
+                continue
+            if line.lstrip().startswith("#" if cmake else "//"):
+                continue  # still the comment block above the test
+            for pid, at in pending:
+                inv.problems.append(
+                    f"{rel(source)}:{at}: 'checks: {pid}' is not directly above a test")
+            pending = []
 
 
 def collect(ignore_test=None, extra_check=None):
