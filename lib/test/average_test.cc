@@ -162,9 +162,7 @@ TEST(QuatMeanTest, WIsNeverNegative) {
     EXPECT_GE(plain.w, 0.0) << "set " << set;
     EXPECT_GE(weighted.w, 0.0) << "set " << set;
     const auto checked = quat_mean_checked(q, w);
-    if (checked) {
-      EXPECT_GE(checked.value().w, 0.0) << "set " << set;
-    }
+    if (checked) { EXPECT_GE(checked.value().w, 0.0) << "set " << set; }
   }
   // A single rotation with w < 0 comes back as its antipode, exactly canonical.
   const Quaternion negative_w = normalize(Quaternion{-0.3, 0.5, -0.7, 0.2});
@@ -206,9 +204,9 @@ TEST(QuatMeanCheckedTest, MessagesNameTheIndexAndTheValue) {
       "quat_mean_checked: quaternion 1 [2, 0.5, -0.25, 0.125] is not unit (| |q| - 1 | > 1e-9)"));
   const std::vector<Quaternion> three{good, good, good};
   const std::vector<double> negative{1.0, 2.0, -0.5};
-  EXPECT_TRUE(testing::is_error(
-      quat_mean_checked(three, negative), ErrorCode::kBadWeight,
-      "quat_mean_checked: weight 2 (-0.500000) is negative or not finite"));
+  EXPECT_TRUE(
+      testing::is_error(quat_mean_checked(three, negative), ErrorCode::kBadWeight,
+                        "quat_mean_checked: weight 2 (-0.500000) is negative or not finite"));
   const std::vector<double> infinite{1.0, std::numeric_limits<double>::infinity(), 1.0};
   EXPECT_TRUE(testing::is_error(quat_mean_checked(three, infinite), ErrorCode::kBadWeight,
                                 "quat_mean_checked: weight 1 (inf) is negative or not finite"));

@@ -18,7 +18,8 @@ TEST(BatchKernelEmptyEnvTest, EmptyIsTheSameAsUnset) {
   for (BatchKernel k : {BatchKernel::kSse2, BatchKernel::kAvx2, BatchKernel::kAvx512}) {
     if (batch_kernel_supported(k)) widest = k;
   }
-  EXPECT_NO_THROW(EXPECT_EQ(batch_kernel(), widest) << "chose " << batch_kernel_name(batch_kernel()));
+  EXPECT_NO_THROW(EXPECT_EQ(batch_kernel(), widest)
+                  << "chose " << batch_kernel_name(batch_kernel()));
   std::vector<Vec3> v(1, Vec3{1.0, 2.0, 3.0}), out(1);
   EXPECT_NO_THROW(rotate_vectors(Quaternion::identity(), v, out));
   EXPECT_EQ(out[0], v[0]);

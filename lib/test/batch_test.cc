@@ -652,8 +652,8 @@ TEST(QuaternionArraysTest, DefaultsToIdentityAndRoundTrips) {
 // checks: batch.rotate_pairs_checks, batch.rotate_vectors_checks, batch.bad_input_nothing_written
 TEST(BatchArgumentsTest, EveryArrayIsLengthChecked) {
   constexpr double kSentinel = 7.0;
-  const char* pair_names[] = {"q.w", "q.x", "q.y", "q.z", "v.x", "v.y", "v.z",
-                              "out.x", "out.y", "out.z"};
+  const char* pair_names[] = {"q.w", "q.x", "q.y",   "q.z",   "v.x",
+                              "v.y", "v.z", "out.x", "out.y", "out.z"};
   for (std::size_t shorter = 0; shorter < 10; ++shorter) {
     std::vector<std::vector<double>> a(10, std::vector<double>(4, 0.0));
     for (std::size_t k = 7; k < 10; ++k) a[k].assign(4, kSentinel);
@@ -662,10 +662,10 @@ TEST(BatchArgumentsTest, EveryArrayIsLengthChecked) {
     const QuaternionArraysConstView q{a[0], a[1], a[2], a[3]};
     const Vec3ArraysConstView v{a[4], a[5], a[6]};
     const Vec3ArraysView out{a[7], a[8], a[9]};
-    const std::string message =
-        shorter == 0 ? "transforms::rotate_pairs: q.x has 4 elements but q.w has 3"
-                     : std::string("transforms::rotate_pairs: ") + pair_names[shorter] +
-                           " has 3 elements but q.w has 4";
+    const std::string message = shorter == 0
+                                    ? "transforms::rotate_pairs: q.x has 4 elements but q.w has 3"
+                                    : std::string("transforms::rotate_pairs: ") +
+                                          pair_names[shorter] + " has 3 elements but q.w has 4";
     expect_invalid_argument([&] { rotate_pairs(q, v, out); }, message);
     for (std::size_t k = 7; k < 10; ++k) {
       for (const double x : a[k]) EXPECT_EQ(x, kSentinel) << pair_names[k];
@@ -692,8 +692,8 @@ TEST(BatchArgumentsTest, EveryArrayIsLengthChecked) {
 // (or over its partner while the others are elsewhere): refused by name.
 // checks: batch.rotate_pairs_checks, batch.rotate_vectors_checks
 TEST(BatchArgumentsTest, EveryOutputIsOverlapCheckedAgainstEveryInput) {
-  const char* names[] = {"q.w", "q.x", "q.y", "q.z", "v.x", "v.y", "v.z",
-                         "out.x", "out.y", "out.z"};
+  const char* names[] = {"q.w", "q.x", "q.y",   "q.z",   "v.x",
+                         "v.y", "v.z", "out.x", "out.y", "out.z"};
   for (std::size_t output = 7; output < 10; ++output) {
     for (std::size_t input = 0; input < 7; ++input) {
       if (input == output - 3) continue;  // its partner: in place only if all three are

@@ -148,9 +148,7 @@ TEST(MatrixToQuatCheckedTest, EveryColumnLengthAndEveryPairIsLookedAt) {
         sheared(b, a) = off;  // column a = e_a + off e_b: dot with column b is off
         const auto r = matrix_to_quat_checked(sheared);
         EXPECT_EQ(r.ok(), accepted) << "columns " << a << ", " << b << " " << off;
-        if (!accepted && !r.ok()) {
-          EXPECT_EQ(r.error().code, ErrorCode::kNotOrthonormal);
-        }
+        if (!accepted && !r.ok()) { EXPECT_EQ(r.error().code, ErrorCode::kNotOrthonormal); }
       }
     }
   }
@@ -186,9 +184,7 @@ TEST(NearestRotationCheckedTest, TheGapIsRelativeAtEveryScale) {
       const double g = factor * kStatedNearestMinGap;
       const auto r = nearest_rotation_checked(Mat3{{s, 0, 0, 0, s * g, 0, 0, 0, 0}});
       EXPECT_EQ(r.ok(), accepted) << "scale 2^" << e << " gap " << g;
-      if (r.ok()) {
-        EXPECT_EQ(r.value(), Quaternion::identity()) << "scale 2^" << e;
-      }
+      if (r.ok()) { EXPECT_EQ(r.value(), Quaternion::identity()) << "scale 2^" << e; }
     }
   }
 }

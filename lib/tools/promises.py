@@ -36,7 +36,8 @@ TABLE = REPO / "lib" / "results" / "promises.md"
 
 PROMISE = re.compile(r"\[promise: ([a-z0-9_.]+)\]")
 CHECKS = re.compile(r"^\s*(?://|#)\s*checks:\s*(.+?)\s*$")
-TEST = re.compile(r"^\s*(TEST|TEST_P|TEST_F|TRANSFORMS_PROPERTY|TRANSFORMS_WITNESS)\(\s*(\w+),\s*(\w+)")
+TEST = re.compile(
+    r"^\s*(TEST|TEST_P|TEST_F|TRANSFORMS_PROPERTY|TRANSFORMS_WITNESS)\(\s*(\w+),\s*(\w+)")
 # In a CMakeLists.txt: the must-not-compile cases, tests unit_<prefix>_compile_*.
 CMAKE_TEST = re.compile(r"^\s*transforms_add_compile_cases\((\w+)()")
 ID = re.compile(r"^[a-z0-9_]+(\.[a-z0-9_]+)+$")
@@ -73,7 +74,7 @@ def read_promises(inv):
                 continue
             rest = prose
             for m in PROMISE.finditer(prose):
-                before = prose[: m.start()] if not text_so_far or m.start() > 0 else ""
+                before = prose[: m.start()]
                 sentence = " ".join(text_so_far + [before]).strip()
                 text_so_far = []
                 # The sentence: from the last full stop before the tag's own sentence.
@@ -165,7 +166,8 @@ def table(inv):
         "| promise | where | what it says | checked by |",
         "| --- | --- | --- | --- |",
     ]
-    for pid, (header, line, sentence) in sorted(inv.promises.items(), key=lambda p: (p[1][0], p[1][1])):
+    in_header_order = sorted(inv.promises.items(), key=lambda p: (p[1][0], p[1][1]))
+    for pid, (header, line, sentence) in in_header_order:
         checked = "<br>".join(f"`{t.split(':', 1)[1]}` ({Path(t.split(':', 1)[0]).name})"
                               for t in sorted(set(inv.checks.get(pid, []))))
         short = Path(header).name
@@ -185,7 +187,8 @@ def selftest():
     dropped = collect(ignore_test=test)
     want = f"promise {lone} has no check"
     if not any(want in p for p in dropped.problems):
-        print(f"selftest: FAILED: without {test} the check did not report '{want}'", file=sys.stderr)
+        print(f"selftest: FAILED: without {test} the check did not report '{want}'",
+              file=sys.stderr)
         return 1
     print(f"selftest: without the tags of {test}, the check reports: {want}")
     # A tag naming a promise no header makes (one deleted from its header).
@@ -201,7 +204,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--write", action="store_true", help="regenerate lib/results/promises.md")
     parser.add_argument("--selftest", action="store_true")
-    parser.add_argument("--list-unchecked", action="store_true", help="only the promises without a check")
+    parser.add_argument("--list-unchecked", action="store_true",
+                        help="print the problems only, exit 0")
     args = parser.parse_args()
     if args.selftest:
         return selftest()
