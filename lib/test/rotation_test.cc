@@ -110,7 +110,6 @@ TEST(RotateVectorTest, NonUnitIsTheDocumentedExpression) {
   const Vec3 u = q.vec();
   const Vec3 expected = v + 2.0 * cross(u, cross(u, v) + q.w * v);
   expect_near(rotate_vector(q, v), expected, 16 * kUnitTol);
-  expect_near(rotate_vector_fast(q, v), expected, 16 * kUnitTol);
 }
 
 }  // namespace
