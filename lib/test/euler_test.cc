@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <utility>
 
@@ -245,6 +246,45 @@ TEST(EulerCheckedTest, MessagesNameTheAngles) {
       euler_to_quat_checked("ZYX", {0.5, std::numeric_limits<double>::infinity(), -2.0}),
       ErrorCode::kNonFinite,
       "euler_to_quat_checked: angles (0.5, inf, -2) have a non-finite component"));
+}
+
+// Over seeded random rotations (either sign): roll and yaw in [-pi, pi],
+// pitch in [-pi/2, pi/2], and q and -q give the same angles and flag, bit for
+// bit.
+// checks: rpy.ranges, rpy.sign_insensitive
+TEST(RollPitchYawTest, RangesAndTheSameAnglesForQAndMinusQ) {
+  std::mt19937_64 rng(1222);
+  for (int n = 0; n < 500; ++n) {
+    const Quaternion q = random_unit_quaternion(rng);
+    bool lock = true, lock_negated = false;
+    const RollPitchYaw a = quat_to_rpy(q, &lock);
+    const RollPitchYaw b = quat_to_rpy(quat_negate(q), &lock_negated);
+    EXPECT_LE(std::fabs(a.roll), pi);
+    EXPECT_LE(std::fabs(a.yaw), pi);
+    EXPECT_LE(std::fabs(a.pitch), 0.5 * pi);
+    EXPECT_EQ(a.roll, b.roll) << "q " << n;
+    EXPECT_EQ(a.pitch, b.pitch) << "q " << n;
+    EXPECT_EQ(a.yaw, b.yaw) << "q " << n;
+    EXPECT_EQ(lock, lock_negated);
+  }
+}
+
+// A non-finite angle gives NaN (not a finite, silently wrong rotation).
+// checks: euler.to_quat_nan
+TEST(EulerToQuatTest, NonFiniteAngleGivesNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const EulerSequence s : all_euler_sequences()) {
+    for (int k = 0; k < 3; ++k) {
+      for (const double bad : {nan, inf}) {
+        EulerAngles angles{0.3, 0.2, 0.1};
+        (k == 0 ? angles.first : k == 1 ? angles.second : angles.third) = bad;
+        const Quaternion q = euler_to_quat(s, angles);
+        EXPECT_TRUE(std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z))
+            << s.name() << " angle " << k;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -116,5 +116,13 @@ TEST(NormalizeTest, HugeFiniteDoesNotOverflowToZero) {
                        Quaternion{-1, 0, 0, 0}, 0.0);
 }
 
+// checks: quat.default_identity
+TEST(QuaternionTest, DefaultConstructedIsTheIdentity) {
+  const Quaternion declared;
+  EXPECT_EQ(declared, (Quaternion{1.0, 0.0, 0.0, 0.0}));
+  EXPECT_EQ(Quaternion{}, Quaternion::identity());
+  EXPECT_EQ(rotate_vector(declared, Vec3{0.25, -0.5, 2.0}), (Vec3{0.25, -0.5, 2.0}));
+}
+
 }  // namespace
 }  // namespace transforms

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "expect.h"
 
@@ -93,6 +94,20 @@ TEST(Normalize3Test, HugeFiniteDoesNotOverflowToZero) {
   testing::expect_near(normalize3(Vec3{0, 1e200, 0}), Vec3{0, 1, 0}, 0.0);
   testing::expect_near(normalize3_checked(Vec3{3e300, 4e300, 0}).value(), Vec3{0.6, 0.8, 0},
                        testing::kUnitTol);
+}
+
+// In [2^-500, 2^500] the norm is the plain sqrt(x^2 + y^2 + z^2), evaluated
+// as mju_norm3 does, bit for bit: 3000 seeded vectors across that range.
+// checks: vec.norm_plain_formula
+TEST(NormTest, PlainFormulaBitForBitInsideItsRange) {
+  std::mt19937_64 rng(2026);
+  for (int n = 0; n < 3000; ++n) {
+    const int e = static_cast<int>(rng() % 990) - 495;  // keeps |v| inside [2^-500, 2^500]
+    const Vec3 v{std::ldexp(uniform_unit_interval(rng) + 0.5, e),
+                 std::ldexp(uniform_unit_interval(rng) - 0.5, e),
+                 std::ldexp(uniform_unit_interval(rng) * 0.75, e)};
+    EXPECT_EQ(norm(v), std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z)) << "2^" << e;
+  }
 }
 
 }  // namespace
