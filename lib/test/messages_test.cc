@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,38 @@ TEST(ErrorMessageTest, NearestRotationCheckedPrintsTheMatrixRowMajor) {
       nearest_rotation_checked(m), ErrorCode::kNonFinite,
       "nearest_rotation_checked: matrix [[1, 2, 3], [4, 5, 6], [7, 8, nan]] has a non-finite "
       "entry"));
+}
+
+// checks: m2q.checked, result.message_names_input
+TEST(ErrorMessageTest, MatrixToQuatCheckedPrintsTheMatrixRowMajor) {
+  const Mat3 m = Mat3::from_row_major(std::array<double, 9>{1, 2, 0, 0, kInf, 0, 0, 0, -1});
+  EXPECT_TRUE(testing::is_error(matrix_to_quat_checked(m), ErrorCode::kNonFinite,
+                                "matrix_to_quat_checked: matrix [[1, 2, 0], [0, inf, 0], [0, 0, "
+                                "-1]] has a non-finite entry"));
+}
+
+// A rotation with a non-finite component, inside a finite translation: the
+// rotation's own message, under Frame::make_checked's name.
+// checks: frame.make_checked, result.message_names_input
+TEST(ErrorMessageTest, FrameMakeCheckedNamesANonFiniteRotation) {
+  EXPECT_TRUE(testing::is_error(
+      Frame::make_checked(Quaternion{0.5, kNaN, -0.25, 0.125}, Vec3{1.0, 2.0, 3.0}),
+      ErrorCode::kNonFinite,
+      "Frame::make_checked: rotation: normalize_checked: quaternion [0.5, nan, -0.25, 0.125] has "
+      "a non-finite component"));
+}
+
+// Two outputs on one array, in the pairs call: both named.
+// checks: batch.rotate_pairs_checks
+TEST(ErrorMessageTest, RotatePairsNamesTwoOverlappingOutputs) {
+  std::vector<double> qw(2, 1.0), qx(2), qy(2), qz(2), vx(2), vy(2), vz(2), out(2), oz(2);
+  try {
+    rotate_pairs(QuaternionArraysConstView{qw, qx, qy, qz}, Vec3ArraysConstView{vx, vy, vz},
+                 Vec3ArraysView{oz, out, out});
+    FAIL() << "two outputs on one array were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "transforms::rotate_pairs: outputs out.y and out.z overlap");
+  }
 }
 
 }  // namespace
