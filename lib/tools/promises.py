@@ -33,6 +33,8 @@ REPO = Path(__file__).resolve().parents[2]
 HEADERS = REPO / "lib" / "include" / "transforms"
 TEST_ROOTS = [REPO / "lib" / "test", REPO / "properties", REPO / "differential"]
 TABLE = REPO / "lib" / "results" / "promises.md"
+# A test that calls this skips in Release builds: it checks only in a Debug build.
+DEBUG_ONLY = re.compile(r"^\s*SKIP_WITHOUT_DEBUG_CHECKS\(\);")
 
 PROMISE = re.compile(r"\[promise: ([a-z0-9_.]+)\]")
 CHECKS = re.compile(r"^\s*(?://|#)\s*checks:\s*(.+?)\s*$")
@@ -47,6 +49,7 @@ class Inventory:
     def __init__(self):
         self.promises = {}  # id -> (header path, line, sentence)
         self.checks = {}  # id -> [test names]
+        self.debug_only = set()  # test names that skip in Release builds
         self.problems = []
 
 
@@ -110,7 +113,10 @@ def read_checks(inv, ignore_test=None):
     for source in sources:
         cmake = source.name == "CMakeLists.txt"
         pending = []  # (id, line) awaiting the test below
+        current = None  # the test whose body this is
         for n, line in enumerate(source.read_text(errors="replace").splitlines(), 1):
+            if current and DEBUG_ONLY.match(line):
+                inv.debug_only.add(current)
             m = CHECKS.match(line)
             if m:
                 for pid in re.split(r"[,\s]+", m.group(1)):
@@ -121,6 +127,7 @@ def read_checks(inv, ignore_test=None):
             if t:
                 name = (f"{rel(source)}:unit_{t.group(1)}_compile_*" if cmake else
                         f"{rel(source)}:{t.group(2)}.{t.group(3)}")
+                current = name
                 if name != ignore_test:
                     for pid, _ in pending:
                         inv.checks.setdefault(pid, []).append(name)
@@ -152,6 +159,8 @@ def collect(ignore_test=None, extra_check=None):
 
 def table(inv):
     tests = {t for ts in inv.checks.values() for t in ts}
+    debug_only = sorted(pid for pid, ts in inv.checks.items()
+                        if pid in inv.promises and all(t in inv.debug_only for t in ts))
     out = [
         "# The promise inventory",
         "",
@@ -161,15 +170,19 @@ def table(inv):
         "fails on a promise without a check, a check naming no promise, or this file out of date.",
         "",
         f"{len(inv.promises)} promises in {len({h for h, _, _ in inv.promises.values()})} headers, "
-        f"checked by {len(tests)} tests.",
+        f"checked by {len(tests)} tests. Tests marked *Debug* skip in Release builds and check",
+        f"only in a Debug build (ci/sanitize.sh); {len(debug_only)} promises are checked by those",
+        f"alone: {', '.join(f'`{p}`' for p in debug_only) or 'none'}.",
         "",
         "| promise | where | what it says | checked by |",
         "| --- | --- | --- | --- |",
     ]
     in_header_order = sorted(inv.promises.items(), key=lambda p: (p[1][0], p[1][1]))
     for pid, (header, line, sentence) in in_header_order:
-        checked = "<br>".join(f"`{t.split(':', 1)[1]}` ({Path(t.split(':', 1)[0]).name})"
-                              for t in sorted(set(inv.checks.get(pid, []))))
+        checked = "<br>".join(
+            f"`{t.split(':', 1)[1]}` ({Path(t.split(':', 1)[0]).name})"
+            + (" *Debug*" if t in inv.debug_only else "")
+            for t in sorted(set(inv.checks.get(pid, []))))
         short = Path(header).name
         said = sentence.replace("|", "\\|")
         out.append(f"| `{pid}` | {short}:{line} | {said} | {checked or '**none**'} |")
