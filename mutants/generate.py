@@ -25,6 +25,11 @@ existing catalog keep that mark and reason when the same mutation is drawn again
   python3 mutants/generate.py --seed 17 --count 240 --check-build build/release
 
 Deterministic: the same seed, count and tree give the same catalog, byte for byte.
+
+--add-realistic N appends N mutants of six realistic operators instead (ids r-..., see
+realistic_sites), drawn evenly over the operators with --seed, every other entry kept:
+
+  python3 mutants/generate.py --add-realistic 40 --seed 26 --check-build build/release
 """
 import argparse
 import json
@@ -203,6 +208,228 @@ def sites(path, text, mask):
         offset += len(line)
     found.sort(key=lambda s: (s[0], s[3], s[2]))
     return [(o, n, r, k, d, line_of(o)) for o, n, r, k, d in found]
+
+
+# --- realistic operators (--add-realistic) -------------------------------------------
+# The generator's operators above change one token anywhere; these change what a
+# reviewer's realistic bugs change: a documented canonical form dropped, a threshold
+# moved by x0.5 or x2, a validation removed or narrowed, a message's arguments
+# swapped, a guard that reads one component, a convention flipped in one place.
+# Only lib/src/*.cc (cheap to build); each site is (offset, length, replacement,
+# kind, description), as sites() gives.
+
+THRESHOLD = re.compile(r"\b(k[A-Z]\w*(?:Tolerance|Angle|Gap|MinNorm|Crossover))\b")
+RELATION = re.compile(r" (?:<|<=|>|>=) ")
+MESSAGE_CALL = re.compile(r"\b(at|std::to_string|detail::format_\w+|format_\w+)\(")
+ONE_OF_FOUR = re.compile(
+    r"std::fmax\(std::fmax\(std::fabs\(([^()]+)\), std::fabs\([^()]+\)\),\s*"
+    r"std::fmax\(std::fabs\([^()]+\), std::fabs\([^()]+\)\)\)")
+FINITE_CHAIN = re.compile(r"!std::isfinite\(([^()]+)\)(?:\s*\|\|\s*!std::isfinite\([^()]+\))+")
+CONVENTION_CALL = re.compile(r"\b(quat_multiply|cross)\(")
+
+
+def balanced(text, open_paren):
+    """(end, args): the index after the ')' matching text[open_paren], and the
+    top-level arguments as (start, end) spans."""
+    depth, start, args = 0, open_paren + 1, []
+    for k in range(open_paren, len(text)):
+        c = text[k]
+        if c in "([{":
+            depth += 1
+        elif c in ")]}":
+            depth -= 1
+            if depth == 0:
+                args.append((start, k))
+                return k + 1, args
+        elif c == "," and depth == 1:
+            args.append((start, k))
+            start = k + 1
+    return len(text), args
+
+
+def statement_end(mask, start):
+    """The index after the ';' ending the statement that starts at start (braces balanced)."""
+    depth = 0
+    for k in range(start, len(mask)):
+        if mask[k] in "({[":
+            depth += 1
+        elif mask[k] in ")}]":
+            depth -= 1
+        elif mask[k] == ";" and depth <= 0:
+            return k + 1
+    return len(mask)
+
+
+def strip_span(text, a, b):
+    while a < b and text[a].isspace():
+        a += 1
+    while b > a and text[b - 1].isspace():
+        b -= 1
+    return a, b
+
+
+def realistic_sites(path, text, mask):
+    found = []
+    for m in re.finditer(r"\bcanonical\(", mask):
+        if re.search(r"Quaternion\s+$", mask[:m.start()]):
+            continue  # its definition
+        end, args = balanced(mask, m.end() - 1)
+        a, b = strip_span(text, *args[0])
+        found.append((m.start(), end - m.start(), text[a:b], "canonical",
+                      f"canonical({text[a:b][:30]}) dropped"))
+    for m in re.finditer(r" \+ 0\.0\b", mask):
+        found.append((m.start(), m.end() - m.start(), "", "canonical",
+                      "'+ 0.0' (which makes -0 into +0) dropped"))
+    for m in THRESHOLD.finditer(mask):
+        line_start = mask.rfind("\n", 0, m.start()) + 1
+        line_end = mask.find("\n", m.end())
+        if not RELATION.search(mask[line_start:line_end]):
+            continue
+        for factor in ("0.5", "2"):
+            found.append((m.start(), m.end() - m.start(), f"({factor} * {m.group(1)})",
+                          "threshold", f"{m.group(1)} -> {factor} * {m.group(1)}"))
+    for m in re.finditer(r"\bif \(", mask):
+        cond_end, cond = balanced(mask, m.end() - 1)
+        body_end = statement_end(mask, cond_end) if mask[cond_end:].lstrip()[:1] != "{" else \
+            balanced(mask, mask.index("{", cond_end))[0]
+        body = text[cond_end:body_end]
+        if not re.search(r"return Error\{|\bthrow\b|\breject\(|throw_too_many\(", body):
+            continue
+        a, b = cond[0]
+        found.append((a, b - a, "false", "validation",
+                      f"validation 'if ({text[a:b][:40]})' removed"))
+        # Narrowed: the last operand of a top-level || dropped.
+        depth, last_or = 0, None
+        for k in range(a, b):
+            if mask[k] in "([{":
+                depth += 1
+            elif mask[k] in ")]}":
+                depth -= 1
+            elif depth == 0 and mask.startswith(" || ", k):
+                last_or = k
+        if last_or is not None:
+            found.append((last_or, b - last_or, "", "validation",
+                          f"validation narrowed: '{text[last_or + 4:b][:40]}' no longer checked"))
+    for m in re.finditer(r"\breturn Error\{|\bthrow std::\w+\(|\breject\(", mask):
+        end = statement_end(mask, m.start())
+        calls = []  # (function, start, end) of each one-argument call the message makes
+        for c in MESSAGE_CALL.finditer(mask, m.start(), end):
+            call_end, args = balanced(mask, c.end() - 1)
+            if len(args) == 1:
+                a, b = strip_span(text, *args[0])
+                calls.append((c.group(1), a, b))
+        # The first two calls of one function with different arguments (at(a), at(b)).
+        pair = next(((x, y) for i, x in enumerate(calls) for y in calls[i + 1:]
+                     if x[0] == y[0] and text[x[1]:x[2]] != text[y[1]:y[2]]), None)
+        if pair:
+            (_, a1, b1), (_, a2, b2) = pair
+            if b1 <= a2:
+                first, second = text[a1:b1], text[a2:b2]
+                found.append((a1, b2 - a1, second + text[b1:a2] + first, "message",
+                              f"message arguments {first[:20]} and {second[:20]} swapped"))
+        if text.startswith("reject(", m.start()):
+            _, args = balanced(mask, m.start() + len("reject"))
+            if len(args) == 6:
+                (a1, _), (_, b1) = args[2], args[3]
+                (a2, _), (_, b2) = args[4], args[5]
+                a1, b1 = strip_span(text, a1, b1)
+                a2, b2 = strip_span(text, a2, b2)
+                found.append((a1, b2 - a1, text[a2:b2] + text[b1:a2] + text[a1:b1], "message",
+                              "the two arrays a message names swapped"))
+    for m in ONE_OF_FOUR.finditer(mask):
+        found.append((m.start(), m.end() - m.start(), f"std::fabs({text[m.start(1):m.end(1)]})",
+                      "guard", f"a guard over four components reads {text[m.start(1):m.end(1)]} only"))
+    for m in FINITE_CHAIN.finditer(mask):
+        first = text[m.start():m.start() + len("!std::isfinite(") + len(m.group(1)) + 1]
+        found.append((m.start(), m.end() - m.start(), first, "guard",
+                      f"a finiteness check reads {m.group(1)} only"))
+    for m in CONVENTION_CALL.finditer(mask):
+        if re.search(r"(?:Quaternion|Vec3)\s+$", mask[:m.start()]):
+            continue  # a definition
+        end, args = balanced(mask, m.end() - 1)
+        if len(args) != 2:
+            continue
+        (a1, b1), (a2, b2) = strip_span(text, *args[0]), strip_span(text, *args[1])
+        found.append((a1, b2 - a1, text[a2:b2] + text[b1:a2] + text[a1:b1], "convention",
+                      f"{m.group(1)}'s arguments swapped (its order convention flipped here)"))
+    found.sort(key=lambda s: (s[0], s[3], s[2]))
+    line_of = lambda offset: text.count("\n", 0, offset) + 1
+    return [(o, n, r, k, d, line_of(o)) for o, n, r, k, d in found]
+
+
+REALISTIC_KINDS = ("canonical", "threshold", "validation", "message", "guard", "convention")
+
+
+def add_realistic(args):
+    """Appends --add-realistic N realistic mutants (ids r-...) to the catalog, drawn
+    (seed --seed, printed) evenly over the six kinds, each compiled first with
+    --check-build; every existing entry (and the ci_sample) stays, and earlier
+    realistic entries are replaced by the new draw."""
+    catalog = json.loads(Path(args.output).read_text())
+    kept = [e for e in catalog["mutants"] if not e["id"].startswith("r-")]
+    marked = {(e["file"], e["find"], e["replace"]): e for e in catalog["mutants"]
+              if e["id"].startswith("r-") and e.get("expect")}
+    taken = {(e["file"], e["find"], e["replace"]) for e in kept}
+    by_kind = {k: [] for k in REALISTIC_KINDS}
+    for rel in lib_files():
+        if not (rel.startswith("lib/src/") and rel.endswith(".cc")):
+            continue
+        text = (ROOT / rel).read_text()
+        for site in realistic_sites(rel, text, code_mask(text)):
+            by_kind[site[3]].append((rel, site))
+    rng = random.Random(args.seed)
+    for k in REALISTIC_KINDS:
+        rng.shuffle(by_kind[k])
+    checker = BuildChecker(args.check_build) if args.check_build else None
+    entries, ids, stillborn = [], set(), 0
+    cursor = {k: 0 for k in REALISTIC_KINDS}
+    while len(entries) < args.add_realistic and any(cursor[k] < len(by_kind[k]) for k in cursor):
+        for kind in REALISTIC_KINDS:
+            if len(entries) >= args.add_realistic:
+                break
+            while cursor[kind] < len(by_kind[kind]):
+                rel, (offset, length, repl, _, description, line) = by_kind[kind][cursor[kind]]
+                cursor[kind] += 1
+                text = (ROOT / rel).read_text()
+                mutated = text[:offset] + repl + text[offset + length:]
+                start, end = unique_context(text, offset, length)
+                find = text[start:end]
+                replace = text[start:offset] + repl + text[offset + length:end]
+                if mutated == text or (rel, find, replace) in taken:
+                    continue
+                if checker and not checker.compiles(rel, mutated):
+                    stillborn += 1
+                    continue
+                ident = f"r-{stem_of(rel)}-{line}-{kind}"
+                n = 1
+                while f"{ident}-{n}" in ids:
+                    n += 1
+                ident = f"{ident}-{n}"
+                ids.add(ident)
+                taken.add((rel, find, replace))
+                entry = {"id": ident, "file": rel, "find": find, "replace": replace,
+                         "bug": f"{kind}: {description} (line {line})", "operator": kind,
+                         "origin": "realistic"}
+                mark_debug_only(entry, text)
+                if (rel, find, replace) in marked:  # a reason given earlier stays
+                    entry["expect"] = marked[(rel, find, replace)]["expect"]
+                    entry["reason"] = marked[(rel, find, replace)]["reason"]
+                entries.append(entry)
+                break
+    catalog["mutants"] = kept + entries
+    catalog["realistic"] = {"seed": args.seed, "count": len(entries),
+                            "command": f"python3 mutants/generate.py --add-realistic "
+                                       f"{args.add_realistic} --seed {args.seed}"
+                                       + (" --check-build <build>" if checker else "")}
+    Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
+    counts = {k: sum(1 for e in entries if e["operator"] == k) for k in REALISTIC_KINDS}
+    print(f"generate.py: seed {args.seed}: {len(entries)} realistic mutants "
+          f"({stillborn} did not compile); sites by kind: "
+          + ", ".join(f"{k} {len(by_kind[k])}" for k in REALISTIC_KINDS)
+          + "; drawn: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+    for e in entries:
+        print(f"  {e['id']}: {e['bug']}")
+    return 0
 
 
 def unique_context(text, offset, length):
@@ -439,12 +666,19 @@ def main():
     parser.add_argument("--output", default=str(DEFAULT_OUT))
     parser.add_argument("--resample", action="store_true",
                         help="only redraw the existing catalog's ci_sample")
+    parser.add_argument("--add-realistic", type=int, metavar="N",
+                        help="only append N realistic mutants (ids r-...: canonical form dropped, "
+                             "threshold x0.5 / x2, validation removed or narrowed, message "
+                             "arguments swapped, one-component guard, convention flipped), "
+                             "replacing earlier ones; every other entry stays")
     parser.add_argument("--replace-stale", action="store_true",
                         help="only replace the entries whose text an edit of lib/ removed, each "
                              "by a new draw in the same file (the others, and their results, stay)")
     args = parser.parse_args()
     if args.replace_stale:
         return replace_stale(args)
+    if args.add_realistic:
+        return add_realistic(args)
     if args.resample:
         catalog = json.loads(Path(args.output).read_text())
         for entry in catalog["mutants"]:
@@ -535,6 +769,11 @@ def main():
             entries.append(entry)
             taken += 1
     ci_sample = draw_sample(entries, args)
+    # The realistic entries (--add-realistic) are not redrawn here: kept while their
+    # text is still there (else run --add-realistic again).
+    realistic = [e for e in previous.values() if e["id"].startswith("r-")
+                 and texts.get(e["file"], "").count(e["find"]) == 1]
+    old_catalog = json.loads(Path(args.output).read_text()) if Path(args.output).exists() else {}
     catalog = {
         "schema": "transforms.mutant_catalog/1",
         "set": "generated",
@@ -547,8 +786,10 @@ def main():
                  "which labels and suites killed each (mutants/README.md)."),
         "seed": args.seed,
         "ci_sample": ci_sample,
-        "mutants": entries,
+        "mutants": entries + realistic,
     }
+    if realistic and "realistic" in old_catalog:
+        catalog["realistic"] = old_catalog["realistic"]
     Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
     kinds = {}
     for e in entries:
