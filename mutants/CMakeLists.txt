@@ -40,8 +40,8 @@ transforms_add_mutation_program(mutation_scene scene.cc
 # label mutation-generated: its CI sample (the catalog's "ci_sample" ids) by
 # default, all of it with -DTRANSFORMS_MUTATION_GENERATED=all, none with OFF.
 set(TRANSFORMS_MUTATION_GENERATED sample CACHE STRING
-  "Generated mutants built for the label mutation-generated: sample (the CI sample), all, or OFF")
-set_property(CACHE TRANSFORMS_MUTATION_GENERATED PROPERTY STRINGS sample all OFF)
+  "Generated mutants built for the label mutation-generated: sample (the CI sample), all, realistic (the r- entries), or OFF")
+set_property(CACHE TRANSFORMS_MUTATION_GENERATED PROPERTY STRINGS sample all realistic OFF)
 set(TRANSFORMS_MUTATION_GENERATED_IDS "" CACHE STRING
   "If set, exactly these generated mutants are built (ci/sanitize.sh's Debug + ASan pass)")
 set(mutation_catalog ${CMAKE_CURRENT_SOURCE_DIR}/catalog/mutation.json)
@@ -74,7 +74,17 @@ foreach(catalog IN LISTS catalogs)
       list(GET entry 0 id)
       list(GET entry 1 file)
       list(GET entry 2 copy)
-      if(NOT wanted OR id IN_LIST wanted)
+      # "realistic": the entries of generate.py --add-realistic (ids r-...).
+      string(FIND "${id}" "r-" realistic_at)
+      set(build_it FALSE)
+      if(NOT TRANSFORMS_MUTATION_GENERATED_IDS AND TRANSFORMS_MUTATION_GENERATED STREQUAL "realistic")
+        if(realistic_at EQUAL 0)
+          set(build_it TRUE)
+        endif()
+      elseif(NOT wanted OR id IN_LIST wanted)
+        set(build_it TRUE)
+      endif()
+      if(build_it)
         transforms_add_mutant(${id} FILE ${file} SOURCE ${copy} SET generated NO_PROGRAMS SHARED)
       endif()
     endforeach()

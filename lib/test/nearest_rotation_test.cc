@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <utility>
 
 #include "expect.h"
@@ -199,6 +200,23 @@ TEST(NearestRotationTest, NotUniqueGivesOneRotationDeterministically) {
     EXPECT_EQ(nearest_rotation_quat(m), q);
     EXPECT_NEAR(quat_norm(q), 1.0, kEigenTol);
     EXPECT_GE(q.w, 0.0);
+  }
+}
+
+// w >= 0 (the doc), whatever sign the eigenvector came out with: 300 seeded
+// rotations (drawn with either sign), each drifted by up to 1e-3 per entry,
+// and scaled by 0.5 to 4.
+// checks: nearest.nearest_w_nonnegative
+TEST(NearestRotationTest, WIsNeverNegative) {
+  std::mt19937_64 rng(72);
+  for (int n = 0; n < 300; ++n) {
+    Mat3 m = quat_to_matrix(random_unit_quaternion(rng));
+    const double scale = 0.5 + 3.5 * uniform_unit_interval(rng);
+    for (double& e : m.m) e = scale * (e + 2e-3 * (uniform_unit_interval(rng) - 0.5));
+    EXPECT_GE(nearest_rotation_quat(m).w, 0.0) << "matrix " << n;
+    const auto checked = nearest_rotation_checked(m);
+    ASSERT_TRUE(checked) << checked.error().message;
+    EXPECT_GE(checked.value().w, 0.0) << "matrix " << n;
   }
 }
 
