@@ -179,8 +179,8 @@ constexpr std::size_t staggered_stride(std::size_t n) {
 /// staggered_stride(n) for a buffer of `arrays` such arrays, checked before
 /// any arithmetic: std::length_error (naming `type` and n) if arrays * stride
 /// doubles could not be one object (PTRDIFF_MAX bytes). A size that passes
-/// may still be more than the machine has: the allocation then throws [promise: batch.too_many]
-/// std::bad_alloc.
+/// may still be more than the machine has: the allocation then throws
+/// std::bad_alloc. [promise: batch.too_many]
 [[noreturn, gnu::cold]] void throw_too_many(const char* type, std::size_t n, std::size_t max_n);
 
 inline std::size_t checked_staggered_stride(std::size_t n, std::size_t arrays, const char* type) {
@@ -241,9 +241,9 @@ class Vec3Arrays {
 class QuaternionArrays {
  public:
   QuaternionArrays() = default;
-  /// n identity quaternions. [promise: batch.quaternion_arrays_identity]
-  /// Throws std::length_error if n quaternions cannot
-  /// be one buffer, std::bad_alloc if there is not the memory.
+  /// n identity quaternions. [promise: batch.quaternion_arrays_identity] Throws
+  /// std::length_error if n quaternions cannot be one buffer, std::bad_alloc if
+  /// there is not the memory.
   explicit QuaternionArrays(std::size_t n)
       : n_(n),
         stride_(detail::checked_staggered_stride(n, 4, "QuaternionArrays")),
@@ -296,10 +296,9 @@ void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Ve
 
 /// out[i] = q[i] v[i] for every i: n rotations, each applied to its own vector
 /// (struct of arrays; the fast layout). Precondition: every q[i] is unit
-/// (checked in debug builds). Throws std::invalid_argument for unequal lengths
-/// [promise: batch.debug_checks]
-/// or an output overlapping an input other than exactly (in place, out == v).
-/// [promise: batch.rotate_pairs_checks]
+/// (checked in debug builds). [promise: batch.debug_checks] Throws
+/// std::invalid_argument for unequal lengths or an output overlapping an input
+/// other than exactly (in place, out == v). [promise: batch.rotate_pairs_checks]
 /// kAuto is kSandwich here: a matrix would be built to be used once.
 void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3ArraysView out,
                   BatchMethod method = BatchMethod::kAuto);

@@ -115,28 +115,27 @@ struct EulerDecomposition {
   bool gimbal_lock = false;
 };
 
-/// The unit quaternion of three Euler angles in `sequence` (see the top of
-/// this file for intrinsic against extrinsic): two Hamilton products of
-/// single-axis turns. Any finite angles; non-finite ones give NaN [promise: euler.to_quat_nan] (use
-/// euler_to_quat_checked where that may happen). The sign of the result is
-/// whatever the products give (not canonical).
+/// The unit quaternion of three Euler angles in `sequence` (see the top of this
+/// file for intrinsic against extrinsic): two Hamilton products of single-axis
+/// turns. Any finite angles; non-finite ones give NaN (use
+/// euler_to_quat_checked where that may happen). [promise: euler.to_quat_nan]
+/// The sign of the result is whatever the products give (not canonical).
 Quaternion euler_to_quat(EulerSequence sequence, const EulerAngles& angles);
 
 /// euler_to_quat, or an Error (kNonFinite) naming the angles. [promise: euler.to_quat_checked]
 Result<Quaternion> euler_to_quat_checked(EulerSequence sequence, const EulerAngles& angles);
 
-/// The Euler angles of a unit quaternion in `sequence`, in the ranges above;
-/// q and -q give the same angles, bit for bit (q's sign is fixed first, so
-/// a half turn gets one of +pi and -pi, not both, and always the same one).
-/// [promise: euler.sign_insensitive]
-/// Computed from q directly (no matrix, no acos: every angle is an atan2 of
-/// two quaternion-derived lengths, so the middle angle is accurate to ~1 ulp
-/// even next to gimbal lock, where an acos would lose half its digits).
-/// [promise: euler.middle_accurate] At gimbal lock see the top of this file; just
-/// outside it the outer angles are accurate only to ~eps / (distance to the
-/// singularity), as for any method. Precondition: q unit (checked in debug
-/// [promise: euler.debug_checks]
-/// builds); use quat_to_euler_checked for input that may be bad.
+/// The Euler angles of a unit quaternion in `sequence`, in the ranges above; q
+/// and -q give the same angles, bit for bit (q's sign is fixed first, so a half
+/// turn gets one of +pi and -pi, not both, and always the same one).
+/// [promise: euler.sign_insensitive] Computed from q directly (no matrix, no
+/// acos: every angle is an atan2 of two quaternion-derived lengths, so the
+/// middle angle is accurate to ~1 ulp even next to gimbal lock, where an acos
+/// would lose half its digits). [promise: euler.middle_accurate] At gimbal lock
+/// see the top of this file; just outside it the outer angles are accurate only
+/// to ~eps / (distance to the singularity), as for any method. Precondition: q
+/// unit (checked in debug builds); use quat_to_euler_checked for input that may
+/// be bad. [promise: euler.debug_checks]
 EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence);
 
 /// quat_to_euler, or an Error: kNonFinite, or kNotUnit if | |q| - 1 | >
@@ -157,12 +156,11 @@ struct RollPitchYaw {
 Quaternion rpy_to_quat(const RollPitchYaw& rpy);
 
 /// Roll, pitch, yaw of a unit quaternion: roll and yaw in [-pi, pi], pitch in
-/// [-pi/2, pi/2]. [promise: rpy.ranges] At gimbal lock (pitch within kGimbalLockAngle of +-pi/2)
-/// yaw is set to 0 (+0.0) and roll carries the rest; [promise: rpy.gimbal_lock]
-/// *gimbal_lock (if given) says
-/// whether that happened; q and -q give the same angles. [promise: rpy.sign_insensitive]
-/// Precondition: q unit
-/// (checked in debug builds, naming quat_to_rpy).
+/// [-pi/2, pi/2]. [promise: rpy.ranges] At gimbal lock (pitch within
+/// kGimbalLockAngle of +-pi/2) yaw is set to 0 (+0.0) and roll carries the
+/// rest; [promise: rpy.gimbal_lock] *gimbal_lock (if given) says whether that
+/// happened; q and -q give the same angles. [promise: rpy.sign_insensitive]
+/// Precondition: q unit (checked in debug builds, naming quat_to_rpy).
 RollPitchYaw quat_to_rpy(const Quaternion& q, bool* gimbal_lock = nullptr);
 
 }  // namespace transforms

@@ -22,16 +22,15 @@ namespace detail {
 struct FrameAccess;  // the library's own unchecked construction (src/frame_internal.h)
 }  // namespace detail
 
-/// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in
-/// debug builds when a Frame is constructed, and by each method below on its
-/// own frames, naming the method). [promise: frame.debug_checks]
-/// compose() does not renormalize and does not
-/// check its result: a long chain drifts by ~1 ulp per step, and composing
-/// frames that are each just within kUnitNormTolerance may give one just
-/// beyond it, which the next method that uses it rejects in Debug; call
-/// normalized() where that matters. [promise: frame.compose_no_renormalize]
-/// The one exception to the invariant is
-/// documented NaN: frame_exp and interpolate return a Frame holding NaN for
+/// A rigid transform a_from_b. Invariant: rotation() is unit (asserted in debug
+/// builds when a Frame is constructed, and by each method below on its own
+/// frames, naming the method). [promise: frame.debug_checks] compose() does not
+/// renormalize and does not check its result: a long chain drifts by ~1 ulp per
+/// step, and composing frames that are each just within kUnitNormTolerance may
+/// give one just beyond it, which the next method that uses it rejects in
+/// Debug; call normalized() where that matters.
+/// [promise: frame.compose_no_renormalize] The one exception to the invariant
+/// is documented NaN: frame_exp and interpolate return a Frame holding NaN for
 /// non-finite input (se3.h), without a Debug abort.
 class Frame {
  public:

@@ -20,18 +20,17 @@
 namespace transforms {
 
 /// The unit quaternion (w >= 0) of the rotation nearest to M in the Frobenius
-/// [promise: nearest.nearest_w_nonnegative]
-/// norm. Any finite M, entries subnormal to DBL_MAX: s M has the nearest
-/// rotation of M for every s > 0 (bit for bit when s is a power of two and
-/// no nonzero entry becomes subnormal), since M is first scaled exactly to
-/// entries below 2. [promise: nearest.scale] Accurate to ~eps |M| / (s2 + s3) (see above): for a
-/// matrix within 1e-3 of a rotation, a few ulps. [promise: nearest.accuracy]
-/// If the nearest rotation is
+/// [promise: nearest.nearest_w_nonnegative] norm. Any finite M, entries
+/// subnormal to DBL_MAX: s M has the nearest rotation of M for every s > 0 (bit
+/// for bit when s is a power of two and no nonzero entry becomes subnormal),
+/// since M is first scaled exactly to entries below 2. [promise: nearest.scale]
+/// Accurate to ~eps |M| / (s2 + s3) (see above): for a matrix within 1e-3 of a
+/// rotation, a few ulps. [promise: nearest.accuracy] If the nearest rotation is
 /// not unique (s2 + s3 == 0, e.g. M = 0 or rank 1) one of them is returned,
 /// deterministically; nearest_rotation_checked says so instead.
-/// [promise: nearest.not_unique_deterministic] A NaN or an
-/// infinity anywhere in M gives all four components NaN (use [promise: nearest.nan]
-/// nearest_rotation_checked).
+/// [promise: nearest.not_unique_deterministic] A NaN or an infinity anywhere in
+/// M gives all four components NaN (use nearest_rotation_checked).
+/// [promise: nearest.nan]
 Quaternion nearest_rotation_quat(const Mat3& m);
 
 /// The same rotation as a matrix: quat_to_matrix(nearest_rotation_quat(M)),

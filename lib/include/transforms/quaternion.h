@@ -23,9 +23,8 @@
 namespace transforms {
 
 /// A quaternion [w, x, y, z]. Default-constructed, it is the identity rotation.
-/// [promise: quat.default_identity]
-/// Most functions need a *unit* quaternion; each one's doc says so and what it
-/// does with any other.
+/// [promise: quat.default_identity] Most functions need a *unit* quaternion;
+/// each one's doc says so and what it does with any other.
 struct Quaternion {
   double w = 1.0;
   double x = 0.0;
@@ -56,8 +55,8 @@ constexpr std::array<double, 4> to_xyzw(const Quaternion& q) { return {q.x, q.y,
 
 /// Hamilton product a * b. As rotations, b is applied first, then a:
 /// rotate_vector(a * b, v) == rotate_vector(a, rotate_vector(b, v)).
-/// [promise: quat.multiply_b_first]
-/// Not commutative. Any input; the norm of the result is |a| |b|. [promise: quat.multiply_norm]
+/// [promise: quat.multiply_b_first] Not commutative. Any input; the norm of the
+/// result is |a| |b|. [promise: quat.multiply_norm]
 Quaternion quat_multiply(const Quaternion& a, const Quaternion& b);
 
 /// Conjugate [w, -x, -y, -z]. For a unit quaternion this is the inverse
@@ -79,8 +78,8 @@ double quat_dot(const Quaternion& a, const Quaternion& b);
 
 /// q / |q|, with mju_normalize4's rule for tiny input: a quaternion with norm
 /// below kMinNorm becomes the identity. [promise: quat.normalize_tiny_identity]
-/// Non-finite input propagates (NaN in,
-/// NaN out): use normalize_checked where input may be bad. [promise: quat.normalize_nan]
+/// Non-finite input propagates (NaN in, NaN out): use normalize_checked where
+/// input may be bad. [promise: quat.normalize_nan]
 Quaternion normalize(const Quaternion& q);
 
 /// q / |q|, or an Error: kNonFinite if a component is NaN or infinite,
@@ -92,9 +91,8 @@ Result<Quaternion> normalize_checked(const Quaternion& q);
 bool is_unit(const Quaternion& q);
 
 /// The same rotation with w >= 0 (q or -q), so that equal rotations compare
-/// equal component-wise. [promise: quat.canonical_w_nonnegative]
-/// For w == 0 the first nonzero of x, y, z is made
-/// positive. [promise: quat.canonical_w_zero]
+/// equal component-wise. [promise: quat.canonical_w_nonnegative] For w == 0 the
+/// first nonzero of x, y, z is made positive. [promise: quat.canonical_w_zero]
 Quaternion canonical(const Quaternion& q);
 
 }  // namespace transforms

@@ -42,19 +42,17 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 
 /// Euclidean length, accurate for any finite v, subnormal to DBL_MAX
-/// components: it is infinite only when |v| itself exceeds DBL_MAX. [promise: vec.norm_full_range]
-/// (The
-/// plain sqrt(x^2 + y^2 + z^2), bit for bit mju_norm3's, for |v| in
-/// [2^-500, 2^500]; exactly rescaled outside.) [promise: vec.norm_plain_formula] NaN in, NaN out.
-/// [promise: vec.norm_nan]
+/// components: it is infinite only when |v| itself exceeds DBL_MAX.
+/// [promise: vec.norm_full_range] (The plain sqrt(x^2 + y^2 + z^2), bit for bit
+/// mju_norm3's, for |v| in [2^-500, 2^500]; exactly rescaled outside.)
+/// [promise: vec.norm_plain_formula] NaN in, NaN out. [promise: vec.norm_nan]
 double norm(const Vec3& v);
 
 /// v / |v|, with MuJoCo's mju_normalize3 rule for tiny input: a vector shorter
-/// than kMinNorm becomes (1, 0, 0). [promise: vec.normalize3_tiny_x]
-/// Any other finite v gives its direction,
-/// even beyond |v| = DBL_MAX. [promise: vec.normalize3_full_range]
-/// Non-finite input propagates (NaN in, NaN out);
-/// use normalize3_checked to reject it. [promise: vec.normalize3_nan]
+/// than kMinNorm becomes (1, 0, 0). [promise: vec.normalize3_tiny_x] Any other
+/// finite v gives its direction, even beyond |v| = DBL_MAX.
+/// [promise: vec.normalize3_full_range] Non-finite input propagates (NaN in,
+/// NaN out); use normalize3_checked to reject it. [promise: vec.normalize3_nan]
 Vec3 normalize3(const Vec3& v);
 
 /// v / |v|, or an Error (kZeroNorm, kNonFinite) naming the input.
