@@ -63,7 +63,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/transformsConfig.cmake
 if(TRANSFORMS_BUILD_HARNESS)
   foreach(unit IN ITEMS vector quaternion rotation kinematics lie frame tagged_frame random batch
                     euler nearest_rotation se3 average symmetric_eigen full_range debug_abort
-                    messages boundary batch_env public_api alloc_failure)
+                    messages boundary batch_env batch_env_empty public_api alloc_failure)
     transforms_add_unit_test(unit_${unit}_test test/${unit}_test.cc)
   endforeach()
   # TRANSFORMS_BATCH_KERNEL chooses the batch kernel; a value naming none (or
@@ -98,6 +98,17 @@ if(TRANSFORMS_BUILD_HARNESS)
       ENVIRONMENT TRANSFORMS_BATCH_KERNEL=avx512)
   endif()
 
+  # --- the promise inventory (lib/tools/promises.py) -------------------------------
+  # Every promise of the public headers' docs has a test that names it, no test
+  # names a promise that is gone, and lib/results/promises.md is the table the
+  # tags make; the selftest deletes one test's tags and adds a stale one, and
+  # the check must report both.
+  find_program(TRANSFORMS_PYTHON3 python3 REQUIRED)
+  add_test(NAME unit_promises COMMAND ${TRANSFORMS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/promises.py)
+  add_test(NAME unit_promises_selftest
+    COMMAND ${TRANSFORMS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/promises.py --selftest)
+  set_tests_properties(unit_promises unit_promises_selftest PROPERTIES LABELS unit TIMEOUT 60)
+
   # --- what must not compile (fmt-style) -------------------------------------------
   # unit_<prefix>_compile_<case>_<expect> for each NAME:<fails|compiles>:<regex>
   # case of test/compile_fail/<source>, compiled with -DCASE_<NAME>; a failing
@@ -123,11 +134,13 @@ if(TRANSFORMS_BUILD_HARNESS)
     endforeach()
   endfunction()
   # TaggedFrame: the two direction bugs must not compile.
+  # checks: tagged.direction_bugs_do_not_compile
   transforms_add_compile_cases(tagged_frame tagged_frame_names.cc
     COMPOSE_REVERSED:fails:compose COMPOSE_IN_ORDER:compiles:
     POINT_FORWARD:fails:Point POINT_THROUGH_INVERSE:compiles:)
   # An EulerSequence literal is checked at compile time (euler.h): a bad one is
   # a compile error raised in checked_literal, a good one compiles.
+  # checks: euler.literal_compile_time
   transforms_add_compile_cases(euler_literal euler_literal.cc
     GOOD_LITERAL:compiles: NEIGHBOURS_EQUAL:fails:checked_literal MIXED_CASE:fails:checked_literal)
   set(snippet_args ${compile_args}
