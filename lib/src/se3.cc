@@ -1,5 +1,6 @@
 #include "transforms/se3.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "format.h"
@@ -46,10 +47,17 @@ Frame frame_exp(const Twist& twist) {
     // 0 * inf is NaN). The [n]x^2 term goes first: u + (C t^2) n x (n x u) is
     // u's axial part plus (sin t / t) its perpendicular part, no larger than
     // |u|, so no intermediate sum overflows where the result does not.
-    const Vec3 n{omega.x / t, omega.y / t, omega.z / t};
-    const double half = 0.5 * t, sin_half = std::sin(half);
+    // |omega| itself overflows when a component is near DBL_MAX (and another
+    // is not 0): then n and t / 2 are taken from omega / max |omega_i|, and
+    // sin(t) / t as sin(t/2) cos(t/2) / (t/2).
+    const bool huge = !std::isfinite(t);
+    const double m = huge ? std::max({std::fabs(omega.x), std::fabs(omega.y), std::fabs(omega.z)}) : t;
+    const Vec3 s{omega.x / m, omega.y / m, omega.z / m};
+    const double ls = huge ? norm(s) : 1.0;
+    const Vec3 n{s.x / ls, s.y / ls, s.z / ls};
+    const double half = huge ? (0.5 * m) * ls : 0.5 * t, sin_half = std::sin(half);
     const double bt = sin_half * (sin_half / half);
-    const double ct2 = 1.0 - std::sin(t) / t;
+    const double ct2 = huge ? 1.0 - sin_half * std::cos(half) / half : 1.0 - std::sin(t) / t;
     const Vec3 n_cross_u = cross(n, upsilon);
     translation = scaled_add(upsilon, ct2, cross(n, n_cross_u), bt, n_cross_u);
   }

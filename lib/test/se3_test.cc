@@ -58,6 +58,23 @@ TEST(FrameExpTest, HugeRotationVectorKeepsTheAxialPart) {
   }
 }
 
+// A rotation vector whose length overflows (a component at DBL_MAX and
+// another nonzero: |omega| is inf) still gives a finite frame, the axial part
+// of upsilon kept (the fuzz target's seed 1 found NaN for this one).
+// checks: se3.exp_full_range
+TEST(FrameExpTest, RotationVectorLongerThanDblMaxIsFinite) {
+  const double max = std::numeric_limits<double>::max();
+  const Twist xi{Vec3{2.7813434007099893e-309, -5.4861240687936887e+303, -max},
+                 Vec3{1.0, 2.0, 3.0}};
+  const Frame f = frame_exp(xi);
+  EXPECT_TRUE(std::isfinite(f.translation().x) && std::isfinite(f.translation().y) &&
+              std::isfinite(f.translation().z))
+      << f.translation().x << " " << f.translation().y << " " << f.translation().z;
+  // The axis is -z but for a y part of 3e-5 (5.5e303 / DBL_MAX): the
+  // translation keeps upsilon's axial part, ~3, and shrinks the rest to ~0.
+  EXPECT_NEAR(f.translation().z, 3.0, 1e-3);
+}
+
 // Half a turn about z with the origin far away: upsilon = V^-1 t is
 // (0, -pi/2 p, q) for t = (p, 0, q), below DBL_MAX; |omega|^2 |t| once
 // overflowed to inf (and NaN) from |t| ~ 5e307.

@@ -4,6 +4,8 @@
 // finite, undone by frame_exp, the same for q and -q off a half turn;
 // between is undone by compose; interpolate is finite for finite t and NaN,
 // without an abort, for a NaN t.
+#include <cstring>
+
 #include "fuzz_support.h"
 
 namespace {
@@ -16,6 +18,13 @@ using namespace transforms::fuzz;
 constexpr double kLargestTranslation = 1e307;
 
 bool finite(const Frame& f) { return fuzz::finite(f.rotation()) && fuzz::finite(f.translation()); }
+bool same_bits(const Frame& a, const Frame& b) {
+  const double x[7] = {a.rotation().w, a.rotation().x, a.rotation().y, a.rotation().z,
+                       a.translation().x, a.translation().y, a.translation().z};
+  const double y[7] = {b.rotation().w, b.rotation().x, b.rotation().y, b.rotation().z,
+                       b.translation().x, b.translation().y, b.translation().z};
+  return std::memcmp(x, y, sizeof x) == 0;
+}
 bool has_nan(const Frame& f) {
   const Quaternion& q = f.rotation();
   const Vec3& t = f.translation();
@@ -48,7 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(has_nan(x), "frame_exp of a non-finite twist has no NaN");
   } else {
     FUZZ_CHECK(made_unit(x.rotation()), "frame_exp's rotation is not unit");
-    FUZZ_CHECK(checked.value() == x, "frame_exp_checked differs from frame_exp");
+    // Bit for bit (a NaN of a translation beyond 1e307 equals itself here).
+    FUZZ_CHECK(same_bits(checked.value(), x), "frame_exp_checked differs from frame_exp");
     if (max_abs(xi.translation) <= kLargestTranslation) {
       FUZZ_CHECK(finite(x), "frame_exp of a finite twist is not finite");
       // |V u| <= |u|: V's singular values are 1 (along the axis) and
@@ -59,7 +69,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // Along the axis n: upsilon's part kept; across it, shrunk by
       // sin(t/2) / (t/2) (the property suite's law, at its kAxialTol).
       const double t = norm(xi.rotation);
-      if (t > 0.0 && max_abs(xi.translation) <= 1e300) {
+      // (Only where |omega| itself is finite: its own reference needs t.)
+      if (t > 0.0 && std::isfinite(t) && max_abs(xi.translation) <= 1e300) {
         constexpr double kAxialTol = 32 * kEps;
         const Vec3 n = normalize3(xi.rotation);
         const Vec3& u = xi.translation;
