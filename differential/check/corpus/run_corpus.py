@@ -153,7 +153,8 @@ def main():
     p.add_argument("--results-file", action="store_true",
                    help="also write differential/check/results/corpus.md and corpus.json")
     p.add_argument("--variants", default=str(HERE / "variants.json"))
-    p.add_argument("--seed", type=int, default=None, help="default: a random one, printed")
+    p.add_argument("--seed", default="1",
+                   help="the checker's seed (default 1: deterministic), or 'random' (printed)")
     p.add_argument("--samples", type=int, default=300)
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--only", default="", help="run the variants whose id contains this text")
@@ -161,8 +162,8 @@ def main():
                    help="for a checker whose report has no diagnosis.named: read diagnosis.ids "
                         "as catalog:<id> (the grade of the checker before conventions)")
     args = p.parse_args()
-    if args.seed is None:
-        args.seed = random.SystemRandom().randrange(1, 2**31)
+    args.seed = (random.SystemRandom().randrange(1, 2**31) if args.seed == "random"
+                 else int(args.seed))
     libs = {"plain": str(pathlib.Path(args.plain).resolve()),
             "eigen": str(pathlib.Path(args.eigen).resolve())}
     for path in [args.checker, *libs.values()]:
