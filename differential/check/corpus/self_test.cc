@@ -712,7 +712,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::uint64_t seed =
-      argc > 4 ? std::strtoull(argv[4], nullptr, 10) : std::random_device()();
+      argc > 4 ? std::strtoull(argv[4], nullptr, 10) : 1;  // deterministic by default
   std::printf("transforms_check_corpus_self_test: seed %llu (replay: %s %s %s %s %llu)\n",
               static_cast<unsigned long long>(seed), argv[0], argv[1], argv[2], argv[3],
               static_cast<unsigned long long>(seed));
