@@ -658,7 +658,7 @@ TEST(BatchArgumentsTest, EveryArrayIsLengthChecked) {
     std::vector<std::vector<double>> a(10, std::vector<double>(4, 0.0));
     for (std::size_t k = 7; k < 10; ++k) a[k].assign(4, kSentinel);
     a[shorter].resize(3, shorter < 7 ? 0.0 : kSentinel);
-    for (std::size_t k = 0; k < 4; ++k) a[0][k] = 1.0;  // q.w: unit quaternions
+    for (double& w : a[0]) w = 1.0;  // q.w: unit quaternions (a[0] may be the short one)
     const QuaternionArraysConstView q{a[0], a[1], a[2], a[3]};
     const Vec3ArraysConstView v{a[4], a[5], a[6]};
     const Vec3ArraysView out{a[7], a[8], a[9]};

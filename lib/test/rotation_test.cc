@@ -104,6 +104,9 @@ TEST(QuatZ2VecTest, TakesZToTheDirection) {
 // x + 2 u x (u x x + w x) with u = (0, 0, sqrt 2), w = sqrt 2.
 // checks: rot.rotate_vector_non_unit
 TEST(RotateVectorTest, NonUnitIsTheDocumentedExpression) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "a Debug build aborts on a non-unit quaternion (debug_abort_test)";
+#endif
   const double s = std::sqrt(2.0);
   const Quaternion q{s, 0.0, 0.0, s};  // |q| = 2
   const Vec3 v{1.0, 0.5, -0.25};
