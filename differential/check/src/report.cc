@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 namespace transforms::check {
 namespace {
@@ -12,6 +13,15 @@ std::string sci(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g", x);
   return buffer;
+}
+
+// The outcome and its message, the outcome named once: "crashed on a batch of
+// 9: ..." and "malformed answer: ..." already open with it.
+std::string outcome_text(const CheckResult& r) {
+  const std::string outcome(to_string(r.outcome));
+  if (r.message.empty()) return outcome;
+  if (r.message.rfind(outcome, 0) == 0) return r.message;
+  return outcome + ": " + r.message;
 }
 
 void print_counterexample(std::ostream& out, const char* label, const Counterexample& c) {
@@ -60,8 +70,11 @@ void print_summary(std::ostream& out, const Run& run, bool verbose) {
           << "; " << sci(r.worst_ratio) << " of the bound at its closest)";
       if (bad) out << ", " << r.failures << " of " << r.samples << " samples";
     }
-    if (bad && r.outcome != Outcome::kFail) out << " -- " << to_string(r.outcome);
-    if (!r.message.empty()) out << ": " << r.message;
+    if (bad && r.outcome != Outcome::kFail) {
+      out << " -- " << outcome_text(r);
+    } else if (!r.message.empty()) {
+      out << ": " << r.message;
+    }
     out << "\n";
     if (bad && r.first) print_counterexample(out, "first (simplest)", *r.first);
     if (bad && r.worst && r.first && r.worst->sample != r.first->sample)
@@ -101,7 +114,7 @@ void print_summary(std::ostream& out, const Run& run, bool verbose) {
         out << "\n";
         print_counterexample(out, "first", *r.first);
       } else {
-        out << " " << to_string(r.outcome) << (r.message.empty() ? "" : ": " + r.message) << "\n";
+        out << " " << outcome_text(r) << "\n";
       }
       break;
     }

@@ -57,13 +57,13 @@ FAIL = r"FAIL rotate_vector\.mju .*-- "
 CASES = {
     # The twin: a right child passes, so the suite can tell.
     "correct": case(r"result: CORRECT", 0, QUICK, json=True),
-    "crash": case(FAIL + r"crashed: crashed on a batch .*SIGSEGV", 1, QUICK),
+    "crash": case(FAIL + r"crashed on a batch .*SIGSEGV", 1, QUICK),
     "hang": case(FAIL + r"timed out", 1, QUICK),
     "ignore_sigterm": case(FAIL + r"timed out", 1, QUICK),
-    "exit": case(FAIL + r"crashed: .*exit status 7", 1, QUICK),
+    "exit": case(FAIL + r"crashed .*exit status 7", 1, QUICK),
     "fork": case(r"result: CORRECT", 0, QUICK),
     # The grandchild holds the pipe open: still a crash, not a time-out.
-    "setsid_crash": case(FAIL + r"crashed: .*SIGSEGV", 1, QUICK, not_verdict=r"timed out"),
+    "setsid_crash": case(FAIL + r"crashed .*SIGSEGV", 1, QUICK, not_verdict=r"timed out"),
     "daemon": case(r"result: CORRECT", 0, QUICK),
     # The checker itself stopped (a CTest time-out, Ctrl-C) while its child
     # hangs: it takes the child and the daemon with it, and ends by SIGTERM.
@@ -72,7 +72,7 @@ CASES = {
     "flood": case(FAIL + r"malformed answer: wrote more than 256 MB", 1, FLOOD,
                   timeout_ms=FLOOD_TIMEOUT_MS),
     "huge_valid": case(r"result: CORRECT", 0, HUGE, timeout_ms=FLOOD_TIMEOUT_MS),
-    "partial": case(FAIL + r"crashed: .*exit status 0", 1, QUICK),
+    "partial": case(FAIL + r"crashed .*exit status 0", 1, QUICK),
     "extra_lines": case(FAIL + r"malformed answer: .*bytes after the answer's last line", 1, QUICK),
     # The late line is the first call's fault, not the second call's.
     "late_lines": case(r"FAIL rotate_vector\.protocol .*(wrote 6 bytes after its answer|wrote more after its answer)", 1, QUICK,
@@ -81,9 +81,9 @@ CASES = {
                             not_verdict=FAIL),
     "invalid_utf8": case(FAIL + r'malformed answer: .*"\\xff\\xfe\\xe2\\x82" is not a number', 1,
                          QUICK, json=True),
-    "utf8_stderr": case(FAIL + r"crashed: .*exit status 3 \(its stderr: \\x[0-9a-f]{2}", 1, QUICK,
+    "utf8_stderr": case(FAIL + r"crashed .*exit status 3 \(its stderr: \\x[0-9a-f]{2}", 1, QUICK,
                         json=True),
-    "escapes": case(FAIL + r"crashed: .*its stderr: \\x1b\[2J\\x1b\]0;owned\\x07 nul:\\x00", 1,
+    "escapes": case(FAIL + r"crashed .*its stderr: \\x1b\[2J\\x1b\]0;owned\\x07 nul:\\x00", 1,
                     QUICK, json=True),
     "nul": case(FAIL + r'malformed answer: .*sample 0: "1\\x00junk" is not a number', 1, QUICK),
     "hello_flood": case(r"wrote more than 256 MB without answering the hello", 2, FLOOD,
@@ -94,7 +94,7 @@ CASES = {
     "lib_correct": case(r"result: CORRECT", 0, QUICK, lib_mode=""),
     "lib_print_at_load": case(r"result: CORRECT", 0, QUICK, lib_mode="print_at_load"),
     "lib_print_in_call": case(r"result: CORRECT", 0, QUICK, lib_mode="print_in_call"),
-    "lib_setsid_crash": case(FAIL + r"crashed: .*SIGSEGV", 1, QUICK, lib_mode="setsid_crash",
+    "lib_setsid_crash": case(FAIL + r"crashed .*SIGSEGV", 1, QUICK, lib_mode="setsid_crash",
                              not_verdict=r"timed out"),
 }
 
@@ -225,6 +225,10 @@ def main():
             problems.append("took %.1f s, more than the bound %.0f s" % (seconds, c["bound"]))
         if left:
             problems.append("%d process(es) left behind: %s" % (len(left), left))
+        # An outcome is named once ("malformed answer: malformed answer: ..." was).
+        doubled = re.search(r"(malformed answer|answered error|crashed|timed out): \1\b", shown)
+        if doubled:
+            problems.append("the outcome is named twice: %r" % doubled.group(0))
         # Nothing the child wrote reaches the terminal raw.
         for byte in (b"\x1b", b"\x00", b"\x07"):
             if byte in text:
