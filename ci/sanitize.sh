@@ -12,7 +12,8 @@
 # only this build can kill (Debug-only code: a death test must fail; an out-of-
 # bounds mutant: ASan must report), all of them, not only the CI sample's, and
 # the sample's batch mutants (the batch code's bounds, which a Release run does
-# not watch), built here and each run against every suite (unit, property,
+# not watch) and the realistic door mutants' sample (mutants/README.md; all 49
+# with TRANSFORMS_SANITIZE_DOORS=all), built here and each run against every suite (unit, property,
 # differential, the chapter signatures); the driver fails if one survives, or is
 # killed other than its catalog entry's must_fail says. The property and
 # differential suites run fewer cases there (TRANSFORMS_SANITIZE_MUTANT_CASES,
@@ -40,13 +41,18 @@ debug_mutants="$(python3 -c '
 import json, sys
 c = json.load(open(sys.argv[1]))
 sample = set(c["ci_sample"])
+# The realistic Debug door mutants: CI runs its sample of them, TRANSFORMS_SANITIZE_DOORS=all all.
+doors = set(c.get("realistic", {}).get("debug", {}).get("ci_sample", []))
+all_doors = sys.argv[2] == "all"
+door = lambda e: e.get("operator", "").startswith("door-")
 # (Not those killed only on valgrind'"'"'s CPU, the *_without_avx512 suites: valgrind
 # cannot run an ASan build, so this manifest has no such suite.)
 narrow = lambda e: any("_without_avx512/" in f for f in e.get("must_fail", []))
-print(";".join(e["id"] for e in c["mutants"] if not narrow(e) and (
+print(";".join(e["id"] for e in c["mutants"] if not narrow(e) and
+               (not door(e) or all_doors or e["id"] in doors) and (
     e.get("debug_only") or e.get("needs_sanitizer") or
     (e["id"] in sample and e["file"].startswith("lib/src/batch")))))' \
-  "$root/mutants/catalog/generated.json")"
+  "$root/mutants/catalog/generated.json" "${TRANSFORMS_SANITIZE_DOORS:-sample}")"
 # (The later -D wins: the mutants are built here, those only.)
 TRANSFORMS_BUILD_LABELS="$labels" TRANSFORMS_BUILD_TARGETS="transforms_mutation_generated_all transforms_demo" \
   bash "$root/ci/build.sh" "$build_dir" Debug "${clang_cmake_args[@]}" \

@@ -30,6 +30,11 @@ Deterministic: the same seed, count and tree give the same catalog, byte for byt
 realistic_sites), drawn evenly over the operators with --seed, every other entry kept:
 
   python3 mutants/generate.py --add-realistic 40 --seed 26 --check-build build/release
+
+--add-realistic-debug N appends N of the same kinds of bug in the Debug-only door checks
+(door_sites), which only the Debug pass of ci/sanitize.sh runs:
+
+  python3 mutants/generate.py --add-realistic-debug 10 --seed 26 --check-build build/release
 """
 import argparse
 import json
@@ -360,15 +365,163 @@ def realistic_sites(path, text, mask):
 REALISTIC_KINDS = ("canonical", "threshold", "validation", "message", "guard", "convention")
 
 
+# --- realistic operators on the Debug doors (--add-realistic-debug) ------------------
+# The same taxonomy where only a Debug build runs the code: the unit-quaternion
+# door checks (TRANSFORMS_ASSERT_UNIT[_IN], lib/src/assert.cc). A door dropped; a
+# function of two quaternions checking its first twice; a member's door naming
+# another member; the tolerance moved x0.5 or x2; the message's function and
+# quaternion swapped; an array's door reading its first element only. Only the
+# Debug pass of ci/sanitize.sh can kill them (mark_debug_only marks each).
+
+DOOR_KINDS = ("door-dropped", "door-argument", "door-name", "door-threshold", "door-message",
+              "door-first-only")
+UNIT_NORM_TOLERANCE = re.search(r"kUnitNormTolerance = ([0-9.e+-]+);",
+                                (ROOT / "lib/include/transforms/tolerances.h").read_text()).group(1)
+ASSERT_CALL = re.compile(r"\bTRANSFORMS_ASSERT_UNIT(_IN)?\(")
+
+
+def door_sites(rel, text, mask):
+    found, calls = [], []
+    for m in ASSERT_CALL.finditer(mask):
+        end, args = balanced(mask, m.end() - 1)
+        calls.append((m, end, args))
+        found.append((m.start(), end - m.start(), "static_cast<void>(0)", "door-dropped",
+                      f"the Debug check '{text[m.start():end][:50]}' removed"))
+    for (_, end1, args1), (m2, _, args2) in zip(calls, calls[1:]):
+        if text.count("\n", end1, m2.start()) != 1:
+            continue  # not the two doors of one function
+        a1, b1 = strip_span(text, *args1[0])
+        a2, b2 = strip_span(text, *args2[0])
+        if text[a1:b1] != text[a2:b2]:
+            found.append((a2, b2 - a2, text[a1:b1], "door-argument",
+                          f"the second Debug check reads {text[a1:b1]} again, "
+                          f"{text[a2:b2]} unchecked"))
+    names = [strip_span(text, *args[1]) for m, _, args in calls if m.group(1)]
+    distinct = list(dict.fromkeys(text[a:b] for a, b in names))
+    for a, b in names:
+        if len(distinct) > 1:
+            other = distinct[(distinct.index(text[a:b]) + 1) % len(distinct)]
+            found.append((a, b - a, other, "door-name",
+                          f"the Debug check names {other} instead of {text[a:b]}"))
+    if rel == "lib/src/assert.cc":
+        m = re.search(r"\bis_unit\(q\)", mask)
+        if m:
+            for factor in ("0.5", "2"):
+                # (assert.cc sees neither <cmath> nor tolerances.h: spelled without them.)
+                bound = f"{factor} * {UNIT_NORM_TOLERANCE}"
+                found.append((m.start(), m.end() - m.start(),
+                              f"(quat_norm(q) - 1.0 <= {bound} && 1.0 - quat_norm(q) <= {bound})",
+                              "door-threshold",
+                              f"the Debug check's kUnitNormTolerance -> {factor} * kUnitNormTolerance"))
+        m = re.search(r"fprintf\(", mask)
+        if m:
+            _, args = balanced(mask, m.end() - 1)
+            if len(args) >= 4:
+                (a1, b1), (a2, b2) = strip_span(text, *args[2]), strip_span(text, *args[3])
+                found.append((a1, b2 - a1, text[a2:b2] + text[b1:a2] + text[a1:b1], "door-message",
+                              f"the Debug message's {text[a1:b1]} and {text[a2:b2][:20]} swapped"))
+    debug_lines = debug_only_lines(rel, text)
+    for m in re.finditer(r"for \(std::size_t (\w+) = 0; (\w+) < (\w+);", mask):
+        line = text.count("\n", 0, m.start()) + 1
+        if line in debug_lines and m.group(1) == m.group(2):
+            a, b = m.start(2), m.end(3)
+            found.append((a, b - a, f"{text[a:b]} && {m.group(1)} == 0", "door-first-only",
+                          "an array's Debug check reads its first element only"))
+    found.sort(key=lambda s: (s[0], s[3], s[2]))
+    line_of = lambda offset: text.count("\n", 0, offset) + 1
+    return [(o, n, r, k, d, line_of(o)) for o, n, r, k, d in found]
+
+
+def add_realistic_debug(args):
+    """Appends --add-realistic-debug N door mutants (ids r-...-door-...), drawn (seed
+    --seed, printed) evenly over DOOR_KINDS, each compiled first with --check-build and
+    each Debug-only; earlier door entries are replaced, every other entry stays."""
+    catalog = json.loads(Path(args.output).read_text())
+    is_door = lambda e: e["id"].startswith("r-") and e.get("operator", "").startswith("door-")
+    kept = [e for e in catalog["mutants"] if not is_door(e)]
+    marked = {(e["file"], e["find"], e["replace"]): e for e in catalog["mutants"]
+              if is_door(e) and e.get("expect")}
+    taken = {(e["file"], e["find"], e["replace"]) for e in kept}
+    by_kind = {k: [] for k in DOOR_KINDS}
+    for rel in lib_files():
+        if not (rel.startswith("lib/src/") and rel.endswith(".cc")):
+            continue
+        text = (ROOT / rel).read_text()
+        for site in door_sites(rel, text, code_mask(text)):
+            by_kind[site[3]].append((rel, site))
+    rng = random.Random(f"{args.seed}-door")
+    for k in DOOR_KINDS:
+        rng.shuffle(by_kind[k])
+    checker = BuildChecker(args.check_build) if args.check_build else None
+    entries, ids, stillborn = [], {e["id"] for e in kept}, 0
+    cursor = {k: 0 for k in DOOR_KINDS}
+    while len(entries) < args.add_realistic_debug and any(cursor[k] < len(by_kind[k]) for k in cursor):
+        for kind in DOOR_KINDS:
+            if len(entries) >= args.add_realistic_debug:
+                break
+            while cursor[kind] < len(by_kind[kind]):
+                rel, (offset, length, repl, _, description, line) = by_kind[kind][cursor[kind]]
+                cursor[kind] += 1
+                text = (ROOT / rel).read_text()
+                mutated = text[:offset] + repl + text[offset + length:]
+                start, end = unique_context(text, offset, length)
+                find = text[start:end]
+                replace = text[start:offset] + repl + text[offset + length:end]
+                if mutated == text or (rel, find, replace) in taken:
+                    continue
+                if checker and not checker.compiles(rel, mutated):
+                    stillborn += 1
+                    continue
+                ident = f"r-{stem_of(rel)}-{line}-{kind}"
+                n = 1
+                while f"{ident}-{n}" in ids:
+                    n += 1
+                ident = f"{ident}-{n}"
+                entry = {"id": ident, "file": rel, "find": find, "replace": replace,
+                         "bug": f"{kind}: {description} (line {line})", "operator": kind,
+                         "origin": "realistic"}
+                mark_debug_only(entry, text)
+                if not entry.get("debug_only"):
+                    sys.exit(f"generate.py: {ident} changes code a Release build runs")
+                if (rel, find, replace) in marked:
+                    entry["expect"] = marked[(rel, find, replace)]["expect"]
+                    entry["reason"] = marked[(rel, find, replace)]["reason"]
+                ids.add(ident)
+                taken.add((rel, find, replace))
+                entries.append(entry)
+                break
+    catalog["mutants"] = kept + entries
+    # CI's Debug pass runs up to two of each kind (ci/sanitize.sh; all of them with
+    # TRANSFORMS_SANITIZE_DOORS=all), its own seeded draw.
+    sample_rng = random.Random(f"{args.seed}-door-ci-sample")
+    ci_sample = sorted(i for k in DOOR_KINDS for i in sample_rng.sample(
+        sorted(e["id"] for e in entries if e["operator"] == k),
+        k=min(2, sum(1 for e in entries if e["operator"] == k))))
+    catalog.setdefault("realistic", {})["debug"] = {
+        "seed": args.seed, "count": len(entries), "ci_sample": ci_sample,
+        "command": f"python3 mutants/generate.py --add-realistic-debug {args.add_realistic_debug} "
+                   f"--seed {args.seed}" + (" --check-build <build>" if checker else "")}
+    Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
+    counts = {k: sum(1 for e in entries if e["operator"] == k) for k in DOOR_KINDS}
+    print(f"generate.py: seed {args.seed}: {len(entries)} Debug door mutants "
+          f"({stillborn} did not compile); sites by kind: "
+          + ", ".join(f"{k} {len(by_kind[k])}" for k in DOOR_KINDS)
+          + "; drawn: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
+    for e in entries:
+        print(f"  {e['id']}: {e['bug']}")
+    return 0
+
+
 def add_realistic(args):
     """Appends --add-realistic N realistic mutants (ids r-...) to the catalog, drawn
     (seed --seed, printed) evenly over the six kinds, each compiled first with
     --check-build; every existing entry (and the ci_sample) stays, and earlier
     realistic entries are replaced by the new draw."""
     catalog = json.loads(Path(args.output).read_text())
-    kept = [e for e in catalog["mutants"] if not e["id"].startswith("r-")]
+    door = lambda e: e.get("operator", "").startswith("door-")  # --add-realistic-debug's
+    kept = [e for e in catalog["mutants"] if not e["id"].startswith("r-") or door(e)]
     marked = {(e["file"], e["find"], e["replace"]): e for e in catalog["mutants"]
-              if e["id"].startswith("r-") and e.get("expect")}
+              if e["id"].startswith("r-") and not door(e) and e.get("expect")}
     taken = {(e["file"], e["find"], e["replace"]) for e in kept}
     by_kind = {k: [] for k in REALISTIC_KINDS}
     for rel in lib_files():
@@ -417,10 +570,13 @@ def add_realistic(args):
                 entries.append(entry)
                 break
     catalog["mutants"] = kept + entries
+    debug = catalog.get("realistic", {}).get("debug")
     catalog["realistic"] = {"seed": args.seed, "count": len(entries),
                             "command": f"python3 mutants/generate.py --add-realistic "
                                        f"{args.add_realistic} --seed {args.seed}"
                                        + (" --check-build <build>" if checker else "")}
+    if debug:
+        catalog["realistic"]["debug"] = debug
     Path(args.output).write_text(json.dumps(catalog, indent=2) + "\n")
     counts = {k: sum(1 for e in entries if e["operator"] == k) for k in REALISTIC_KINDS}
     print(f"generate.py: seed {args.seed}: {len(entries)} realistic mutants "
@@ -671,6 +827,10 @@ def main():
                              "threshold x0.5 / x2, validation removed or narrowed, message "
                              "arguments swapped, one-component guard, convention flipped), "
                              "replacing earlier ones; every other entry stays")
+    parser.add_argument("--add-realistic-debug", type=int, metavar="N",
+                        help="only append N realistic mutants of the Debug doors (ids r-...-door-...: "
+                             "a door dropped, its argument, name, tolerance or message changed, an "
+                             "array's door reading one element), replacing earlier ones")
     parser.add_argument("--replace-stale", action="store_true",
                         help="only replace the entries whose text an edit of lib/ removed, each "
                              "by a new draw in the same file (the others, and their results, stay)")
@@ -679,6 +839,8 @@ def main():
         return replace_stale(args)
     if args.add_realistic:
         return add_realistic(args)
+    if args.add_realistic_debug:
+        return add_realistic_debug(args)
     if args.resample:
         catalog = json.loads(Path(args.output).read_text())
         for entry in catalog["mutants"]:

@@ -68,6 +68,20 @@ TEST(DebugAbortTest, Rotation) {
   EXPECT_NO_ABORT(static_cast<void>(rotate_vector_fast(kUnit, v)));
 }
 
+// The door's edge is kUnitNormTolerance itself: a quaternion 0.8 tolerances
+// off unit passes, 1.6 tolerances off aborts (a door at half or twice the
+// tolerance fails one of the two).
+// checks: tol.unit_norm, rot.debug_checks
+TEST(DebugAbortTest, TheDoorIsAtTheTolerance) {
+  SKIP_WITHOUT_DEBUG_CHECKS();
+  const Quaternion inside{1.0 + 0.8 * kUnitNormTolerance, 0.0, 0.0, 0.0};
+  const Quaternion beyond{1.0 + 1.6 * kUnitNormTolerance, 0.0, 0.0, 0.0};
+  ASSERT_TRUE(is_unit(inside));
+  ASSERT_FALSE(is_unit(beyond));
+  EXPECT_NO_ABORT(static_cast<void>(quat_to_matrix(inside)));
+  EXPECT_DEATH(static_cast<void>(quat_to_matrix(beyond)), requires_unit("quat_to_matrix"));
+}
+
 // checks: lie.debug_checks
 TEST(DebugAbortTest, Lie) {
   SKIP_WITHOUT_DEBUG_CHECKS();
