@@ -167,6 +167,13 @@ target_link_libraries(transforms_check_tiny_log_impl PRIVATE transforms::transfo
 transforms_check_expect(check_sampler_reaches_tiny_angles STATUS 1
   REGEX "FAIL quat_log.mju " "first .simplest.: sample [0-9]+ .tiny_angle."
   COMMAND --lib $<TARGET_FILE:transforms_check_tiny_log_impl> --only quat_log)
+# An answer by the other branch of a half turn: wrong by the contract, and said
+# to be the same rotation.
+transforms_check_add_test_library(transforms_check_far_branch_impl test/far_branch_impl.cc)
+target_link_libraries(transforms_check_far_branch_impl PRIVATE transforms::transforms)
+transforms_check_expect(check_far_branch_is_named STATUS 1
+  REGEX "FAIL quat_log.mju " "error 6.28 .allowed 1e-12.: the other branch: [0-9.e-]+ from the same rotation"
+  COMMAND --lib $<TARGET_FILE:transforms_check_far_branch_impl> --only quat_log)
 # Crashing, hanging, NaN-returning: reported, exit 1, the checker survives.
 foreach(mode IN ITEMS crash:MISBEHAVE_CRASH:crashed hang:MISBEHAVE_HANG:timed\ out nan:MISBEHAVE_NAN:non-finite)
   string(REPLACE ":" ";" mode "${mode}")

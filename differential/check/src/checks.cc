@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <numeric>
@@ -35,6 +36,13 @@ std::string_view to_string(Outcome outcome) {
 }
 
 namespace {
+
+// x with 2 significant digits ("4.1e-12"), for a note.
+std::string short_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2g", x);
+  return buffer;
+}
 
 std::string number_text(double x) {
   if (std::isnan(x)) return "nan";
@@ -364,6 +372,10 @@ bool rotation_vector_answer(const FunctionSpec& f) {
 // The other branch of a rotation vector r / dt at (or within `slack` of) a
 // half turn: r - 2 pi r / |r|, the same rotation with the angle 2 pi - |r|.
 // Returns false where r is not that close to a half turn.
+// How near a half turn an answer by the other branch is recognized as one for
+// the report's note (not accepted: that is RunOptions::half_turn_slack).
+constexpr double kOtherBranchNoted = 1e-3;
+
 bool other_half_turn_branch(const double* expected, double dt, double slack, double* other) {
   const double n = std::hypot(expected[0], expected[1], expected[2]);
   const double angle = n * std::fabs(dt);
@@ -421,6 +433,18 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
       }
       // Where the ABI fixes the sign, a difference by sign alone is said as such.
       std::string note;
+      if (rotation_vector_answer(f)) {
+        // Beyond the slack, the other branch is wrong by the contract (angle in
+        // [0, pi]) but the same rotation: said so, beside an error of ~2 pi.
+        const double dt = f.name == "quat_to_vel" ? in[4] : 1.0;
+        double other[3];
+        if (other_half_turn_branch(expected.data(), dt, kOtherBranchNoted, other)) {
+          const double near = max_diff(got.data(), other, 3);
+          if (max_diff(got.data(), expected.data(), 3) > allowed(scale) && near < 1.0)
+            note = "the other branch: " + short_number(near) +
+                   " from the same rotation with angle 2 pi - |r| (outside [0, pi])";
+        }
+      }
       if (qo >= 0 && !up_to_sign(f)) {
         double negated[4];
         for (int k = 0; k < 4; ++k) negated[k] = -eq[k];
@@ -444,7 +468,8 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
             std::fabs(e[0]) <= kClearlyNonzero)
           error = std::min(error, std::fabs(g[0] + e[0]));
         judges[p].add(i, batch.families[static_cast<std::size_t>(i)], text, g, e, parts[p].length,
-                      error, allowed(part_scale), parts[p].rotation ? note : std::string());
+                      error, allowed(part_scale),
+                      parts[p].rotation || rotation_vector_answer(f) ? note : std::string());
       }
     }
   }
