@@ -167,6 +167,12 @@ target_link_libraries(transforms_check_tiny_log_impl PRIVATE transforms::transfo
 transforms_check_expect(check_sampler_reaches_tiny_angles STATUS 1
   REGEX "FAIL quat_log.mju " "first .simplest.: sample [0-9]+ .tiny_angle."
   COMMAND --lib $<TARGET_FILE:transforms_check_tiny_log_impl> --only quat_log)
+# ... and directions a tiny angle from +z, for quat_z_to_vec.
+transforms_check_add_test_library(transforms_check_z_snap_impl test/z_snap_impl.cc)
+target_link_libraries(transforms_check_z_snap_impl PRIVATE transforms::transforms)
+transforms_check_expect(check_sampler_reaches_near_z STATUS 1
+  REGEX "FAIL quat_z_to_vec.mju" "first .simplest.: sample [0-9]+ .tiny_angle."
+  COMMAND --lib $<TARGET_FILE:transforms_check_z_snap_impl> --only quat_z_to_vec)
 # An answer by the other branch of a half turn: wrong by the contract, and said
 # to be the same rotation.
 transforms_check_add_test_library(transforms_check_far_branch_impl test/far_branch_impl.cc)

@@ -267,6 +267,15 @@ std::string draw(const FunctionSpec& f, std::uint64_t seed, int i, Numbers& out)
         Vec3 v = name == "axis_angle_to_quat" ? s.axis() : s.vector();
         // quat_z_to_vec needs a direction: a (near-)zero vector gets an axis.
         if (name == "quat_z_to_vec" && reference::safe_length(v) < 1e-6) v = s.coordinate_axis();
+        // Its tiny-angle family: a direction a tiny angle from +z (where a
+        // library may snap to the identity, or lose the angle to acos).
+        if (name == "quat_z_to_vec" && s.family() == diff::Family::kTinyAngle) {
+          const double t = std::fabs(s.angle());
+          const double phi = s.uniform(-std::numbers::pi, std::numbers::pi);
+          const double length = std::max(reference::safe_length(v), 1e-3);
+          v = {length * std::sin(t) * std::cos(phi), length * std::sin(t) * std::sin(phi),
+               length * std::cos(t)};
+        }
         put(out, v);
         break;
       }

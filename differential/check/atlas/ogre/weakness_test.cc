@@ -102,7 +102,7 @@ TEST(OgreGetRotationTo, NearAntiparallelAnswersAHalfTurn) {
   EXPECT_GT(std::fabs(float(std::sin(off / 2)) - std::fabs(q.w)), 100 * kSingleTolerance);
 }
 
-// The other end, which the default run does not draw: RealEqual(b, 2 |a|), to
+// The other end, which the checker's tiny-angle family draws: RealEqual(b, 2 |a|), to
 // float epsilon, answers the identity for v within about 4.9e-4 rad of +z;
 // for v 3e-4 rad from +z the shortest arc has x = sin(1.5e-4).
 TEST(OgreGetRotationTo, NearParallelAnswersTheIdentity) {
