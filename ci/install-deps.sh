@@ -16,6 +16,7 @@ packages=(
   libeigen3-dev                # second oracle, benchmarks
   libbenchmark-dev             # benchmarks
   libcli11-dev nlohmann-json3-dev  # the demo and the harness tools
+  libmpfr-dev libgmp-dev       # the accuracy certificate's correctly rounded reference (differential/accuracy/)
   libceres-dev libgoogle-glog-dev  # third oracle: ceres/rotation.h, header-only (+ glog, which it includes)
   python3-scipy python3-numpy      # fourth oracle: scipy 1.10's Rotation, run at test time
   emscripten                   # the live figure: the toolkit compiled to WebAssembly

@@ -96,6 +96,12 @@ function(transforms_add_property_test name)
   _transforms_add_gtest(${name} property ${ARGN} LINK rapidcheck rapidcheck_gtest)
 endfunction()
 
+# The accuracy tool's own tests (label accuracy; not relinked against mutants:
+# the tool measures whatever toolkit it links, see differential/accuracy/).
+function(transforms_add_accuracy_test name)
+  _transforms_add_gtest(${name} accuracy ${ARGN} NO_MUTANTS)
+endfunction()
+
 function(transforms_add_differential_test name)
   _transforms_add_gtest(${name} differential ${ARGN} LINK mujoco::mujoco)
 endfunction()

@@ -115,3 +115,6 @@ add_subdirectory(demo)
 
 # transforms_check: the harness pointed at anyone's implementation (check/README.md).
 add_subdirectory(check)
+
+# The accuracy certificate: every operation against MPFR, its worst input searched (accuracy/README.md).
+add_subdirectory(accuracy)

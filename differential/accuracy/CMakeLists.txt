@@ -1,0 +1,39 @@
+# The accuracy certificate: every public operation of lib/ against an MPFR
+# reference, its worst input searched (README.md). MPFR (libmpfr-dev) is
+# found here, not by lib/, which depends on nothing.
+find_path(TRANSFORMS_MPFR_INCLUDE_DIR mpfr.h REQUIRED DOC "MPFR's header (libmpfr-dev)")
+find_library(TRANSFORMS_MPFR_LIBRARY mpfr REQUIRED DOC "MPFR (libmpfr-dev)")
+find_library(TRANSFORMS_GMP_LIBRARY gmp REQUIRED DOC "GMP, MPFR's base (libgmp-dev)")
+
+set(_acc ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(transforms_accuracy STATIC
+  src/mp.cc src/exact.cc src/measure.cc src/search.cc src/certificate.cc src/registry.cc
+  src/ops_algebra.cc src/ops_rotation.cc src/ops_lie.cc src/ops_frame.cc src/ops_euler.cc
+  src/ops_nearest.cc src/twins.cc)
+add_library(transforms::accuracy ALIAS transforms_accuracy)
+target_include_directories(transforms_accuracy PUBLIC ${_acc}/include)
+target_include_directories(transforms_accuracy SYSTEM PUBLIC ${TRANSFORMS_MPFR_INCLUDE_DIR})
+target_link_libraries(transforms_accuracy PUBLIC transforms::transforms transforms::reference
+  transforms::mujoco_adapter transforms::eigen_adapter nlohmann_json::nlohmann_json
+  ${TRANSFORMS_MPFR_LIBRARY} ${TRANSFORMS_GMP_LIBRARY})
+# Header-only from the support library: the seeded generator (rng.h).
+target_include_directories(transforms_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/differential/support/include)
+transforms_set_warnings(transforms_accuracy)
+
+add_executable(accuracy_run tools/accuracy_run.cc)
+target_link_libraries(accuracy_run PRIVATE transforms::accuracy CLI11::CLI11 Threads::Threads)
+transforms_set_warnings(accuracy_run)
+
+set(_certificate ${PROJECT_SOURCE_DIR}/lib/results/accuracy.json)
+# Label accuracy: (1) every witness of the committed certificate re-evaluated
+# against its bound (seconds); (2) the search itself at the CI budget, a fresh
+# look with the certificate's seed (it fails above a bound and prints its seed);
+# (3) the tool's own tests: the reference checked against itself, the measure
+# seen to fail on deliberately worse formulas.
+add_test(NAME accuracy_witnesses COMMAND accuracy_run --replay ${_certificate})
+set(TRANSFORMS_ACCURACY_CI_BUDGET 1500 CACHE STRING "evaluations per op of the CI search (label accuracy)")
+add_test(NAME accuracy_search COMMAND accuracy_run --budget ${TRANSFORMS_ACCURACY_CI_BUDGET} --jobs 2 --seed 1)
+set_tests_properties(accuracy_witnesses accuracy_search PROPERTIES LABELS accuracy TIMEOUT 300)
+set_tests_properties(accuracy_search PROPERTIES PROCESSORS 2)
+transforms_add_accuracy_test(accuracy_tool_test test/accuracy_tool_test.cc LINK transforms::accuracy)
+target_include_directories(accuracy_tool_test_objects PRIVATE ${_acc}/src)
