@@ -17,7 +17,7 @@ target_link_libraries(transforms_accuracy PUBLIC transforms::transforms transfor
   transforms::mujoco_adapter transforms::eigen_adapter nlohmann_json::nlohmann_json
   ${TRANSFORMS_MPFR_LIBRARY} ${TRANSFORMS_GMP_LIBRARY})
 # Header-only from the support library: the seeded generator (rng.h).
-target_include_directories(transforms_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/differential/support/include)
+target_include_directories(transforms_accuracy PUBLIC ${PROJECT_SOURCE_DIR}/differential/support/include)
 transforms_set_warnings(transforms_accuracy)
 
 add_executable(accuracy_run tools/accuracy_run.cc)

@@ -169,8 +169,12 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
           .run_oracle = [](const Sample& x) { return out(mj::quat_to_vel(x.qa, x.s)); },
           // The result is at most pi / |dt| long.
           .scale = [](const Sample& x) { return std::numbers::pi / std::fabs(x.s); },
-          .bit_identical = true,
-          .note = "the same atan2 formula on both sides; near the identity the axis is "
+          // Not bit for bit past pi (w < 0): there ours takes 2 atan2(|u|, -w) the
+          // other way round, MuJoCo 2 atan2(|u|, w) - 2 pi, which keeps only
+          // ulp(2 pi) absolute of a small turn written with w ~ -1
+          // (lib/results/accuracy.md); below pi the same formula, bit for bit.
+          .note = "the same atan2 formula on both sides below pi (past it ours avoids the "
+                  "- 2 pi cancellation); near the identity the axis is "
                   "ill-conditioned for both alike, so agreement there says nothing about accuracy; "
                   "0 < |u| < 1e-15 moved to u = 0 (MuJoCo's axis is +x there, ours u/|u|)",
       },
@@ -187,7 +191,7 @@ std::vector<Comparison> mujoco_kinematics_comparisons() {
           .run_ours = [](const Sample& x) { return out(sub_quat(x.qa, x.qb)); },
           .run_oracle = [](const Sample& x) { return out(mj::sub_quat(x.qa, x.qb)); },
           .scale = unit_scale,  // at most pi long
-          .bit_identical = true,
+          // Not bit for bit past pi: quat_to_vel's, above.
           .note = "0 < |(qb* qa).vec| < 1e-15 moved to qa = qb (MuJoCo's axis is +x there)",
       },
       Spec<4>{

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "norm.h"
 #include "transforms/detail/assert.h"
@@ -22,6 +23,8 @@ Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis) {
 
 namespace {
 
+constexpr double kPi = std::numbers::pi;
+
 // quat_to_vel without its door check: sub_quat calls it on qb* qa, whose norm
 // is |qa| |qb|, so two inputs each within kUnitNormTolerance of unit may give
 // a product just beyond it. Only the public functions' inputs are checked.
@@ -33,14 +36,14 @@ Vec3 vel_of(const Quaternion& q, double dt) {
   // -identity) the axis is arbitrary (+x) and the angle is 0 (or 2 pi,
   // wrapped to 0), so the result is 0.
   const Vec3 axis = detail::direction(u, sin_half);
-  // q and -q are the same rotation: for w < 0 the short way round is the
-  // angle 2 atan2(|u|, -w) in [0, pi) about -axis. Taking it that way, not as
-  // 2 atan2(|u|, w) - 2 pi, keeps a small turn written with w ~ -1 accurate
-  // (the difference of two numbers near 2 pi would leave it only ulp(2 pi)
-  // = 9e-16 absolute: a 1e-11 rad turn off by 1e-4 of itself). At w = 0 the
-  // angle is pi about +axis, as before (+ 0.0: -identity gives +0, not -0).
-  const double angle =
-      (q.w < 0.0 ? -2.0 * std::atan2(sin_half, -q.w) : 2.0 * std::atan2(sin_half, q.w)) + 0.0;
+  double angle = 2.0 * std::atan2(sin_half, q.w);  // in [0, 2 pi]
+  // q and -q are the same rotation; an angle past pi is the short way round
+  // the other direction: 2 atan2(|u|, -w) about -axis. Taken that way, not
+  // as angle - 2 pi (mju_quat2Vel's), a small turn written with w ~ -1 stays
+  // accurate: the difference of two numbers near 2 pi is only ulp(2 pi) =
+  // 9e-16 absolute, 1e-4 of a 1e-11 rad turn (lib/results/accuracy.md). The
+  // branch is MuJoCo's, so the two still choose the same side of pi.
+  if (angle > kPi) angle = -2.0 * std::atan2(sin_half, -q.w) + 0.0;  // -identity: +0
   return (angle / dt) * axis;
 }
 
