@@ -25,15 +25,17 @@ target_link_libraries(accuracy_run PRIVATE transforms::accuracy CLI11::CLI11 Thr
 transforms_set_warnings(accuracy_run)
 
 set(_certificate ${PROJECT_SOURCE_DIR}/lib/results/accuracy.json)
-# Label accuracy: (1) every witness of the committed certificate re-evaluated
-# against its bound (seconds); (2) the search itself at the CI budget, a fresh
-# look with the certificate's seed (it fails above a bound and prints its seed);
-# (3) the tool's own tests: the reference checked against itself, the measure
-# seen to fail on deliberately worse formulas.
-add_test(NAME accuracy_witnesses COMMAND accuracy_run --replay ${_certificate})
-set(TRANSFORMS_ACCURACY_CI_BUDGET 1500 CACHE STRING "evaluations per op of the CI search (label accuracy)")
+# Label accuracy: (1) accuracy_tool_test: every witness of the committed
+# certificate re-evaluated against its bound (AccuracyCertificate), the
+# reference checked against itself, the measure seen to fail on deliberately
+# worse formulas; (2) accuracy_search: the search itself at the CI budget, a
+# fresh look with seed 1 (it fails above a bound and prints its seed).
+if(NOT DEFINED TRANSFORMS_ACCURACY_CI_BUDGET)
+  set(TRANSFORMS_ACCURACY_CI_BUDGET 20000)
+endif()
 add_test(NAME accuracy_search COMMAND accuracy_run --budget ${TRANSFORMS_ACCURACY_CI_BUDGET} --jobs 2 --seed 1)
-set_tests_properties(accuracy_witnesses accuracy_search PROPERTIES LABELS accuracy TIMEOUT 300)
-set_tests_properties(accuracy_search PROPERTIES PROCESSORS 2)
+set_tests_properties(accuracy_search PROPERTIES LABELS accuracy TIMEOUT 300 PROCESSORS 2)
 transforms_add_accuracy_test(accuracy_tool_test test/accuracy_tool_test.cc LINK transforms::accuracy)
 target_include_directories(accuracy_tool_test_objects PRIVATE ${_acc}/src)
+target_compile_definitions(accuracy_tool_test_objects PRIVATE
+  TRANSFORMS_ACCURACY_CERTIFICATE="${_certificate}")

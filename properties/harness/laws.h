@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "codec.h"
+#include "transforms/accuracy.h"
 #include "transforms/result.h"
 #include "transforms/tolerances.h"
 #include "transforms_reference/arithmetic.h"
@@ -30,26 +31,28 @@ inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 inline constexpr double kUnitInputErr = 2 * kEps;
 
 /// A Hamilton product of two unit quaternions, per component: a four-term sum
-/// whose terms total at most 1 in magnitude (Cauchy-Schwarz), ~1.5 eps.
-inline constexpr double kProductErr = 1.5 * kEps;
+/// whose terms total at most 1 in magnitude (Cauchy-Schwarz). Its certified
+/// bound (error_bound::kQuatMultiply, lib/results/accuracy.md: measured 1.6 eps).
+inline constexpr double kProductErr = error_bound::kQuatMultiply * kEps;
 
 /// A sandwich q v q*, relative to |v|: two Hamilton products of four-term
-/// sums, ~6 eps of |v|.
-inline constexpr double kSandwichErr = 6 * kEps;
+/// sums. Its certified bound (error_bound::kRotateVector: measured 5 eps).
+inline constexpr double kSandwichErr = error_bound::kRotateVector * kEps;
 
 /// For laws that hold bit for bit, with the reason given where each is used.
 inline constexpr double kExact = 0.0;
 
 /// A normalization (normalize, normalize3, make_checked's rotation) against
 /// q / |q| computed by us (overflow-safe): each side is a sum of squares, a
-/// sqrt, a division and a scaling, ~2.5 eps from exact.
-inline constexpr double kNormalizeTol = 6 * kEps;
+/// sqrt, a division and a scaling: the library's certified bound
+/// (error_bound::kNormalize, lib/results/accuracy.md) for each side.
+inline constexpr double kNormalizeTol = 2 * error_bound::kNormalize * kEps;
 
 /// A norm (norm, quat_norm) against our overflow-free length, relative: the
 /// library's plain or exactly rescaled sum of up to four squares and a sqrt
-/// (~2 eps), ours one division per component, the sum, a sqrt and a product
-/// (~3.5 eps).
-inline constexpr double kFullRangeNormTol = 6 * kEps;
+/// (its certified bound error_bound::kNorm), ours one division per component,
+/// the sum, a sqrt and a product (~3.5 eps, rounded up to 4).
+inline constexpr double kFullRangeNormTol = error_bound::kNorm * kEps + 4 * kEps;
 
 /// For the full-range laws (issue 15): a result that is itself subnormal lies
 /// on a grid denorm_min apart, and both sides round to it (our turn or length

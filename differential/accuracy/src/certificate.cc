@@ -136,7 +136,10 @@ std::string to_markdown(const json& c) {
         "exact value (a component near zero makes it large: that is why the bound is on the "
         "scaled error). The bound is the header's constant "
         "([`lib/include/transforms/accuracy.h`](../include/transforms/accuracy.h)). MuJoCo 2.2 and "
-        "Eigen 3.4 are their twins run the same way (same seed, same budget, same reference).\n\n";
+        "Eigen 3.4 are their twins run the same way (same seed, same budget, same reference). "
+        "A *search* column is the worst of that candidate's own search and of its errors at "
+        "every other candidate's witnesses (the searches climb different hills); a *sample* "
+        "column is its uniform sample alone.\n\n";
   md << "| operation | bound | ours: search | ours: sample | search / sample | ulps (max) "
         "| MuJoCo: search | MuJoCo: sample | Eigen: search | Eigen: sample |\n"
      << "|---|---:|---:|---:|---:|---:|---|---|---|---|\n";

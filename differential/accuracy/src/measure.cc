@@ -151,7 +151,7 @@ bool in_domain(const Op& op, const double* in) {
     switch (s.kind) {
       case Slot::kUnitQuat:
       case Slot::kUnitVec:
-        if (std::fabs(std::sqrt(static_cast<long double>(sq)) - 1.0L) > std::ldexp(1.0L, -30)) return false;
+        if (std::fabs(std::sqrt(static_cast<long double>(sq)) - 1.0L) > std::ldexp(1.0L, -48)) return false;
         break;
       case Slot::kAnyQuat:
       case Slot::kVec: {

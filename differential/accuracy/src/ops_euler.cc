@@ -134,8 +134,9 @@ void add_euler(std::vector<Op>& ops) {
     op.scale_doc = "1 rad (absolute; differences taken mod 2 pi). Near gimbal lock the outer "
                    "angles are determined only to ~eps / distance (the header says so): the "
                    "measured worst is there. The lock decision is the candidate's.";
-    op.domain_doc = "unit q, all 24 sequences; the search is seeded near every gimbal lock "
-                    "through the near-identity and half-turn families";
+    op.domain_doc = "unit q, all 24 sequences; quarter turns about a coordinate axis seed "
+                    "Tait-Bryan locks, tiny angles and half turns the proper ones, tiny turns "
+                    "move the climbers out of them";
     op.bound = eb::kQuatToEuler;
     op.bound_name = "kQuatToEuler";
     ops.push_back(op);

@@ -22,10 +22,12 @@ VecR log_choosing(const QuatR& d, const double* candidate_vec, bool tie_possible
   return norm(arc - c) <= norm(other - c) ? arc : other;
 }
 
-// quat_to_vel's angle: 2 atan2(|u|, w) in [0, 2 pi], minus 2 pi above pi.
-// Exactly at w = 0 the two sides are +pi and -pi; within the tie zone of it
-// (a computed q) the candidate's side is taken.
-VecR vel_exact(const QuatR& q, const Real& dt, const double* candidate, bool computed) {
+// quat_to_vel's angle: 2 atan2(|u|, w) in [0, 2 pi], the other way round
+// above pi. At w = 0 the two sides are +pi and -pi; within the tie zone of it
+// the candidate's side is taken: for a computed q (sub_quat's qb* qa) the sign
+// of w is not determined, and for an exact one the side is decided on the
+// rounded angle (mju_quat2Vel's branch, kept by ours), 2^-54 wide.
+VecR vel_exact(const QuatR& q, const Real& dt, const double* candidate) {
   const VecR u = vec(q);
   const Real s = norm(u);
   if (s.is_zero()) return {Real(), Real(), Real()};
@@ -33,7 +35,7 @@ VecR vel_exact(const QuatR& q, const Real& dt, const double* candidate, bool com
   const Real two_pi = Real(2.0) * pi();
   const VecR axis = (Real(1.0) / s) * u;
   const VecR a = ((angle > pi() ? angle - two_pi : angle) / dt) * axis;
-  const Real zone = computed ? arc_tie_zone() : pow2(-1000);
+  const Real zone = arc_tie_zone();
   if (candidate == nullptr || !(abs(q.w) < zone * norm(q))) return a;
   const VecR b = ((angle > pi() ? angle : angle - two_pi) / dt) * axis;
   const VecR c{candidate[0], candidate[1], candidate[2]};
@@ -67,7 +69,7 @@ void add_lie(std::vector<Op>& ops) {
     op.exact = [](const double* in, const double*, Real* out) { put(out, log(QR(in))); };
     op.scale_doc = "|log q| (relative: the input is exact, so a tiny rotation's vector is "
                    "determined to its last bit)";
-    op.domain_doc = "unit q (to 2^-30): tiny angles, near pi, small components";
+    op.domain_doc = "unit q (to rounding): tiny angles, near pi, small components";
     op.bound = eb::kQuatLog;
     op.bound_name = "kQuatLog";
     ops.push_back(op);
@@ -157,10 +159,10 @@ void add_kinematics(std::vector<Op>& ops) {
     op.transcendental = true;
     op.ours = [](const double* in, double* out) { put(out, quat_to_vel(Q(in), in[4])); };
     op.exact = [](const double* in, const double* candidate, Real* out) {
-      put(out, vel_exact(QR(in), Real(in[4]), candidate, false));
+      put(out, vel_exact(QR(in), Real(in[4]), candidate));
     };
     op.scale_doc = "|vel| (relative: q is exact)";
-    op.domain_doc = "unit q; |dt| in [1e-12, 1e6], either sign; at w = 0 exactly either of +-pi";
+    op.domain_doc = "unit q; |dt| in [1e-12, 1e6], either sign; within 2^-48 of w = 0 either of +-pi";
     op.bound = eb::kQuatToVel;
     op.bound_name = "kQuatToVel";
     ops.push_back(op);
@@ -174,7 +176,7 @@ void add_kinematics(std::vector<Op>& ops) {
     op.transcendental = true;
     op.ours = [](const double* in, double* out) { put(out, sub_quat(Q(in), Q(in + 4))); };
     op.exact = [](const double* in, const double* candidate, Real* out) {
-      put(out, vel_exact(multiply(conjugate(QR(in + 4)), QR(in)), Real(1.0), candidate, true));
+      put(out, vel_exact(multiply(conjugate(QR(in + 4)), QR(in)), Real(1.0), candidate));
     };
     op.scale = [](const double*, const Real*, double* s) { s[0] = 1.0; };
     op.scale_doc = "1 rad (absolute, as angular_distance: qb* qa is rounded first)";

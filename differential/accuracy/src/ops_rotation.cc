@@ -72,7 +72,7 @@ void add_rotation(std::vector<Op>& ops) {
     op.ours = [](const double* in, double* out) { put(out, quat_to_matrix(Q(in))); };
     op.exact = [](const double* in, const double*, Real* out) { put(out, matrix_of(QR(in))); };
     op.scale_doc = "|R|_F = sqrt 3";
-    op.domain_doc = "unit q (to 2^-30): the header's entries 1 - 2(y^2 + z^2), ... exactly";
+    op.domain_doc = "unit q (to rounding): the header's entries 1 - 2(y^2 + z^2), ... exactly";
     op.bound = eb::kQuatToMatrix;
     op.bound_name = "kQuatToMatrix";
     ops.push_back(op);
@@ -149,7 +149,7 @@ void add_rotation(std::vector<Op>& ops) {
       put(out, axis_angle(VR(in), Real(in[3])));
     };
     op.scale_doc = "1 (unit result)";
-    op.domain_doc = "unit axis (to 2^-30), |angle| <= 16 rad";
+    op.domain_doc = "unit axis (to rounding), |angle| <= 16 rad";
     op.bound = eb::kAxisAngle;
     op.bound_name = "kAxisAngle";
     ops.push_back(op);

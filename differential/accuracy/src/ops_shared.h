@@ -12,7 +12,7 @@ Real arc_tie_zone();
 /// is nearer the candidate's 3 outputs.
 VecR log_choosing(const QuatR& d, const double* candidate_vec, bool tie_possible);
 /// quat_to_vel's exact value (its +-pi side chosen as the candidate's at a tie).
-VecR vel_exact(const QuatR& q, const Real& dt, const double* candidate, bool computed);
+VecR vel_exact(const QuatR& q, const Real& dt, const double* candidate);
 /// quat_z_to_vec's exact value.
 QuatR exact_z_to_vec(const double* in, const double* candidate);
 

@@ -215,9 +215,21 @@ void mutate_slot(const SlotSpec& s, Draws& u, double* x) {
     return;
   }
   if (unit) {
-    // A low mantissa bit (the norm stays within 2^-30 of 1), or a few ulps.
-    x[c] = r < 0.7 ? flip_bit(x[c], static_cast<int>(u.below(20)))
+    // A mantissa bit or a few ulps of one component, then (a quaternion or an
+    // axis) renormalized in long double and rounded, so that the input stays
+    // unit to rounding; a matrix entry moves by its last two bits only.
+    if (s.kind == Slot::kRotMatrix) {
+      x[c] = r < 0.7 ? flip_bit(x[c], static_cast<int>(u.below(2)))
+                     : step_ulps(x[c], u.chance(0.5) ? 1 : -1);
+      return;
+    }
+    x[c] = r < 0.7 ? flip_bit(x[c], static_cast<int>(u.below(52)))
                    : step_ulps(x[c], static_cast<int>(u.below(16)) + 1 - (u.chance(0.5) ? 17 : 0));
+    long double sq = 0.0L;
+    for (int i = 0; i < n; ++i) sq += static_cast<long double>(x[i]) * x[i];
+    const long double len = std::sqrt(sq);
+    if (len > 0.0L)
+      for (int i = 0; i < n; ++i) x[i] = static_cast<double>(x[i] / len);
     return;
   }
   if (r < 0.45) {

@@ -76,8 +76,8 @@ void add_twins(std::vector<Op>& ops) {
               [](const double* in, double* out) { put(out, mj::quat_z_to_vec(V(in))); });
   twin_mujoco(ops, "mul_quat_axis", "mju_mulQuatAxis",
               [](const double* in, double* out) { put(out, mj::mul_quat_axis(Q(in), V(in + 4))); });
-  twin_mujoco(ops, "deriv_quat", "mju_derivQuat (vel sent to the parent frame by mju_rotVecQuat)",
-              [](const double* in, double* out) { put(out, mj::deriv_quat_local(Q(in), V(in + 4))); });
+  // deriv_quat: mju_derivQuat takes the velocity in the parent frame (its adapter's
+  // deriv_quat_local rotates it there first, which is no MuJoCo operation): no twin.
   twin_mujoco(ops, "quat_to_vel", "mju_quat2Vel",
               [](const double* in, double* out) { put(out, mj::quat_to_vel(Q(in), in[4])); });
   twin_mujoco(ops, "sub_quat", "mju_subQuat",

@@ -6,9 +6,11 @@
 
 #include <cfloat>
 #include <cmath>
+#include <fstream>
 
 #include "ops_shared.h"
 #include "transforms/transforms.h"
+#include "transforms_accuracy/certificate.h"
 #include "transforms_accuracy/exact.h"
 #include "transforms_accuracy/op.h"
 #include "transforms_accuracy/search.h"
@@ -25,6 +27,22 @@ const Op& op(const char* name) {
   const Op* found = find_op(name);
   if (found == nullptr) throw std::runtime_error(std::string("no op ") + name);
   return *found;
+}
+
+// Every witness of the committed certificate (search, sample and max-ulps
+// inputs of every op) re-evaluated: an op whose error there exceeds its bound
+// in accuracy.h fails, naming the op and the input; an op missing from the
+// certificate fails too.
+// checks: accuracy.bounds
+TEST(AccuracyCertificate, EveryWitnessIsWithinItsBound) {
+  std::ifstream f(TRANSFORMS_ACCURACY_CERTIFICATE);
+  ASSERT_TRUE(f) << "cannot read " << TRANSFORMS_ACCURACY_CERTIFICATE;
+  const std::vector<Replay> replays = replay(nlohmann::json::parse(f));
+  EXPECT_GE(replays.size(), all_ops().size());
+  for (const Replay& r : replays) {
+    EXPECT_TRUE(r.ok) << r.op << " (" << r.which << "): " << r.error.rel_eps << " eps > bound "
+                      << r.bound << " (" << r.error.ulps << " ulps) at " << r.input;
+  }
 }
 
 TEST(AccuracyReference, EulerDecompositionInvertsTheProductForAll24Sequences) {

@@ -40,6 +40,17 @@ std::string quote(int argc, char** argv) {
   return s;
 }
 
+// The candidate's error at each of `witnesses`, kept as its worst if larger.
+void cross_examine(const Op& op, const Candidate& candidate,
+                   const std::vector<std::vector<double>>& witnesses, Worst& worst) {
+  std::vector<double> out(static_cast<std::size_t>(op.output_size()));
+  for (const std::vector<double>& x : witnesses) {
+    candidate(x.data(), out.data());
+    const Error e = measure(op, x.data(), out.data());
+    if (e.rel_eps > worst.error.rel_eps) worst.error = e, worst.input = x;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,6 +70,8 @@ int main(int argc, char** argv) {
   app.add_option("--markdown", markdown_path, "write the certificate Markdown here");
   app.add_option("--replay", replay_path, "re-evaluate the witnesses of this certificate, nothing else");
   app.add_flag("--list", list, "list the ops and exit");
+  std::string render_path;
+  app.add_option("--render", render_path, "write --markdown from this certificate JSON, nothing else");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -66,6 +79,13 @@ int main(int argc, char** argv) {
       for (const Op& op : all_ops())
         std::printf("%-34s %-20s bound %-8g %s\n", op.name.c_str(), op.header.c_str(), op.bound,
                     op.domain_doc.c_str());
+      return 0;
+    }
+    if (!render_path.empty()) {
+      std::ifstream f(render_path);
+      if (!f) throw std::runtime_error("cannot read " + render_path);
+      if (markdown_path.empty()) throw std::invalid_argument("--render needs --markdown FILE");
+      write_atomically(markdown_path, to_markdown(nlohmann::json::parse(f)));
       return 0;
     }
     if (!replay_path.empty()) {
@@ -115,9 +135,21 @@ int main(int argc, char** argv) {
         OpResult r;
         r.op = &op;
         r.ours = run(op, op.ours, budget, seed);
-        r.verified = verify(op, op.ours, r.ours.search.input);
         if (twins && op.mujoco) r.mujoco = run(op, op.mujoco, budget, seed);
         if (twins && op.eigen) r.eigen = run(op, op.eigen, budget, seed);
+        // Each candidate is also measured at the others' witnesses: the
+        // searches climb different hills, and a worst case one found is a
+        // fact about the others too.
+        std::vector<std::vector<double>> witnesses;
+        for (const Outcome* o : {&r.ours, r.mujoco ? &*r.mujoco : nullptr, r.eigen ? &*r.eigen : nullptr}) {
+          if (o == nullptr) continue;
+          for (const Worst* w : {&o->search, &o->sample})
+            if (!w->input.empty()) witnesses.push_back(w->input);
+        }
+        cross_examine(op, op.ours, witnesses, r.ours.search);
+        if (r.mujoco) cross_examine(op, op.mujoco, witnesses, r.mujoco->search);
+        if (r.eigen) cross_examine(op, op.eigen, witnesses, r.eigen->search);
+        r.verified = verify(op, op.ours, r.ours.search.input);
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         {
           const std::lock_guard lock(print);

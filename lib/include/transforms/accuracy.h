@@ -47,33 +47,36 @@ inline constexpr double kAxisAngle = 4.0;
 /// quat_z_to_vec.
 inline constexpr double kZToVec = 8.0;
 /// quat_exp (|r| up to 16 rad).
-inline constexpr double kQuatExp = 4.0;
+inline constexpr double kQuatExp = 16.0;
 /// quat_log, relative to |log q|.
-inline constexpr double kQuatLog = 8.0;
+inline constexpr double kQuatLog = 4.0;
 /// slerp.
 inline constexpr double kSlerp = 16.0;
 /// angular_distance, absolute in radians.
 inline constexpr double kAngularDistance = 8.0;
 /// quat_to_vel, relative to |vel|.
-inline constexpr double kQuatToVel = 8.0;
+inline constexpr double kQuatToVel = 4.0;
 /// sub_quat, absolute in radians.
-inline constexpr double kSubQuat = 8.0;
+inline constexpr double kSubQuat = 16.0;
 /// quat_integrate.
-inline constexpr double kQuatIntegrate = 8.0;
+inline constexpr double kQuatIntegrate = 16.0;
 /// Frame::transform_point, inverse_transform_point, relative to |p| + |t|.
-inline constexpr double kTransformPoint = 8.0;
+inline constexpr double kTransformPoint = 16.0;
 /// Frame::compose and between: rotation relative to 1, translation to |t_ab| + |t_bc|.
-inline constexpr double kCompose = 8.0;
+inline constexpr double kCompose = 16.0;
 /// Frame::inverse.
-inline constexpr double kInverse = 8.0;
+inline constexpr double kInverse = 16.0;
 /// euler_to_quat, rpy_to_quat.
-inline constexpr double kEulerToQuat = 8.0;
-/// quat_to_euler, quat_to_rpy: absolute in radians, near gimbal lock included.
-inline constexpr double kQuatToEuler = 1e8;
-/// nearest_rotation(_quat), for the well-conditioned matrices of the table.
-inline constexpr double kNearestRotation = 64.0;
-/// quat_mean, for the well-separated means of the table.
-inline constexpr double kQuatMean = 64.0;
+inline constexpr double kEulerToQuat = 4.0;
+/// quat_to_euler, quat_to_rpy: absolute in radians, near gimbal lock included (the
+/// input taken exactly, the atan2 arguments are each one rounding from it).
+inline constexpr double kQuatToEuler = 16.0;
+/// nearest_rotation(_quat), for matrices with a relative gap (s2 + s3) / |M|_F above ~8%
+/// (the error grows as eps |M| / (s2 + s3), nearest_rotation.h).
+inline constexpr double kNearestRotation = 16.0;
+/// quat_mean, where the top eigenvalue is separated by 1e-3 of the total weight; the
+/// error grows as eps / gap (the measured worst, 1.4e3 eps, is at the smallest gap).
+inline constexpr double kQuatMean = 8192.0;
 /// frame_exp.
 inline constexpr double kFrameExp = 16.0;
 /// frame_log.

@@ -32,6 +32,7 @@ namespace transforms {
 /// eigenvalue of A is not simple (e.g. two rotations a half turn apart, equally
 /// weighted) the mean is not unique and one of the candidates is returned,
 /// deterministically. [promise: mean.not_unique_deterministic]
+/// Error at most error_bound::kQuatMean eps (accuracy.h; lib/results/accuracy.md).
 Quaternion quat_mean(std::span<const Quaternion> rotations, std::span<const double> weights = {});
 
 /// Below this relative gap between A's two largest eigenvalues (divided by

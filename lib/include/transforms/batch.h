@@ -285,12 +285,14 @@ class QuaternionArrays {
 /// (out.x == in.x etc. for all three, in place, is allowed), or if
 /// TRANSFORMS_BATCH_KERNEL is bad (see batch_kernel); nothing is written
 /// then. `method` as BatchMethod. [promise: batch.rotate_vectors_checks]
+/// Error at most error_bound::kRotateVector eps (accuracy.h; lib/results/accuracy.md).
 void rotate_vectors(const Quaternion& q, Vec3ArraysConstView v_b, Vec3ArraysView v_a,
                     BatchMethod method = BatchMethod::kAuto);
 
 /// As above for arrays of Vec3 (slower layout). In place (same data) allowed;
 /// any other overlap, or unequal lengths, throw std::invalid_argument.
 /// [promise: batch.rotate_vectors_aos_checks]
+/// Error at most error_bound::kRotateVector eps (accuracy.h; lib/results/accuracy.md).
 void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Vec3> v_a,
                     BatchMethod method = BatchMethod::kAuto);
 
@@ -300,11 +302,13 @@ void rotate_vectors(const Quaternion& q, std::span<const Vec3> v_b, std::span<Ve
 /// std::invalid_argument for unequal lengths or an output overlapping an input
 /// other than exactly (in place, out == v). [promise: batch.rotate_pairs_checks]
 /// kAuto is kSandwich here: a matrix would be built to be used once.
+/// Error at most error_bound::kRotateVector eps (accuracy.h; lib/results/accuracy.md).
 void rotate_pairs(QuaternionArraysConstView q, Vec3ArraysConstView v, Vec3ArraysView out,
                   BatchMethod method = BatchMethod::kAuto);
 
 /// As above for arrays of Quaternion and Vec3 (slower layout). In place
 /// (out and v the same data) allowed. [promise: batch.rotate_pairs_aos_checks]
+/// Error at most error_bound::kRotateVector eps (accuracy.h; lib/results/accuracy.md).
 void rotate_pairs(std::span<const Quaternion> q, std::span<const Vec3> v, std::span<Vec3> out,
                   BatchMethod method = BatchMethod::kAuto);
 

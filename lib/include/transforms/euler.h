@@ -120,6 +120,7 @@ struct EulerDecomposition {
 /// turns. Any finite angles; non-finite ones give NaN (use
 /// euler_to_quat_checked where that may happen). [promise: euler.to_quat_nan]
 /// The sign of the result is whatever the products give (not canonical).
+/// Error at most error_bound::kEulerToQuat eps (accuracy.h; lib/results/accuracy.md).
 Quaternion euler_to_quat(EulerSequence sequence, const EulerAngles& angles);
 
 /// euler_to_quat, or an Error (kNonFinite) naming the angles. [promise: euler.to_quat_checked]
@@ -136,6 +137,7 @@ Result<Quaternion> euler_to_quat_checked(EulerSequence sequence, const EulerAngl
 /// to ~eps / (distance to the singularity), as for any method. Precondition: q
 /// unit (checked in debug builds); use quat_to_euler_checked for input that may
 /// be bad. [promise: euler.debug_checks]
+/// Error at most error_bound::kQuatToEuler eps (accuracy.h; lib/results/accuracy.md).
 EulerDecomposition quat_to_euler(const Quaternion& q, EulerSequence sequence);
 
 /// quat_to_euler, or an Error: kNonFinite, or kNotUnit if | |q| - 1 | >
@@ -153,6 +155,7 @@ struct RollPitchYaw {
 
 /// The unit quaternion world_from_body of roll, pitch, yaw (see RollPitchYaw).
 /// [promise: rpy.to_quat]
+/// Error at most error_bound::kEulerToQuat eps (accuracy.h; lib/results/accuracy.md).
 Quaternion rpy_to_quat(const RollPitchYaw& rpy);
 
 /// Roll, pitch, yaw of a unit quaternion: roll and yaw in [-pi, pi], pitch in
@@ -161,6 +164,7 @@ Quaternion rpy_to_quat(const RollPitchYaw& rpy);
 /// rest; [promise: rpy.gimbal_lock] *gimbal_lock (if given) says whether that
 /// happened; q and -q give the same angles. [promise: rpy.sign_insensitive]
 /// Precondition: q unit (checked in debug builds, naming quat_to_rpy).
+/// Error at most error_bound::kQuatToEuler eps (accuracy.h; lib/results/accuracy.md).
 RollPitchYaw quat_to_rpy(const Quaternion& q, bool* gimbal_lock = nullptr);
 
 }  // namespace transforms

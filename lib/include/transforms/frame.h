@@ -54,29 +54,35 @@ class Frame {
   const Vec3& translation() const { return translation_; }
 
   /// The rotation as a row-major matrix. [promise: frame.rotation_matrix]
+  /// Error at most error_bound::kQuatToMatrix eps (accuracy.h; lib/results/accuracy.md).
   Mat3 rotation_matrix() const;
 
   /// p_a = R p_b + t: a point in b's coordinates, returned in a's.
   /// Rotates first, then translates (translating first would rotate the offset).
   /// [promise: frame.transform_point]
+  /// Error at most error_bound::kTransformPoint eps (accuracy.h; lib/results/accuracy.md).
   Vec3 transform_point(const Vec3& p_b) const;
 
   /// v_a = R v_b: a direction (free vector) in b's coordinates, returned in
   /// a's. Directions do not translate. [promise: frame.transform_vector]
+  /// Error at most error_bound::kRotateVector eps (accuracy.h; lib/results/accuracy.md).
   Vec3 transform_vector(const Vec3& v_b) const;
 
   /// p_b = R^T (p_a - t): a point in a's coordinates expressed in b's. The same
   /// as inverse().transform_point(p_a), without building the inverse.
   /// [promise: frame.inverse_transform_point]
+  /// Error at most error_bound::kTransformPoint eps (accuracy.h; lib/results/accuracy.md).
   Vec3 inverse_transform_point(const Vec3& p_a) const;
 
   /// this = a_from_b, b_from_c -> a_from_c. Rotations multiply (this first in
   /// the product, so b_from_c acts first on a point); c's origin rides through
   /// this transform. [promise: frame.compose]
+  /// Error at most error_bound::kCompose eps (accuracy.h; lib/results/accuracy.md).
   Frame compose(const Frame& b_from_c) const;
 
   /// this = a_from_b -> b_from_a: rotation conjugated, translation -R^T t
   /// (rotated into b, not merely negated). [promise: frame.inverse]
+  /// Error at most error_bound::kInverse eps (accuracy.h; lib/results/accuracy.md).
   Frame inverse() const;
 
   /// this = world_from_a, other = world_from_b -> a_from_b = this^-1 * other:
@@ -84,10 +90,12 @@ class Frame {
   /// outer names must match (both world_from_...); the result cancels them.
   /// Computed directly (rotation a* b, translation R_a^T (t_b - t_a)), not as
   /// inverse().compose(other), saving one rotation's rounding. [promise: frame.between]
+  /// Error at most error_bound::kCompose eps (accuracy.h; lib/results/accuracy.md).
   Frame between(const Frame& other) const;
 
   /// The same transform with its rotation renormalized (normalize's rules).
   /// [promise: frame.normalized]
+  /// Error at most error_bound::kNormalize eps (accuracy.h; lib/results/accuracy.md).
   Frame normalized() const;
 
   friend bool operator==(const Frame&, const Frame&) = default;

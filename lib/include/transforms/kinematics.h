@@ -13,6 +13,7 @@ namespace transforms {
 
 /// q * (0, axis): the Hamilton product with a pure quaternion (mju_mulQuatAxis).
 /// Any input. [promise: kin.mul_quat_axis]
+/// Error at most error_bound::kQuatMultiply eps (accuracy.h; lib/results/accuracy.md).
 Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis);
 
 /// The angular velocity that turns the identity into q in time dt
@@ -24,6 +25,7 @@ Quaternion mul_quat_axis(const Quaternion& q, const Vec3& axis);
 /// exactly zero. [promise: kin.vel_identity_zero] Differs from mju_quat2Vel for
 /// 0 < |u| < 1e-15, where MuJoCo takes +x as the axis (the differential suite
 /// compares only outside that region and checks ours inside it).
+/// Error at most error_bound::kQuatToVel eps (accuracy.h; lib/results/accuracy.md).
 Vec3 quat_to_vel(const Quaternion& q, double dt);
 
 /// The rotation vector r with qb * exp(r) = qa (mju_subQuat): qa "minus" qb,
@@ -31,6 +33,7 @@ Vec3 quat_to_vel(const Quaternion& q, double dt);
 /// unit (checked in debug builds, naming sub_quat). Its axis is that of
 /// quat_to_vel, so it differs from mju_subQuat where |vector part of qb* qa| <
 /// 1e-15.
+/// Error at most error_bound::kSubQuat eps (accuracy.h; lib/results/accuracy.md).
 Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb);
 
 /// dq/dt = 1/2 q (0, vel) for a body-frame angular velocity vel.
@@ -38,6 +41,7 @@ Vec3 sub_quat(const Quaternion& qa, const Quaternion& qb);
 /// computes 1/2 (0, vel) q, i.e. takes vel in the parent frame; the two agree
 /// when vel is first rotated by q (the differential suite compares both ways,
 /// see its adapter's deriv_quat_local).
+/// Error at most error_bound::kQuatMultiply eps (accuracy.h; lib/results/accuracy.md).
 Quaternion deriv_quat(const Quaternion& q, const Vec3& vel);
 
 /// Integrates q for `scale` seconds at body angular velocity vel
@@ -51,6 +55,7 @@ Quaternion deriv_quat(const Quaternion& q, const Vec3& vel);
 /// about +x); [promise: kin.integrate_axis_any_length] mju_quatIntegrate takes
 /// +x for |vel| < 1e-15 instead (see the differential suite). The angle scale
 /// |vel| must be finite.
+/// Error at most error_bound::kQuatIntegrate eps (accuracy.h; lib/results/accuracy.md).
 Quaternion quat_integrate(const Quaternion& q, const Vec3& vel, double scale);
 
 }  // namespace transforms

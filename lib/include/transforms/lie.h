@@ -15,6 +15,7 @@ namespace transforms {
 /// a small angle). [promise: lie.exp_small] Any finite r, subnormal to DBL_MAX
 /// components (|r| may exceed DBL_MAX); the result is unit to rounding.
 /// [promise: lie.exp_full_range]
+/// Error at most error_bound::kQuatExp eps (accuracy.h; lib/results/accuracy.md).
 Quaternion quat_exp(const Vec3& rotation_vector);
 
 /// The rotation vector of a unit quaternion, with angle in [0, pi]: q and -q
@@ -24,6 +25,7 @@ Quaternion quat_exp(const Vec3& rotation_vector);
 /// rotations too (a vector part of 1e-300 is not rounded to zero).
 /// [promise: lie.log_tiny] Precondition: q unit (checked in debug builds).
 /// [promise: lie.debug_checks]
+/// Error at most error_bound::kQuatLog eps (accuracy.h; lib/results/accuracy.md).
 Vec3 quat_log(const Quaternion& q);
 
 /// Spherical linear interpolation from a (t = 0) to b (t = 1) along the shorter
@@ -32,6 +34,7 @@ Vec3 quat_log(const Quaternion& q);
 /// a, b unit (checked in debug builds). If a and b are exactly opposite
 /// rotations (half a turn apart) the shorter arc is not unique and the one of
 /// quat_log(a* b) is taken. [promise: lie.slerp_half_turn]
+/// Error at most error_bound::kSlerp eps (accuracy.h; lib/results/accuracy.md).
 Quaternion slerp(const Quaternion& a, const Quaternion& b, double t);
 
 /// The angle, in [0, pi], of the rotation taking a to b: the shortest-angle
@@ -39,6 +42,7 @@ Quaternion slerp(const Quaternion& a, const Quaternion& b, double t);
 /// [promise: lie.angular_distance] Computed with atan2, accurate near 0 where
 /// acos would lose half the digits. [promise: lie.angular_distance_small]
 /// Precondition: a, b unit (checked in debug builds).
+/// Error at most error_bound::kAngularDistance eps (accuracy.h; lib/results/accuracy.md).
 double angular_distance(const Quaternion& a, const Quaternion& b);
 
 }  // namespace transforms

@@ -45,12 +45,15 @@ struct Mat3 {
 };
 
 /// Matrix product a * b. [promise: mat3.product]
+/// Error at most error_bound::kMatrixProduct eps (accuracy.h; lib/results/accuracy.md).
 Mat3 operator*(const Mat3& a, const Mat3& b);
 
 /// Transpose; for a rotation matrix this is its inverse. [promise: mat3.transpose]
+/// Exact: no rounding (error_bound::kExact, accuracy.h).
 Mat3 transpose(const Mat3& a);
 
 /// Determinant. [promise: mat3.determinant]
+/// Error at most error_bound::kDeterminant eps (accuracy.h; lib/results/accuracy.md).
 double determinant(const Mat3& a);
 
 }  // namespace transforms

@@ -31,11 +31,13 @@ namespace transforms {
 /// [promise: nearest.not_unique_deterministic] A NaN or an infinity anywhere in
 /// M gives all four components NaN (use nearest_rotation_checked).
 /// [promise: nearest.nan]
+/// Error at most error_bound::kNearestRotation eps (accuracy.h; lib/results/accuracy.md).
 Quaternion nearest_rotation_quat(const Mat3& m);
 
 /// The same rotation as a matrix: quat_to_matrix(nearest_rotation_quat(M)),
 /// all nine entries NaN for a non-finite M (and no Debug abort: the NaN
 /// quaternion is this function's own answer, not a caller's). [promise: nearest.matrix]
+/// Error at most error_bound::kNearestRotation eps (accuracy.h; lib/results/accuracy.md).
 Mat3 nearest_rotation(const Mat3& m);
 
 /// Below this relative gap, (s2 + s3) / |M|_F (see the top of this file), the

@@ -57,29 +57,35 @@ constexpr std::array<double, 4> to_xyzw(const Quaternion& q) { return {q.x, q.y,
 /// rotate_vector(a * b, v) == rotate_vector(a, rotate_vector(b, v)).
 /// [promise: quat.multiply_b_first] Not commutative. Any input; the norm of the
 /// result is |a| |b|. [promise: quat.multiply_norm]
+/// Error at most error_bound::kQuatMultiply eps (accuracy.h; lib/results/accuracy.md).
 Quaternion quat_multiply(const Quaternion& a, const Quaternion& b);
 
 /// Conjugate [w, -x, -y, -z]. For a unit quaternion this is the inverse
 /// rotation. (MuJoCo calls this mju_negQuat; it does not negate w.) [promise: quat.conjugate]
+/// Exact: no rounding (error_bound::kExact, accuracy.h).
 Quaternion quat_conjugate(const Quaternion& q);
 
 /// All four components negated: -q. As a rotation, identical to q (the double
 /// cover); as a quaternion, the antipode. [promise: quat.negate] Not the same as the conjugate.
+/// Exact: no rounding (error_bound::kExact, accuracy.h).
 Quaternion quat_negate(const Quaternion& q);
 
 /// Euclidean norm sqrt(w^2 + x^2 + y^2 + z^2), accurate for any finite q (no
 /// overflow or underflow of the squares; see norm in vector.h). [promise: quat.norm_full_range]
 /// NaN in, NaN out. [promise: quat.norm_nan]
+/// Error at most error_bound::kNorm eps (accuracy.h; lib/results/accuracy.md).
 double quat_norm(const Quaternion& q);
 
 /// Four-term dot product; for unit quaternions, cos(half the angle between them)
 /// up to sign. [promise: quat.dot]
+/// Error at most error_bound::kDot eps (accuracy.h; lib/results/accuracy.md).
 double quat_dot(const Quaternion& a, const Quaternion& b);
 
 /// q / |q|, with mju_normalize4's rule for tiny input: a quaternion with norm
 /// below kMinNorm becomes the identity. [promise: quat.normalize_tiny_identity]
 /// Non-finite input propagates (NaN in, NaN out): use normalize_checked where
 /// input may be bad. [promise: quat.normalize_nan]
+/// Error at most error_bound::kNormalize eps (accuracy.h; lib/results/accuracy.md).
 Quaternion normalize(const Quaternion& q);
 
 /// q / |q|, or an Error: kNonFinite if a component is NaN or infinite,
@@ -93,6 +99,7 @@ bool is_unit(const Quaternion& q);
 /// The same rotation with w >= 0 (q or -q), so that equal rotations compare
 /// equal component-wise. [promise: quat.canonical_w_nonnegative] For w == 0 the
 /// first nonzero of x, y, z is made positive. [promise: quat.canonical_w_zero]
+/// Exact: no rounding (error_bound::kExact, accuracy.h).
 Quaternion canonical(const Quaternion& q);
 
 }  // namespace transforms

@@ -35,6 +35,7 @@ struct Twist {
 /// inside may overflow). [promise: se3.exp_full_range] A non-finite twist gives
 /// a Frame with NaN in it (use frame_exp_checked); in Debug builds too, without
 /// an abort. [promise: se3.exp_nan]
+/// Error at most error_bound::kFrameExp eps (accuracy.h; lib/results/accuracy.md).
 Frame frame_exp(const Twist& twist);
 
 /// frame_exp, or an Error (kNonFinite) naming the twist. Accepted twists
@@ -50,6 +51,7 @@ Result<Frame> frame_exp_checked(const Twist& twist);
 /// [promise: se3.log_sign_insensitive] |upsilon| is at most (pi/2)
 /// |translation|: finite for translation components up to 5e306.
 /// [promise: se3.log_bound]
+/// Error at most error_bound::kFrameLog eps (accuracy.h; lib/results/accuracy.md).
 Twist frame_log(const Frame& frame);
 
 /// The Frame a fraction t of the way from a (t = 0) to b (t = 1) along the
@@ -62,6 +64,7 @@ Twist frame_log(const Frame& frame);
 /// are exactly a half turn apart the arc is quat_log's.
 /// [promise: se3.interpolate_half_turn] A NaN t (or translation) gives NaN, in
 /// Debug builds too, without an abort. [promise: se3.interpolate_nan]
+/// Error at most error_bound::kInterpolate eps (accuracy.h; lib/results/accuracy.md).
 Frame interpolate(const Frame& a, const Frame& b, double t);
 
 }  // namespace transforms

@@ -2,6 +2,7 @@
 // (see quaternion.h); matrices are row-major (see mat3.h).
 #pragma once
 
+#include "transforms/accuracy.h"
 #include "transforms/average.h"
 #include "transforms/batch.h"
 #include "transforms/euler.h"

@@ -34,9 +34,11 @@ constexpr Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s 
 constexpr Vec3 operator*(const Vec3& a, double s) { return {s * a.x, s * a.y, s * a.z}; }
 
 /// Dot product. [promise: vec.dot]
+/// Error at most error_bound::kDot eps (accuracy.h; lib/results/accuracy.md).
 constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 /// Cross product a x b (right-handed). [promise: vec.cross]
+/// Error at most error_bound::kCross eps (accuracy.h; lib/results/accuracy.md).
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -46,6 +48,7 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 /// [promise: vec.norm_full_range] (The plain sqrt(x^2 + y^2 + z^2), bit for bit
 /// mju_norm3's, for |v| in [2^-500, 2^500]; exactly rescaled outside.)
 /// [promise: vec.norm_plain_formula] NaN in, NaN out. [promise: vec.norm_nan]
+/// Error at most error_bound::kNorm eps (accuracy.h; lib/results/accuracy.md).
 double norm(const Vec3& v);
 
 /// v / |v|, with MuJoCo's mju_normalize3 rule for tiny input: a vector shorter
@@ -53,6 +56,7 @@ double norm(const Vec3& v);
 /// finite v gives its direction, even beyond |v| = DBL_MAX.
 /// [promise: vec.normalize3_full_range] Non-finite input propagates (NaN in,
 /// NaN out); use normalize3_checked to reject it. [promise: vec.normalize3_nan]
+/// Error at most error_bound::kNormalize eps (accuracy.h; lib/results/accuracy.md).
 Vec3 normalize3(const Vec3& v);
 
 /// v / |v|, or an Error (kZeroNorm, kNonFinite) naming the input.

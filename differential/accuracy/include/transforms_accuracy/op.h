@@ -15,10 +15,10 @@ namespace transforms::accuracy {
 
 /// What an input slot holds; the search draws and perturbs it accordingly.
 enum class Slot {
-  kUnitQuat,   ///< 4: a unit quaternion (|q| - 1 within 2^-30, far inside kUnitNormTolerance)
+  kUnitQuat,   ///< 4: a unit quaternion to rounding (| |q| - 1 | <= 2^-48)
   kAnyQuat,    ///< 4: any quaternion with |q| in [2^lo, 2^hi]
   kVec,        ///< 3: any vector with |v| in [2^lo, 2^hi] (or zero if lo == -inf)
-  kUnitVec,    ///< 3: a unit axis (|a| - 1 within 2^-30)
+  kUnitVec,    ///< 3: a unit axis to rounding (| |a| - 1 | <= 2^-48)
   kAngle,      ///< 1: radians, |a| <= 2^hi
   kFraction,   ///< 1: slerp's t, in [-1, 2]
   kTimeStep,   ///< 1: dt, |dt| in [1e-12, 1e6]

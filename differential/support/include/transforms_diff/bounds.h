@@ -18,6 +18,8 @@
 
 #include <limits>
 
+#include "transforms/accuracy.h"
+
 namespace transforms::diff {
 
 /// "Unit scale": vectors and translations up to this length (issue #4).
@@ -37,6 +39,13 @@ inline constexpr double kAbsoluteBound = 1e-14;
 /// bound continuous at kUnitScale) failed there. 9 eps leaves room for seeds
 /// not yet tried and still trips on anything that is not rounding.
 inline constexpr double kRelativeBound = 2e-15;
+
+// The relative bound covers our certified error on the sandwich and the
+// rotations built on it (error_bound::kRotateVector, lib/results/accuracy.md):
+// a comparison cannot fail on an error the bound allows us, the oracle's own
+// error apart.
+static_assert(kRelativeBound >= transforms::error_bound::kRotateVector *
+                                    std::numeric_limits<double>::epsilon());
 
 /// Below this scale the relative bound applies (see above).
 inline constexpr double kTinyScale = 1e-3;
