@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's main job: installs what is missing, builds (Release), runs the
-# whole harness label by label (unit, property, differential, mutation,
+# whole harness label by label (unit, property, differential, accuracy, mutation,
 # mutation-generated, check, demo, bench, browser), measures lib/'s coverage
 # (ci/coverage.sh, its own Debug build), runs transforms_check on our own
 # library and the chapter's demo, writes its live figure, and ends with a
@@ -20,7 +20,7 @@ mkdir -p "$harness"
 suites="$harness/suites.tsv"
 : >"$suites"
 failed=0
-for label in unit property differential mutation mutation-generated check demo bench browser; do
+for label in unit property differential accuracy mutation mutation-generated check demo bench browser; do
   log="$harness/ctest-$label.log"
   start=$(date +%s%N)
   status=PASS

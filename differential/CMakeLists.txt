@@ -113,8 +113,9 @@ set_tests_properties(differential_run_smoke PROPERTIES LABELS differential TIMEO
 # The chapter demo (its own issue and owner).
 add_subdirectory(demo)
 
+# The accuracy certificate: every operation against MPFR, its worst input
+# searched (accuracy/README.md); before check/, which links its reference.
+add_subdirectory(accuracy)
+
 # transforms_check: the harness pointed at anyone's implementation (check/README.md).
 add_subdirectory(check)
-
-# The accuracy certificate: every operation against MPFR, its worst input searched (accuracy/README.md).
-add_subdirectory(accuracy)

@@ -20,6 +20,27 @@ target_link_libraries(transforms_accuracy PUBLIC transforms::transforms transfor
 target_include_directories(transforms_accuracy PUBLIC ${PROJECT_SOURCE_DIR}/differential/support/include)
 transforms_set_warnings(transforms_accuracy)
 
+# The same reference without the toolkit (every op's `ours` empty, no twins):
+# what transforms_check links, since the checker never links the toolkit.
+# accuracy_reference_link_check enforces it, as reference_link_check does.
+add_library(transforms_accuracy_reference STATIC
+  src/mp.cc src/exact.cc src/measure.cc src/search.cc src/certificate.cc src/registry.cc
+  src/ops_algebra.cc src/ops_rotation.cc src/ops_lie.cc src/ops_frame.cc src/ops_euler.cc
+  src/ops_nearest.cc)
+add_library(transforms::accuracy_reference ALIAS transforms_accuracy_reference)
+target_compile_definitions(transforms_accuracy_reference PRIVATE TRANSFORMS_ACCURACY_REFERENCE_ONLY)
+target_include_directories(transforms_accuracy_reference PUBLIC ${_acc}/include
+  ${PROJECT_SOURCE_DIR}/differential/support/include ${PROJECT_SOURCE_DIR}/lib/include)
+target_include_directories(transforms_accuracy_reference SYSTEM PUBLIC ${TRANSFORMS_MPFR_INCLUDE_DIR})
+target_link_libraries(transforms_accuracy_reference PUBLIC transforms::reference
+  nlohmann_json::nlohmann_json ${TRANSFORMS_MPFR_LIBRARY} ${TRANSFORMS_GMP_LIBRARY})
+transforms_set_warnings(transforms_accuracy_reference)
+add_test(NAME accuracy_reference_link_check
+  COMMAND ${CMAKE_COMMAND} -DARCHIVE=$<TARGET_FILE:transforms_accuracy_reference> -DNM=${CMAKE_NM}
+          -DALLOWED=transforms::accuracy::,transforms::reference::,transforms::diff::
+          -P ${PROJECT_SOURCE_DIR}/differential/reference/link_check.cmake)
+set_tests_properties(accuracy_reference_link_check PROPERTIES LABELS accuracy)
+
 add_executable(accuracy_run tools/accuracy_run.cc)
 target_link_libraries(accuracy_run PRIVATE transforms::accuracy CLI11::CLI11 Threads::Threads)
 transforms_set_warnings(accuracy_run)

@@ -13,11 +13,12 @@ transforms_set_warnings(transforms_check_protocol)
 # whatever the child runs): only the reference layer, the differential's
 # sampler and MuJoCo. A toolkit call here would not link.
 add_executable(transforms_check src/main.cc src/child.cc src/implementation.cc src/checks.cc src/laws.cc src/oracle.cc
-  src/probes.cc src/scene.cc src/diagnosis.cc src/report.cc src/output.cc)
+  src/probes.cc src/scene.cc src/diagnosis.cc src/report.cc src/output.cc src/accuracy.cc)
 # (transforms_output_files: the demo's staged, atomic file writes.)
 target_link_libraries(transforms_check PRIVATE transforms_check_protocol transforms_output_files
   transforms::differential_support
-  transforms::reference mujoco::mujoco nlohmann_json::nlohmann_json CLI11::CLI11)
+  transforms::reference transforms::accuracy_reference mujoco::mujoco nlohmann_json::nlohmann_json
+  CLI11::CLI11)
 target_compile_definitions(transforms_check PRIVATE
   TRANSFORMS_CHECK_SOURCE_CATALOG="${PROJECT_SOURCE_DIR}/mutants/catalog/mutation.json")
 transforms_set_warnings(transforms_check)
@@ -167,6 +168,14 @@ target_link_libraries(transforms_check_tiny_log_impl PRIVATE transforms::transfo
 transforms_check_expect(check_sampler_reaches_tiny_angles STATUS 1
   REGEX "FAIL quat_log.mju " "first .simplest.: sample [0-9]+ .tiny_angle."
   COMMAND --lib $<TARGET_FILE:transforms_check_tiny_log_impl> --only quat_log)
+# The accuracy column sees the same bug as an error against the MPFR
+# reference (the toolkit's own quat_log: at most error_bound::kQuatLog).
+transforms_check_expect(check_accuracy_column STATUS 1
+  REGEX "accuracy: worst quat_log [0-9.]+e\\+(0[89]|1[0-9]) eps .the toolkit's bound 4. at q="
+  COMMAND --lib $<TARGET_FILE:transforms_check_tiny_log_impl> --only quat_log)
+transforms_check_expect(check_accuracy_column_toolkit STATUS 0
+  REGEX "accuracy: worst [a-z0-9_]+ [0-9.]+ eps .the toolkit's bound"
+  COMMAND --lib $<TARGET_FILE:transforms_check_toolkit>)
 # Crashing, hanging, NaN-returning: reported, exit 1, the checker survives.
 foreach(mode IN ITEMS crash:MISBEHAVE_CRASH:crashed hang:MISBEHAVE_HANG:timed\ out nan:MISBEHAVE_NAN:non-finite)
   string(REPLACE ":" ";" mode "${mode}")

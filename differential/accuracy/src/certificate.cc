@@ -209,6 +209,7 @@ std::vector<Replay> replay(const json& c) {
         if (static_cast<int>(x.size()) != op.input_size())
           throw std::runtime_error(op.name + ": a witness of " + std::to_string(x.size()) +
                                    " numbers, the op takes " + std::to_string(op.input_size()));
+        if (!op.ours) throw std::runtime_error("replay needs the toolkit (a reference-only build)");
         std::vector<double> out(static_cast<std::size_t>(op.output_size()));
         op.ours(x.data(), out.data());
         Replay r;

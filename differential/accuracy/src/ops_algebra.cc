@@ -19,7 +19,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.header = "quaternion.h";
     op.inputs = {any_quat("a", -400, 400), any_quat("b", -400, 400)};
     op.outputs = {quat_out("a*b")};
-    op.ours = [](const double* in, double* out) { put(out, quat_multiply(Q(in), Q(in + 4))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, quat_multiply(Q(in), Q(in + 4))); });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, multiply(QR(in), QR(in + 4)));
     };
@@ -38,13 +38,13 @@ void add_algebra(std::vector<Op>& ops) {
     op.degree = 1;
     const std::string n = name;
     if (n == "quat_conjugate") {
-      op.ours = [](const double* in, double* out) { put(out, quat_conjugate(Q(in))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, quat_conjugate(Q(in))); });
       op.exact = [](const double* in, const double*, Real* out) { put(out, conjugate(QR(in))); };
     } else if (n == "quat_negate") {
-      op.ours = [](const double* in, double* out) { put(out, quat_negate(Q(in))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, quat_negate(Q(in))); });
       op.exact = [](const double* in, const double*, Real* out) { put(out, negate(QR(in))); };
     } else {
-      op.ours = [](const double* in, double* out) { put(out, canonical(Q(in))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, canonical(Q(in))); });
       op.exact = [](const double* in, const double*, Real* out) {
         const double lead = in[0] != 0.0 ? in[0] : in[1] != 0.0 ? in[1] : in[2] != 0.0 ? in[2] : in[3];
         put(out, lead < 0.0 ? negate(QR(in)) : QR(in));
@@ -63,7 +63,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.inputs = {any_quat("q", kAnyLo, 1020)};
     op.outputs = {plain(1, "|q|")};
     op.transcendental = true;  // a square root
-    op.ours = [](const double* in, double* out) { out[0] = quat_norm(Q(in)); };
+    op.ours = OURS([](const double* in, double* out) { out[0] = quat_norm(Q(in)); });
     op.exact = [](const double* in, const double*, Real* out) { out[0] = norm(QR(in)); };
     op.scale_doc = "|q| (relative error)";
     op.domain_doc = "any finite q, subnormal to 2^1020 components";
@@ -77,7 +77,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.header = "quaternion.h";
     op.inputs = {any_quat("a", -400, 400), any_quat("b", -400, 400)};
     op.outputs = {plain(1, "a.b")};
-    op.ours = [](const double* in, double* out) { out[0] = quat_dot(Q(in), Q(in + 4)); };
+    op.ours = OURS([](const double* in, double* out) { out[0] = quat_dot(Q(in), Q(in + 4)); });
     op.exact = [](const double* in, const double*, Real* out) { out[0] = dot(QR(in), QR(in + 4)); };
     op.scale = [](const double* in, const Real*, double* s) { product_scale(in, 4, 4, s); };
     op.scale_doc = "|a| |b| (the dot itself may cancel to any size)";
@@ -93,7 +93,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.inputs = {any_quat("q", -45, 1020)};
     op.outputs = {quat_out("q/|q|")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, normalize(Q(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, normalize(Q(in))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, unit(QR(in))); };
     op.scale_doc = "1 (the result is unit)";
     op.domain_doc = "|q| from 2^-45 (above kMinNorm: the identity rule is not measured) to 2^1020";
@@ -107,7 +107,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.header = "vector.h";
     op.inputs = {vec("a", -400, 400), vec("b", -400, 400)};
     op.outputs = {plain(1, "a.b")};
-    op.ours = [](const double* in, double* out) { out[0] = dot(V(in), V(in + 3)); };
+    op.ours = OURS([](const double* in, double* out) { out[0] = dot(V(in), V(in + 3)); });
     op.exact = [](const double* in, const double*, Real* out) { out[0] = dot(VR(in), VR(in + 3)); };
     op.scale = [](const double* in, const Real*, double* s) { product_scale(in, 3, 3, s); };
     op.scale_doc = "|a| |b| (the dot itself may cancel to any size)";
@@ -122,7 +122,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.header = "vector.h";
     op.inputs = {vec("a", -400, 400), vec("b", -400, 400)};
     op.outputs = {plain(3, "a x b")};
-    op.ours = [](const double* in, double* out) { put(out, cross(V(in), V(in + 3))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, cross(V(in), V(in + 3))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, cross(VR(in), VR(in + 3))); };
     op.scale = [](const double* in, const Real*, double* s) { product_scale(in, 3, 3, s); };
     op.scale_doc = "|a| |b| (the product of nearly parallel vectors cancels)";
@@ -138,7 +138,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.inputs = {vec("v", kAnyLo, 1020)};
     op.outputs = {plain(1, "|v|")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { out[0] = norm(V(in)); };
+    op.ours = OURS([](const double* in, double* out) { out[0] = norm(V(in)); });
     op.exact = [](const double* in, const double*, Real* out) { out[0] = norm(VR(in)); };
     op.scale_doc = "|v| (relative error)";
     op.domain_doc = "any finite v, subnormal to 2^1020 components";
@@ -153,7 +153,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.inputs = {vec("v", -45, 1020)};
     op.outputs = {plain(3, "v/|v|")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, normalize3(V(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, normalize3(V(in))); });
     op.exact = [](const double* in, const double*, Real* out) {
       const VecR v = VR(in);
       put(out, (Real(1.0) / norm(v)) * v);
@@ -170,7 +170,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.header = "mat3.h";
     op.inputs = {near_matrix("a", 300, 1), near_matrix("b", 300, 1)};
     op.outputs = {plain(9, "a b")};
-    op.ours = [](const double* in, double* out) { put(out, M(in) * M(in + 9)); };
+    op.ours = OURS([](const double* in, double* out) { put(out, M(in) * M(in + 9)); });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, multiply(MR(in), MR(in + 9)));
     };
@@ -188,7 +188,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.inputs = {near_matrix("a", 300, 1)};
     op.outputs = {plain(9, "a^T")};
     op.degree = 1;
-    op.ours = [](const double* in, double* out) { put(out, transpose(M(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, transpose(M(in))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, transpose(MR(in))); };
     op.scale_doc = "|a|_F";
     op.domain_doc = "as Mat3 operator*";
@@ -203,7 +203,7 @@ void add_algebra(std::vector<Op>& ops) {
     op.inputs = {near_matrix("a", 300, 1)};
     op.outputs = {plain(1, "det a")};
     op.degree = 3;
-    op.ours = [](const double* in, double* out) { out[0] = determinant(M(in)); };
+    op.ours = OURS([](const double* in, double* out) { out[0] = determinant(M(in)); });
     op.exact = [](const double* in, const double*, Real* out) {
       const MatR a = MR(in);
       const VecR r0{a(0, 0), a(0, 1), a(0, 2)}, r1{a(1, 0), a(1, 1), a(1, 2)}, r2{a(2, 0), a(2, 1), a(2, 2)};

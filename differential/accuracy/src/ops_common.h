@@ -2,6 +2,7 @@
 // input array, writing outputs and exact values in the flat output layout.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -9,6 +10,16 @@
 #include "transforms/transforms.h"
 #include "transforms_accuracy/exact.h"
 #include "transforms_accuracy/op.h"
+
+// OURS(candidate): the toolkit's own function, except in the reference-only
+// build of these files (TRANSFORMS_ACCURACY_REFERENCE_ONLY), which
+// transforms_check links: the checker must not link the toolkit, so there
+// every op's `ours` is empty and only the reference, scale and domain remain.
+#ifdef TRANSFORMS_ACCURACY_REFERENCE_ONLY
+#define OURS(...) ::transforms::accuracy::Candidate{}
+#else
+#define OURS(...) __VA_ARGS__
+#endif
 
 namespace transforms::accuracy::ops {
 

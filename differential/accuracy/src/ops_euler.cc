@@ -10,7 +10,14 @@ namespace eb = transforms::error_bound;
 
 namespace {
 
-EulerSequence sequence_of(double x) { return all_euler_sequences()[static_cast<std::size_t>(x)]; }
+// all_euler_sequences()'s order, written here: the reference-only build calls
+// no toolkit function. ours reads all_euler_sequences(): if the two lists
+// disagreed, every Euler op would fail its bound by far.
+constexpr std::array<EulerSequence, 24> kSequences = {
+    "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+    "xyx", "xzx", "yxy", "yzy", "zxz", "zyz", "xyz", "xzy", "yxz", "yzx", "zxy", "zyx"};
+
+EulerSequence sequence_of(double x) { return kSequences[static_cast<std::size_t>(x)]; }
 
 QuatR axis_turn(Axis axis, const Real& angle) {
   const Real h = angle * Real(0.5);
@@ -82,9 +89,9 @@ void add_euler(std::vector<Op>& ops) {
     op.inputs = {sequence("sequence"), angle("a0", 4), angle("a1", 4), angle("a2", 4)};
     op.outputs = {quat_out("q")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       put(out, euler_to_quat(sequence_of(in[0]), EulerAngles{in[1], in[2], in[3]}));
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, exact_euler_to_quat(sequence_of(in[0]), in[1], in[2], in[3]));
     };
@@ -101,9 +108,9 @@ void add_euler(std::vector<Op>& ops) {
     op.inputs = {angle("roll", 4), angle("pitch", 4), angle("yaw", 4)};
     op.outputs = {quat_out("q")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       put(out, rpy_to_quat(RollPitchYaw{in[0], in[1], in[2]}));
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, exact_euler_to_quat("xyz", in[0], in[1], in[2]));
     };
@@ -120,11 +127,11 @@ void add_euler(std::vector<Op>& ops) {
     op.inputs = {unit_quat("q"), sequence("sequence")};
     op.outputs = {angles_out(3, "angles"), ignored(1, "gimbal_lock")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       const EulerDecomposition e = quat_to_euler(Q(in), sequence_of(in[4]));
       out[0] = e.angles.first, out[1] = e.angles.second, out[2] = e.angles.third;
       out[3] = e.gimbal_lock ? 1.0 : 0.0;
-    };
+    });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       const bool lock = candidate != nullptr && candidate[3] != 0.0;
       const auto a = exact_quat_to_euler(QR(in), sequence_of(in[4]), lock);
@@ -148,11 +155,11 @@ void add_euler(std::vector<Op>& ops) {
     op.inputs = {unit_quat("q")};
     op.outputs = {angles_out(3, "rpy"), ignored(1, "gimbal_lock")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       bool lock = false;
       const RollPitchYaw r = quat_to_rpy(Q(in), &lock);
       out[0] = r.roll, out[1] = r.pitch, out[2] = r.yaw, out[3] = lock ? 1.0 : 0.0;
-    };
+    });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       const bool lock = candidate != nullptr && candidate[3] != 0.0;
       const auto a = exact_quat_to_euler(QR(in), "xyz", lock);

@@ -12,8 +12,8 @@ namespace {
 
 constexpr double kTransLo = kAnyLo, kTransHi = 500.0;
 
-Frame F(const double* x) { return Frame(Q(x), V(x + 4)); }
-void put(double* out, const Frame& f) {
+[[maybe_unused]] Frame F(const double* x) { return Frame(Q(x), V(x + 4)); }
+[[maybe_unused]] void put(double* out, const Frame& f) {
   ops::put(out, f.rotation());
   ops::put(out + 4, f.translation());
 }
@@ -74,7 +74,7 @@ void add_frame(std::vector<Op>& ops) {
     Op op = frame_op("Frame::rotation_matrix", 1, 0);
     op.outputs = {plain(9, "R")};
     op.degree = 2;
-    op.ours = [](const double* in, double* out) { ops::put(out, F(in).rotation_matrix()); };
+    op.ours = OURS([](const double* in, double* out) { ops::put(out, F(in).rotation_matrix()); });
     op.exact = [](const double* in, const double*, Real* out) { ops::put(out, matrix_of(QR(in))); };
     op.scale_doc = "|R|_F";
     op.bound = eb::kQuatToMatrix;
@@ -87,13 +87,13 @@ void add_frame(std::vector<Op>& ops) {
     Op op = frame_op(names[which], 1, 0);
     op.inputs.push_back(vec("p", kTransLo, kTransHi));
     op.outputs = {plain(3, "result")};
-    op.ours = [which](const double* in, double* out) {
+    op.ours = OURS([which](const double* in, double* out) {
       const Frame f = F(in);
       const Vec3 p = V(in + 7);
       ops::put(out, which == 0   ? f.transform_point(p)
                     : which == 1 ? f.transform_vector(p)
                                  : f.inverse_transform_point(p));
-    };
+    });
     op.exact = [which](const double* in, const double*, Real* out) {
       const FrameR f = FR(in);
       const VecR p = VR(in + 7);
@@ -113,7 +113,7 @@ void add_frame(std::vector<Op>& ops) {
   }
   {
     Op op = frame_op("Frame::compose", 2, 2);
-    op.ours = [](const double* in, double* out) { put(out, F(in).compose(F(in + 7))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, F(in).compose(F(in + 7))); });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, compose(FR(in), FR(in + 7)));
     };
@@ -128,7 +128,7 @@ void add_frame(std::vector<Op>& ops) {
   }
   {
     Op op = frame_op("Frame::inverse", 1, 2);
-    op.ours = [](const double* in, double* out) { put(out, F(in).inverse()); };
+    op.ours = OURS([](const double* in, double* out) { put(out, F(in).inverse()); });
     op.exact = [](const double* in, const double*, Real* out) {
       const FrameR f = FR(in);
       const QuatR c = conjugate(f.q);
@@ -141,7 +141,7 @@ void add_frame(std::vector<Op>& ops) {
   }
   {
     Op op = frame_op("Frame::between", 2, 2);
-    op.ours = [](const double* in, double* out) { put(out, F(in).between(F(in + 7))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, F(in).between(F(in + 7))); });
     op.exact = [](const double* in, const double*, Real* out) {
       const FrameR a = FR(in), b = FR(in + 7);
       const QuatR c = conjugate(a.q);
@@ -159,11 +159,11 @@ void add_frame(std::vector<Op>& ops) {
   {
     Op op = frame_op("Frame::normalized", 1, 2);
     op.inputs[0] = any_quat("q_ab", -45, 1020);
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       // A Frame holding a non-unit rotation is the case normalized() exists
       // for; Release builds (the measured one) do not check the constructor.
       put(out, Frame(Q(in), V(in + 4)).normalized());
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       const FrameR f = FR(in);
       put(out, FrameR{unit(f.q), f.t});
@@ -186,11 +186,11 @@ void add_se3(std::vector<Op>& ops) {
     op.outputs = {quat_out("rotation"), plain(3, "translation")};
     op.transcendental = true;
     op.degree = 3;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       const Frame f = frame_exp(Twist{V(in), V(in + 3)});
       put(out, f.rotation());
       put(out + 4, f.translation());
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, exact_exp(VR(in), VR(in + 3)));
     };
@@ -212,11 +212,11 @@ void add_se3(std::vector<Op>& ops) {
     op.outputs = {plain(3, "omega"), plain(3, "upsilon")};
     op.transcendental = true;
     op.degree = 3;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       const Twist x = frame_log(F(in));
       ops::put(out, x.rotation);
       ops::put(out + 3, x.translation);
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       const QuatR q = QR(in);
       const TwistR x = exact_log(q, VR(in + 4), log(q));
@@ -242,9 +242,9 @@ void add_se3(std::vector<Op>& ops) {
     op.outputs = {quat_out("rotation"), plain(3, "translation")};
     op.transcendental = true;
     op.degree = 3;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       put(out, interpolate(F(in), F(in + 7), in[14]));
-    };
+    });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       const FrameR a = FR(in), b = FR(in + 7);
       const Real s(in[14]);

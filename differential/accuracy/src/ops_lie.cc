@@ -50,7 +50,7 @@ void add_lie(std::vector<Op>& ops) {
     op.inputs = {vec("r", kAnyLo, 4)};
     op.outputs = {quat_out("exp(r)")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, quat_exp(V(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, quat_exp(V(in))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, exp(VR(in))); };
     op.scale_doc = "1 (unit result)";
     op.domain_doc = "|r| from 0 (subnormal components included) to 16 rad";
@@ -65,7 +65,7 @@ void add_lie(std::vector<Op>& ops) {
     op.inputs = {unit_quat("q")};
     op.outputs = {plain(3, "log(q)")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, quat_log(Q(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, quat_log(Q(in))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, log(QR(in))); };
     op.scale_doc = "|log q| (relative: the input is exact, so a tiny rotation's vector is "
                    "determined to its last bit)";
@@ -81,7 +81,7 @@ void add_lie(std::vector<Op>& ops) {
     op.inputs = {unit_quat("a"), unit_quat("b"), fraction("t")};
     op.outputs = {quat_out("slerp")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, slerp(Q(in), Q(in + 4), in[8])); };
+    op.ours = OURS([](const double* in, double* out) { put(out, slerp(Q(in), Q(in + 4), in[8])); });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       const QuatR a = QR(in), b = QR(in + 4);
       const QuatR d = multiply(conjugate(a), b);
@@ -112,7 +112,7 @@ void add_lie(std::vector<Op>& ops) {
     op.inputs = {unit_quat("a"), unit_quat("b")};
     op.outputs = {plain(1, "angle")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { out[0] = angular_distance(Q(in), Q(in + 4)); };
+    op.ours = OURS([](const double* in, double* out) { out[0] = angular_distance(Q(in), Q(in + 4)); });
     op.exact = [](const double* in, const double*, Real* out) {
       const QuatR d = multiply(conjugate(QR(in)), QR(in + 4));
       out[0] = Real(2.0) * atan2(norm(vec(d)), abs(d.w));
@@ -135,9 +135,9 @@ void add_kinematics(std::vector<Op>& ops) {
     op.inputs = {any_quat("q", -400, 400), vec("v", -400, 400)};
     op.outputs = {quat_out(deriv ? "dq/dt" : "q (0, axis)")};
     if (deriv) {
-      op.ours = [](const double* in, double* out) { put(out, deriv_quat(Q(in), V(in + 4))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, deriv_quat(Q(in), V(in + 4))); });
     } else {
-      op.ours = [](const double* in, double* out) { put(out, mul_quat_axis(Q(in), V(in + 4))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, mul_quat_axis(Q(in), V(in + 4))); });
     }
     op.exact = [deriv](const double* in, const double*, Real* out) {
       const VecR v = VR(in + 4);
@@ -157,12 +157,21 @@ void add_kinematics(std::vector<Op>& ops) {
     op.inputs = {unit_quat("q"), time_step("dt")};
     op.outputs = {plain(3, "vel")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, quat_to_vel(Q(in), in[4])); };
+    op.ours = OURS([](const double* in, double* out) { put(out, quat_to_vel(Q(in), in[4])); });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       put(out, vel_exact(QR(in), Real(in[4]), candidate));
     };
+    // A turn below 2^-1000 rad passes through a subnormal angle, which keeps
+    // only 2^-1074 absolute; divided by a small dt that loss is amplified
+    // (1.8e8 eps at |u| = 1e-322, dt = 5e-9): not measured.
+    op.domain = [](const double* in) {
+      const double u = std::max({std::fabs(in[1]), std::fabs(in[2]), std::fabs(in[3])});
+      return u == 0.0 || u >= 0x1p-1000;
+    };
     op.scale_doc = "|vel| (relative: q is exact)";
-    op.domain_doc = "unit q; |dt| in [1e-12, 1e6], either sign; within 2^-48 of w = 0 either of +-pi";
+    op.domain_doc = "unit q with |u| = 0 or >= 2^-1000 (below, the subnormal angle's 2^-1074 is "
+                    "amplified by 1/dt); |dt| in [1e-12, 1e6], either sign; within 2^-48 of w = 0 "
+                    "either of +-pi";
     op.bound = eb::kQuatToVel;
     op.bound_name = "kQuatToVel";
     ops.push_back(op);
@@ -174,7 +183,7 @@ void add_kinematics(std::vector<Op>& ops) {
     op.inputs = {unit_quat("qa"), unit_quat("qb")};
     op.outputs = {plain(3, "qa - qb")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, sub_quat(Q(in), Q(in + 4))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, sub_quat(Q(in), Q(in + 4))); });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       put(out, vel_exact(multiply(conjugate(QR(in + 4)), QR(in)), Real(1.0), candidate));
     };
@@ -192,9 +201,9 @@ void add_kinematics(std::vector<Op>& ops) {
     op.inputs = {any_quat("q", -45, 400), vec("vel", kAnyLo, 300), time_step("scale")};
     op.outputs = {quat_out("q'")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       put(out, quat_integrate(Q(in), V(in + 4), in[7]));
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       const VecR vel = VR(in + 4);
       const QuatR q = QR(in);

@@ -66,12 +66,12 @@ void add_nearest_mean(std::vector<Op>& ops) {
     op.inputs = {near_matrix("M", 500, -1)};
     if (as_matrix) {
       op.outputs = {plain(9, "R")};
-      op.ours = [](const double* in, double* out) { put(out, nearest_rotation(M(in))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, nearest_rotation(M(in))); });
       op.exact = [](const double* in, const double*, Real* out) { put(out, matrix_of(nearest(in))); };
       op.scale_doc = "|R|_F";
     } else {
       op.outputs = {quat_up_to_sign("q")};
-      op.ours = [](const double* in, double* out) { put(out, nearest_rotation_quat(M(in))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, nearest_rotation_quat(M(in))); });
       op.exact = [](const double* in, const double*, Real* out) { put(out, nearest(in)); };
       op.scale_doc = "1 (unit result), up to sign (w >= 0 is the rule; at w ~ 0 either)";
     }
@@ -92,11 +92,11 @@ void add_nearest_mean(std::vector<Op>& ops) {
     for (const char* name : {"w0", "w1", "w2"}) op.inputs.push_back(weight(name));
     op.outputs = {quat_up_to_sign("mean")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) {
+    op.ours = OURS([](const double* in, double* out) {
       const std::array<Quaternion, kMeanCount> q{Q(in), Q(in + 4), Q(in + 8)};
       const std::array<double, kMeanCount> w{in[12], in[13], in[14]};
       put(out, quat_mean(q, w));
-    };
+    });
     op.exact = [](const double* in, const double*, Real* out) {
       const auto v = top_eigenvector(mean_matrix(in), nullptr);
       put(out, unit(QuatR{v[0], v[1], v[2], v[3]}));
@@ -137,7 +137,7 @@ void add_batch(std::vector<Op>& ops) {
     }
     for (int i = 0; i < kBatch; ++i) op.outputs.push_back(plain(3, vn[i]));
     op.degree = 3;
-    op.ours = [which](const double* in, double* out) {
+    op.ours = OURS([which](const double* in, double* out) {
       std::array<Vec3, kBatch> v, r;
       if (which == 2) {
         std::array<Quaternion, kBatch> q;
@@ -148,7 +148,7 @@ void add_batch(std::vector<Op>& ops) {
         rotate_vectors(Q(in), v, r, which == 0 ? BatchMethod::kSandwich : BatchMethod::kMatrix);
       }
       for (int i = 0; i < kBatch; ++i) put(out + 3 * i, r[i]);
-    };
+    });
     op.exact = [which](const double* in, const double*, Real* out) {
       for (int i = 0; i < kBatch; ++i) {
         if (which == 2) {

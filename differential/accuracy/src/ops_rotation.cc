@@ -69,7 +69,7 @@ void add_rotation(std::vector<Op>& ops) {
     op.header = "rotation.h";
     op.inputs = {unit_quat("q")};
     op.outputs = {plain(9, "R")};
-    op.ours = [](const double* in, double* out) { put(out, quat_to_matrix(Q(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, quat_to_matrix(Q(in))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, matrix_of(QR(in))); };
     op.scale_doc = "|R|_F = sqrt 3";
     op.domain_doc = "unit q (to rounding): the header's entries 1 - 2(y^2 + z^2), ... exactly";
@@ -84,7 +84,7 @@ void add_rotation(std::vector<Op>& ops) {
     op.inputs = {rot_matrix("R")};
     op.outputs = {quat_up_to_sign("q")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, matrix_to_quat(M(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, matrix_to_quat(M(in))); });
     op.exact = [](const double* in, const double*, Real* out) { put(out, shepperd(MR(in))); };
     op.scale_doc = "1 (unit result), up to sign";
     op.domain_doc = "rotation matrices orthonormal to rounding; the reference is Shepperd's "
@@ -101,9 +101,9 @@ void add_rotation(std::vector<Op>& ops) {
     op.outputs = {plain(3, "q v q*")};
     op.degree = 3;
     if (fast) {
-      op.ours = [](const double* in, double* out) { put(out, rotate_vector_fast(Q(in), V(in + 4))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, rotate_vector_fast(Q(in), V(in + 4))); });
     } else {
-      op.ours = [](const double* in, double* out) { put(out, rotate_vector(Q(in), V(in + 4))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, rotate_vector(Q(in), V(in + 4))); });
     }
     op.exact = [](const double* in, const double*, Real* out) { put(out, rotate(QR(in), VR(in + 4))); };
     op.scale_doc = "|R v| = |v|";
@@ -119,14 +119,14 @@ void add_rotation(std::vector<Op>& ops) {
     op.inputs = {rot_matrix("R"), vec("v", kWideLo, kWideHi)};
     op.outputs = {plain(3, "R v")};
     if (transposed) {
-      op.ours = [](const double* in, double* out) {
+      op.ours = OURS([](const double* in, double* out) {
         put(out, rotate_by_matrix_transpose(M(in), V(in + 9)));
-      };
+      });
       op.exact = [](const double* in, const double*, Real* out) {
         put(out, multiply(transpose(MR(in)), VR(in + 9)));
       };
     } else {
-      op.ours = [](const double* in, double* out) { put(out, rotate_by_matrix(M(in), V(in + 9))); };
+      op.ours = OURS([](const double* in, double* out) { put(out, rotate_by_matrix(M(in), V(in + 9))); });
       op.exact = [](const double* in, const double*, Real* out) {
         put(out, multiply(MR(in), VR(in + 9)));
       };
@@ -144,7 +144,7 @@ void add_rotation(std::vector<Op>& ops) {
     op.inputs = {unit_vec("axis"), angle("angle", 4)};
     op.outputs = {quat_out("q")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, axis_angle_to_quat(V(in), in[3])); };
+    op.ours = OURS([](const double* in, double* out) { put(out, axis_angle_to_quat(V(in), in[3])); });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, axis_angle(VR(in), Real(in[3])));
     };
@@ -161,7 +161,7 @@ void add_rotation(std::vector<Op>& ops) {
     op.inputs = {angle("yaw", 4)};
     op.outputs = {quat_out("q")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, yaw_quaternion(in[0])); };
+    op.ours = OURS([](const double* in, double* out) { put(out, yaw_quaternion(in[0])); });
     op.exact = [](const double* in, const double*, Real* out) {
       put(out, axis_angle(VecR{Real(), Real(), Real(1.0)}, Real(in[0])));
     };
@@ -178,7 +178,7 @@ void add_rotation(std::vector<Op>& ops) {
     op.inputs = {vec("v", -45, 1020)};
     op.outputs = {quat_out("q")};
     op.transcendental = true;
-    op.ours = [](const double* in, double* out) { put(out, quat_z_to_vec(V(in))); };
+    op.ours = OURS([](const double* in, double* out) { put(out, quat_z_to_vec(V(in))); });
     op.exact = [](const double* in, const double* candidate, Real* out) {
       put(out, exact_z_to_vec(in, candidate));
     };

@@ -14,7 +14,9 @@ const std::vector<Op>& all_ops() {
     ops::add_nearest_mean(list);
     ops::add_se3(list);
     ops::add_batch(list);
+#ifndef TRANSFORMS_ACCURACY_REFERENCE_ONLY
     ops::add_twins(list);
+#endif
     return list;
   }();
   return ops;

@@ -356,6 +356,80 @@ Worst search_worst(const Op& op, const Candidate& candidate, long budget, std::u
   return worst;
 }
 
+Worst search_batched(const Op& op, const BatchCandidate& candidate, long budget, std::uint64_t seed,
+                     int batch) {
+  diff::Rng rng(seed, diff::stream_id(op.name), 2);
+  Draws u(rng);
+  Worst worst;
+  const auto size = static_cast<std::size_t>(op.input_size());
+  const auto out_size = static_cast<std::size_t>(op.output_size());
+  struct Climber {
+    std::vector<double> x;
+    Error e;
+  };
+  std::vector<Climber> pool;
+  // Evaluates inputs[i] (each in the domain) in one call; returns their errors.
+  auto evaluate = [&](const std::vector<std::vector<double>>& inputs) {
+    std::vector<Error> errors(inputs.size(), Error{-1.0, 0.0});
+    if (inputs.empty()) return errors;
+    std::vector<double> flat, out;
+    for (const auto& x : inputs) flat.insert(flat.end(), x.begin(), x.end());
+    if (!candidate(flat, static_cast<int>(inputs.size()), out) || out.size() != inputs.size() * out_size)
+      return errors;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      Error e = measure(op, inputs[i].data(), out.data() + i * out_size);
+      if (std::isnan(e.rel_eps)) e.rel_eps = std::numeric_limits<double>::infinity();
+      errors[i] = e;
+      ++worst.evaluations;
+      if (worst.input.empty() || e.rel_eps > worst.error.rel_eps) worst.error = e, worst.input = inputs[i];
+      if (worst.ulps_input.empty() || e.ulps > worst.max_ulps) worst.max_ulps = e.ulps, worst.ulps_input = inputs[i];
+    }
+    return errors;
+  };
+  const long seeds = std::max(1L, budget / 4);
+  std::vector<double> x(size);
+  long spent = 0;
+  while (spent < seeds) {
+    std::vector<std::vector<double>> inputs;
+    while (static_cast<long>(inputs.size()) < std::min<long>(batch, seeds - spent)) {
+      if (fresh(op, seed_family(u), u, x)) inputs.push_back(x);
+    }
+    spent += static_cast<long>(inputs.size());
+    const std::vector<Error> errors = evaluate(inputs);
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      if (errors[i].rel_eps < 0.0) continue;
+      pool.push_back({inputs[i], errors[i]});
+    }
+    std::sort(pool.begin(), pool.end(),
+              [](const Climber& a, const Climber& b) { return a.e.rel_eps > b.e.rel_eps; });
+    if (pool.size() > kClimbers) pool.resize(kClimbers);
+  }
+  if (pool.empty()) return worst;
+  const int per = std::max(1, batch / static_cast<int>(pool.size()));
+  long attempts = 0;
+  while (spent < budget && attempts++ < 20 * budget) {
+    std::vector<std::vector<double>> inputs;
+    std::vector<std::size_t> owner;
+    for (std::size_t c = 0; c < pool.size(); ++c) {
+      for (int k = 0; k < per && spent + static_cast<long>(inputs.size()) < budget; ++k) {
+        std::vector<double> y = pool[c].x;
+        mutate(op, u, y.data());
+        if (!in_domain(op, y.data())) continue;
+        inputs.push_back(std::move(y));
+        owner.push_back(c);
+      }
+    }
+    if (inputs.empty()) continue;
+    spent += static_cast<long>(inputs.size());
+    const std::vector<Error> errors = evaluate(inputs);
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      Climber& c = pool[owner[i]];
+      if (errors[i].rel_eps >= c.e.rel_eps) c = {inputs[i], errors[i]};
+    }
+  }
+  return worst;
+}
+
 Outcome run(const Op& op, const Candidate& candidate, long budget, std::uint64_t seed) {
   return {search_worst(op, candidate, budget, seed), sample_uniform(op, candidate, budget, seed)};
 }

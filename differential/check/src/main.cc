@@ -238,6 +238,7 @@ int main(int argc, char** argv) {
       }
     }
     run.scene = transforms::check::measure_scene(impl, selected);
+    run.accuracy = transforms::check::measure_accuracy(impl, run.options.seed, run.options.only);
     run.probe = transforms::check::probe_component_order(impl, run.options.seed, selected);
     run.checks.insert(run.checks.end(), run.conventions.euler_checks.begin(),
                       run.conventions.euler_checks.end());

@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,22 @@ void print_summary(std::ostream& out, const Run& run, bool verbose) {
     out << buffer;
   }
   out << "\n";
+  // The accuracy column: the function furthest above the toolkit's own bound
+  // for the same operation (every one is in the JSON, and here with --verbose).
+  const AccuracyResult* worst_accuracy = nullptr;
+  for (const AccuracyResult& a : run.accuracy) {
+    if (!a.measured) continue;
+    if (verbose)
+      out << "accuracy: " << a.function << " " << sci(a.rel_eps) << " eps (" << sci(a.ulps)
+          << " ulps; the toolkit's bound " << a.ours_bound << ") at " << a.witness << "\n";
+    const double ratio = a.rel_eps / std::max(a.ours_bound, 1.0);
+    if (worst_accuracy == nullptr || ratio > worst_accuracy->rel_eps / std::max(worst_accuracy->ours_bound, 1.0))
+      worst_accuracy = &a;
+  }
+  if (worst_accuracy != nullptr && !verbose)
+    out << "accuracy: worst " << worst_accuracy->function << " " << sci(worst_accuracy->rel_eps)
+        << " eps (the toolkit's bound " << worst_accuracy->ours_bound << ") at "
+        << worst_accuracy->witness << "\n";
   for (const auto& [function, order] : run.probe) {
     out << "component order: " << function << " agrees with MuJoCo when its quaternions are fed as "
         << order << "\n";
@@ -150,6 +167,18 @@ std::string report_json(const Run& run) {
                                       {"imprecise", run.conventions.imprecise},
                                       {"unexplained", run.conventions.unexplained},
                                       {"fitted", run.conventions.fitted}};
+  nlohmann::json accuracy = nlohmann::json::array();
+  for (const AccuracyResult& a : run.accuracy) {
+    nlohmann::json j = {{"function", a.function},   {"op", a.op},
+                        {"evaluations", a.evaluations}, {"measured", a.measured},
+                        {"ours_bound_eps", a.ours_bound}, {"note", a.note}};
+    if (a.measured) {
+      j["worst_rel_eps"] = std::isfinite(a.rel_eps) ? nlohmann::json(a.rel_eps) : nlohmann::json("inf");
+      j["ulps"] = std::isfinite(a.ulps) ? nlohmann::json(a.ulps) : nlohmann::json("inf");
+      j["witness"] = a.witness;
+    }
+    accuracy.push_back(j);
+  }
   nlohmann::json report = {
       {"schema", "transforms.check/2"},
       {"implementation", run.implementation},
@@ -161,6 +190,7 @@ std::string report_json(const Run& run) {
       {"not_provided", run.not_provided},
       {"checks", checks},
       {"scene", run.scene},
+      {"accuracy", accuracy},
       {"component_order", run.probe},
       {"conventions", conventions},
       {"diagnosis",

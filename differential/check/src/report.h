@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "accuracy.h"
 #include "checks.h"
 #include "diagnosis.h"
 #include "probes.h"
@@ -21,6 +22,7 @@ struct Run {
   std::vector<std::string> provided, not_provided;
   std::vector<CheckResult> checks;
   std::map<std::string, double> scene;
+  std::vector<AccuracyResult> accuracy;  ///< the accuracy column (accuracy.h)
   std::map<std::string, std::string> probe;
   Conventions conventions;
   Diagnosis diagnosis;

@@ -39,6 +39,19 @@ struct Outcome {
 /// Runs the search and the sample on `candidate` (budget evaluations each).
 Outcome run(const Op& op, const Candidate& candidate, long budget, std::uint64_t seed);
 
+/// A candidate answering many inputs at once (a child process behind a
+/// protocol): `in` holds count * input_size numbers, `out` receives count *
+/// output_size; false if it could not answer (then the batch is skipped).
+using BatchCandidate =
+    std::function<bool(const std::vector<double>& in, int count, std::vector<double>& out)>;
+
+/// The search in rounds of `batch` inputs: the seeds (a quarter of the
+/// budget) in batches, then each round every climber tries batch / 8
+/// perturbations at once and keeps the worst if it is no better than before.
+/// The same draws and perturbations as search_worst, batched.
+Worst search_batched(const Op& op, const BatchCandidate& candidate, long budget, std::uint64_t seed,
+                     int batch = 256);
+
 /// The sample alone.
 Worst sample_uniform(const Op& op, const Candidate& candidate, long budget, std::uint64_t seed);
 /// The search alone.
