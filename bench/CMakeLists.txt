@@ -1,9 +1,13 @@
 # Benchmarks: rotate_vector against the matrix path, against MuJoCo and Eigen,
 # and our batch API. Measured by ci/bench.sh (JSON, ratio table, SVG plot);
 # CTest runs the benchmark once, briefly, only to prove it runs (label bench).
+# glm (libglm-dev, header-only) is found here, not with the harness' packages:
+# only the bench and the checker's atlas use it.
+find_package(glm REQUIRED)
 transforms_add_bench(bench_rotation
-  bench_main.cc pairs_bench.cc one_rotation_bench.cc twins_bench.cc plain_native.cc
-  LINK mujoco::mujoco Eigen3::Eigen)
+  bench_main.cc pairs_bench.cc one_rotation_bench.cc plain_native.cc
+  twins_bench.cc twins_eigen_bench.cc twins_glm_bench.cc
+  LINK mujoco::mujoco Eigen3::Eigen glm::glm)
 # The reference plain loops' native twins (plain_loops.h): -march=native in
 # every build, so the default build's run-time dispatched batch is measured
 # against the best loop this machine runs.

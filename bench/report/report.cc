@@ -263,21 +263,48 @@ std::vector<Goal> goals(const BenchmarkRun& run) {
 
 // --- the scalar twins ------------------------------------------------------------------
 
+std::optional<std::size_t> Twin::fastest_peer() const {
+  std::optional<std::size_t> best;
+  for (std::size_t p = 0; p < kPeerCount; ++p) {
+    if (peers[p] && (!best || *peers[p] > *peers[*best])) best = p;
+  }
+  return best;
+}
+
+std::optional<double> Twin::ratio_to(std::size_t peer) const {
+  if (!ours || !peers[peer] || *peers[peer] <= 0.0) return std::nullopt;
+  return *ours / *peers[peer];
+}
+
+std::optional<double> Twin::ratio() const {
+  const auto best = fastest_peer();
+  return best ? ratio_to(*best) : std::nullopt;
+}
+
 std::vector<Twin> twins(const BenchmarkRun& run) {
   constexpr std::string_view kPrefix = "BM_Twin_";
+  const auto ends_with = [](const std::string& s, const std::string& tail) {
+    return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+  };
   std::map<std::string, Twin> by_name;
   for (const auto& [name, value] : run.items_per_second) {
     if (name.rfind(kPrefix, 0) != 0) continue;
     const std::string rest = name.substr(kPrefix.size());
-    for (const std::string_view side : {std::string_view("_ours"), std::string_view("_mju")}) {
-      if (rest.size() <= side.size() ||
-          rest.compare(rest.size() - side.size(), side.size(), side) != 0)
-        continue;
-      const std::string function = rest.substr(0, rest.size() - side.size());
-      Twin& t = by_name[function];
-      t.function = function;
-      (side == "_ours" ? t.ours : t.mujoco) = value;
+    std::optional<double>* slot = nullptr;
+    std::string function;
+    if (ends_with(rest, "_ours")) {
+      function = rest.substr(0, rest.size() - 5);
+      slot = &by_name[function].ours;
     }
+    for (std::size_t p = 0; p < kPeerCount && slot == nullptr; ++p) {
+      const std::string tail = std::string("_") + kPeers[p].suffix;
+      if (!ends_with(rest, tail)) continue;
+      function = rest.substr(0, rest.size() - tail.size());
+      slot = &by_name[function].peers[p];
+    }
+    if (slot == nullptr) continue;
+    by_name[function].function = function;
+    *slot = value;
   }
   std::vector<Twin> result;
   for (auto& [name, t] : by_name) result.push_back(t);
@@ -286,24 +313,133 @@ std::vector<Twin> twins(const BenchmarkRun& run) {
 
 std::string twins_table(const BenchmarkRun& run) {
   const std::vector<Twin> all = twins(run);
-  std::string md;
-  md +=
-      "| function (ours) | M calls/s | cv | MuJoCo's twin, M calls/s | cv | ours ÷ MuJoCo | ≥ 1.0 "
-      "|\n";
-  md += "|---|--:|--:|--:|--:|--:|---|\n";
-  int misses = 0;
+  std::string md = "| function (ours) | M calls/s | cv |";
+  for (const Peer& p : kPeers) add(md, {" ÷ ", p.name, " |"});
+  md += " fastest peer | its M calls/s | cv | ours ÷ fastest | ≥ 1.0 |\n|---|--:|--:|";
+  for (std::size_t p = 0; p < kPeerCount; ++p) md += "--:|";
+  md += "---|--:|--:|--:|---|\n";
+  int misses = 0, measured = 0;
+  std::string notes;
   for (const Twin& t : all) {
     const auto r = t.ratio();
+    const auto best = t.fastest_peer();
     const bool miss = r && *r < 1.0;
     misses += miss ? 1 : 0;
+    measured += r ? 1 : 0;
     add(md, {"| `", t.function, "` | ", mega(t.ours), " | ",
-             cv_of(run, "BM_Twin_" + t.function + "_ours"), " | ", mega(t.mujoco), " | ",
-             cv_of(run, "BM_Twin_" + t.function + "_mju"), " | ", times(r), " | ",
+             cv_of(run, "BM_Twin_" + t.function + "_ours"), " |"});
+    for (std::size_t p = 0; p < kPeerCount; ++p) {
+      add(md, {" ", t.peers[p] ? times(t.ratio_to(p)) : "", " |"});
+    }
+    const std::string peer_bench =
+        best ? "BM_Twin_" + t.function + "_" + kPeers[*best].suffix : std::string();
+    add(md, {" ", best ? kPeers[*best].name : "(none)", " | ", best ? mega(t.peers[*best]) : "",
+             " | ", best ? cv_of(run, peer_bench) : "", " | ", times(r), " | ",
              r ? (miss ? "**no**" : "yes") : "n/a", " |\n"});
+    const std::string note = twin_note(t.function);
+    if (miss && !note.empty()) {
+      add(notes, {"- `", t.function, "` (", times(r), " ", kPeers[*best].name, "): ", note, "\n"});
+    }
   }
-  add(md,
-      {"\n", std::to_string(all.size()), " functions, ", std::to_string(misses), " below 1.0×.\n"});
+  add(md, {"\n", std::to_string(all.size()), " functions, ", std::to_string(measured),
+           " with a peer, ", std::to_string(misses), " below 1.0× their fastest peer.\n"});
+  if (!notes.empty()) {
+    md += "\nWhy each function below 1.0× is there (what the peer gives up, or is spared):\n\n" +
+          notes;
+  }
   return md;
+}
+
+// --- what a faster peer gives up -------------------------------------------------------
+
+namespace {
+
+// Spared by being header code: the same arithmetic, inlined into the caller's
+// loop (and there often vectorized across calls), against our out-of-line call.
+constexpr const char* kInlined =
+    "the peer is header code, inlined into the caller's loop (where the compiler may also "
+    "vectorize across calls); ours is an out-of-line call into libtransforms, by design "
+    "(bench/README.md: no bodies in headers). Same arithmetic; the gap is the call.";
+
+struct Note {
+  const char* function;
+  const char* text;
+};
+
+constexpr Note kNotes[] = {
+    {"quat_conjugate", kInlined},
+    {"quat_dot", kInlined},
+    {"quat_multiply", kInlined},
+    {"transpose", kInlined},
+    {"determinant", kInlined},
+    {"cross", kInlined},
+    {"dot", kInlined},
+    {"mat3_product", kInlined},
+    {"rotate_by_matrix", kInlined},
+    {"rotate_by_matrix_transpose", kInlined},
+    {"quat_norm",
+     "the peer's plain sqrt of the sum of squares overflows above 1.3e154 and underflows below "
+     "1.5e-154; ours keeps the range check that makes it exact there (and is a call, the peer "
+     "inlined)."},
+    {"norm",
+     "the peer's plain sqrt overflows above 1.3e154 and underflows below 1.5e-154; ours keeps "
+     "the range check (and is a call, the peer inlined)."},
+    {"normalize",
+     "the peer divides by the plain norm (0 or inf at the ends of the range, NaN for a zero "
+     "quaternion, where ours returns the documented identity); ours is a call, the peer "
+     "inlined."},
+    {"normalize3",
+     "the peer divides by the plain norm (NaN for a zero vector, where ours returns the "
+     "documented answer); ours is a call, the peer inlined."},
+    {"quat_log",
+     "glm's angle(q) * axis(q) gives an angle in [0, 2 pi) (not the shorter arc for w < 0) and an "
+     "axis from 1 / sqrt(1 - w^2), which is (0, 0, 1) for any rotation below ~1e-8 rad; Eigen's "
+     "AngleAxisd(q) the same for w < 0. Ours: the shorter arc, accurate for any tiny angle "
+     "(atan2)."},
+    {"slerp",
+     "Eigen's and glm's take the angle from acos(|a . b|), which loses half the digits when a and "
+     "b are close, and for |a . b| above 1 - eps blend linearly, not unit; ours walks "
+     "a exp(t log(a* b)) with atan2: accurate and unit at every angle."},
+    {"angular_distance",
+     "Eigen's 2 atan2(|v|, |w|) is our formula; the gap is the call and the Hamilton product, "
+     "which Eigen inlines."},
+    {"quat_to_rpy",
+     "glm's middle angle is asin of a clamped product: half the digits near gimbal lock, and no "
+     "gimbal-lock rule (ours: yaw 0, the rest in roll, q and -q the same angles)."},
+    {"quat_to_euler_zyx",
+     "Eigen starts from the matrix (given to it, not charged), for one fixed sequence; ours from "
+     "the quaternion for any of the 24, with the middle angle from atan2 of two lengths (accurate "
+     "next to gimbal lock) and the documented gimbal-lock and sign rules."},
+    {"euler_to_quat_zyx",
+     "Eigen's three AngleAxisd for one fixed sequence, inlined; ours takes any of the 24 "
+     "sequences at run time (a call, a switch per axis)."},
+    {"matrix_to_quat",
+     "Eigen's and glm's do not normalize: a matrix orthonormal only to rounding gives a "
+     "quaternion unit only to rounding, which every later product inherits; ours normalizes (as "
+     "MuJoCo does), a square root and a division more."},
+    {"quat_exp",
+     "the peer is the user's r / |r| into an angle-axis (no small-angle series, plain norm), "
+     "inlined; ours is exact at r = 0 and finite for any finite r."},
+    {"axis_angle_to_quat",
+     "the peer inlined; ours returns the identity exactly for angle 0 (no -0.0) and is a call."},
+    {"frame_transform_point",
+     "Eigen's Isometry3d stores the 3x3 matrix: a point costs 9 multiplies, against 15 for our "
+     "unit quaternion (4 numbers, renormalizable, what Frame promises)."},
+    {"frame_transform_vector",
+     "Eigen's Isometry3d stores the 3x3 matrix: 9 multiplies per vector against the "
+     "quaternion's 15."},
+    {"frame_compose",
+     "Eigen's Isometry3d product is a 3x3 matrix product (vectorized, inlined); ours a Hamilton "
+     "product and a quaternion rotation, no renormalization (frame.h)."},
+};
+
+}  // namespace
+
+std::string twin_note(const std::string& function) {
+  for (const Note& n : kNotes) {
+    if (function == n.function) return n.text;
+  }
+  return "";
 }
 
 // --- the answers ------------------------------------------------------------------------
@@ -337,7 +473,7 @@ std::string answers_table(const BenchmarkRun& run) {
       if (r && *r < 1.0)
         misses += (misses.empty() ? "" : ", ") + ("`" + t.function + "` " + times(r));
     }
-    row("scalar functions at least as fast as their `mju_*` twin",
+    row("scalar functions at least as fast as their fastest peer (MuJoCo, Eigen, glm)",
         std::to_string(at_least) + " of " + std::to_string(measured) +
             (misses.empty() ? std::string() : "; below: " + misses));
   }
@@ -527,10 +663,11 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   md += run_header(run, label);
   md += answers_table(run) + "\n";
   if (!twins(run).empty()) {
-    md += "#### Every scalar function with an `mju_*` twin, per call\n\n";
+    md += "#### Every scalar function against its peers (MuJoCo, Eigen, glm), per call\n\n";
     md +=
-        "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
-        "library, MuJoCo's from `libmujoco`.\n\n";
+        "1024 different inputs per iteration (`twins*.cc`); ours out of line from the "
+        "library, MuJoCo's from `libmujoco`, Eigen's and glm's inlined (header-only). "
+        "A peer column is ours ÷ that peer; empty where the peer has no such function.\n\n";
     md += twins_table(run) + "\n";
   }
   md += pairs_section(run);

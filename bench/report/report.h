@@ -5,6 +5,7 @@
 // one run: ratios are never taken across runs.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -74,23 +75,41 @@ struct Goal {
 /// our candidates for each goal; its name is recorded.
 std::vector<Goal> goals(const BenchmarkRun& run);
 
-/// One scalar function against its mju_* twin (bench/twins_bench.cc:
-/// BM_Twin_<function>_ours and BM_Twin_<function>_mju), calls per second.
+/// The peers a scalar function is timed against (bench/twins*.cc:
+/// BM_Twin_<function>_<suffix>), in the order of the table's columns.
+struct Peer {
+  const char* suffix;  // "mju", "eigen", "glm"
+  const char* name;    // "MuJoCo", "Eigen", "glm"
+};
+inline constexpr Peer kPeers[] = {{"mju", "MuJoCo"}, {"eigen", "Eigen"}, {"glm", "glm"}};
+inline constexpr std::size_t kPeerCount = sizeof(kPeers) / sizeof(kPeers[0]);
+
+/// One scalar function (BM_Twin_<function>_ours) against each of its peers'
+/// twins (BM_Twin_<function>_<peer>), calls per second.
 struct Twin {
   std::string function;
-  std::optional<double> ours, mujoco;
-  std::optional<double> ratio() const {
-    if (!ours || !mujoco || *mujoco <= 0.0) return std::nullopt;
-    return *ours / *mujoco;
-  }
+  std::optional<double> ours;
+  std::optional<double> peers[kPeerCount];  // by kPeers' order
+  /// The fastest peer measured: its index in kPeers, nullopt if none.
+  std::optional<std::size_t> fastest_peer() const;
+  /// ours / peer's calls per second.
+  std::optional<double> ratio_to(std::size_t peer) const;
+  /// ours / the fastest peer's: the verdict.
+  std::optional<double> ratio() const;
 };
 
-/// Every twin pair of the run, by function name (alphabetical).
+/// Every function of the run with a BM_Twin_ benchmark, by name (alphabetical).
 std::vector<Twin> twins(const BenchmarkRun& run);
 
-/// The Markdown table of twins(run): ours, MuJoCo's, ratio, and whether ours is
-/// at least as fast; a summary line counts the misses.
+/// The Markdown table of twins(run): ours, ours ÷ each peer, the fastest peer,
+/// ours ÷ it and the verdict, and for a function below 1.0× what that peer
+/// gives up, where the report knows (twin_note); a summary line counts the misses.
 std::string twins_table(const BenchmarkRun& run);
+
+/// Why a peer may be faster at `function`: what it gives up that we promise,
+/// or what it is spared (inlined, a cheaper representation). Empty if none
+/// is recorded. Prose only: the measured cost is the table's ratio.
+std::string twin_note(const std::string& function);
 
 /// The answers in one table (crossovers, goals, the twins' verdict, the batch
 /// kernel chosen, the headline throughputs), all from this run.

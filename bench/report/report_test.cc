@@ -178,9 +178,42 @@ TEST(TwinsTest, PairsOursWithMujocoAndCountsTheMisses) {
   EXPECT_NE(table.find("| `frame_inverse` | 0 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 0.90× | **no** |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 1.10× | yes |"), std::string::npos) << table;
-  EXPECT_NE(table.find("3 functions, 1 below 1.0×"), std::string::npos) << table;
+  EXPECT_NE(table.find("3 functions, 2 with a peer, 1 below 1.0×"), std::string::npos) << table;
   const std::string answers = answers_table(run);
   EXPECT_NE(answers.find("| 1 of 2; below: `frame_inverse` 0.90× |"), std::string::npos) << answers;
+}
+
+TEST(TwinsTest, TheVerdictIsAgainstTheFastestPeer) {
+  // slerp: faster than MuJoCo's (none), glm's, but not Eigen's.
+  const BenchmarkRun run = run_with({{"BM_Twin_slerp_ours", 30e6},
+                                     {"BM_Twin_slerp_eigen", 40e6},  // the fastest: 0.75x
+                                     {"BM_Twin_slerp_glm", 20e6},    // 1.5x
+                                     {"BM_Twin_dot_ours", 100e6},
+                                     {"BM_Twin_dot_mju", 50e6},
+                                     {"BM_Twin_dot_glm", 80e6}});  // the fastest: 1.25x
+  const auto t = twins(run);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].function, "dot");
+  ASSERT_TRUE(t[0].fastest_peer().has_value());
+  EXPECT_STREQ(kPeers[*t[0].fastest_peer()].name, "glm");
+  EXPECT_DOUBLE_EQ(*t[0].ratio(), 1.25);
+  EXPECT_DOUBLE_EQ(*t[0].ratio_to(0), 2.0);  // MuJoCo
+  EXPECT_FALSE(t[0].ratio_to(1).has_value());  // no Eigen twin
+  EXPECT_EQ(t[1].function, "slerp");
+  EXPECT_STREQ(kPeers[*t[1].fastest_peer()].name, "Eigen");
+  EXPECT_DOUBLE_EQ(*t[1].ratio(), 0.75);
+  EXPECT_DOUBLE_EQ(*t[1].ratio_to(2), 1.5);
+  const std::string table = twins_table(run);
+  // ours ÷ MuJoCo, Eigen, glm; then the fastest and the verdict.
+  EXPECT_NE(table.find("| `slerp` | 30 |  |  | 0.75× | 1.50× | Eigen | 40 |  | 0.75× | **no** |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| `dot` | 100 |  | 2.00× |  | 1.25× | glm | 80 |  | 1.25× | yes |"),
+            std::string::npos)
+      << table;
+  // A miss with a recorded reason gets it, with the peer's name.
+  EXPECT_NE(table.find("- `slerp` (0.75× Eigen): "), std::string::npos) << table;
+  EXPECT_EQ(table.find("- `dot`"), std::string::npos) << table;
 }
 
 TEST(GoalsTest, MissingBenchmarkIsNotEvaluated) {
