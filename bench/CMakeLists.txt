@@ -6,7 +6,7 @@
 find_package(glm REQUIRED)
 transforms_add_bench(bench_rotation
   bench_main.cc pairs_bench.cc one_rotation_bench.cc plain_native.cc
-  twins_bench.cc twins_eigen_bench.cc twins_glm_bench.cc
+  twins_bench.cc twins_eigen_bench.cc twins_glm_bench.cc roofline_bench.cc roofline_kernels.cc
   LINK mujoco::mujoco Eigen3::Eigen glm::glm)
 # The reference plain loops' native twins (plain_loops.h): -march=native in
 # every build, so the default build's run-time dispatched batch is measured

@@ -6,9 +6,13 @@
 # For each build: configure it if it has no CMake cache yet, build
 # bench_rotation and bench_report, run the benchmark, then write to DIR
 # (default bench/results):
-#   bench-<build>.json       Google Benchmark's JSON (every repetition and the aggregates)
+#   bench-<build>.json       Google Benchmark's JSON: the aggregates (median, cv, ...)
+#                            of each benchmark, not every repetition
+#                            (--benchmark_report_aggregates_only)
 #   ratios-<build>.md        the tables: scalar twins, per pair, N = 256, crossovers, kernels, goals, sweep
 #   throughput-<build>.svg   throughput against N (log-log), the crossovers marked
+#   roofline-<build>.svg     the batch paths against N with the machine's two
+#                            limits (peak arithmetic, triad bandwidth) drawn
 # Builds: "default" (build-bench, Release -O3) and "native" (build-bench-native,
 # Release -O3 -DTRANSFORMS_NATIVE=ON, i.e. -march=native).
 #
@@ -50,7 +54,7 @@ mkdir -p "$out"
 if [ "$quick" -eq 1 ]; then
   run_args="--benchmark_min_time=0.005 --benchmark_repetitions=1"
 else
-  run_args="--benchmark_min_time=0.05 --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true"
+  run_args="--benchmark_min_time=0.05 --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true"
 fi
 
 tmp=$(mktemp -d)
@@ -75,10 +79,11 @@ for build in $builds; do
     --benchmark_out="$tmp/bench-$build.json" --benchmark_out_format=json \
     ${TRANSFORMS_BENCH_ARGS:-} >"$tmp/console-$build.txt"
   "$dir/bench/bench_report" "$tmp/bench-$build.json" --label "$build" \
-    --table "$tmp/ratios-$build.md" --svg "$tmp/throughput-$build.svg" >/dev/null
-  for f in "bench-$build.json" "ratios-$build.md" "throughput-$build.svg"; do
+    --table "$tmp/ratios-$build.md" --svg "$tmp/throughput-$build.svg" \
+    --roofline-svg "$tmp/roofline-$build.svg" >/dev/null
+  for f in "bench-$build.json" "ratios-$build.md" "throughput-$build.svg" "roofline-$build.svg"; do
     cp "$tmp/$f" "$out/$f.partial" && mv "$out/$f.partial" "$out/$f"
   done
-  echo "== $build: wrote $out/bench-$build.json, ratios-$build.md, throughput-$build.svg" >&2
+  echo "== $build: wrote $out/bench-$build.json, ratios-$build.md, throughput-$build.svg, roofline-$build.svg" >&2
 
 done

@@ -1,6 +1,7 @@
 // bench_report: Google Benchmark JSON in, ratio table (Markdown) and SVG plot out.
 //
 //   bench_report <run.json> --label <build> [--table <out.md>] [--svg <out.svg>]
+//                [--roofline-svg <out.svg>]
 //
 // Each output is written to a temporary file and renamed into place, so a
 // failed run leaves no half-written file. Exit status 1 with a message on
@@ -17,7 +18,8 @@ namespace {
 
 int usage() {
   std::cerr
-      << "usage: bench_report <run.json> --label <build> [--table <out.md>] [--svg <out.svg>]\n";
+      << "usage: bench_report <run.json> --label <build> [--table <out.md>] [--svg <out.svg>] "
+         "[--roofline-svg <out.svg>]\n";
   return 2;
 }
 
@@ -35,7 +37,7 @@ void write_atomically(const std::string& path, const std::string& content) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string input, label, table, svg;
+  std::string input, label, table, svg, roofline_svg;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
       table = argv[++i];
     } else if (arg == "--svg" && has_value) {
       svg = argv[++i];
+    } else if (arg == "--roofline-svg" && has_value) {
+      roofline_svg = argv[++i];
     } else if (!arg.empty() && arg[0] != '-' && input.empty()) {
       input = arg;
     } else {
@@ -60,6 +64,9 @@ int main(int argc, char** argv) {
     const std::string markdown = transforms::bench::ratio_table(run, label);
     if (!table.empty()) write_atomically(table, markdown);
     if (!svg.empty()) write_atomically(svg, transforms::bench::svg_plot(run, label));
+    if (!roofline_svg.empty()) {
+      write_atomically(roofline_svg, transforms::bench::svg_roofline(run, label));
+    }
     std::cout << markdown;
     for (const auto& goal : transforms::bench::goals(run)) {
       if (!goal.ratio)

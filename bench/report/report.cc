@@ -1,6 +1,7 @@
 #include "report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <initializer_list>
 #include <map>
@@ -442,6 +443,110 @@ std::string twin_note(const std::string& function) {
   return "";
 }
 
+// --- the roofline ----------------------------------------------------------------------
+
+// rotate_pairs: reads q (4) and v (3), writes 3: 10 doubles = 80 bytes, 104
+// moved with the written lines read first. The sandwich per pair (batch_kernels.inc):
+// t = w v + u x v is 3 x (a multiply, two FMAs); v + 2 u x t is 3 x (a
+// multiply, an FMA, an FMA for v + 2 (..)): 18 with FMA; without, 15
+// multiplies and 15 adds. rotate_vectors (matrix): reads 3, writes 3: 48
+// bytes, 72 moved; R v is 3 x (a multiply, two FMAs) = 9, without FMA 9
+// multiplies and 6 adds (the sse2 peak, a 1:1 mix, overstates that limit).
+const RooflinePath kRooflinePaths[2] = {
+    {"rotate_pairs", "BM_RooflinePairs", 104.0, 80.0, 18, 30},
+    {"rotate_vectors", "BM_RooflineVectors", 72.0, 48.0, 9, 15},
+};
+
+namespace {
+
+constexpr double kTriadFootprintPerElement = 24.0;  // three arrays of doubles
+
+std::string footprint_label(double bytes) {
+  if (bytes < 1024.0 * 1024.0) return fixed(bytes / 1024.0, 0, " KiB");
+  return fixed(bytes / (1024.0 * 1024.0), 0, " MiB");
+}
+
+}  // namespace
+
+std::optional<double> dispatched_peak(const BenchmarkRun& run) {
+  return lookup(run, "BM_PeakMultiplyAdd_" + context_line(run, "batch_kernel"));
+}
+
+std::vector<RooflinePoint> roofline(const BenchmarkRun& run) {
+  std::vector<RooflinePoint> points;
+  const auto peak = dispatched_peak(run);
+  const Series triad = series(run, "BM_TriadBytes");
+  if (!peak || triad.points.empty()) return points;
+  const bool fma = context_line(run, "batch_kernel") != "sse2";
+  for (const RooflinePath& path : kRooflinePaths) {
+    for (const auto& [n, measured] : series(run, path.benchmark).points) {
+      RooflinePoint p;
+      p.path = path.path;
+      p.n = n;
+      p.measured = measured;
+      p.footprint_bytes = path.footprint_per_item * static_cast<double>(n);
+      p.compute_limit = *peak / (fma ? path.fma_instructions : path.sse2_instructions);
+      // The triad measurement nearest in footprint (log scale).
+      double best = 1e300;
+      for (const auto& [elements, bytes_per_second] : triad.points) {
+        const double footprint = kTriadFootprintPerElement * static_cast<double>(elements);
+        const double distance = std::fabs(std::log(footprint / p.footprint_bytes));
+        if (distance < best) {
+          best = distance;
+          p.memory_limit = bytes_per_second / path.bytes_per_item;
+          p.triad_footprint = footprint;
+        }
+      }
+      points.push_back(p);
+    }
+  }
+  return points;
+}
+
+std::string roofline_table(const BenchmarkRun& run) {
+  const std::vector<RooflinePoint> points = roofline(run);
+  if (points.empty()) return "";
+  std::string md = "\n#### Roofline: the batch paths against the machine's limits, same run\n\n";
+  md +=
+      "Peak: independent multiply-adds (`BM_PeakMultiplyAdd_<width>`), in FMA-class lane "
+      "instructions per second (sse2 has no FMA: a multiply and an add are two). Memory: a "
+      "triad `a[i] = b[i] + s c[i]` (`BM_TriadBytes`), 32 bytes moved per element (a store "
+      "first reads its line: write-allocate).\n\n| width | G lane instructions/s |\n|---|--:|\n";
+  for (const char* kernel : {"sse2", "avx2", "avx512"}) {
+    const auto v = lookup(run, std::string("BM_PeakMultiplyAdd_") + kernel);
+    if (!v) continue;
+    const bool chosen = context_line(run, "batch_kernel") == kernel;
+    add(md, {"| ", kernel, chosen ? " (dispatched)" : "", " | ", fixed(*v / 1e9, 1), " |\n"});
+  }
+  md += "\n| triad arrays | GB/s moved |\n|--:|--:|\n";
+  for (const auto& [elements, v] : series(run, "BM_TriadBytes").points) {
+    add(md, {"| ", footprint_label(kTriadFootprintPerElement * static_cast<double>(elements)),
+             " | ", fixed(v / 1e9, 0), " |\n"});
+  }
+  md +=
+      "\nEach path: compute limit = the dispatched width's peak ÷ its FMA-class instructions "
+      "per item (rotate_pairs 18, rotate_vectors 9 with FMA; 30 and 15 without); memory "
+      "limit = the triad's bandwidth at the nearest footprint ÷ the bytes it moves per item "
+      "(104 per pair, 72 per vector, with write-allocate). Below 85%, the gap is the time "
+      "per call beyond what the binding limit allows.\n\n";
+  md +=
+      "| path | N | arrays | M items/s | compute limit | memory limit (triad at) | binds | "
+      "fraction | ≥ 85% | gap per call |\n|---|--:|--:|--:|--:|--:|---|--:|---|--:|\n";
+  for (const RooflinePoint& p : points) {
+    const bool met = p.fraction() >= 0.85;
+    const double call_ns = 1e9 * static_cast<double>(p.n) / p.measured;
+    const double limit_ns = 1e9 * static_cast<double>(p.n) / p.binding_limit();
+    add(md, {"| `", p.path, "` | ", std::to_string(p.n), " | ", footprint_label(p.footprint_bytes),
+             " | ", fixed(p.measured / 1e6, 0), " | ", fixed(p.compute_limit / 1e6, 0), " | ",
+             fixed(p.memory_limit / 1e6, 0), " (", footprint_label(p.triad_footprint), ") | ",
+             p.memory_bound() ? "memory" : "compute", " | ", fixed(100.0 * p.fraction(), 0, "%"),
+             " | ", met ? "yes" : "**no**", " | ",
+             met ? std::string() : fixed(call_ns - limit_ns, 0, " ns") + " of " + fixed(call_ns, 0, " ns"),
+             " |\n"});
+  }
+  return md;
+}
+
 // --- the answers ------------------------------------------------------------------------
 
 std::string answers_table(const BenchmarkRun& run) {
@@ -478,6 +583,24 @@ std::string answers_table(const BenchmarkRun& run) {
             (misses.empty() ? std::string() : "; below: " + misses));
   }
   row("batch kernel chosen at run time", context_line(run, "batch_kernel"));
+  for (const RooflinePath& path : kRooflinePaths) {
+    int at_least = 0, measured = 0;
+    std::string below;
+    for (const RooflinePoint& p : roofline(run)) {
+      if (p.path != path.path || p.n < 256) continue;
+      ++measured;
+      if (p.fraction() >= 0.85) {
+        ++at_least;
+      } else {
+        below += (below.empty() ? "" : ", ") + ("N = " + std::to_string(p.n) + " " +
+                                                 fixed(100.0 * p.fraction(), 0, "%"));
+      }
+    }
+    if (measured == 0) continue;
+    row(std::string("roofline: `") + path.path + "` at ≥ 85% of its binding limit, N ≥ 256",
+        std::to_string(at_least) + " of " + std::to_string(measured) + " N" +
+            (below.empty() ? std::string() : "; below: " + below));
+  }
   row("`rotate_vectors` SoA, N = 256, G vectors/s", giga(lookup(run, "BM_RotateVectorsSoa/256")));
   row("`rotate_pairs` SoA, 256 pairs, M pairs/s", mega(lookup(run, "BM_RotatePairsSoa/256")));
   row("`mju_rotVecQuat`, 256 pairs, M pairs/s", mega(lookup(run, "BM_MjuRotVecQuat/256")));
@@ -677,6 +800,7 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   md += kernels_section(run);
   md += goals_section(run);
   md += sweep_section(run);
+  md += roofline_table(run);
   return md;
 }
 

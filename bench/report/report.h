@@ -111,6 +111,51 @@ std::string twins_table(const BenchmarkRun& run);
 /// is recorded. Prose only: the measured cost is the table's ratio.
 std::string twin_note(const std::string& function);
 
+/// A batch path's place under the roofline at one N (roofline_bench.cc).
+struct RooflinePoint {
+  std::string path;             // "rotate_pairs", "rotate_vectors"
+  std::int64_t n = 0;           // items (pairs or vectors)
+  double footprint_bytes = 0;   // its arrays: inputs and outputs
+  double measured = 0;          // items per second
+  double compute_limit = 0;     // items per second: peak / instructions per item
+  double memory_limit = 0;      // items per second: triad bandwidth / bytes per item
+  double triad_footprint = 0;   // the triad's arrays at the bandwidth used
+  bool memory_bound() const { return memory_limit < compute_limit; }
+  double binding_limit() const { return memory_bound() ? memory_limit : compute_limit; }
+  double fraction() const { return measured / binding_limit(); }
+};
+
+/// What a batch path costs per item, for the roofline.
+struct RooflinePath {
+  const char* path;         // our function
+  const char* benchmark;    // its sweep, "BM_RooflinePairs" for "BM_RooflinePairs/<N>"
+  double bytes_per_item;    // moved per item, each write counted twice (write-allocate)
+  double footprint_per_item;  // bytes of its arrays per item
+  int fma_instructions;     // FMA-class instructions per item with FMA (avx2, avx512)
+  int sse2_instructions;    // without (a multiply and an add each)
+};
+
+/// rotate_pairs (the sandwich, per pair) and rotate_vectors (kAuto: the
+/// matrix at every roofline N, which is above kMatrixCrossover).
+extern const RooflinePath kRooflinePaths[2];
+
+/// The peak of the width the dispatch chose (context "batch_kernel"): the
+/// BM_PeakMultiplyAdd_<kernel> throughput, FMA-class lane instructions per second.
+std::optional<double> dispatched_peak(const BenchmarkRun& run);
+
+/// Every measured N of both paths against the limits of the same run; empty
+/// if the run has no roofline benchmarks. The memory limit at N uses the
+/// triad (BM_TriadBytes/<n>, 24 n bytes of arrays) whose footprint is nearest
+/// to the path's (in log scale).
+std::vector<RooflinePoint> roofline(const BenchmarkRun& run);
+
+/// The roofline table (Markdown): the peaks, the triad sweep, each path at each N.
+std::string roofline_table(const BenchmarkRun& run);
+
+/// The SVG plot of the roofline: both paths' throughput against N, their
+/// compute limits (horizontal) and memory limits (from the triad) drawn.
+std::string svg_roofline(const BenchmarkRun& run, const std::string& label);
+
 /// The answers in one table (crossovers, goals, the twins' verdict, the batch
 /// kernel chosen, the headline throughputs), all from this run.
 std::string answers_table(const BenchmarkRun& run);

@@ -216,6 +216,54 @@ TEST(TwinsTest, TheVerdictIsAgainstTheFastestPeer) {
   EXPECT_EQ(table.find("- `dot`"), std::string::npos) << table;
 }
 
+TEST(RooflineTest, TheSmallerLimitBindsAndTheNearestTriadIsUsed) {
+  BenchmarkRun run = run_with({{"BM_PeakMultiplyAdd_avx512", 36e9},  // dispatched
+                               {"BM_PeakMultiplyAdd_sse2", 1e9},
+                               // 24 n bytes of arrays: 6 KiB, 24 KiB, 96 MiB.
+                               {"BM_TriadBytes/256", 520e9},
+                               {"BM_TriadBytes/1024", 416e9},
+                               {"BM_TriadBytes/4194304", 52e9},
+                               // 20 KiB of pairs: nearest triad 24 KiB.
+                               {"BM_RooflinePairs/256", 1.9e9},
+                               // 80 MiB: nearest 96 MiB.
+                               {"BM_RooflinePairs/1048576", 0.4e9},
+                               {"BM_RooflineVectors/256", 2.0e9}});
+  run.context["batch_kernel"] = "avx512";
+  const auto points = roofline(run);
+  ASSERT_EQ(points.size(), 3u);
+  // rotate_pairs at 256: compute 36e9 / 18 = 2e9 per s, memory 416e9 / 104 = 4e9: compute binds.
+  EXPECT_EQ(points[0].path, "rotate_pairs");
+  EXPECT_DOUBLE_EQ(points[0].compute_limit, 2e9);
+  EXPECT_DOUBLE_EQ(points[0].memory_limit, 4e9);
+  EXPECT_FALSE(points[0].memory_bound());
+  EXPECT_DOUBLE_EQ(points[0].fraction(), 0.95);
+  // At 1 Mi pairs: memory 52e9 / 104 = 0.5e9 binds; 0.4 of it is 80%.
+  EXPECT_TRUE(points[1].memory_bound());
+  EXPECT_DOUBLE_EQ(points[1].memory_limit, 0.5e9);
+  EXPECT_DOUBLE_EQ(points[1].fraction(), 0.8);
+  // rotate_vectors: 9 per vector, 36e9 / 9 = 4e9; memory (24 KiB of its
+  // 12 KiB is the nearest: 416e9) / 72.
+  EXPECT_DOUBLE_EQ(points[2].compute_limit, 4e9);
+  EXPECT_DOUBLE_EQ(points[2].fraction(), 0.5);
+  const std::string table = roofline_table(run);
+  EXPECT_NE(table.find("| `rotate_pairs` | 1048576 | 80 MiB | 400 | 2000 | 500 (96 MiB) | memory | "
+                       "80% | **no** |"),
+            std::string::npos)
+      << table;
+  const std::string answers = answers_table(run);
+  EXPECT_NE(answers.find("1 of 2 N; below: N = 1048576 80%"), std::string::npos) << answers;
+  // The sse2 build's counts (30 per pair without FMA) where sse2 is dispatched.
+  run.context["batch_kernel"] = "sse2";
+  EXPECT_DOUBLE_EQ(roofline(run)[0].compute_limit, 1e9 / 30);
+}
+
+TEST(RooflineTest, NothingWithoutThePeakOrTheTriad) {
+  BenchmarkRun run = run_with({{"BM_RooflinePairs/256", 1.9e9}, {"BM_TriadBytes/256", 520e9}});
+  run.context["batch_kernel"] = "avx512";
+  EXPECT_TRUE(roofline(run).empty());
+  EXPECT_EQ(roofline_table(run), "");
+}
+
 TEST(GoalsTest, MissingBenchmarkIsNotEvaluated) {
   const auto g = goals(run_with({{"BM_RotatePairsSoa/256", 250}}));
   EXPECT_FALSE(g[0].ratio.has_value());

@@ -322,3 +322,115 @@ std::string svg_plot(const BenchmarkRun& run, const std::string& label) {
 }
 
 }  // namespace transforms::bench
+
+// --- the roofline plot -------------------------------------------------------------------
+
+namespace transforms::bench {
+namespace {
+
+// x: log2 N over the roofline's sweep (2^8 ... 2^22), half an octave of margin.
+constexpr double kRoofLog2Lo = 7.5, kRoofLog2Hi = 22.5;
+
+double roof_x(double n) {
+  return kLeft + kPlotW * (std::log2(n) - kRoofLog2Lo) / (kRoofLog2Hi - kRoofLog2Lo);
+}
+
+struct RoofStyle {
+  const char* path;
+  const char* color;
+};
+constexpr RoofStyle kRoofStyles[] = {{"rotate_pairs", "#d62728"}, {"rotate_vectors", "#1f77b4"}};
+
+}  // namespace
+
+std::string svg_roofline(const BenchmarkRun& run, const std::string& label) {
+  const std::vector<RooflinePoint> points = roofline(run);
+  double lo = 1e300, hi = 0;
+  for (const RooflinePoint& p : points) {
+    lo = std::min({lo, p.measured, p.memory_limit, p.compute_limit});
+    hi = std::max({hi, p.measured, p.memory_limit, p.compute_limit});
+  }
+  if (points.empty()) lo = 1e8, hi = 1e10;
+  const double y_lo = std::log10(step_below(lo)), y_hi = std::log10(step_above(1.2 * hi));
+  const auto y_of = [&](double v) {
+    return kTop + kPlotH * (1.0 - (std::log10(v) - y_lo) / (y_hi - y_lo));
+  };
+
+  svg::Document svg(kDecimals);
+  svg.begin(svg.number(kWidth), svg.number(kHeight),
+            "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\"");
+  svg.background("white");
+  svg.text(Point{kLeft, 28}, "Batch paths under the roofline (" + label + " build)",
+           "font-size=\"17\" font-weight=\"bold\"");
+  svg.text(Point{kLeft, 48},
+           context(run, "cpu_model") + ", " + context(run, "date") + "; median of " +
+               std::to_string(run.repetitions) + " repetitions; load average at start " +
+               context(run, "load_avg") + "; batch kernel " + context(run, "batch_kernel"),
+           "font-size=\"11\" fill=\"#555\"");
+  svg.text(Point{kLeft, 63},
+           "solid: measured; dashed: compute limit (peak of the dispatched width); dotted: "
+           "memory limit (triad at the same footprint)",
+           "font-size=\"11\" fill=\"#555\"");
+  for (int k = 8; k <= 22; ++k) {
+    const double x = roof_x(std::pow(2.0, k));
+    svg.line(Point{x, kTop}, Point{x, kTop + kPlotH},
+             k % 2 == 0 ? "stroke=\"#ddd\"" : "stroke=\"#f0f0f0\"");
+    if (k % 2 == 0) {
+      svg.text(Point{x, kTop + kPlotH + 18}, std::to_string(std::int64_t{1} << k),
+               "text-anchor=\"middle\"");
+    }
+  }
+  for (double d = std::floor(y_lo); d <= y_hi; d += 1) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, d);
+      if (std::log10(v) < y_lo - 1e-9) continue;
+      if (std::log10(v) > y_hi + 1e-9) break;
+      svg.line(Point{kLeft, y_of(v)}, Point{kLeft + kPlotW, y_of(v)},
+               m == 1.0 ? "stroke=\"#ccc\"" : "stroke=\"#eee\"");
+      svg.text(Point{kLeft - 6, y_of(v) + 4}, rate_label(v), "text-anchor=\"end\"");
+    }
+  }
+  svg.rect(Point{kLeft, kTop}, kPlotW, kPlotH, "fill=\"none\" stroke=\"#333\"");
+  svg.text(Point{kLeft + kPlotW / 2, kHeight - 22}, "N, items per call (log scale)",
+           "text-anchor=\"middle\" font-size=\"13\"");
+  svg.raw("<text transform=\"translate(20," + svg.number(kTop + kPlotH / 2) +
+          ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13\">items per second (pairs or "
+          "vectors, log scale)</text>\n");
+
+  double ly = kTop + 8;
+  const double lx = kLeft + kPlotW + 18;
+  svg.text(Point{lx, ly}, "path", "font-weight=\"bold\"");
+  for (const RoofStyle& style : kRoofStyles) {
+    std::vector<Point> measured, compute, memory;
+    double lowest = 1e300;
+    std::int64_t lowest_n = 0;
+    for (const RooflinePoint& p : points) {
+      if (p.path != style.path) continue;
+      const double x = roof_x(static_cast<double>(p.n));
+      measured.push_back(Point{x, y_of(p.measured)});
+      compute.push_back(Point{x, y_of(p.compute_limit)});
+      memory.push_back(Point{x, y_of(p.memory_limit)});
+      if (p.fraction() < lowest) lowest = p.fraction(), lowest_n = p.n;
+    }
+    if (measured.empty()) continue;
+    const std::string color = std::string("stroke=\"") + style.color + "\"";
+    svg.polyline(compute, "fill=\"none\" " + color + " stroke-width=\"1.5\" stroke-dasharray=\"7 4\"");
+    svg.polyline(memory, "fill=\"none\" " + color + " stroke-width=\"1.5\" stroke-dasharray=\"2 3\"");
+    svg.polyline(measured, "fill=\"none\" " + color + " stroke-width=\"2.6\"");
+    for (const Point& point : measured) {
+      svg.circle(point, 2.6, std::string("fill=\"") + style.color + "\"");
+    }
+    ly += 22;
+    svg.line(Point{lx, ly - 4}, Point{lx + 28, ly - 4}, color + " stroke-width=\"2.6\"");
+    svg.text(Point{lx + 34, ly}, style.path, "");
+    svg.text(Point{lx + 34, ly + 13},
+             "lowest: " + svg::fixed(100.0 * lowest, 0) + "% of its limit, N = " +
+                 std::to_string(lowest_n),
+             "font-size=\"10\" fill=\"#666\"");
+    ly += 10;
+  }
+  svg.end();
+  return svg.str();
+}
+
+}  // namespace transforms::bench
