@@ -13,7 +13,7 @@ Quaternion quat_exp(const Vec3& r) {
   // ordinary r it is bit for bit 0.5 |r|, and for finite r it never overflows
   // (|r| itself may exceed DBL_MAX). The norm is the scaled one, so neither
   // end of the range breaks it.
-  const double half = norm(0.5 * r);
+  const double half = detail::stable_norm((0.5 * r).to_array());  // norm(), inline
   // sin(half) / (2 half) -> 1/2 as the angle -> 0. Computing it directly is
   // accurate for any angle that is not tiny; below kSeriesAngle (on the half
   // angle: kSeriesAngle / 2) use the Taylor series 1/2 - angle^2/48 =
@@ -21,13 +21,17 @@ Quaternion quat_exp(const Vec3& r) {
   // there, far under one ulp of 1/2. (The forms are bit for bit the same as
   // sin(angle/2)/angle and 1/2 - angle^2/48: the factors of 2 are exact.)
   constexpr double kSeriesAngle = 1e-6;
+  // sin and cos of the one argument on one path, so that GCC makes them one
+  // sincos call (sin only on the else path below made it two calls: with the
+  // norm called out of line, 0.57x the Eigen user's AngleAxisd(|r|, r / |r|)).
+  const double sin_half = std::sin(half), cos_half = std::cos(half);
   double sin_half_over_angle;
   if (half < 0.5 * kSeriesAngle) {
     sin_half_over_angle = 0.5 - half * half / 12.0;
   } else {
-    sin_half_over_angle = 0.5 * (std::sin(half) / half);
+    sin_half_over_angle = 0.5 * (sin_half / half);
   }
-  return Quaternion{std::cos(half), sin_half_over_angle * r.x, sin_half_over_angle * r.y,
+  return Quaternion{cos_half, sin_half_over_angle * r.x, sin_half_over_angle * r.y,
                     sin_half_over_angle * r.z};
 }
 
