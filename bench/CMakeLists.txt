@@ -26,6 +26,12 @@ string(STRIP "${_bench_flags}" _bench_flags)
 target_compile_definitions(bench_rotation PRIVATE
   TRANSFORMS_BENCH_BUILD="${_bench_build}" TRANSFORMS_BENCH_FLAGS="${_bench_flags}")
 
+# What a faster peer gives up, measured (bench/results/peer-accuracy.md,
+# written by ci/bench.sh): not a test, so no label.
+add_executable(bench_peer_accuracy peer_accuracy.cc)
+target_link_libraries(bench_peer_accuracy PRIVATE transforms::transforms Eigen3::Eigen glm::glm)
+transforms_set_warnings(bench_peer_accuracy)
+
 # The report: benchmark JSON in, ratio table and SVG plot out (no python). The
 # plot is written with the demo's SVG writer (differential/demo/svg).
 add_library(transforms_bench_report STATIC report/report.cc report/svg_plot.cc)

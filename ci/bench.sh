@@ -13,6 +13,8 @@
 #   throughput-<build>.svg   throughput against N (log-log), the crossovers marked
 #   roofline-<build>.svg     the batch paths against N with the machine's two
 #                            limits (peak arithmetic, triad bandwidth) drawn
+#   peer-accuracy.md         (default build only) what a faster peer gives up:
+#                            bench_peer_accuracy's errors, ours and the peer's
 # Builds: "default" (build-bench, Release -O3) and "native" (build-bench-native,
 # Release -O3 -DTRANSFORMS_NATIVE=ON, i.e. -march=native).
 #
@@ -69,7 +71,7 @@ for build in $builds; do
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTRANSFORMS_NATIVE=$native >/dev/null
   fi
-  cmake --build "$dir" -j2 --target bench_rotation bench_report >/dev/null
+  cmake --build "$dir" -j2 --target bench_rotation bench_report bench_peer_accuracy >/dev/null
 
   echo "== $build: $(uptime)" >&2
   pin=""
@@ -84,6 +86,10 @@ for build in $builds; do
   for f in "bench-$build.json" "ratios-$build.md" "throughput-$build.svg" "roofline-$build.svg"; do
     cp "$tmp/$f" "$out/$f.partial" && mv "$out/$f.partial" "$out/$f"
   done
+  if [ "$build" = default ]; then
+    "$dir/bench/bench_peer_accuracy" >"$tmp/peer-accuracy.md"
+    cp "$tmp/peer-accuracy.md" "$out/peer-accuracy.md.partial" && mv "$out/peer-accuracy.md.partial" "$out/peer-accuracy.md"
+  fi
   echo "== $build: wrote $out/bench-$build.json, ratios-$build.md, throughput-$build.svg, roofline-$build.svg" >&2
 
 done

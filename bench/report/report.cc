@@ -394,19 +394,21 @@ constexpr Note kNotes[] = {
      "documented answer); ours is a call, the peer inlined."},
     {"quat_log",
      "glm's angle(q) * axis(q) gives an angle in [0, 2 pi) (not the shorter arc for w < 0) and an "
-     "axis from 1 / sqrt(1 - w^2), which is (0, 0, 1) for any rotation below ~1e-8 rad; Eigen's "
-     "AngleAxisd(q) the same for w < 0. Ours: the shorter arc, accurate for any tiny angle "
-     "(atan2)."},
+     "axis from 1 / sqrt(1 - w^2), which is (0, 0, 1) for any rotation below ~1e-8 rad "
+     "(peer-accuracy.md: relative errors of order 1e16 eps, ours ~1.5); ours takes the shorter "
+     "arc with atan2, accurate for any tiny angle. Against MuJoCo's quat2Vel it is faster."},
     {"slerp",
-     "Eigen's and glm's take the angle from acos(|a . b|), which loses half the digits when a and "
-     "b are close, and for |a . b| above 1 - eps blend linearly, not unit; ours walks "
-     "a exp(t log(a* b)) with atan2: accurate and unit at every angle."},
+     "Eigen's and glm's are Shoemake's blend with the angle from acos(|a . b|): acos, then three "
+     "independent sines, a shorter dependent chain than ours (norm, atan2, then sincos). The "
+     "blend is less accurate (peer-accuracy.md: close pairs, pairs of opposite sign, half turns, "
+     "extrapolation); written into our library it ran at 0.91-0.94x Eigen (scratch A/B, commit "
+     "log) but raised our errors for close pairs and for t outside [0, 1], so it was not taken."},
     {"angular_distance",
-     "Eigen's 2 atan2(|v|, |w|) is our formula; the gap is the call and the Hamilton product, "
-     "which Eigen inlines."},
+     "Eigen's 2 atan2(|v|, |w|) is our formula; the gap left is the call (Eigen inlines)."},
     {"quat_to_rpy",
-     "glm's middle angle is asin of a clamped product: half the digits near gimbal lock, and no "
-     "gimbal-lock rule (ours: yaw 0, the rest in roll, q and -q the same angles)."},
+     "glm's middle angle is asin of a clamped product: peer-accuracy.md measures its error near "
+     "gimbal lock at ~1e8 eps (ours ~1); it has no gimbal-lock rule either (ours: yaw 0, the "
+     "rest in roll, q and -q the same angles)."},
     {"quat_to_euler_zyx",
      "Eigen starts from the matrix (given to it, not charged), for one fixed sequence; ours from "
      "the quaternion for any of the 24, with the middle angle from atan2 of two lengths (accurate "
@@ -417,7 +419,8 @@ constexpr Note kNotes[] = {
     {"matrix_to_quat",
      "Eigen's and glm's do not normalize: a matrix orthonormal only to rounding gives a "
      "quaternion unit only to rounding, which every later product inherits; ours normalizes (as "
-     "MuJoCo does), a square root and a division more."},
+     "MuJoCo does: the documented promise), four squares, a square root and a division more, "
+     "and is a call (the peer inlined)."},
     {"quat_exp",
      "the peer is the user's r / |r| into an angle-axis (no small-angle series, plain norm), "
      "inlined; ours is exact at r = 0 and finite for any finite r."},
@@ -432,6 +435,7 @@ constexpr Note kNotes[] = {
     {"frame_compose",
      "Eigen's Isometry3d product is a 3x3 matrix product (vectorized, inlined); ours a Hamilton "
      "product and a quaternion rotation, no renormalization (frame.h)."},
+    {"quat_to_matrix", kInlined},
 };
 
 }  // namespace
