@@ -49,6 +49,7 @@ if(TRANSFORMS_BUILD_HARNESS)
   find_package(CLI11 REQUIRED)
   find_package(glog REQUIRED)  # included by ceres/rotation.h (the ceres oracle, header-only)
   find_package(benchmark REQUIRED)
+  find_package(glm REQUIRED)  # header-only (libglm-dev): the bench's peer twins, the atlas
   find_package(Threads REQUIRED)
   include(TransformsTesting)
 endif()

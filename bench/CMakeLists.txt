@@ -1,9 +1,7 @@
-# Benchmarks: rotate_vector against the matrix path, against MuJoCo and Eigen,
-# and our batch API. Measured by ci/bench.sh (JSON, ratio table, SVG plot);
+# Benchmarks: rotate_vector against the matrix path, every scalar function
+# against MuJoCo, Eigen and glm, our batch API and its roofline. Measured by
+# ci/bench.sh (JSON, ratio table, SVG plots, peer accuracy);
 # CTest runs the benchmark once, briefly, only to prove it runs (label bench).
-# glm (libglm-dev, header-only) is found here, not with the harness' packages:
-# only the bench and the checker's atlas use it.
-find_package(glm REQUIRED)
 transforms_add_bench(bench_rotation
   bench_main.cc pairs_bench.cc one_rotation_bench.cc plain_native.cc
   twins_bench.cc twins_eigen_bench.cc twins_glm_bench.cc roofline_bench.cc roofline_kernels.cc

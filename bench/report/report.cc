@@ -395,20 +395,21 @@ constexpr Note kNotes[] = {
     {"quat_log",
      "glm's angle(q) * axis(q) gives an angle in [0, 2 pi) (not the shorter arc for w < 0) and an "
      "axis from 1 / sqrt(1 - w^2), which is (0, 0, 1) for any rotation below ~1e-8 rad "
-     "(peer-accuracy.md: relative errors of order 1e16 eps, ours ~1.5); ours takes the shorter "
-     "arc with atan2, accurate for any tiny angle. Against MuJoCo's quat2Vel it is faster."},
+     "(peer-accuracy.md measures both); ours takes the shorter arc with atan2, accurate for any "
+     "tiny angle. Against MuJoCo's quat2Vel, the same promise, it is at least as fast."},
     {"slerp",
      "Eigen's and glm's are Shoemake's blend with the angle from acos(|a . b|): acos, then three "
      "independent sines, a shorter dependent chain than ours (norm, atan2, then sincos). The "
      "blend is less accurate (peer-accuracy.md: close pairs, pairs of opposite sign, half turns, "
-     "extrapolation); written into our library it ran at 0.91-0.94x Eigen (scratch A/B, commit "
-     "log) but raised our errors for close pairs and for t outside [0, 1], so it was not taken."},
+     "extrapolation); written into our library it was nearly as fast as Eigen's (scratch A/B, "
+     "in the commit log) but raised our errors for close pairs and for t outside [0, 1], so it "
+     "was not taken."},
     {"angular_distance",
      "Eigen's 2 atan2(|v|, |w|) is our formula; the gap left is the call (Eigen inlines)."},
     {"quat_to_rpy",
-     "glm's middle angle is asin of a clamped product: peer-accuracy.md measures its error near "
-     "gimbal lock at ~1e8 eps (ours ~1); it has no gimbal-lock rule either (ours: yaw 0, the "
-     "rest in roll, q and -q the same angles)."},
+     "glm's middle angle is asin of a clamped product, which loses half the digits near gimbal "
+     "lock (peer-accuracy.md measures ours and glm's); it has no gimbal-lock rule either (ours: "
+     "yaw 0, the rest in roll, q and -q the same angles)."},
     {"quat_to_euler_zyx",
      "Eigen starts from the matrix (given to it, not charged), for one fixed sequence; ours from "
      "the quaternion for any of the 24, with the middle angle from atan2 of two lengths (accurate "
@@ -436,6 +437,9 @@ constexpr Note kNotes[] = {
      "Eigen's Isometry3d product is a 3x3 matrix product (vectorized, inlined); ours a Hamilton "
      "product and a quaternion rotation, no renormalization (frame.h)."},
     {"quat_to_matrix", kInlined},
+    {"mul_quat_axis",
+     "MuJoCo's mju_mulQuatAxis is the same product, also out of line: no promise between them; "
+     "the difference is within this VM's run-to-run spread (compare the repeat run)."},
 };
 
 }  // namespace
