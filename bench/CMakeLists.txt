@@ -1,9 +1,11 @@
-# Benchmarks: rotate_vector against the matrix path, against MuJoCo and Eigen,
-# and our batch API. Measured by ci/bench.sh (JSON, ratio table, SVG plot);
+# Benchmarks: rotate_vector against the matrix path, every scalar function
+# against MuJoCo, Eigen and glm, our batch API and its roofline. Measured by
+# ci/bench.sh (JSON, ratio table, SVG plots, peer accuracy);
 # CTest runs the benchmark once, briefly, only to prove it runs (label bench).
 transforms_add_bench(bench_rotation
-  bench_main.cc pairs_bench.cc one_rotation_bench.cc twins_bench.cc plain_native.cc
-  LINK mujoco::mujoco Eigen3::Eigen)
+  bench_main.cc pairs_bench.cc one_rotation_bench.cc plain_native.cc
+  twins_bench.cc twins_eigen_bench.cc twins_glm_bench.cc roofline_bench.cc roofline_kernels.cc
+  LINK mujoco::mujoco Eigen3::Eigen glm::glm)
 # The reference plain loops' native twins (plain_loops.h): -march=native in
 # every build, so the default build's run-time dispatched batch is measured
 # against the best loop this machine runs.
@@ -21,6 +23,12 @@ endif()
 string(STRIP "${_bench_flags}" _bench_flags)
 target_compile_definitions(bench_rotation PRIVATE
   TRANSFORMS_BENCH_BUILD="${_bench_build}" TRANSFORMS_BENCH_FLAGS="${_bench_flags}")
+
+# What a faster peer gives up, measured (bench/results/peer-accuracy.md,
+# written by ci/bench.sh): not a test, so no label.
+add_executable(bench_peer_accuracy peer_accuracy.cc)
+target_link_libraries(bench_peer_accuracy PRIVATE transforms::transforms Eigen3::Eigen glm::glm)
+transforms_set_warnings(bench_peer_accuracy)
 
 # The report: benchmark JSON in, ratio table and SVG plot out (no python). The
 # plot is written with the demo's SVG writer (differential/demo/svg).

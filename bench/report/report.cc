@@ -1,6 +1,7 @@
 #include "report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <initializer_list>
 #include <map>
@@ -263,21 +264,48 @@ std::vector<Goal> goals(const BenchmarkRun& run) {
 
 // --- the scalar twins ------------------------------------------------------------------
 
+std::optional<std::size_t> Twin::fastest_peer() const {
+  std::optional<std::size_t> best;
+  for (std::size_t p = 0; p < kPeerCount; ++p) {
+    if (peers[p] && (!best || *peers[p] > *peers[*best])) best = p;
+  }
+  return best;
+}
+
+std::optional<double> Twin::ratio_to(std::size_t peer) const {
+  if (!ours || !peers[peer] || *peers[peer] <= 0.0) return std::nullopt;
+  return *ours / *peers[peer];
+}
+
+std::optional<double> Twin::ratio() const {
+  const auto best = fastest_peer();
+  return best ? ratio_to(*best) : std::nullopt;
+}
+
 std::vector<Twin> twins(const BenchmarkRun& run) {
   constexpr std::string_view kPrefix = "BM_Twin_";
+  const auto ends_with = [](const std::string& s, const std::string& tail) {
+    return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+  };
   std::map<std::string, Twin> by_name;
   for (const auto& [name, value] : run.items_per_second) {
     if (name.rfind(kPrefix, 0) != 0) continue;
     const std::string rest = name.substr(kPrefix.size());
-    for (const std::string_view side : {std::string_view("_ours"), std::string_view("_mju")}) {
-      if (rest.size() <= side.size() ||
-          rest.compare(rest.size() - side.size(), side.size(), side) != 0)
-        continue;
-      const std::string function = rest.substr(0, rest.size() - side.size());
-      Twin& t = by_name[function];
-      t.function = function;
-      (side == "_ours" ? t.ours : t.mujoco) = value;
+    std::optional<double>* slot = nullptr;
+    std::string function;
+    if (ends_with(rest, "_ours")) {
+      function = rest.substr(0, rest.size() - 5);
+      slot = &by_name[function].ours;
     }
+    for (std::size_t p = 0; p < kPeerCount && slot == nullptr; ++p) {
+      const std::string tail = std::string("_") + kPeers[p].suffix;
+      if (!ends_with(rest, tail)) continue;
+      function = rest.substr(0, rest.size() - tail.size());
+      slot = &by_name[function].peers[p];
+    }
+    if (slot == nullptr) continue;
+    by_name[function].function = function;
+    *slot = value;
   }
   std::vector<Twin> result;
   for (auto& [name, t] : by_name) result.push_back(t);
@@ -286,23 +314,244 @@ std::vector<Twin> twins(const BenchmarkRun& run) {
 
 std::string twins_table(const BenchmarkRun& run) {
   const std::vector<Twin> all = twins(run);
-  std::string md;
-  md +=
-      "| function (ours) | M calls/s | cv | MuJoCo's twin, M calls/s | cv | ours ÷ MuJoCo | ≥ 1.0 "
-      "|\n";
-  md += "|---|--:|--:|--:|--:|--:|---|\n";
-  int misses = 0;
+  std::string md = "| function (ours) | M calls/s | cv |";
+  for (const Peer& p : kPeers) add(md, {" ÷ ", p.name, " |"});
+  md += " fastest peer | its M calls/s | cv | ours ÷ fastest | ≥ 1.0 |\n|---|--:|--:|";
+  for (std::size_t p = 0; p < kPeerCount; ++p) md += "--:|";
+  md += "---|--:|--:|--:|---|\n";
+  int misses = 0, measured = 0;
+  std::string notes;
   for (const Twin& t : all) {
     const auto r = t.ratio();
+    const auto best = t.fastest_peer();
     const bool miss = r && *r < 1.0;
     misses += miss ? 1 : 0;
+    measured += r ? 1 : 0;
     add(md, {"| `", t.function, "` | ", mega(t.ours), " | ",
-             cv_of(run, "BM_Twin_" + t.function + "_ours"), " | ", mega(t.mujoco), " | ",
-             cv_of(run, "BM_Twin_" + t.function + "_mju"), " | ", times(r), " | ",
+             cv_of(run, "BM_Twin_" + t.function + "_ours"), " |"});
+    for (std::size_t p = 0; p < kPeerCount; ++p) {
+      add(md, {" ", t.peers[p] ? times(t.ratio_to(p)) : "", " |"});
+    }
+    const std::string peer_bench =
+        best ? "BM_Twin_" + t.function + "_" + kPeers[*best].suffix : std::string();
+    add(md, {" ", best ? kPeers[*best].name : "(none)", " | ", best ? mega(t.peers[*best]) : "",
+             " | ", best ? cv_of(run, peer_bench) : "", " | ", times(r), " | ",
              r ? (miss ? "**no**" : "yes") : "n/a", " |\n"});
+    const std::string note = twin_note(t.function);
+    if (miss && !note.empty()) {
+      add(notes, {"- `", t.function, "` (", times(r), " ", kPeers[*best].name, "): ", note, "\n"});
+    }
   }
-  add(md,
-      {"\n", std::to_string(all.size()), " functions, ", std::to_string(misses), " below 1.0×.\n"});
+  add(md, {"\n", std::to_string(all.size()), " functions, ", std::to_string(measured),
+           " with a peer, ", std::to_string(misses), " below 1.0× their fastest peer.\n"});
+  if (!notes.empty()) {
+    md += "\nWhy each function below 1.0× is there (what the peer gives up, or is spared):\n\n" +
+          notes;
+  }
+  return md;
+}
+
+// --- what a faster peer gives up -------------------------------------------------------
+
+namespace {
+
+// Spared by being header code: the same arithmetic, inlined into the caller's
+// loop (and there often vectorized across calls), against our out-of-line call.
+constexpr const char* kInlined =
+    "the peer is header code, inlined into the caller's loop (where the compiler may also "
+    "vectorize across calls); ours is an out-of-line call into libtransforms, by design "
+    "(bench/README.md: no bodies in headers). Same arithmetic; the gap is the call.";
+
+struct Note {
+  const char* function;
+  const char* text;
+};
+
+constexpr Note kNotes[] = {
+    {"quat_conjugate", kInlined},
+    {"quat_dot", kInlined},
+    {"quat_multiply", kInlined},
+    {"transpose", kInlined},
+    {"determinant", kInlined},
+    {"cross", kInlined},
+    {"dot", kInlined},
+    {"mat3_product", kInlined},
+    {"rotate_by_matrix", kInlined},
+    {"rotate_by_matrix_transpose", kInlined},
+    {"quat_norm",
+     "the peer's plain sqrt of the sum of squares overflows above 1.3e154 and underflows below "
+     "1.5e-154; ours keeps the range check that makes it exact there (and is a call, the peer "
+     "inlined)."},
+    {"norm",
+     "the peer's plain sqrt overflows above 1.3e154 and underflows below 1.5e-154; ours keeps "
+     "the range check (and is a call, the peer inlined)."},
+    {"normalize",
+     "the peer divides by the plain norm (0 or inf at the ends of the range, NaN for a zero "
+     "quaternion, where ours returns the documented identity); ours is a call, the peer "
+     "inlined."},
+    {"normalize3",
+     "the peer divides by the plain norm (NaN for a zero vector, where ours returns the "
+     "documented answer); ours is a call, the peer inlined."},
+    {"quat_log",
+     "glm's angle(q) * axis(q) gives an angle in [0, 2 pi) (not the shorter arc for w < 0) and an "
+     "axis from 1 / sqrt(1 - w^2), which is (0, 0, 1) for any rotation below ~1e-8 rad "
+     "(peer-accuracy.md measures both); ours takes the shorter arc with atan2, accurate for any "
+     "tiny angle. Against MuJoCo's quat2Vel, the same promise, it is at least as fast."},
+    {"slerp",
+     "Eigen's and glm's are Shoemake's blend with the angle from acos(|a . b|): acos, then three "
+     "independent sines, a shorter dependent chain than ours (norm, atan2, then sincos). The "
+     "blend is less accurate (peer-accuracy.md: close pairs, pairs of opposite sign, half turns, "
+     "extrapolation); written into our library it was nearly as fast as Eigen's (scratch A/B, "
+     "in the commit log) but raised our errors for close pairs and for t outside [0, 1], so it "
+     "was not taken."},
+    {"angular_distance",
+     "Eigen's 2 atan2(|v|, |w|) is our formula; the gap left is the call (Eigen inlines)."},
+    {"quat_to_rpy",
+     "glm's middle angle is asin of a clamped product, which loses half the digits near gimbal "
+     "lock (peer-accuracy.md measures ours and glm's); it has no gimbal-lock rule either (ours: "
+     "yaw 0, the rest in roll, q and -q the same angles)."},
+    {"quat_to_euler_zyx",
+     "Eigen starts from the matrix (given to it, not charged), for one fixed sequence; ours from "
+     "the quaternion for any of the 24, with the middle angle from atan2 of two lengths (accurate "
+     "next to gimbal lock) and the documented gimbal-lock and sign rules."},
+    {"euler_to_quat_zyx",
+     "Eigen's three AngleAxisd for one fixed sequence, inlined; ours takes any of the 24 "
+     "sequences at run time (a call, a switch per axis)."},
+    {"matrix_to_quat",
+     "Eigen's and glm's do not normalize: a matrix orthonormal only to rounding gives a "
+     "quaternion unit only to rounding, which every later product inherits; ours normalizes (as "
+     "MuJoCo does: the documented promise), four squares, a square root and a division more, "
+     "and is a call (the peer inlined)."},
+    {"quat_exp",
+     "the peer is the user's r / |r| into an angle-axis (no small-angle series, plain norm), "
+     "inlined; ours is exact at r = 0 and finite for any finite r."},
+    {"axis_angle_to_quat",
+     "the peer inlined; ours returns the identity exactly for angle 0 (no -0.0) and is a call."},
+    {"frame_transform_point",
+     "Eigen's Isometry3d stores the 3x3 matrix: a point costs 9 multiplies, against 15 for our "
+     "unit quaternion (4 numbers, renormalizable, what Frame promises)."},
+    {"frame_transform_vector",
+     "Eigen's Isometry3d stores the 3x3 matrix: 9 multiplies per vector against the "
+     "quaternion's 15."},
+    {"frame_compose",
+     "Eigen's Isometry3d product is a 3x3 matrix product (vectorized, inlined); ours a Hamilton "
+     "product and a quaternion rotation, no renormalization (frame.h)."},
+    {"quat_to_matrix", kInlined},
+    {"mul_quat_axis",
+     "MuJoCo's mju_mulQuatAxis is the same product, also out of line: no promise between them; "
+     "the difference is within this VM's run-to-run spread (compare the repeat run)."},
+};
+
+}  // namespace
+
+std::string twin_note(const std::string& function) {
+  for (const Note& n : kNotes) {
+    if (function == n.function) return n.text;
+  }
+  return "";
+}
+
+// --- the roofline ----------------------------------------------------------------------
+
+// rotate_pairs: reads q (4) and v (3), writes 3: 10 doubles = 80 bytes, 104
+// moved with the written lines read first. The sandwich per pair (batch_kernels.inc):
+// t = w v + u x v is 3 x (a multiply, two FMAs); v + 2 u x t is 3 x (a
+// multiply, an FMA, an FMA for v + 2 (..)): 18 with FMA; without, 15
+// multiplies and 15 adds. rotate_vectors (matrix): reads 3, writes 3: 48
+// bytes, 72 moved; R v is 3 x (a multiply, two FMAs) = 9, without FMA 9
+// multiplies and 6 adds (the sse2 peak, a 1:1 mix, overstates that limit).
+const RooflinePath kRooflinePaths[2] = {
+    {"rotate_pairs", "BM_RooflinePairs", 104.0, 80.0, 18, 30},
+    {"rotate_vectors", "BM_RooflineVectors", 72.0, 48.0, 9, 15},
+};
+
+namespace {
+
+constexpr double kTriadFootprintPerElement = 24.0;  // three arrays of doubles
+
+std::string footprint_label(double bytes) {
+  if (bytes < 1024.0 * 1024.0) return fixed(bytes / 1024.0, 0, " KiB");
+  return fixed(bytes / (1024.0 * 1024.0), 0, " MiB");
+}
+
+}  // namespace
+
+std::optional<double> dispatched_peak(const BenchmarkRun& run) {
+  return lookup(run, "BM_PeakMultiplyAdd_" + context_line(run, "batch_kernel"));
+}
+
+std::vector<RooflinePoint> roofline(const BenchmarkRun& run) {
+  std::vector<RooflinePoint> points;
+  const auto peak = dispatched_peak(run);
+  const Series triad = series(run, "BM_TriadBytes");
+  if (!peak || triad.points.empty()) return points;
+  const bool fma = context_line(run, "batch_kernel") != "sse2";
+  for (const RooflinePath& path : kRooflinePaths) {
+    for (const auto& [n, measured] : series(run, path.benchmark).points) {
+      RooflinePoint p;
+      p.path = path.path;
+      p.n = n;
+      p.measured = measured;
+      p.footprint_bytes = path.footprint_per_item * static_cast<double>(n);
+      p.compute_limit = *peak / (fma ? path.fma_instructions : path.sse2_instructions);
+      // The triad measurement nearest in footprint (log scale).
+      double best = 1e300;
+      for (const auto& [elements, bytes_per_second] : triad.points) {
+        const double footprint = kTriadFootprintPerElement * static_cast<double>(elements);
+        const double distance = std::fabs(std::log(footprint / p.footprint_bytes));
+        if (distance < best) {
+          best = distance;
+          p.memory_limit = bytes_per_second / path.bytes_per_item;
+          p.triad_footprint = footprint;
+        }
+      }
+      points.push_back(p);
+    }
+  }
+  return points;
+}
+
+std::string roofline_table(const BenchmarkRun& run) {
+  const std::vector<RooflinePoint> points = roofline(run);
+  if (points.empty()) return "";
+  std::string md = "\n#### Roofline: the batch paths against the machine's limits, same run\n\n";
+  md +=
+      "Peak: independent multiply-adds (`BM_PeakMultiplyAdd_<width>`), in FMA-class lane "
+      "instructions per second (sse2 has no FMA: a multiply and an add are two). Memory: a "
+      "triad `a[i] = b[i] + s c[i]` (`BM_TriadBytes`), 32 bytes moved per element (a store "
+      "first reads its line: write-allocate).\n\n| width | G lane instructions/s |\n|---|--:|\n";
+  for (const char* kernel : {"sse2", "avx2", "avx512"}) {
+    const auto v = lookup(run, std::string("BM_PeakMultiplyAdd_") + kernel);
+    if (!v) continue;
+    const bool chosen = context_line(run, "batch_kernel") == kernel;
+    add(md, {"| ", kernel, chosen ? " (dispatched)" : "", " | ", fixed(*v / 1e9, 1), " |\n"});
+  }
+  md += "\n| triad arrays | GB/s moved |\n|--:|--:|\n";
+  for (const auto& [elements, v] : series(run, "BM_TriadBytes").points) {
+    add(md, {"| ", footprint_label(kTriadFootprintPerElement * static_cast<double>(elements)),
+             " | ", fixed(v / 1e9, 0), " |\n"});
+  }
+  md +=
+      "\nEach path: compute limit = the dispatched width's peak ÷ its FMA-class instructions "
+      "per item (rotate_pairs 18, rotate_vectors 9 with FMA; 30 and 15 without); memory "
+      "limit = the triad's bandwidth at the nearest footprint ÷ the bytes it moves per item "
+      "(104 per pair, 72 per vector, with write-allocate). Below 85%, the gap is the time "
+      "per call beyond what the binding limit allows.\n\n";
+  md +=
+      "| path | N | arrays | M items/s | compute limit | memory limit (triad at) | binds | "
+      "fraction | ≥ 85% | gap per call |\n|---|--:|--:|--:|--:|--:|---|--:|---|--:|\n";
+  for (const RooflinePoint& p : points) {
+    const bool met = p.fraction() >= 0.85;
+    const double call_ns = 1e9 * static_cast<double>(p.n) / p.measured;
+    const double limit_ns = 1e9 * static_cast<double>(p.n) / p.binding_limit();
+    add(md, {"| `", p.path, "` | ", std::to_string(p.n), " | ", footprint_label(p.footprint_bytes),
+             " | ", fixed(p.measured / 1e6, 0), " | ", fixed(p.compute_limit / 1e6, 0), " | ",
+             fixed(p.memory_limit / 1e6, 0), " (", footprint_label(p.triad_footprint), ") | ",
+             p.memory_bound() ? "memory" : "compute", " | ", fixed(100.0 * p.fraction(), 0, "%"),
+             " | ", met ? "yes" : "**no**", " | ",
+             met ? std::string() : fixed(call_ns - limit_ns, 0, " ns") + " of " + fixed(call_ns, 0, " ns"),
+             " |\n"});
+  }
   return md;
 }
 
@@ -337,11 +586,29 @@ std::string answers_table(const BenchmarkRun& run) {
       if (r && *r < 1.0)
         misses += (misses.empty() ? "" : ", ") + ("`" + t.function + "` " + times(r));
     }
-    row("scalar functions at least as fast as their `mju_*` twin",
+    row("scalar functions at least as fast as their fastest peer (MuJoCo, Eigen, glm)",
         std::to_string(at_least) + " of " + std::to_string(measured) +
             (misses.empty() ? std::string() : "; below: " + misses));
   }
   row("batch kernel chosen at run time", context_line(run, "batch_kernel"));
+  for (const RooflinePath& path : kRooflinePaths) {
+    int at_least = 0, measured = 0;
+    std::string below;
+    for (const RooflinePoint& p : roofline(run)) {
+      if (p.path != path.path || p.n < 256) continue;
+      ++measured;
+      if (p.fraction() >= 0.85) {
+        ++at_least;
+      } else {
+        below += (below.empty() ? "" : ", ") + ("N = " + std::to_string(p.n) + " " +
+                                                 fixed(100.0 * p.fraction(), 0, "%"));
+      }
+    }
+    if (measured == 0) continue;
+    row(std::string("roofline: `") + path.path + "` at ≥ 85% of its binding limit, N ≥ 256",
+        std::to_string(at_least) + " of " + std::to_string(measured) + " N" +
+            (below.empty() ? std::string() : "; below: " + below));
+  }
   row("`rotate_vectors` SoA, N = 256, G vectors/s", giga(lookup(run, "BM_RotateVectorsSoa/256")));
   row("`rotate_pairs` SoA, 256 pairs, M pairs/s", mega(lookup(run, "BM_RotatePairsSoa/256")));
   row("`mju_rotVecQuat`, 256 pairs, M pairs/s", mega(lookup(run, "BM_MjuRotVecQuat/256")));
@@ -527,10 +794,11 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   md += run_header(run, label);
   md += answers_table(run) + "\n";
   if (!twins(run).empty()) {
-    md += "#### Every scalar function with an `mju_*` twin, per call\n\n";
+    md += "#### Every scalar function against its peers (MuJoCo, Eigen, glm), per call\n\n";
     md +=
-        "1024 different inputs per iteration (`twins_bench.cc`); ours out of line from the "
-        "library, MuJoCo's from `libmujoco`.\n\n";
+        "1024 different inputs per iteration (`twins*.cc`); ours out of line from the "
+        "library, MuJoCo's from `libmujoco`, Eigen's and glm's inlined (header-only). "
+        "A peer column is ours ÷ that peer; empty where the peer has no such function.\n\n";
     md += twins_table(run) + "\n";
   }
   md += pairs_section(run);
@@ -540,6 +808,7 @@ std::string ratio_table(const BenchmarkRun& run, const std::string& label) {
   md += kernels_section(run);
   md += goals_section(run);
   md += sweep_section(run);
+  md += roofline_table(run);
   return md;
 }
 

@@ -5,6 +5,7 @@
 // one run: ratios are never taken across runs.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -74,23 +75,86 @@ struct Goal {
 /// our candidates for each goal; its name is recorded.
 std::vector<Goal> goals(const BenchmarkRun& run);
 
-/// One scalar function against its mju_* twin (bench/twins_bench.cc:
-/// BM_Twin_<function>_ours and BM_Twin_<function>_mju), calls per second.
+/// The peers a scalar function is timed against (bench/twins*.cc:
+/// BM_Twin_<function>_<suffix>), in the order of the table's columns.
+struct Peer {
+  const char* suffix;  // "mju", "eigen", "glm"
+  const char* name;    // "MuJoCo", "Eigen", "glm"
+};
+inline constexpr Peer kPeers[] = {{"mju", "MuJoCo"}, {"eigen", "Eigen"}, {"glm", "glm"}};
+inline constexpr std::size_t kPeerCount = sizeof(kPeers) / sizeof(kPeers[0]);
+
+/// One scalar function (BM_Twin_<function>_ours) against each of its peers'
+/// twins (BM_Twin_<function>_<peer>), calls per second.
 struct Twin {
   std::string function;
-  std::optional<double> ours, mujoco;
-  std::optional<double> ratio() const {
-    if (!ours || !mujoco || *mujoco <= 0.0) return std::nullopt;
-    return *ours / *mujoco;
-  }
+  std::optional<double> ours;
+  std::optional<double> peers[kPeerCount];  // by kPeers' order
+  /// The fastest peer measured: its index in kPeers, nullopt if none.
+  std::optional<std::size_t> fastest_peer() const;
+  /// ours / peer's calls per second.
+  std::optional<double> ratio_to(std::size_t peer) const;
+  /// ours / the fastest peer's: the verdict.
+  std::optional<double> ratio() const;
 };
 
-/// Every twin pair of the run, by function name (alphabetical).
+/// Every function of the run with a BM_Twin_ benchmark, by name (alphabetical).
 std::vector<Twin> twins(const BenchmarkRun& run);
 
-/// The Markdown table of twins(run): ours, MuJoCo's, ratio, and whether ours is
-/// at least as fast; a summary line counts the misses.
+/// The Markdown table of twins(run): ours, ours ÷ each peer, the fastest peer,
+/// ours ÷ it and the verdict, and for a function below 1.0× what that peer
+/// gives up, where the report knows (twin_note); a summary line counts the misses.
 std::string twins_table(const BenchmarkRun& run);
+
+/// Why a peer may be faster at `function`: what it gives up that we promise,
+/// or what it is spared (inlined, a cheaper representation). Empty if none
+/// is recorded. Prose only: the measured cost is the table's ratio.
+std::string twin_note(const std::string& function);
+
+/// A batch path's place under the roofline at one N (roofline_bench.cc).
+struct RooflinePoint {
+  std::string path;             // "rotate_pairs", "rotate_vectors"
+  std::int64_t n = 0;           // items (pairs or vectors)
+  double footprint_bytes = 0;   // its arrays: inputs and outputs
+  double measured = 0;          // items per second
+  double compute_limit = 0;     // items per second: peak / instructions per item
+  double memory_limit = 0;      // items per second: triad bandwidth / bytes per item
+  double triad_footprint = 0;   // the triad's arrays at the bandwidth used
+  bool memory_bound() const { return memory_limit < compute_limit; }
+  double binding_limit() const { return memory_bound() ? memory_limit : compute_limit; }
+  double fraction() const { return measured / binding_limit(); }
+};
+
+/// What a batch path costs per item, for the roofline.
+struct RooflinePath {
+  const char* path;         // our function
+  const char* benchmark;    // its sweep, "BM_RooflinePairs" for "BM_RooflinePairs/<N>"
+  double bytes_per_item;    // moved per item, each write counted twice (write-allocate)
+  double footprint_per_item;  // bytes of its arrays per item
+  int fma_instructions;     // FMA-class instructions per item with FMA (avx2, avx512)
+  int sse2_instructions;    // without (a multiply and an add each)
+};
+
+/// rotate_pairs (the sandwich, per pair) and rotate_vectors (kAuto: the
+/// matrix at every roofline N, which is above kMatrixCrossover).
+extern const RooflinePath kRooflinePaths[2];
+
+/// The peak of the width the dispatch chose (context "batch_kernel"): the
+/// BM_PeakMultiplyAdd_<kernel> throughput, FMA-class lane instructions per second.
+std::optional<double> dispatched_peak(const BenchmarkRun& run);
+
+/// Every measured N of both paths against the limits of the same run; empty
+/// if the run has no roofline benchmarks. The memory limit at N uses the
+/// triad (BM_TriadBytes/<n>, 24 n bytes of arrays) whose footprint is nearest
+/// to the path's (in log scale).
+std::vector<RooflinePoint> roofline(const BenchmarkRun& run);
+
+/// The roofline table (Markdown): the peaks, the triad sweep, each path at each N.
+std::string roofline_table(const BenchmarkRun& run);
+
+/// The SVG plot of the roofline: both paths' throughput against N, their
+/// compute limits (horizontal) and memory limits (from the triad) drawn.
+std::string svg_roofline(const BenchmarkRun& run, const std::string& label);
 
 /// The answers in one table (crossovers, goals, the twins' verdict, the batch
 /// kernel chosen, the headline throughputs), all from this run.
