@@ -83,6 +83,11 @@ for build in $builds; do
   "$dir/bench/bench_report" "$tmp/bench-$build.json" --label "$build" \
     --table "$tmp/ratios-$build.md" --svg "$tmp/throughput-$build.svg" \
     --roofline-svg "$tmp/roofline-$build.svg" >/dev/null
+  # No path of this machine in a committed file: the executable by its name.
+  python3 -c 'import json, os, sys
+d = json.load(open(sys.argv[1]))
+d["context"]["executable"] = os.path.basename(d["context"]["executable"])
+open(sys.argv[1], "w").write(json.dumps(d, indent=2) + "\n")' "$tmp/bench-$build.json"
   for f in "bench-$build.json" "ratios-$build.md" "throughput-$build.svg" "roofline-$build.svg"; do
     cp "$tmp/$f" "$out/$f.partial" && mv "$out/$f.partial" "$out/$f"
   done
