@@ -11,36 +11,6 @@ namespace transforms {
 // The rotation applied to points and translations is rotate_vector_fast: the
 // same rotation as the chapter's sandwich (to rounding), with half the
 // arithmetic, and the formula MuJoCo's pose functions use.
-//
-// rotated, product and conjugated are rotate_vector_fast, quat_multiply and
-// quat_conjugate written out here, the same expressions (bit for bit), so
-// that they inline into the methods: called out of line, each passing its
-// quaternions and returning its result through memory, they left
-// transform_point at 0.54x Eigen's Isometry3d * p and compose at 0.76x.
-namespace {
-
-Vec3 rotated(const Quaternion& q, const Vec3& v) {
-  const Vec3 u = q.vec();
-  const Vec3 t{q.w * v.x + u.y * v.z - u.z * v.y,   //
-               q.w * v.y + u.z * v.x - u.x * v.z,   //
-               q.w * v.z + u.x * v.y - u.y * v.x};  // w v + u x v
-  return Vec3{v.x + 2.0 * (u.y * t.z - u.z * t.y),  //
-              v.y + 2.0 * (u.z * t.x - u.x * t.z),  //
-              v.z + 2.0 * (u.x * t.y - u.y * t.x)};
-}
-
-Quaternion product(const Quaternion& a, const Quaternion& b) {
-  return Quaternion{
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-      a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-      a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-  };
-}
-
-Quaternion conjugated(const Quaternion& q) { return Quaternion{q.w, -q.x, -q.y, -q.z}; }
-
-}  // namespace
 
 Frame::Frame(const Quaternion& rotation, const Vec3& translation)
     : rotation_(rotation), translation_(translation) {
@@ -68,17 +38,17 @@ Mat3 Frame::rotation_matrix() const {
 
 Vec3 Frame::transform_point(const Vec3& p_b) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::transform_point");
-  return rotated(rotation_, p_b) + translation_;
+  return rotate_vector_fast(rotation_, p_b) + translation_;
 }
 
 Vec3 Frame::transform_vector(const Vec3& v_b) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::transform_vector");
-  return rotated(rotation_, v_b);
+  return rotate_vector_fast(rotation_, v_b);
 }
 
 Vec3 Frame::inverse_transform_point(const Vec3& p_a) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::inverse_transform_point");
-  return rotated(conjugated(rotation_), p_a - translation_);
+  return rotate_vector_fast(quat_conjugate(rotation_), p_a - translation_);
 }
 
 Frame Frame::compose(const Frame& b_from_c) const {
@@ -89,7 +59,7 @@ Frame Frame::compose(const Frame& b_from_c) const {
 
 Frame Frame::compose_unchecked(const Frame& b_from_c) const {
   // a_from_c: R_ac = R_ab R_bc, and c's origin (t_bc, in b) sent through a_from_b.
-  return Frame(product(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_),
+  return Frame(quat_multiply(rotation_, b_from_c.rotation_), transform_point(b_from_c.translation_),
                Unchecked{});
 }
 
@@ -117,10 +87,10 @@ Frame Frame::inverse() const {
 Frame Frame::between(const Frame& other) const {
   TRANSFORMS_ASSERT_UNIT_IN(rotation_, "Frame::between");
   TRANSFORMS_ASSERT_UNIT_IN(other.rotation_, "Frame::between");
-  const Quaternion a_from_world = conjugated(rotation_);
+  const Quaternion a_from_world = quat_conjugate(rotation_);
   // A product of two checked rotations: not checked again (see compose).
-  return Frame(product(a_from_world, other.rotation_),
-               rotated(a_from_world, other.translation_ - translation_), Unchecked{});
+  return Frame(quat_multiply(a_from_world, other.rotation_),
+               rotate_vector_fast(a_from_world, other.translation_ - translation_), Unchecked{});
 }
 
 Frame Frame::normalized() const { return Frame(normalize(rotation_), translation_); }
