@@ -432,32 +432,28 @@ def door_sites(rel, text, mask):
     return [(o, n, r, k, d, line_of(o)) for o, n, r, k, d in found]
 
 
-def add_realistic_debug(args):
-    """Appends --add-realistic-debug N door mutants (ids r-...-door-...), drawn (seed
-    --seed, printed) evenly over DOOR_KINDS, each compiled first with --check-build and
-    each Debug-only; earlier door entries are replaced, every other entry stays."""
-    catalog = json.loads(Path(args.output).read_text())
-    is_door = lambda e: e["id"].startswith("r-") and e.get("operator", "").startswith("door-")
-    kept = [e for e in catalog["mutants"] if not is_door(e)]
-    marked = {(e["file"], e["find"], e["replace"]): e for e in catalog["mutants"]
-              if is_door(e) and e.get("expect")}
+def draw_realistic(kinds, site_fn, count, seed, check_build, kept, marked, ids, debug_only):
+    """Draws count mutants evenly over kinds from site_fn's sites in lib/src/*.cc, each
+    compiled first (check_build) and not already in kept; ids are r-<file>-<line>-<kind>-<n>,
+    unique among ids (updated). debug_only: every entry must change Debug-only code.
+    Returns (entries, stillborn, sites by kind)."""
     taken = {(e["file"], e["find"], e["replace"]) for e in kept}
-    by_kind = {k: [] for k in DOOR_KINDS}
+    by_kind = {k: [] for k in kinds}
     for rel in lib_files():
         if not (rel.startswith("lib/src/") and rel.endswith(".cc")):
             continue
         text = (ROOT / rel).read_text()
-        for site in door_sites(rel, text, code_mask(text)):
+        for site in site_fn(rel, text, code_mask(text)):
             by_kind[site[3]].append((rel, site))
-    rng = random.Random(f"{args.seed}-door")
-    for k in DOOR_KINDS:
+    rng = random.Random(seed)
+    for k in kinds:
         rng.shuffle(by_kind[k])
-    checker = BuildChecker(args.check_build) if args.check_build else None
-    entries, ids, stillborn = [], {e["id"] for e in kept}, 0
-    cursor = {k: 0 for k in DOOR_KINDS}
-    while len(entries) < args.add_realistic_debug and any(cursor[k] < len(by_kind[k]) for k in cursor):
-        for kind in DOOR_KINDS:
-            if len(entries) >= args.add_realistic_debug:
+    checker = BuildChecker(check_build) if check_build else None
+    entries, stillborn = [], 0
+    cursor = {k: 0 for k in kinds}
+    while len(entries) < count and any(cursor[k] < len(by_kind[k]) for k in cursor):
+        for kind in kinds:
+            if len(entries) >= count:
                 break
             while cursor[kind] < len(by_kind[kind]):
                 rel, (offset, length, repl, _, description, line) = by_kind[kind][cursor[kind]]
@@ -481,15 +477,31 @@ def add_realistic_debug(args):
                          "bug": f"{kind}: {description} (line {line})", "operator": kind,
                          "origin": "realistic"}
                 mark_debug_only(entry, text)
-                if not entry.get("debug_only"):
+                if debug_only and not entry.get("debug_only"):
                     sys.exit(f"generate.py: {ident} changes code a Release build runs")
-                if (rel, find, replace) in marked:
+                if (rel, find, replace) in marked:  # a reason given earlier stays
                     entry["expect"] = marked[(rel, find, replace)]["expect"]
                     entry["reason"] = marked[(rel, find, replace)]["reason"]
                 ids.add(ident)
                 taken.add((rel, find, replace))
                 entries.append(entry)
                 break
+    return entries, stillborn, by_kind
+
+
+def add_realistic_debug(args):
+    """Appends --add-realistic-debug N door mutants (ids r-...-door-...), drawn (seed
+    --seed, printed) evenly over DOOR_KINDS, each compiled first with --check-build and
+    each Debug-only; earlier door entries are replaced, every other entry stays."""
+    catalog = json.loads(Path(args.output).read_text())
+    is_door = lambda e: e["id"].startswith("r-") and e.get("operator", "").startswith("door-")
+    kept = [e for e in catalog["mutants"] if not is_door(e)]
+    marked = {(e["file"], e["find"], e["replace"]): e for e in catalog["mutants"]
+              if is_door(e) and e.get("expect")}
+    entries, stillborn, by_kind = draw_realistic(
+        DOOR_KINDS, door_sites, args.add_realistic_debug, f"{args.seed}-door", args.check_build,
+        kept, marked, {e["id"] for e in kept}, debug_only=True)
+    checker = args.check_build
     catalog["mutants"] = kept + entries
     # CI's Debug pass runs up to two of each kind (ci/sanitize.sh; all of them with
     # TRANSFORMS_SANITIZE_DOORS=all), its own seeded draw.
@@ -522,53 +534,10 @@ def add_realistic(args):
     kept = [e for e in catalog["mutants"] if not e["id"].startswith("r-") or door(e)]
     marked = {(e["file"], e["find"], e["replace"]): e for e in catalog["mutants"]
               if e["id"].startswith("r-") and not door(e) and e.get("expect")}
-    taken = {(e["file"], e["find"], e["replace"]) for e in kept}
-    by_kind = {k: [] for k in REALISTIC_KINDS}
-    for rel in lib_files():
-        if not (rel.startswith("lib/src/") and rel.endswith(".cc")):
-            continue
-        text = (ROOT / rel).read_text()
-        for site in realistic_sites(rel, text, code_mask(text)):
-            by_kind[site[3]].append((rel, site))
-    rng = random.Random(args.seed)
-    for k in REALISTIC_KINDS:
-        rng.shuffle(by_kind[k])
-    checker = BuildChecker(args.check_build) if args.check_build else None
-    entries, ids, stillborn = [], set(), 0
-    cursor = {k: 0 for k in REALISTIC_KINDS}
-    while len(entries) < args.add_realistic and any(cursor[k] < len(by_kind[k]) for k in cursor):
-        for kind in REALISTIC_KINDS:
-            if len(entries) >= args.add_realistic:
-                break
-            while cursor[kind] < len(by_kind[kind]):
-                rel, (offset, length, repl, _, description, line) = by_kind[kind][cursor[kind]]
-                cursor[kind] += 1
-                text = (ROOT / rel).read_text()
-                mutated = text[:offset] + repl + text[offset + length:]
-                start, end = unique_context(text, offset, length)
-                find = text[start:end]
-                replace = text[start:offset] + repl + text[offset + length:end]
-                if mutated == text or (rel, find, replace) in taken:
-                    continue
-                if checker and not checker.compiles(rel, mutated):
-                    stillborn += 1
-                    continue
-                ident = f"r-{stem_of(rel)}-{line}-{kind}"
-                n = 1
-                while f"{ident}-{n}" in ids:
-                    n += 1
-                ident = f"{ident}-{n}"
-                ids.add(ident)
-                taken.add((rel, find, replace))
-                entry = {"id": ident, "file": rel, "find": find, "replace": replace,
-                         "bug": f"{kind}: {description} (line {line})", "operator": kind,
-                         "origin": "realistic"}
-                mark_debug_only(entry, text)
-                if (rel, find, replace) in marked:  # a reason given earlier stays
-                    entry["expect"] = marked[(rel, find, replace)]["expect"]
-                    entry["reason"] = marked[(rel, find, replace)]["reason"]
-                entries.append(entry)
-                break
+    entries, stillborn, by_kind = draw_realistic(
+        REALISTIC_KINDS, realistic_sites, args.add_realistic, args.seed, args.check_build,
+        kept, marked, set(), debug_only=False)
+    checker = args.check_build
     catalog["mutants"] = kept + entries
     debug = catalog.get("realistic", {}).get("debug")
     catalog["realistic"] = {"seed": args.seed, "count": len(entries),
