@@ -36,14 +36,17 @@ Vec3 vel_of(const Quaternion& q, double dt) {
   // -identity) the axis is arbitrary (+x) and the angle is 0 (or 2 pi,
   // wrapped to 0), so the result is 0.
   const Vec3 axis = detail::direction(u, sin_half);
-  double angle = 2.0 * std::atan2(sin_half, q.w);  // in [0, 2 pi]
-  // q and -q are the same rotation; an angle past pi is the short way round
-  // the other direction: 2 atan2(|u|, -w) about -axis. Taken that way, not
-  // as angle - 2 pi (mju_quat2Vel's), a small turn written with w ~ -1 stays
-  // accurate: the difference of two numbers near 2 pi is only ulp(2 pi) =
-  // 9e-16 absolute, 1e-4 of a 1e-11 rad turn (lib/results/accuracy.md). The
-  // branch is MuJoCo's, so the two still choose the same side of pi.
-  if (angle > kPi) angle = -2.0 * std::atan2(sin_half, -q.w) + 0.0;  // -identity: +0
+  // q and -q are the same rotation; for w < 0 the short way round is the
+  // other direction: -2 atan2(|u|, -w). Taken that way, not as 2 atan2(|u|, w)
+  // - 2 pi (mju_quat2Vel's), a small turn written with w ~ -1 stays accurate:
+  // the difference of two numbers near 2 pi keeps only ulp(2 pi) = 9e-16
+  // absolute, 1e-4 of a 1e-11 rad turn (lib/results/accuracy.md). One atan2,
+  // as before, but where the angle rounds to pi: there (-w / |u| < 1.7e-16)
+  // MuJoCo's own test on its rounded angle picks the side, so that a half
+  // turn written with w = -6e-17 (cos(pi / 2)) gets MuJoCo's -pi.
+  const double half_angle = std::atan2(sin_half, std::fabs(q.w));  // in [0, pi/2]
+  double angle = 2.0 * half_angle;
+  if (q.w < 0.0 && (angle != kPi || 2.0 * std::atan2(sin_half, q.w) > kPi)) angle = -angle + 0.0;
   return (angle / dt) * axis;
 }
 
