@@ -44,9 +44,9 @@ Vec3 vel_of(const Quaternion& q, double dt) {
   // as before, but where the angle rounds to pi: there (-w / |u| < 1.7e-16)
   // MuJoCo's own test on its rounded angle picks the side, so that a half
   // turn written with w = -6e-17 (cos(pi / 2)) gets MuJoCo's -pi.
-  const double half_angle = std::atan2(sin_half, std::fabs(q.w));  // in [0, pi/2]
-  double angle = 2.0 * half_angle;
-  if (q.w < 0.0 && (angle != kPi || 2.0 * std::atan2(sin_half, q.w) > kPi)) angle = -angle + 0.0;
+  // (copysign: no branch on the sign of w; + 0.0: -identity gives +0.)
+  double angle = std::copysign(2.0 * std::atan2(sin_half, std::fabs(q.w)), q.w) + 0.0;
+  if (angle == -kPi && !(2.0 * std::atan2(sin_half, q.w) > kPi)) angle = kPi;
   return (angle / dt) * axis;
 }
 
