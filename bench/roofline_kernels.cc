@@ -51,11 +51,20 @@ void triad_sse2(std::size_t n, double* __restrict a, const double* __restrict b,
 
 }  // namespace
 
-#pragma GCC push_options
-#pragma GCC target("avx2,fma")
+// Each wider kernel is compiled for its width by a target attribute (GCC and
+// clang alike; clang has no #pragma GCC target). prefer-vector-width=512 is
+// GCC's: clang's build only proves the bench runs.
+#define TRANSFORMS_ROOFLINE_AVX2 __attribute__((target("avx2,fma")))
+#if defined(__clang__)
+#define TRANSFORMS_ROOFLINE_AVX512 __attribute__((target("avx512f,avx512vl,avx2,fma")))
+#else
+#define TRANSFORMS_ROOFLINE_AVX512 \
+  __attribute__((target("avx512f,avx512vl,avx2,fma,prefer-vector-width=512")))
+#endif
+
 namespace {
 
-double multiply_adds_avx2(std::int64_t rounds, double b, double c) {
+TRANSFORMS_ROOFLINE_AVX2 double multiply_adds_avx2(std::int64_t rounds, double b, double c) {
   const __m256d vb = _mm256_set1_pd(b), vc = _mm256_set1_pd(c);
   __m256d acc[kChainsAvx2];
 #pragma GCC unroll 32
@@ -71,19 +80,16 @@ double multiply_adds_avx2(std::int64_t rounds, double b, double c) {
   return out[0] + out[1] + out[2] + out[3];
 }
 
-void triad_avx2(std::size_t n, double* __restrict a, const double* __restrict b,
+TRANSFORMS_ROOFLINE_AVX2 void triad_avx2(std::size_t n, double* __restrict a, const double* __restrict b,
                 const double* __restrict c, double s) {
   for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
 }
 
 }  // namespace
-#pragma GCC pop_options
 
-#pragma GCC push_options
-#pragma GCC target("avx512f,avx512vl,avx2,fma,prefer-vector-width=512")
 namespace {
 
-double multiply_adds_avx512(std::int64_t rounds, double b, double c) {
+TRANSFORMS_ROOFLINE_AVX512 double multiply_adds_avx512(std::int64_t rounds, double b, double c) {
   const __m512d vb = _mm512_set1_pd(b), vc = _mm512_set1_pd(c);
   __m512d acc[kChainsAvx512];
 #pragma GCC unroll 32
@@ -99,13 +105,12 @@ double multiply_adds_avx512(std::int64_t rounds, double b, double c) {
   return out[0] + out[1] + out[2] + out[3] + out[4] + out[5] + out[6] + out[7];
 }
 
-void triad_avx512(std::size_t n, double* __restrict a, const double* __restrict b,
+TRANSFORMS_ROOFLINE_AVX512 void triad_avx512(std::size_t n, double* __restrict a, const double* __restrict b,
                   const double* __restrict c, double s) {
   for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
 }
 
 }  // namespace
-#pragma GCC pop_options
 
 double independent_multiply_adds(Width width, std::int64_t rounds, double b, double c) {
   switch (width) {
