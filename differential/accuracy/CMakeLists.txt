@@ -19,6 +19,12 @@ target_link_libraries(transforms_accuracy PUBLIC transforms::transforms transfor
 # Header-only from the support library: the seeded generator (rng.h).
 target_include_directories(transforms_accuracy PUBLIC ${PROJECT_SOURCE_DIR}/differential/support/include)
 transforms_set_warnings(transforms_accuracy)
+# The reference mixes double inputs into long double and MPFR arithmetic on
+# purpose; clang's -Wdouble-promotion flags each such promotion (GCC's does
+# not flag these), so clang builds it without that one warning.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(transforms_accuracy PRIVATE -Wno-double-promotion)
+endif()
 
 # The same reference without the toolkit (every op's `ours` empty, no twins):
 # what transforms_check links, since the checker never links the toolkit.
@@ -35,6 +41,9 @@ target_include_directories(transforms_accuracy_reference SYSTEM PUBLIC ${TRANSFO
 target_link_libraries(transforms_accuracy_reference PUBLIC transforms::reference
   nlohmann_json::nlohmann_json ${TRANSFORMS_MPFR_LIBRARY} ${TRANSFORMS_GMP_LIBRARY})
 transforms_set_warnings(transforms_accuracy_reference)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(transforms_accuracy_reference PRIVATE -Wno-double-promotion)
+endif()
 add_test(NAME accuracy_reference_link_check
   COMMAND ${CMAKE_COMMAND} -DARCHIVE=$<TARGET_FILE:transforms_accuracy_reference> -DNM=${CMAKE_NM}
           -DALLOWED=transforms::accuracy::,transforms::reference::,transforms::diff::
@@ -44,6 +53,9 @@ set_tests_properties(accuracy_reference_link_check PROPERTIES LABELS accuracy)
 add_executable(accuracy_run tools/accuracy_run.cc)
 target_link_libraries(accuracy_run PRIVATE transforms::accuracy CLI11::CLI11 Threads::Threads)
 transforms_set_warnings(accuracy_run)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(accuracy_run PRIVATE -Wno-double-promotion)
+endif()
 
 set(_certificate ${PROJECT_SOURCE_DIR}/lib/results/accuracy.json)
 # Label accuracy: (1) accuracy_tool_test: every witness of the committed

@@ -146,7 +146,8 @@ bool in_domain(const Op& op, const double* in) {
       if (!std::isfinite(x[i])) return false;
     double sum = 0.0;
     long double sq = 0.0L;
-    for (int i = 0; i < n; ++i) sq += static_cast<long double>(x[i]) * x[i];
+    for (int i = 0; i < n; ++i)
+      sq += static_cast<long double>(x[i]) * static_cast<long double>(x[i]);
     sum = static_cast<double>(sq);
     switch (s.kind) {
       case Slot::kUnitQuat:

@@ -173,8 +173,9 @@ LQuat lmul(const LQuat& a, const LQuat& b) {
 LQuat tiny_turn(Draws& u) {
   const double angle = std::pow(10.0, u.uniform(-17.0, -1.0));
   const Vec3 axis = reference::uniform_direction(u);
-  const long double h = 0.5L * angle, s = std::sin(h);
-  return {std::cos(h), s * axis.x, s * axis.y, s * axis.z};
+  const long double h = 0.5L * static_cast<long double>(angle), s = std::sin(h);
+  return {std::cos(h), s * static_cast<long double>(axis.x), s * static_cast<long double>(axis.y),
+          s * static_cast<long double>(axis.z)};
 }
 
 void mutate_slot(const SlotSpec& s, Draws& u, double* x) {
@@ -190,11 +191,15 @@ void mutate_slot(const SlotSpec& s, Draws& u, double* x) {
     // A tiny turn, renormalized in long double and rounded.
     const LQuat t = tiny_turn(u);
     if (s.kind == Slot::kUnitQuat) {
-      LQuat q = lmul({x[0], x[1], x[2], x[3]}, t);
+      LQuat q = lmul({static_cast<long double>(x[0]), static_cast<long double>(x[1]),
+                      static_cast<long double>(x[2]), static_cast<long double>(x[3])},
+                     t);
       const long double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       for (int i = 0; i < 4; ++i) x[i] = static_cast<double>(q[static_cast<std::size_t>(i)] / len);
     } else if (s.kind == Slot::kUnitVec) {
-      const LQuat v = lmul(lmul(t, {0.0L, x[0], x[1], x[2]}), {t[0], -t[1], -t[2], -t[3]});
+      const LQuat v = lmul(lmul(t, {0.0L, static_cast<long double>(x[0]), static_cast<long double>(x[1]),
+                                    static_cast<long double>(x[2])}),
+                           {t[0], -t[1], -t[2], -t[3]});
       const long double len = std::sqrt(v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
       for (int i = 0; i < 3; ++i) x[i] = static_cast<double>(v[static_cast<std::size_t>(i + 1)] / len);
     } else {
@@ -226,10 +231,11 @@ void mutate_slot(const SlotSpec& s, Draws& u, double* x) {
     x[c] = r < 0.7 ? flip_bit(x[c], static_cast<int>(u.below(52)))
                    : step_ulps(x[c], static_cast<int>(u.below(16)) + 1 - (u.chance(0.5) ? 17 : 0));
     long double sq = 0.0L;
-    for (int i = 0; i < n; ++i) sq += static_cast<long double>(x[i]) * x[i];
+    for (int i = 0; i < n; ++i)
+      sq += static_cast<long double>(x[i]) * static_cast<long double>(x[i]);
     const long double len = std::sqrt(sq);
     if (len > 0.0L)
-      for (int i = 0; i < n; ++i) x[i] = static_cast<double>(x[i] / len);
+      for (int i = 0; i < n; ++i) x[i] = static_cast<double>(static_cast<long double>(x[i]) / len);
     return;
   }
   if (r < 0.45) {
