@@ -1,6 +1,7 @@
 #include "checks.h"
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -378,20 +379,24 @@ bool rotation_vector_answer(const FunctionSpec& f) {
   return f.name == "quat_log" || f.name == "quat_to_vel" || f.name == "sub_quat";
 }
 
-// The other branch of a rotation vector r / dt at (or within `slack` of) a
-// half turn: r - 2 pi r / |r|, the same rotation with the angle 2 pi - |r|.
-// Returns false where r is not that close to a half turn.
 // How near a half turn an answer by the other branch is recognized as one for
 // the report's note (not accepted: that is RunOptions::half_turn_slack).
 constexpr double kOtherBranchNoted = 1e-3;
 
-bool other_half_turn_branch(const double* expected, double dt, double slack, double* other) {
+// How far the rotation vector r / dt is from a half turn: pi - |r| |dt|
+// (infinite for r = 0, which has no other branch).
+double half_turn_gap(const double* expected, double dt) {
   const double n = std::hypot(expected[0], expected[1], expected[2]);
-  const double angle = n * std::fabs(dt);
-  if (!(n > 0.0) || std::numbers::pi - angle > slack) return false;
+  if (!(n > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::numbers::pi - n * std::fabs(dt);
+}
+
+// The other branch of a rotation vector r / dt near a half turn: r - 2 pi r /
+// |r|, the same rotation with the angle 2 pi - |r|.
+void other_half_turn_branch(const double* expected, double dt, double* other) {
+  const double n = std::hypot(expected[0], expected[1], expected[2]);
   const double step = 2.0 * std::numbers::pi / std::fabs(dt) / n;
   for (int k = 0; k < 3; ++k) other[k] = expected[k] - step * expected[k];
-  return true;
 }
 
 // A sample the comparison does not judge (the law of the function does).
@@ -431,27 +436,27 @@ void compare(Implementation& impl, const FunctionSpec& f, const RunOptions& opti
         for (int k = 0; k < 4; ++k) gq[k] = -gq[k];
       }
       const double scale = scale_of(f, in, expected.data());
-      if (rotation_vector_answer(f)) {
-        // The other branch of a half turn is as right as the oracle's.
-        const double dt = f.name == "quat_to_vel" ? in[4] : 1.0;
-        double other[3];
-        if (other_half_turn_branch(expected.data(), dt, options.half_turn_slack, other) &&
-            max_diff(got.data(), other, 3) < max_diff(got.data(), expected.data(), 3)) {
-          std::copy(other, other + 3, expected.begin());
-        }
-      }
       // Where the ABI fixes the sign, a difference by sign alone is said as such.
       std::string note;
       if (rotation_vector_answer(f)) {
-        // Beyond the slack, the other branch is wrong by the contract (angle in
-        // [0, pi]) but the same rotation: said so, beside an error of ~2 pi.
+        // Near a half turn the other branch is the same rotation: within the
+        // run's slack it is as right as the oracle's; beyond it, wrong by the
+        // contract (angle in [0, pi]) and said so, beside an error of ~2 pi.
         const double dt = f.name == "quat_to_vel" ? in[4] : 1.0;
-        double other[3];
-        if (other_half_turn_branch(expected.data(), dt, kOtherBranchNoted, other)) {
-          const double near = max_diff(got.data(), other, 3);
-          if (max_diff(got.data(), expected.data(), 3) > allowed(scale) && near < 1.0)
-            note = "the other branch: " + short_number(near) +
+        const double reach = std::max(options.half_turn_slack, kOtherBranchNoted);
+        const double gap = half_turn_gap(expected.data(), dt);
+        if (gap <= reach) {
+          double other[3];
+          other_half_turn_branch(expected.data(), dt, other);
+          const double to_other = max_diff(got.data(), other, 3);
+          const double to_expected = max_diff(got.data(), expected.data(), 3);
+          const bool within_slack = gap <= options.half_turn_slack;
+          if (within_slack && to_other < to_expected) {
+            std::copy(other, other + 3, expected.begin());
+          } else if (!within_slack && to_expected > allowed(scale) && to_other < 1.0) {
+            note = "the other branch: " + short_number(to_other) +
                    " from the same rotation with angle 2 pi - |r| (outside [0, pi])";
+          }
         }
       }
       if (qo >= 0 && !up_to_sign(f)) {
